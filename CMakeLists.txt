@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(brdf-ibl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(BRDFIBL_WERROR "Treat warnings as errors" ON)
+add_compile_options(-Wall -Wextra)
+# g++ 12 reports false -Wrestrict errors inside libstdc++ for "x" + std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(BRDFIBL_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Every executable lands in one folder; the data (shaders, envmaps, brdfs) is
+# found from there at run time through share/brdf-ibl (see libcommon/core/data_paths).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(BRDFIBL_SHARE_DIR ${CMAKE_BINARY_DIR}/share/brdf-ibl)
+file(MAKE_DIRECTORY ${BRDFIBL_SHARE_DIR})
+foreach(dir shaders envmaps brdfs)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${BRDFIBL_SHARE_DIR}/${dir} SYMBOLIC)
+endforeach()
+
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIO CMake package points at a missing OpenCV folder: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(Threads REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(GLEW REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_subdirectory(libcommon)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)
+
+install(DIRECTORY shaders envmaps brdfs DESTINATION share/brdf-ibl)

@@ -1,0 +1,27 @@
+#pragma once
+// What every tool's main() shares: --version, CLI11 parsing with usage errors
+// as exit 64, and ToolError reported as `tool: file: what is wrong`.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace ibl {
+
+// Adds --version and the usual formatting to a tool's CLI11 app.
+void configureApp(CLI::App& app, const std::string& toolName);
+
+// Parses argv. Returns nothing when the tool should go on; otherwise the exit
+// code to return at once (0 after --help or --version, 64 for bad usage).
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
+
+// Runs a tool's body, turning ToolError and other exceptions into one line on stderr.
+int runGuarded(const std::string& toolName, const std::function<int()>& body);
+
+// Prints `tool: file: message` (or `tool: message` when file is empty) to stderr.
+void reportError(const std::string& toolName, const std::string& file, const std::string& message);
+// Prints `tool: message` to stderr (notes such as sanitised value counts).
+void reportNote(const std::string& toolName, const std::string& message);
+
+}  // namespace ibl

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, everything the build, the tests and the
+# pipeline need. Idempotent: packages already present are not touched.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libopenimageio-dev openimageio-tools libopenexr-dev openexr
+  libglm-dev libcli11-dev libglew-dev libegl-dev libgl-dev libglfw3-dev
+  libegl-mesa0 libgl1-mesa-dri
+  libgtest-dev googletest
+  python3 python3-openimageio python3-numpy python3-matplotlib python3-pytest
+  imagemagick-6.q16hdri imagemagick
+  blender-data xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
