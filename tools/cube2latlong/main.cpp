@@ -4,7 +4,8 @@
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "envmap/cube_layout.hpp"
-#include "envmap/resample.hpp"
+#include "envmap/cube_to_latlong.hpp"
+#include "envmap/latlong_to_cube.hpp"
 #include "image/image_io.hpp"
 
 int main(int argc, char** argv) {

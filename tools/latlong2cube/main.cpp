@@ -5,8 +5,9 @@
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "envmap/cube_layout.hpp"
+#include "envmap/cube_to_latlong.hpp"
 #include "envmap/environment_input.hpp"
-#include "envmap/resample.hpp"
+#include "envmap/latlong_to_cube.hpp"
 
 int main(int argc, char** argv) {
   const std::string tool = "latlong2cube";

@@ -1,0 +1,302 @@
+#include "envmap/latlong_to_cube.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "envmap/fast_atan2.hpp"
+#include "envmap/latlong.hpp"
+
+namespace ibl {
+
+namespace {
+
+constexpr double kPi = latlong::kPi;
+constexpr int kMaxChannels = 4;
+constexpr double kGauss2 = 0.57735026918962576;  // 1/sqrt(3): two-node Gauss-Legendre abscissa
+
+// A point of the theta axis with its cosine and sine, so interval ends computed
+// from geometry need no extra trigonometry.
+struct ThetaPoint {
+  double theta, cos, sin;
+};
+
+// Integrates the bilinear reconstruction of a lat-long map along meridians.
+class MeridianIntegrator {
+ public:
+  explicit MeridianIntegrator(const Image& image)
+      : image_(image), W_(image.width), H_(image.height), C_(image.channels), dTheta_(kPi / H_) {
+    rows_.resize(H_);
+    for (int j = 0; j < H_; ++j) {
+      const double t = (j + 0.5) * dTheta_;
+      rows_[j] = {t, std::cos(t), std::sin(t)};
+    }
+  }
+
+  // acc += weight * integral over [a, b] of g(theta) sin(theta) d(theta), where g
+  // blends columns c0 and c1 with factor t (linear in theta between row centres).
+  void add(int c0, int c1, double t, const ThetaPoint& a, const ThetaPoint& b, double weight, double* acc) const {
+    int k = segmentOf(a.theta);
+    const int kEnd = segmentOf(b.theta);
+    ThetaPoint lo = a;
+    for (; k <= kEnd; ++k) {
+      const ThetaPoint hi = k == kEnd ? b : rows_[k + 1];
+      const int r0 = std::max(k, 0), r1 = std::min(k + 1, H_ - 1);
+      const double dcos = lo.cos - hi.cos;
+      // Linear in theta from row r0's centre: g = g0 + slope (theta - theta_r0).
+      // The antiderivative of (theta - c) sin(theta) is sin(theta) - (theta - c) cos(theta).
+      const bool linear = r0 != r1;
+      const double c = rows_[r0].theta;
+      const double moment = linear ? (hi.sin - (hi.theta - c) * hi.cos) - (lo.sin - (lo.theta - c) * lo.cos) : 0.0;
+      const float* p00 = &image_.pixels[image_.index(c0, r0)];
+      const float* p10 = &image_.pixels[image_.index(c1, r0)];
+      const float* p01 = &image_.pixels[image_.index(c0, r1)];
+      const float* p11 = &image_.pixels[image_.index(c1, r1)];
+      for (int ch = 0; ch < C_; ++ch) {
+        const double g0 = (1.0 - t) * p00[ch] + t * p10[ch];
+        const double g1 = (1.0 - t) * p01[ch] + t * p11[ch];
+        acc[ch] += weight * (g0 * dcos + (g1 - g0) / dTheta_ * moment);
+      }
+      lo = hi;
+    }
+  }
+
+ private:
+  // Segment k spans [theta of row k, theta of row k+1]; -1 and H-1 are the
+  // clamped caps [0, row 0] and [row H-1, pi].
+  int segmentOf(double theta) const {
+    return std::clamp(static_cast<int>(std::floor(theta / dTheta_ - 0.5)), -1, H_ - 1);
+  }
+
+  const Image& image_;
+  int W_, H_, C_;
+  double dTheta_;
+  std::vector<ThetaPoint> rows_;
+};
+
+// A face's plane: p(a, b) = origin + a ea + b eb (faceDirection is linear in a, b).
+struct FacePlane {
+  glm::dvec3 origin, ea, eb;
+  explicit FacePlane(int face)
+      : origin(cube::faceDirection(face, 0, 0)),
+        ea(cube::faceDirection(face, 1, 0) - origin),
+        eb(cube::faceDirection(face, 0, 1) - origin) {}
+  glm::dvec3 at(double a, double b) const { return origin + a * ea + b * eb; }
+};
+
+ThetaPoint thetaOf(const glm::dvec3& p) {
+  const double horizontal = std::sqrt(p.x * p.x + p.z * p.z), len = std::sqrt(horizontal * horizontal + p.y * p.y);
+  return {fastAtan2(horizontal, p.y), p.y / len, horizontal / len};
+}
+
+double phiOf(const glm::dvec3& p) {
+  return fastAtan2(-p.x, p.z);
+}
+
+double wrapPi(double x) {
+  while (x > kPi) x -= 2 * kPi;
+  while (x <= -kPi) x += 2 * kPi;
+  return x;
+}
+
+// The meridian half-plane at phi cut by the texel [a0,a1] x [b0,b1] of a face:
+// a segment of the face plane, returned as its end points' thetas (false if empty).
+bool meridianSpan(const FacePlane& plane, double a0, double a1, double b0, double b1, double phi, ThetaPoint& lo,
+                  ThetaPoint& hi) {
+  const glm::dvec3 n(std::cos(phi), 0.0, std::sin(phi));   // normal of the meridian plane
+  const glm::dvec3 m(-std::sin(phi), 0.0, std::cos(phi));  // its horizontal direction
+  const double ga = glm::dot(n, plane.ea), gb = glm::dot(n, plane.eb), g0 = glm::dot(n, plane.origin);
+  // The line ga a + gb b + g0 = 0, parametrised along its longer axis.
+  double s0, s1;
+  glm::dvec2 base, dir;
+  if (std::abs(ga) >= std::abs(gb)) {
+    if (ga == 0.0) return false;
+    base = {-g0 / ga, 0.0};
+    dir = {-gb / ga, 1.0};
+    s0 = b0, s1 = b1;
+  } else {
+    base = {0.0, -g0 / gb};
+    dir = {1.0, -ga / gb};
+    s0 = a0, s1 = a1;
+  }
+  // Clip to the texel in the other coordinate, then to the half-plane m . p >= 0.
+  auto clip = [&](double origin, double slope, double lo, double hi) {
+    if (slope == 0.0) {
+      if (origin < lo || origin > hi) s1 = s0 - 1.0;
+      return;
+    }
+    double t0 = (lo - origin) / slope, t1 = (hi - origin) / slope;
+    if (t0 > t1) std::swap(t0, t1);
+    s0 = std::max(s0, t0), s1 = std::min(s1, t1);
+  };
+  if (std::abs(ga) >= std::abs(gb))
+    clip(base.x, dir.x, a0, a1);
+  else
+    clip(base.y, dir.y, b0, b1);
+  const double h0 = glm::dot(m, plane.at(base.x, base.y));
+  const double h1 = glm::dot(m, plane.ea * dir.x + plane.eb * dir.y);
+  if (h1 == 0.0) {
+    if (h0 < 0.0) return false;
+  } else if (h1 > 0.0) {
+    s0 = std::max(s0, -h0 / h1);
+  } else {
+    s1 = std::min(s1, -h0 / h1);
+  }
+  if (!(s1 > s0)) return false;
+  lo = thetaOf(plane.at(base.x + s0 * dir.x, base.y + s0 * dir.y));
+  hi = thetaOf(plane.at(base.x + s1 * dir.x, base.y + s1 * dir.y));
+  if (lo.theta > hi.theta) std::swap(lo, hi);
+  return true;
+}
+
+}  // namespace
+
+int defaultFaceSize(int latlongWidth) {
+  const int minimum = static_cast<int>(std::ceil(latlongWidth / kPi - 1e-9));
+  return std::max(8, (minimum + 7) / 8 * 8);
+}
+
+namespace {
+
+// Spans of phi between `breaks` (sorted, clipped to [start, end]) as (midpoint, half width).
+template <typename Body>
+void forEachSpan(std::vector<double>& breaks, double start, double end, Body&& body) {
+  breaks.push_back(start);
+  breaks.push_back(end);
+  std::sort(breaks.begin(), breaks.end());
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double p0 = std::max(breaks[k], start), p1 = std::min(breaks[k + 1], end);
+    if (p1 > p0) body(0.5 * (p0 + p1), 0.5 * (p1 - p0));
+  }
+}
+
+// Column-centre phis inside (start, end): where the reconstruction's slope in phi
+// changes. Counted by an integer, so rounding never stalls the walk.
+void addColumnCentres(std::vector<double>& breaks, double start, double end, double dPhi) {
+  for (double m = std::floor(start / dPhi - 0.5) + 1.0; (m + 0.5) * dPhi < end; m += 1.0)
+    breaks.push_back((m + 0.5) * dPhi);
+}
+
+struct ColumnBlend {
+  int c0, c1;
+  double t;
+};
+ColumnBlend blendAt(double phi, double dPhi, int W) {
+  const double x = phi / dPhi - 0.5, fx = std::floor(x);
+  int c0 = static_cast<int>(fx) % W;
+  if (c0 < 0) c0 += W;
+  return {c0, c0 + 1 == W ? 0 : c0 + 1, x - fx};
+}
+
+struct Conversion {
+  const Image& source;
+  CubeMap& cube;
+  MeridianIntegrator integrator;
+  double dPhi;
+
+  // A column i of a side face (+-X, +-Z): texel columns there are bounded by
+  // meridians, so every texel of the column shares the same phi nodes, and each
+  // meridian is the face line a = const, cut by the row edges b_j.
+  void sideColumn(int face, int i, std::vector<double>& breaks, std::vector<double>& acc, std::vector<double>& area,
+                  std::vector<ThetaPoint>& edges) const {
+    const int F = cube.faceSize, C = cube.channels;
+    const FacePlane plane(face);
+    const double a0 = 2.0 * i / F - 1.0, a1 = 2.0 * (i + 1) / F - 1.0;
+    const double centre = phiOf(plane.at(0.5 * (a0 + a1), 0.0));
+    const double d0 = wrapPi(phiOf(plane.at(a0, 0.0)) - centre), d1 = wrapPi(phiOf(plane.at(a1, 0.0)) - centre);
+    const double start = centre + std::min(d0, d1), end = centre + std::max(d0, d1);
+    acc.assign(static_cast<std::size_t>(F) * C, 0.0);
+    area.assign(F, 0.0);
+    breaks.clear();
+    addColumnCentres(breaks, start, end, dPhi);
+    forEachSpan(breaks, start, end, [&](double phi, double half) {
+      const glm::dvec3 n(std::cos(phi), 0.0, std::sin(phi));
+      const double a = -glm::dot(n, plane.origin) / glm::dot(n, plane.ea);
+      for (int jb = 0; jb <= F; ++jb) edges[jb] = thetaOf(plane.at(a, 2.0 * jb / F - 1.0));
+      const ColumnBlend blend = blendAt(phi, dPhi, source.width);
+      for (int j = 0; j < F; ++j) {
+        const bool down = edges[j].theta <= edges[j + 1].theta;
+        const ThetaPoint& lo = down ? edges[j] : edges[j + 1];
+        const ThetaPoint& hi = down ? edges[j + 1] : edges[j];
+        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, 2.0 * half, &acc[static_cast<std::size_t>(j) * C]);
+        area[j] += 2.0 * half * (lo.cos - hi.cos);
+      }
+    });
+    for (int j = 0; j < F; ++j) {
+      float* dst = cube.texel(face, i, j);
+      for (int c = 0; c < C; ++c)
+        dst[c] = area[j] > 0.0 ? static_cast<float>(acc[static_cast<std::size_t>(j) * C + c] / area[j]) : 0.0f;
+    }
+  }
+
+  // A texel of a polar face (+-Y): meridians are rays from the face centre and
+  // cross texel edges obliquely, so spans also break at the corners' phis (where
+  // the ray's exit edge changes), with two Gauss-Legendre nodes each.
+  void polarTexel(int face, int i, int j, std::vector<double>& breaks) const {
+    const int F = cube.faceSize, C = cube.channels;
+    const FacePlane plane(face);
+    const double a0 = 2.0 * i / F - 1.0, a1 = 2.0 * (i + 1) / F - 1.0;
+    const double b0 = 2.0 * j / F - 1.0, b1 = 2.0 * (j + 1) / F - 1.0;
+    const std::pair<double, double> corners[] = {{a0, b0}, {a1, b0}, {a0, b1}, {a1, b1}};
+    breaks.clear();
+    double start, end;
+    if (a0 < 0.0 && a1 > 0.0 && b0 < 0.0 && b1 > 0.0) {  // holds the pole: every phi
+      start = 0.0, end = 2.0 * kPi;
+      for (const auto& [a, b] : corners) {
+        const double phi = phiOf(plane.at(a, b));
+        breaks.push_back(phi < 0.0 ? phi + 2.0 * kPi : phi);
+      }
+    } else {
+      const double centre = phiOf(plane.at(0.5 * (a0 + a1), 0.5 * (b0 + b1)));
+      double lo = 0.0, hi = 0.0;
+      for (const auto& [a, b] : corners) {
+        if (a == 0.0 && b == 0.0) continue;  // the pole: no phi of its own
+        const double delta = wrapPi(phiOf(plane.at(a, b)) - centre);
+        lo = std::min(lo, delta), hi = std::max(hi, delta);
+        breaks.push_back(centre + delta);
+      }
+      start = centre + lo, end = centre + hi;
+    }
+    addColumnCentres(breaks, start, end, dPhi);
+    double acc[kMaxChannels] = {0.0, 0.0, 0.0, 0.0};
+    double area = 0.0;
+    forEachSpan(breaks, start, end, [&](double mid, double half) {
+      for (const double node : {-kGauss2, kGauss2}) {
+        const double phi = mid + node * half;
+        ThetaPoint lo, hi;
+        if (!meridianSpan(plane, a0, a1, b0, b1, phi, lo, hi)) continue;
+        const ColumnBlend blend = blendAt(phi, dPhi, source.width);
+        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, half, acc);
+        area += half * (lo.cos - hi.cos);
+      }
+    });
+    float* dst = cube.texel(face, i, j);
+    for (int c = 0; c < C; ++c) dst[c] = area > 0.0 ? static_cast<float>(acc[c] / area) : 0.0f;
+  }
+};
+
+}  // namespace
+
+CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
+  const int F = faceSize;
+  CubeMap cube(F, rgb.channels);
+  const Conversion conversion{rgb, cube, MeridianIntegrator(rgb), 2.0 * kPi / rgb.width};
+  // Tasks: a column of each side face, or a row of each polar face.
+  static constexpr int kSideFaces[] = {0, 1, 4, 5}, kPolarFaces[] = {2, 3};
+  parallelFor(static_cast<std::size_t>(6) * F, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> breaks, acc, area;
+    std::vector<ThetaPoint> edges(F + 1);
+    for (std::size_t task = begin; task < end; ++task) {
+      const int group = static_cast<int>(task / F), index = static_cast<int>(task % F);
+      if (group < 4) {
+        conversion.sideColumn(kSideFaces[group], index, breaks, acc, area, edges);
+      } else {
+        for (int i = 0; i < F; ++i) conversion.polarTexel(kPolarFaces[group - 4], i, index, breaks);
+      }
+    }
+  });
+  return cube;
+}
+
+}  // namespace ibl

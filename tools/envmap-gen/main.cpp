@@ -1,0 +1,42 @@
+// envmap-gen: writes the synthetic lat-long maps shipped in envmaps/.
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/tool_main.hpp"
+#include "core/error.hpp"
+#include "envmap/synthetic_maps.hpp"
+#include "image/image_io.hpp"
+
+int main(int argc, char** argv) {
+  const std::string tool = "envmap-gen";
+  CLI::App app{"Writes synthetic lat-long environment maps (float32 EXR). Maps:\n"};
+  std::string footer;
+  for (const auto& m : ibl::syntheticMaps()) footer += "  " + m.name + ": " + m.description + "\n";
+  app.footer(footer);
+  ibl::configureApp(app, tool);
+  std::vector<std::string> names;
+  std::string output;
+  int width = 512;
+  bool all = false;
+  app.add_option("names", names, "maps to write (see below)");
+  app.add_flag("--all", all, "write every map");
+  app.add_option("-o,--output", output, "output: a file for one map, a folder (NAME.exr inside) for several")
+      ->required();
+  app.add_option("--width", width, "width in texels (height is half)")->check(CLI::Range(2, 65536));
+  if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
+
+  return ibl::runGuarded(tool, [&] {
+    if (all)
+      for (const auto& m : ibl::syntheticMaps()) names.push_back(m.name);
+    if (names.empty()) throw ibl::ToolError("", "name at least one map, or pass --all", ibl::kExitUsage);
+    const bool toFolder = names.size() > 1 || std::filesystem::is_directory(output);
+    for (const auto& name : names) {
+      const std::filesystem::path path =
+          toFolder ? std::filesystem::path(output) / (name + ".exr") : std::filesystem::path(output);
+      ibl::writeImage(path, ibl::makeSyntheticMap(name, width));
+    }
+    return 0;
+  });
+}
