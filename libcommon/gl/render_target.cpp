@@ -1,0 +1,67 @@
+#include "gl/render_target.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.hpp"
+#include "gl/errors.hpp"
+
+namespace ibl::gl {
+
+FloatRenderTarget::FloatRenderTarget(int width, int height)
+    : width_(width), height_(height), texture_(Texture::create()), fbo_(Framebuffer::create()) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if (width < 1 || height < 1 || width > maxSize || height > maxSize)
+    throw ToolError("", "render target " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1.." +
+                            std::to_string(maxSize));
+  glBindTexture(GL_TEXTURE_2D, texture_.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+  // Nearest and one level: the target is read texel for texel, never filtered.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw ToolError("", "RGBA32F framebuffer incomplete (status 0x" + hex(status) + ")");
+  checkGlError("creating a render target");
+}
+
+void FloatRenderTarget::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glViewport(0, 0, width_, height_);
+}
+
+void FloatRenderTarget::clear(float r, float g, float b, float a) const {
+  bind();
+  const GLfloat colour[4] = {r, g, b, a};
+  glClearBufferfv(GL_COLOR, 0, colour);
+}
+
+std::vector<float> FloatRenderTarget::readRgba() const {
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  std::vector<float> gl(row * height_), out(row * height_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, gl.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  checkGlError("reading back a render target");
+  // GL row 0 is the bottom of the image; ours is the top.
+  for (int y = 0; y < height_; ++y)
+    std::copy_n(gl.begin() + static_cast<std::ptrdiff_t>(row * (height_ - 1 - y)), row,
+                out.begin() + static_cast<std::ptrdiff_t>(row * y));
+  return out;
+}
+
+Image FloatRenderTarget::readImage() const {
+  Image image(width_, height_, 4);
+  image.pixels = readRgba();
+  return image;
+}
+
+}  // namespace ibl::gl

@@ -1,0 +1,36 @@
+#pragma once
+// A float render target: an FBO with one RGBA32F colour texture of W x H.
+// Readback returns row 0 at the TOP, as ibl::Image and every file store it
+// (GL's row 0 is the bottom), so gl_FragCoord.y = H - 0.5 lands in row 0.
+#include <vector>
+
+#include "gl/objects.hpp"
+#include "image/image.hpp"
+
+namespace ibl::gl {
+
+class FloatRenderTarget {
+ public:
+  FloatRenderTarget(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  GLuint texture() const { return texture_.id(); }
+  GLuint framebuffer() const { return fbo_.id(); }
+
+  // Binds the FBO for drawing and sets the viewport to the whole target.
+  void bind() const;
+  void clear(float r = 0, float g = 0, float b = 0, float a = 0) const;
+
+  // W * H * 4 floats, row-major, row 0 at the top.
+  std::vector<float> readRgba() const;
+  // The same as an RGBA ibl::Image.
+  Image readImage() const;
+
+ private:
+  int width_, height_;
+  Texture texture_;
+  Framebuffer fbo_;
+};
+
+}  // namespace ibl::gl
