@@ -3,6 +3,8 @@
 #include <regex>
 #include <sstream>
 
+#include "gl/shader_source.hpp"
+
 namespace ibl::gl {
 
 std::optional<LogMessage> parseLogLine(const std::string& line) {
@@ -27,10 +29,11 @@ std::string mapInfoLog(const std::string& log, const std::vector<std::string>& s
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (auto msg = parseLogLine(line)) {
-      const bool known = msg->sourceString >= 0 && msg->sourceString < static_cast<int>(stringNames.size());
-      const std::string name =
-          known ? stringNames[msg->sourceString] : "<source " + std::to_string(msg->sourceString) + ">";
-      line = name + ":" + std::to_string(msg->line) + ": " + msg->severity + ": " + msg->text;
+      const int index = msg->line / kLinesPerSourceString;
+      const int realLine = msg->line % kLinesPerSourceString;
+      const bool known = index < static_cast<int>(stringNames.size());
+      const std::string name = known ? stringNames[index] : "<source " + std::to_string(index) + ">";
+      line = name + ":" + std::to_string(realLine) + ": " + msg->severity + ": " + msg->text;
     }
     out += (out.empty() ? "" : "\n") + line;
   }

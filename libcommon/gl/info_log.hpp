@@ -3,7 +3,9 @@
 //   Mesa:        0:12(5): error: `x' undeclared
 //   NVIDIA:      0(12) : error C1008: undefined variable "x"
 //   AMD, Intel:  ERROR: 0:12: 'x' : undeclared identifier
-// where the first number is the GLSL source-string number set by #line.
+// where the first number is the GLSL source-string number set by #line. The
+// file is taken from the line number instead (see kLinesPerSourceString), as
+// Mesa does not always report the right string number.
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +23,8 @@ struct LogMessage {
 std::optional<LogMessage> parseLogLine(const std::string& line);
 
 // The log with every known line rewritten as `name:line: severity: text`
-// (names indexed by source-string number); other non-empty lines kept as they are.
+// (line decoded into names[line / kLinesPerSourceString] and its real line);
+// other non-empty lines kept as they are.
 std::string mapInfoLog(const std::string& log, const std::vector<std::string>& stringNames);
 
 }  // namespace ibl::gl

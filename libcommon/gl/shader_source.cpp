@@ -92,7 +92,11 @@ AssembledSource assembleSource(const std::vector<SourceChunk>& chunks) {
     const SourceChunk& chunk = chunks[c];
     auto [it, fresh] = numbers.try_emplace(chunk.displayName, static_cast<int>(out.stringNames.size()));
     if (fresh) out.stringNames.push_back(chunk.displayName);
-    body += "#line " + std::to_string(chunk.firstLine) + " " + std::to_string(it->second) + "\n";
+    if (chunk.firstLine < 1 || chunk.firstLine >= kLinesPerSourceString / 2)
+      throw ToolError("", chunk.displayName + ": first line " + std::to_string(chunk.firstLine) + " out of range");
+    if (it->second >= 2000) throw ToolError("", "more than 2000 source files in one shader");
+    const int encoded = it->second * kLinesPerSourceString + chunk.firstLine;
+    body += "#line " + std::to_string(encoded) + " " + std::to_string(it->second) + "\n";
 
     // #version must precede everything but comments: lift it to the top and
     // leave an empty line so the lines below keep their numbers.

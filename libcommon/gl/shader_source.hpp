@@ -47,9 +47,15 @@ struct AssembledSource {
   std::vector<std::string> stringNames;  // GLSL source-string number -> display name
 };
 
+// Driver line numbers carry the source-string number too: line = N * this + real line.
+// Mesa's compiler reports many errors with source string 0 whatever #line said
+// (its parser's location merge drops the string number), but it keeps lines.
+inline constexpr int kLinesPerSourceString = 1000000;
+
 // Puts the `#version` line first (it must be in the first chunk; "#version 410 core"
-// when there is none) and every chunk after a `#line <firstLine> <N>` with N its
-// display name's source-string number. Lines keep their numbers.
+// when there is none) and every chunk after `#line <N * kLinesPerSourceString +
+// firstLine> <N>`, N the display name's source-string number, so a reported line
+// alone gives back the file and its real line.
 AssembledSource assembleSource(const std::vector<SourceChunk>& chunks);
 
 }  // namespace ibl::gl
