@@ -15,7 +15,7 @@ Colour3 linearRgbFromOklab(const Colour3& lab) {
 }
 
 Colour3 oklabFromLinearRgb(const Colour3& rgb) {
-  const double l = std::cbrt(0.4122214708 * rgb[0] + 0.5363092865 * rgb[1] + 0.0514459929 * rgb[2]);
+  const double l = std::cbrt(0.4122214708 * rgb[0] + 0.5363325363 * rgb[1] + 0.0514459929 * rgb[2]);
   const double m = std::cbrt(0.2119034982 * rgb[0] + 0.6806995451 * rgb[1] + 0.1073969566 * rgb[2]);
   const double s = std::cbrt(0.0883024619 * rgb[0] + 0.2817188376 * rgb[1] + 0.6299787005 * rgb[2]);
   return {0.2104542553 * l + 0.7936177850 * m - 0.0040720468 * s,
