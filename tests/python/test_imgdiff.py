@@ -379,8 +379,10 @@ def test_mse_agrees_with_imagemagick(tmp_path, ext):
     if ext == "exr" and not im_reads_exr():
         pytest.skip("this ImageMagick has no EXR coder")
     rng = np.random.default_rng(11)
-    test = rng.random((17, 23, 3)).astype(np.float32)
-    ref = rng.random((17, 23, 3)).astype(np.float32)
+    # ImageMagick 6 reads EXR through half-float RGBA: use values exact in half
+    # (multiples of 1/2048 in [0, 1)) so both tools see the same numbers.
+    test = (np.floor(rng.random((17, 23, 3)) * 2048) / 2048).astype(np.float32)
+    ref = (np.floor(rng.random((17, 23, 3)) * 2048) / 2048).astype(np.float32)
     a = write(tmp_path / f"a.{ext}", test)
     b = write(tmp_path / f"b.{ext}", ref)
     rep, _ = report(a, b)
