@@ -121,9 +121,7 @@ fs::path facePath(const fs::path& pattern, int face) {
   return s;
 }
 
-void writeCube(const fs::path& path, const CubeMap& cube, CubeLayout layout, bool half) {
-  WriteOptions options;
-  options.half = half;
+void writeCube(const fs::path& path, const CubeMap& cube, CubeLayout layout, const WriteOptions& options) {
   if (layout == CubeLayout::Faces) {
     for (int f = 0; f < cube::kFaces; ++f) writeImage(facePath(path, f), faceImage(cube, f), options);
     return;

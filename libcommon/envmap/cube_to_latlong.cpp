@@ -14,7 +14,7 @@ constexpr int kMaxChannels = 4;
 }  // namespace
 
 int subsamplesPerAxis(double texelAngle, double sourceAngle) {
-  const double k = std::ceil(2.0 * texelAngle / sourceAngle - 1e-6);
+  const double k = std::ceil(texelAngle / sourceAngle - 1e-6);
   return static_cast<int>(std::clamp(k, 1.0, 32.0));
 }
 

@@ -1,16 +1,17 @@
 #pragma once
 // Cube to lat-long conversion, for viewing and round trips: each lat-long texel
 // averages (solid-angle weighted) K x K sub-samples of a seamless bilinear
-// reconstruction of the cube, with K giving two sub-samples per cube texel
-// crossed, so shrinking does not alias; enlarging is bilinear.
+// reconstruction of the cube, with K giving one sub-sample per cube texel
+// crossed (bilinear tents at unit spacing sum to one, so every cube texel under
+// the footprint counts), so shrinking does not alias; enlarging is bilinear.
 #include "envmap/cube.hpp"
 #include "image/image.hpp"
 
 namespace ibl {
 
 // Sub-samples per axis used for one output texel of angular size `texelAngle`
-// when the input's texels measure `sourceAngle` (both in radians): two
-// sub-samples per input texel crossed, between 1 and 32.
+// when the input's texels measure `sourceAngle` (both in radians): one
+// sub-sample per input texel crossed, between 1 and 32.
 int subsamplesPerAxis(double texelAngle, double sourceAngle);
 
 // Width W of the output (height W/2); the default is 4F.

@@ -29,6 +29,11 @@ std::string firstLine(std::string message) {
 
 }  // namespace
 
+const std::vector<std::string>& losslessExrCompressions() {
+  static const std::vector<std::string> names{"none", "zip", "zips", "piz", "rle"};
+  return names;
+}
+
 Image readImage(const fs::path& path) {
   if (!fs::exists(path)) throw ToolError(path.string(), "no such file");
   if (fs::is_directory(path)) throw ToolError(path.string(), "is a folder, not an image");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "image/image.hpp"
 
@@ -11,8 +12,11 @@ namespace ibl {
 
 struct WriteOptions {
   bool half = false;                // EXR: half floats instead of float32
-  std::string compression = "zip";  // EXR compression
+  std::string compression = "zip";  // EXR compression: none, zip, zips, piz, rle (all lossless)
 };
+
+// The lossless EXR compressions offered on command lines.
+const std::vector<std::string>& losslessExrCompressions();
 
 // Throws ToolError(path, ...) for a missing or unreadable file.
 Image readImage(const std::filesystem::path& path);

@@ -5,7 +5,6 @@
 #include "core/error.hpp"
 #include "envmap/cube_layout.hpp"
 #include "envmap/cube_to_latlong.hpp"
-#include "envmap/latlong_to_cube.hpp"
 #include "image/image_io.hpp"
 
 int main(int argc, char** argv) {
@@ -17,11 +16,14 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, tool);
   std::string input, output;
   int width = 0, threads = 0;
+  std::string compression = "zip";
   bool half = false;
   app.add_option("input", input, "cube file written by latlong2cube (a '%' in the name for faces)")->required();
   app.add_option("-o,--output", output, "lat-long file to write")->required();
   app.add_option("--width", width, "output width, even (default 4 x face size)")->check(CLI::Range(2, 65536));
   app.add_flag("--half", half, "write half floats instead of float32");
+  app.add_option("--compression", compression, "EXR compression, lossless: none, zip (default), zips, piz, rle")
+      ->check(CLI::IsMember(ibl::losslessExrCompressions()));
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     latlong.metadata["brdfibl:projection"] = "latlong";
     ibl::WriteOptions options;
     options.half = half;
+    options.compression = compression;
     ibl::writeImage(output, latlong, options);
     return 0;
   });

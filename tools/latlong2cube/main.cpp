@@ -8,6 +8,7 @@
 #include "envmap/cube_to_latlong.hpp"
 #include "envmap/environment_input.hpp"
 #include "envmap/latlong_to_cube.hpp"
+#include "image/image_io.hpp"
 
 int main(int argc, char** argv) {
   const std::string tool = "latlong2cube";
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, tool);
   std::string input, output, layoutName = "strip";
   int faceSize = 0, threads = 0;
+  std::string compression = "zip";
   bool half = false, sanitize = false, verbose = false;
   app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required();
   app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")->required();
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   app.add_option("--layout", layoutName, "strip (6F x F), hcross (4F x 3F), vcross (3F x 4F) or faces")
       ->check(CLI::IsMember({"strip", "hcross", "vcross", "faces"}));
   app.add_flag("--half", half, "write half floats instead of float32");
+  app.add_option("--compression", compression, "EXR compression, lossless: none, zip (default), zips, piz, rle")
+      ->check(CLI::IsMember(ibl::losslessExrCompressions()));
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   app.add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
@@ -46,7 +50,7 @@ int main(int argc, char** argv) {
     const int F = faceSize > 0 ? faceSize : ibl::defaultFaceSize(in.rgb.width);
     const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads);
     timer.step("converted to face size " + std::to_string(F));
-    ibl::writeCube(output, cube, layout, half);
+    ibl::writeCube(output, cube, layout, {half, compression});
     timer.step("wrote " + output);
     return 0;
   });

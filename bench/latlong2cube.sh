@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# latlong2cube against OpenEXR's exrenvmap on a real 2048x1024 HDRI, at the same
+# face size, in the same run: median wall time of several runs of each, their
+# ratio, and each tool's own round-trip error (lat-long -> cube -> lat-long vs
+# the original, through imgdiff).
+#   bench/latlong2cube.sh [RUNS]     (default 5; needs a build in build/)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+RUNS=${1:-5}
+BIN=build/bin
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+SRC=/usr/share/blender/datafiles/studiolights/world/sunrise.exr
+[ -f "$SRC" ] || { echo "bench: $SRC missing (install blender-data)" >&2; exit 1; }
+
+# A 2048x1024 float map: Blender's sunrise, enlarged with a non-negative filter, zip-compressed.
+oiiotool "$SRC" --resize:filter=triangle 2048x1024 --clamp:min=0 -d float --compression zip -o "$WORK/in.exr"
+# The resize leaves a few values of -1e-6: both tools get the same input, ours with --sanitize.
+F=656  # latlong2cube's default for W = 2048: the smallest multiple of 8 >= W / pi
+
+now() { date +%s.%N; }
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+time_cmd() {
+  local t0 t1
+  t0=$(now)
+  "$@" >/dev/null 2>"$WORK/err" || { echo "bench: failed: $* ($(cat "$WORK/err"))" >&2; exit 1; }
+  t1=$(now)
+  echo "$t1 - $t0" | bc -l
+}
+
+: >"$WORK/ours" ; : >"$WORK/ours_none"; : >"$WORK/exr"; : >"$WORK/load"
+for _ in $(seq "$RUNS"); do
+  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours.exr" >>"$WORK/ours"
+  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours_none.exr" --compression none >>"$WORK/ours_none"
+  time_cmd exrenvmap -li -c -w "$F" "$WORK/in.exr" "$WORK/exr.exr" >>"$WORK/exr"
+  # Load and convert only: the read and conversion steps of --verbose.
+  "$BIN/latlong2cube" --sanitize -v "$WORK/in.exr" -o "$WORK/ours.exr" 2>&1 >/dev/null |
+    awk '/ read | converted /{s+=$2} END{print s}' >>"$WORK/load"
+done
+ours=$(median <"$WORK/ours"); ours_none=$(median <"$WORK/ours_none"); exr=$(median <"$WORK/exr")
+load=$(median <"$WORK/load")
+
+# Round trips, each tool both ways, compared with the original.
+"$BIN/cube2latlong" "$WORK/ours.exr" -o "$WORK/ours_back.exr" --width 2048
+exrenvmap -l -w 2048 "$WORK/exr.exr" "$WORK/exr_back.exr" >/dev/null
+err() { "$BIN/imgdiff" "$1" "$WORK/in.exr" --csv | awk -F, 'NR==1{for(i=1;i<=NF;i++) c[$i]=i} NR==2{printf "relMSE %.4g  RMSE %.4g", $c["relmse"], $c["rmse"]}'; }
+
+echo "input: 2048x1024 float (sunrise, Blender CC0), face size $F, $RUNS runs, $(nproc) cores"
+printf "latlong2cube (float32, zip):   median %.3f s\n" "$ours"
+printf "latlong2cube (float32, none):  median %.3f s\n" "$ours_none"
+printf "exrenvmap -c (half, zip):      median %.3f s\n" "$exr"
+printf "ratio exrenvmap / latlong2cube: %.2fx (zip), %.2fx (none)\n" "$(echo "$exr / $ours" | bc -l)" \
+  "$(echo "$exr / $ours_none" | bc -l)"
+printf "latlong2cube load + convert:   median %.3f s\n" "$load"
+echo "round trip latlong2cube + cube2latlong: $(err "$WORK/ours_back.exr")"
+echo "round trip exrenvmap -c + exrenvmap -l:  $(err "$WORK/exr_back.exr")"
