@@ -28,16 +28,16 @@ time_cmd() {
   echo "$t1 - $t0" | bc -l
 }
 
-: >"$WORK/ours" ; : >"$WORK/ours_none"; : >"$WORK/exr"; : >"$WORK/load"
+: >"$WORK/ours" ; : >"$WORK/ours_zip"; : >"$WORK/exr"; : >"$WORK/load"
 for _ in $(seq "$RUNS"); do
   time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours.exr" >>"$WORK/ours"
-  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours_none.exr" --compression none >>"$WORK/ours_none"
+  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours_zip.exr" --compression zip >>"$WORK/ours_zip"
   time_cmd exrenvmap -li -c -w "$F" "$WORK/in.exr" "$WORK/exr.exr" >>"$WORK/exr"
   # Load and convert only: the read and conversion steps of --verbose.
   "$BIN/latlong2cube" --sanitize -v "$WORK/in.exr" -o "$WORK/ours.exr" 2>&1 >/dev/null |
     awk '/ read | converted /{s+=$2} END{print s}' >>"$WORK/load"
 done
-ours=$(median <"$WORK/ours"); ours_none=$(median <"$WORK/ours_none"); exr=$(median <"$WORK/exr")
+ours=$(median <"$WORK/ours"); ours_zip=$(median <"$WORK/ours_zip"); exr=$(median <"$WORK/exr")
 load=$(median <"$WORK/load")
 
 # Round trips, each tool both ways, compared with the original.
@@ -46,11 +46,11 @@ exrenvmap -l -w 2048 "$WORK/exr.exr" "$WORK/exr_back.exr" >/dev/null
 err() { "$BIN/imgdiff" "$1" "$WORK/in.exr" --csv | awk -F, 'NR==1{for(i=1;i<=NF;i++) c[$i]=i} NR==2{printf "relMSE %.4g  RMSE %.4g", $c["relmse"], $c["rmse"]}'; }
 
 echo "input: 2048x1024 float (sunrise, Blender CC0), face size $F, $RUNS runs, $(nproc) cores"
-printf "latlong2cube (float32, zip):   median %.3f s\n" "$ours"
-printf "latlong2cube (float32, none):  median %.3f s\n" "$ours_none"
+printf "latlong2cube (float32, rle):   median %.3f s  (the default)\n" "$ours"
+printf "latlong2cube (float32, zip):   median %.3f s\n" "$ours_zip"
 printf "exrenvmap -c (half, zip):      median %.3f s\n" "$exr"
-printf "ratio exrenvmap / latlong2cube: %.2fx (zip), %.2fx (none)\n" "$(echo "$exr / $ours" | bc -l)" \
-  "$(echo "$exr / $ours_none" | bc -l)"
+printf "ratio exrenvmap / latlong2cube: %.2fx (rle), %.2fx (zip)\n" "$(echo "$exr / $ours" | bc -l)" \
+  "$(echo "$exr / $ours_zip" | bc -l)"
 printf "latlong2cube load + convert:   median %.3f s\n" "$load"
 echo "round trip latlong2cube + cube2latlong: $(err "$WORK/ours_back.exr")"
 echo "round trip exrenvmap -c + exrenvmap -l:  $(err "$WORK/exr_back.exr")"

@@ -189,40 +189,66 @@ ColumnBlend blendAt(double phi, double dPhi, int W) {
   return {c0, c0 + 1 == W ? 0 : c0 + 1, x - fx};
 }
 
+// One quadrature node on a meridian: its phi, weight, and the theta span cut by a texel.
+struct MeridianNode {
+  double phi, weight;
+  ThetaPoint lo, hi;
+};
+
+// Per-thread buffers, reused across tasks.
+struct Scratch {
+  std::vector<double> breaks;
+  std::vector<MeridianNode> nodes;
+  std::vector<ThetaPoint> edges;
+};
+
 struct Conversion {
   const Image& source;
   CubeMap& cube;
   MeridianIntegrator integrator;
   double dPhi;
 
-  // A column i of a side face (+-X, +-Z): texel columns there are bounded by
+  // Column i of a side face (+-X, +-Z): texel columns there are bounded by
   // meridians, so every texel of the column shares the same phi nodes, and each
-  // meridian is the face line a = const, cut by the row edges b_j.
-  void sideColumn(int face, int i, std::vector<double>& breaks, std::vector<double>& acc, std::vector<double>& area,
-                  std::vector<ThetaPoint>& edges) const {
-    const int F = cube.faceSize, C = cube.channels;
+  // meridian is the face line a = const, cut by the row edges b_j. Fills
+  // `nodes` (phi, weight) and, per node, the F + 1 row edges' thetas.
+  void sideNodes(int face, int i, Scratch& s) const {
+    const int F = cube.faceSize;
     const FacePlane plane(face);
     const double a0 = 2.0 * i / F - 1.0, a1 = 2.0 * (i + 1) / F - 1.0;
     const double centre = phiOf(plane.at(0.5 * (a0 + a1), 0.0));
     const double d0 = wrapPi(phiOf(plane.at(a0, 0.0)) - centre), d1 = wrapPi(phiOf(plane.at(a1, 0.0)) - centre);
     const double start = centre + std::min(d0, d1), end = centre + std::max(d0, d1);
-    acc.assign(static_cast<std::size_t>(F) * C, 0.0);
-    area.assign(F, 0.0);
-    breaks.clear();
-    addColumnCentres(breaks, start, end, dPhi);
-    forEachSpan(breaks, start, end, [&](double phi, double half) {
+    s.breaks.clear();
+    s.nodes.clear();
+    s.edges.clear();
+    addColumnCentres(s.breaks, start, end, dPhi);
+    forEachSpan(s.breaks, start, end, [&](double phi, double half) {
       const glm::dvec3 n(std::cos(phi), 0.0, std::sin(phi));
       const double a = -glm::dot(n, plane.origin) / glm::dot(n, plane.ea);
-      for (int jb = 0; jb <= F; ++jb) edges[jb] = thetaOf(plane.at(a, 2.0 * jb / F - 1.0));
-      const ColumnBlend blend = blendAt(phi, dPhi, source.width);
+      s.nodes.push_back({phi, 2.0 * half, {}, {}});
+      for (int jb = 0; jb <= F; ++jb) s.edges.push_back(thetaOf(plane.at(a, 2.0 * jb / F - 1.0)));
+    });
+  }
+
+  // Integrates column i of a side face from nodes turned by quarterTurns x 90 degrees about +Y.
+  void applySide(int face, int i, const Scratch& s, int quarterTurns, std::vector<double>& acc,
+                 std::vector<double>& area) const {
+    const int F = cube.faceSize, C = cube.channels;
+    acc.assign(static_cast<std::size_t>(F) * C, 0.0);
+    area.assign(F, 0.0);
+    for (std::size_t k = 0; k < s.nodes.size(); ++k) {
+      const ColumnBlend blend = blendAt(s.nodes[k].phi + quarterTurns * 0.5 * kPi, dPhi, source.width);
+      const double weight = s.nodes[k].weight;
+      const ThetaPoint* edges = &s.edges[k * (F + 1)];
       for (int j = 0; j < F; ++j) {
         const bool down = edges[j].theta <= edges[j + 1].theta;
         const ThetaPoint& lo = down ? edges[j] : edges[j + 1];
         const ThetaPoint& hi = down ? edges[j + 1] : edges[j];
-        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, 2.0 * half, &acc[static_cast<std::size_t>(j) * C]);
-        area[j] += 2.0 * half * (lo.cos - hi.cos);
+        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, weight, &acc[static_cast<std::size_t>(j) * C]);
+        area[j] += weight * (lo.cos - hi.cos);
       }
-    });
+    }
     for (int j = 0; j < F; ++j) {
       float* dst = cube.texel(face, i, j);
       for (int c = 0; c < C; ++c)
@@ -230,16 +256,31 @@ struct Conversion {
     }
   }
 
-  // A texel of a polar face (+-Y): meridians are rays from the face centre and
-  // cross texel edges obliquely, so spans also break at the corners' phis (where
-  // the ray's exit edge changes), with two Gauss-Legendre nodes each.
-  void polarTexel(int face, int i, int j, std::vector<double>& breaks) const {
-    const int F = cube.faceSize, C = cube.channels;
-    const FacePlane plane(face);
+  // Column i of the four side faces. -X, -Z and +X are +Z turned by one, two and
+  // three quarter turns about +Y (phi + k pi/2, theta unchanged), a whole number
+  // of columns when W is a multiple of 4: they share +Z's nodes.
+  void sideColumns(int i, Scratch& s, std::vector<double>& acc, std::vector<double>& area) const {
+    static constexpr int kTurnOrder[4] = {4, 1, 5, 0};  // +Z, -X, -Z, +X
+    const bool turns = source.width % 4 == 0;
+    for (int r = 0; r < 4; ++r) {
+      if (!turns || r == 0) sideNodes(kTurnOrder[turns ? 0 : r], i, s);
+      applySide(kTurnOrder[r], i, s, turns ? r : 0, acc, area);
+    }
+  }
+
+  // A texel of the +Y face: meridians are rays from the face centre and cross
+  // texel edges obliquely, so spans also break at the corners' phis (where the
+  // ray's exit edge changes), with two Gauss-Legendre nodes each.
+  void polarNodes(int i, int j, Scratch& s) const {
+    std::vector<double>& breaks = s.breaks;
+    std::vector<MeridianNode>& nodes = s.nodes;
+    const int F = cube.faceSize;
+    const FacePlane plane(2);
     const double a0 = 2.0 * i / F - 1.0, a1 = 2.0 * (i + 1) / F - 1.0;
     const double b0 = 2.0 * j / F - 1.0, b1 = 2.0 * (j + 1) / F - 1.0;
     const std::pair<double, double> corners[] = {{a0, b0}, {a1, b0}, {a0, b1}, {a1, b1}};
     breaks.clear();
+    nodes.clear();
     double start, end;
     if (a0 < 0.0 && a1 > 0.0 && b0 < 0.0 && b1 > 0.0) {  // holds the pole: every phi
       start = 0.0, end = 2.0 * kPi;
@@ -259,20 +300,52 @@ struct Conversion {
       start = centre + lo, end = centre + hi;
     }
     addColumnCentres(breaks, start, end, dPhi);
-    double acc[kMaxChannels] = {0.0, 0.0, 0.0, 0.0};
-    double area = 0.0;
     forEachSpan(breaks, start, end, [&](double mid, double half) {
       for (const double node : {-kGauss2, kGauss2}) {
-        const double phi = mid + node * half;
-        ThetaPoint lo, hi;
-        if (!meridianSpan(plane, a0, a1, b0, b1, phi, lo, hi)) continue;
-        const ColumnBlend blend = blendAt(phi, dPhi, source.width);
-        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, half, acc);
-        area += half * (lo.cos - hi.cos);
+        MeridianNode n{mid + node * half, half, {}, {}};
+        if (meridianSpan(plane, a0, a1, b0, b1, n.phi, n.lo, n.hi)) nodes.push_back(n);
       }
     });
+  }
+
+  // Integrates a polar texel from +Y's nodes turned by quarterTurns x 90 degrees
+  // about the pole (phi + k pi/2), and mirrored to -Y (theta -> pi - theta).
+  void applyPolar(int face, int i, int j, const std::vector<MeridianNode>& nodes, int quarterTurns) const {
+    const bool mirror = face == 3;
+    double acc[kMaxChannels] = {0.0, 0.0, 0.0, 0.0};
+    double area = 0.0;
+    for (const MeridianNode& n : nodes) {
+      const ColumnBlend blend = blendAt(n.phi + quarterTurns * 0.5 * kPi, dPhi, source.width);
+      const ThetaPoint lo = mirror ? ThetaPoint{kPi - n.hi.theta, -n.hi.cos, n.hi.sin} : n.lo;
+      const ThetaPoint hi = mirror ? ThetaPoint{kPi - n.lo.theta, -n.lo.cos, n.lo.sin} : n.hi;
+      integrator.add(blend.c0, blend.c1, blend.t, lo, hi, n.weight, acc);
+      area += n.weight * (lo.cos - hi.cos);
+    }
     float* dst = cube.texel(face, i, j);
-    for (int c = 0; c < C; ++c) dst[c] = area > 0.0 ? static_cast<float>(acc[c] / area) : 0.0f;
+    for (int c = 0; c < cube.channels; ++c) dst[c] = area > 0.0 ? static_cast<float>(acc[c] / area) : 0.0f;
+  }
+
+  // Row j of the polar faces. Both faces, and the four quarter turns of each,
+  // share one set of nodes: -Y's texel (i, F-1-j) mirrors +Y's (i, j) in theta,
+  // and turning +Y's texel (i, j) to (F-1-j, i) adds pi/2 to every phi, a whole
+  // number of columns when W is a multiple of 4 (so spans still break at column
+  // centres). Each orbit of four texels is computed once, from its first member.
+  void polarRow(int j, Scratch& s) const {
+    const int F = cube.faceSize;
+    const bool turns = source.width % 4 == 0;
+    for (int i = 0; i < F; ++i) {
+      int orbit[4][2] = {{i, j}, {F - 1 - j, i}, {F - 1 - i, F - 1 - j}, {j, F - 1 - i}};
+      const int members = !turns ? 1 : (orbit[1][0] == i && orbit[1][1] == j) ? 1 : 4;
+      bool first = true;
+      for (int r = 1; r < members; ++r)
+        first = first && (orbit[r][1] * F + orbit[r][0] > j * F + i);
+      if (!first) continue;
+      polarNodes(i, j, s);
+      for (int r = 0; r < members; ++r) {
+        applyPolar(2, orbit[r][0], orbit[r][1], s.nodes, r);
+        applyPolar(3, orbit[r][0], F - 1 - orbit[r][1], s.nodes, r);
+      }
+    }
   }
 };
 
@@ -282,18 +355,15 @@ CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
   const int F = faceSize;
   CubeMap cube(F, rgb.channels);
   const Conversion conversion{rgb, cube, MeridianIntegrator(rgb), 2.0 * kPi / rgb.width};
-  // Tasks: a column of each side face, or a row of each polar face.
-  static constexpr int kSideFaces[] = {0, 1, 4, 5}, kPolarFaces[] = {2, 3};
-  parallelFor(static_cast<std::size_t>(6) * F, threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> breaks, acc, area;
-    std::vector<ThetaPoint> edges(F + 1);
+  // Tasks: column i of the side faces, or row j of the polar faces (each a few
+  // faces at once, sharing their geometry).
+  parallelFor(static_cast<std::size_t>(2) * F, threads, [&](std::size_t begin, std::size_t end) {
+    Scratch scratch;
+    std::vector<double> acc, area;
     for (std::size_t task = begin; task < end; ++task) {
-      const int group = static_cast<int>(task / F), index = static_cast<int>(task % F);
-      if (group < 4) {
-        conversion.sideColumn(kSideFaces[group], index, breaks, acc, area, edges);
-      } else {
-        for (int i = 0; i < F; ++i) conversion.polarTexel(kPolarFaces[group - 4], i, index, breaks);
-      }
+      const int index = static_cast<int>(task % F);
+      if (task < static_cast<std::size_t>(F)) conversion.sideColumns(index, scratch, acc, area);
+      else conversion.polarRow(index, scratch);
     }
   });
   return cube;

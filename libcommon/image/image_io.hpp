@@ -1,5 +1,6 @@
 #pragma once
-// Reading and writing images through OpenImageIO: EXR, Radiance HDR, PFM, PNG...
+// Reading and writing images: EXR through OpenEXR (fast start-up), every other
+// format (Radiance HDR, PFM, PNG, TIFF...) through the OpenImageIO plug-in.
 // Reads always give float pixels with row 0 at the top. Writes are atomic.
 #include <filesystem>
 #include <map>
@@ -10,9 +11,14 @@
 
 namespace ibl {
 
+inline constexpr const char* kDefaultExrCompression = "rle";
+
 struct WriteOptions {
   bool half = false;                // EXR: half floats instead of float32
-  std::string compression = "zip";  // EXR compression: none, zip, zips, piz, rle (all lossless)
+  // EXR compression, lossless: none, zip, zips, piz, rle. Default rle: float HDR
+  // pixels barely deflate (zip saves ~6% on Blender's HDRIs, at ~5x the write
+  // time), while rle still packs black regions and costs almost nothing.
+  std::string compression = kDefaultExrCompression;
 };
 
 // The lossless EXR compressions offered on command lines.

@@ -16,13 +16,13 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, tool);
   std::string input, output;
   int width = 0, threads = 0;
-  std::string compression = "zip";
+  std::string compression = ibl::kDefaultExrCompression;
   bool half = false;
   app.add_option("input", input, "cube file written by latlong2cube (a '%' in the name for faces)")->required();
   app.add_option("-o,--output", output, "lat-long file to write")->required();
   app.add_option("--width", width, "output width, even (default 4 x face size)")->check(CLI::Range(2, 65536));
   app.add_flag("--half", half, "write half floats instead of float32");
-  app.add_option("--compression", compression, "EXR compression, lossless: none, zip (default), zips, piz, rle")
+  app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
       ->check(CLI::IsMember(ibl::losslessExrCompressions()));
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;

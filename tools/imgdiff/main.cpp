@@ -36,7 +36,7 @@ auto asFileError(F&& body) {
 int main(int argc, char** argv) {
   const std::string tool = "imgdiff";
   CLI::App app{
-      "Compares a TEST image with a reference REF (any format OpenImageIO reads) and prints error metrics.\n"
+      "Compares a TEST image with a reference REF (EXR, or any format OpenImageIO reads) and prints error metrics.\n"
       "Metrics (test x, reference y, over the compared pixels and channels, in double):\n"
       "  mse = mean (x-y)^2, rmse = sqrt(mse), mae = mean |x-y|, relmse = mean (x-y)^2 / (y^2 + 0.01),\n"
       "  psnr = 10 log10(peak^2 / mse), max = max |x-y| with its pixel (x, y), y = 0 the top row, and channel;\n"

@@ -1,0 +1,117 @@
+#include "image/exr_io.hpp"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "image/image_io.hpp"
+
+namespace ibl {
+
+namespace {
+
+std::string firstLine(std::string message) {
+  auto nl = message.find('\n');
+  if (nl != std::string::npos) message.resize(nl);
+  return message;
+}
+
+void useEveryCore() {
+  static std::once_flag once;
+  std::call_once(once, [] { Imf::setGlobalThreadCount(resolveThreadCount(0)); });
+}
+
+// R, G, B, A first in that order (OpenEXR lists channels alphabetically), then the rest.
+int channelRank(const std::string& name) {
+  static const char* order[] = {"R", "G", "B", "A"};
+  for (int k = 0; k < 4; ++k)
+    if (name == order[k]) return k;
+  return 4;
+}
+
+Imf::Compression compressionOf(const std::string& name, const std::string& file) {
+  if (name == "none") return Imf::NO_COMPRESSION;
+  if (name == "zip") return Imf::ZIP_COMPRESSION;
+  if (name == "zips") return Imf::ZIPS_COMPRESSION;
+  if (name == "piz") return Imf::PIZ_COMPRESSION;
+  if (name == "rle") return Imf::RLE_COMPRESSION;
+  throw ToolError(file, "unknown EXR compression '" + name + "'", kExitUsage);
+}
+
+Imf::FrameBuffer frameBufferFor(const Image& image, const Imath::Box2i& window) {
+  Imf::FrameBuffer fb;
+  const std::size_t xStride = sizeof(float) * image.channels, yStride = xStride * image.width;
+  // OpenEXR addresses pixel (x, y) of the data window at base + x xStride + y yStride.
+  char* origin = reinterpret_cast<char*>(const_cast<float*>(image.pixels.data())) -
+                 static_cast<std::ptrdiff_t>(window.min.x * xStride + window.min.y * yStride);
+  for (int c = 0; c < image.channels; ++c)
+    fb.insert(image.channelNames[c], Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xStride, yStride));
+  return fb;
+}
+
+}  // namespace
+
+Image readExr(const std::filesystem::path& path) {
+  useEveryCore();
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    const int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;
+    std::vector<std::string> names;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) names.push_back(it.name());
+    if (w <= 0 || h <= 0 || names.empty()) throw ToolError(path.string(), "image has no pixels");
+    std::stable_sort(names.begin(), names.end(),
+                     [](const std::string& a, const std::string& b) { return channelRank(a) < channelRank(b); });
+    Image image;
+    image.width = w, image.height = h, image.channels = static_cast<int>(names.size());
+    image.channelNames = names;
+    image.pixels.resize(static_cast<std::size_t>(w) * h * image.channels);
+    for (auto it = header.begin(); it != header.end(); ++it)
+      if (std::strcmp(it.attribute().typeName(), "string") == 0)
+        image.metadata[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
+    file.setFrameBuffer(frameBufferFor(image, window));
+    file.readPixels(window.min.y, window.max.y);
+    return image;
+  } catch (const ToolError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ToolError(path.string(), "cannot read EXR: " + firstLine(e.what()));
+  }
+}
+
+void writeExr(const std::filesystem::path& path, const Image& image, const WriteOptions& options,
+              const std::string& displayName) {
+  useEveryCore();
+  Imf::Header header(image.width, image.height);
+  header.compression() = compressionOf(options.compression, displayName);
+  const std::vector<std::string> names = image.channelNames.size() == static_cast<std::size_t>(image.channels)
+                                             ? image.channelNames
+                                             : defaultChannelNames(image.channels);
+  for (const auto& name : names) header.channels().insert(name, Imf::Channel(options.half ? Imf::HALF : Imf::FLOAT));
+  for (const auto& [key, value] : image.metadata) header.insert(key, Imf::StringAttribute(value));
+  try {
+    Imf::OutputFile file(path.c_str(), header);
+    Imf::FrameBuffer fb;
+    const std::size_t xStride = sizeof(float) * image.channels, yStride = xStride * image.width;
+    for (int c = 0; c < image.channels; ++c)
+      fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.pixels.data()) + c),
+                                     xStride, yStride));
+    file.setFrameBuffer(fb);
+    file.writePixels(image.height);
+  } catch (const std::exception& e) {
+    throw ToolError(displayName, "cannot write EXR: " + firstLine(e.what()));
+  }
+}
+
+}  // namespace ibl

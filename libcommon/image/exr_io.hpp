@@ -1,0 +1,17 @@
+#pragma once
+// EXR through OpenEXR itself: every channel as float, string attributes as
+// metadata, multithreaded (de)compression. See image_io.hpp for the rules.
+#include <filesystem>
+
+#include "image/image.hpp"
+
+namespace ibl {
+
+struct WriteOptions;
+
+Image readExr(const std::filesystem::path& path);
+// Writes to `path` as it is (the caller handles the atomic rename).
+void writeExr(const std::filesystem::path& path, const Image& image, const WriteOptions& options,
+              const std::string& displayName);
+
+}  // namespace ibl

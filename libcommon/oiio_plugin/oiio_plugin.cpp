@@ -1,0 +1,80 @@
+// The OpenImageIO plug-in: every format but EXR (see image/oiio_plugin_api.hpp).
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "image/oiio_plugin_api.hpp"
+
+namespace {
+
+using namespace OIIO;
+
+std::string firstLine(std::string message) {
+  auto nl = message.find('\n');
+  if (nl != std::string::npos) message.resize(nl);
+  return message.empty() ? "unknown error" : message;
+}
+
+std::string lowerExtension(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool readWithOiio(const std::filesystem::path& path, ibl::Image& image, std::string& error) {
+  auto in = ImageInput::open(path.string());
+  if (!in) {
+    error = "cannot read image: " + firstLine(OIIO::geterror());
+    return false;
+  }
+  const ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    error = "image has no pixels";
+    return false;
+  }
+  image.width = spec.width, image.height = spec.height, image.channels = spec.nchannels;
+  image.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels, 0.0f);
+  image.channelNames.clear();
+  for (int c = 0; c < spec.nchannels; ++c) image.channelNames.push_back(spec.channel_name(c));
+  for (const ParamValue& p : spec.extra_attribs)
+    if (p.type() == TypeString) image.metadata[p.name().string()] = p.get_string();
+  if (!in->read_image(0, 0, 0, spec.nchannels, TypeFloat, image.pixels.data())) {
+    error = "cannot read pixels: " + firstLine(in->geterror());
+    return false;
+  }
+  return true;
+}
+
+bool writeWithOiio(const std::filesystem::path& path, const ibl::Image& image, std::string& error) {
+  auto writer = ImageOutput::create(path.string());
+  if (!writer) {
+    error = "no image writer for this file extension";
+    return false;
+  }
+  const std::string ext = lowerExtension(path);
+  const bool eightBit = ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff";
+  ImageSpec spec(image.width, image.height, image.channels, eightBit ? TypeUInt8 : TypeFloat);
+  spec.channelnames = image.channelNames;
+  spec.alpha_channel = image.alphaChannel();
+  for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
+  if (!writer->open(path.string(), spec)) {
+    error = "cannot create file: " + firstLine(writer->geterror());
+    return false;
+  }
+  if (!writer->write_image(TypeFloat, image.pixels.data())) {
+    error = "cannot write pixels: " + firstLine(writer->geterror());
+    return false;
+  }
+  if (!writer->close()) {
+    error = "cannot finish file: " + firstLine(writer->geterror());
+    return false;
+  }
+  return true;
+}
+
+const ibl::OiioPlugin kPlugin{ibl::kOiioPluginAbi, readWithOiio, writeWithOiio};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const ibl::OiioPlugin* brdfibl_oiio_plugin() { return &kPlugin; }
