@@ -44,8 +44,7 @@ Image faceImage(const CubeMap& cube, int face);
 std::filesystem::path facePath(const std::filesystem::path& pattern, int face);
 
 // Writes a cube in any layout; for Faces, path must contain '%'. All files atomic.
-void writeCube(const std::filesystem::path& path, const CubeMap& cube, CubeLayout layout,
-               const WriteOptions& options);
+void writeCube(const std::filesystem::path& path, const CubeMap& cube, CubeLayout layout, const WriteOptions& options);
 
 // True when an image carries cube-layout metadata.
 bool isCubeImage(const Image& image);

@@ -13,7 +13,7 @@ LatlongInput readLatlong(const std::filesystem::path& path, bool sanitize) {
   if (image.width != 2 * image.height)
     throw ToolError(path.string(), "is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                                        "; a lat-long map must be exactly twice as wide as it is high");
-  LatlongInput input{toRgb(image), 0};
+  LatlongInput input{toRgb(std::move(image)), 0};
   input.sanitizedValues = enforceValidRadiance(input.rgb, path.string(), sanitize);
   return input;
 }

@@ -337,8 +337,7 @@ struct Conversion {
       int orbit[4][2] = {{i, j}, {F - 1 - j, i}, {F - 1 - i, F - 1 - j}, {j, F - 1 - i}};
       const int members = !turns ? 1 : (orbit[1][0] == i && orbit[1][1] == j) ? 1 : 4;
       bool first = true;
-      for (int r = 1; r < members; ++r)
-        first = first && (orbit[r][1] * F + orbit[r][0] > j * F + i);
+      for (int r = 1; r < members; ++r) first = first && (orbit[r][1] * F + orbit[r][0] > j * F + i);
       if (!first) continue;
       polarNodes(i, j, s);
       for (int r = 0; r < members; ++r) {
@@ -362,8 +361,10 @@ CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
     std::vector<double> acc, area;
     for (std::size_t task = begin; task < end; ++task) {
       const int index = static_cast<int>(task % F);
-      if (task < static_cast<std::size_t>(F)) conversion.sideColumns(index, scratch, acc, area);
-      else conversion.polarRow(index, scratch);
+      if (task < static_cast<std::size_t>(F))
+        conversion.sideColumns(index, scratch, acc, area);
+      else
+        conversion.polarRow(index, scratch);
     }
   });
   return cube;

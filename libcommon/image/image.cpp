@@ -37,7 +37,8 @@ std::vector<std::string> defaultChannelNames(int channels) {
   }
 }
 
-Image toRgb(const Image& image) {
+Image toRgb(Image&& image) {
+  if (image.channels == 3 && image.channelNames == defaultChannelNames(3)) return std::move(image);
   Image out(image.width, image.height, 3);
   out.metadata = image.metadata;
   const std::size_t n = image.pixelCount();

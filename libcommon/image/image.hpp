@@ -32,6 +32,7 @@ std::vector<std::string> defaultChannelNames(int channels);
 
 // The image reduced or extended to RGB: one channel is replicated, the first
 // three channels are kept otherwise (alpha and extra channels are dropped).
-Image toRgb(const Image& image);
+// An image that is already R, G, B is moved, not copied.
+Image toRgb(Image&& image);
 
 }  // namespace ibl

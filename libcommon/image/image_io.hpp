@@ -14,7 +14,7 @@ namespace ibl {
 inline constexpr const char* kDefaultExrCompression = "rle";
 
 struct WriteOptions {
-  bool half = false;                // EXR: half floats instead of float32
+  bool half = false;  // EXR: half floats instead of float32
   // EXR compression, lossless: none, zip, zips, piz, rle. Default rle: float HDR
   // pixels barely deflate (zip saves ~6% on Blender's HDRIs, at ~5x the write
   // time), while rle still packs black regions and costs almost nothing.

@@ -77,4 +77,6 @@ const ibl::OiioPlugin kPlugin{ibl::kOiioPluginAbi, readWithOiio, writeWithOiio};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const ibl::OiioPlugin* brdfibl_oiio_plugin() { return &kPlugin; }
+extern "C" __attribute__((visibility("default"))) const ibl::OiioPlugin* brdfibl_oiio_plugin() {
+  return &kPlugin;
+}

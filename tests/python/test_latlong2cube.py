@@ -230,10 +230,46 @@ def test_bad_inputs(tmp_path):
 
 
 def test_help_and_version():
-    for name in ["latlong2cube", "cube2latlong", "envmap-gen"]:
-        assert "--face-size" in run("latlong2cube", "--help").stdout
+    for name, option in [("latlong2cube", "--face-size"), ("cube2latlong", "--width"), ("envmap-gen", "--all"),
+                         ("imgdiff", "--metric"), ("gl-info", "--json")]:
+        assert option in run(name, "--help").stdout, name
         v = run(name, "--version")
         assert name in v.stdout and "brdf-ibl" in v.stdout
+
+
+def write_pfm(path, img):
+    """Portable float map, written here from the format's definition: bottom row first."""
+    h, w, _ = img.shape
+    with open(path, "wb") as f:
+        f.write(f"PF\n{w} {h}\n-1.0\n".encode())
+        f.write(np.ascontiguousarray(img[::-1], dtype="<f4").tobytes())
+
+
+@pytest.mark.parametrize("ext", ["hdr", "pfm"])
+def test_reads_radiance_hdr_and_pfm(tmp_path, ext):
+    """Other formats come through the OpenImageIO plug-in and give the same cube as EXR."""
+    import OpenImageIO as oiio
+    img = smooth_map(128, 64).astype(np.float32)
+    write_exr(tmp_path / "in.exr", img)
+    if ext == "pfm":
+        write_pfm(tmp_path / "in.pfm", img)
+        stored = img
+    else:
+        assert oiio.ImageBuf(str(tmp_path / "in.exr")).write(str(tmp_path / "in.hdr")), oiio.geterror()
+        stored = oiio.ImageBuf(str(tmp_path / "in.hdr")).get_pixels(oiio.FLOAT)  # as the file holds it
+        # RGBE: 8 bits of mantissa under an exponent shared by the pixel's channels.
+        assert np.all(np.abs(stored - img) <= img.max(axis=-1, keepdims=True) / 128)
+    write_exr(tmp_path / "stored.exr", stored)
+    run("latlong2cube", tmp_path / f"in.{ext}", "-o", tmp_path / "a.exr")
+    run("latlong2cube", tmp_path / "stored.exr", "-o", tmp_path / "b.exr")
+    np.testing.assert_array_equal(read_exr(tmp_path / "a.exr")[0], read_exr(tmp_path / "b.exr")[0])
+
+
+def test_gl_info_reports_a_41_core_context():
+    import json
+    info = json.loads(run("gl-info", "--json").stdout)
+    assert tuple(int(x) for x in info["gl"].split(".")) >= (4, 1)
+    assert info["platform"] in ("surfaceless", "device", "glfw")
 
 
 def test_shipped_envmaps_match_their_generator(tmp_path):
