@@ -28,6 +28,13 @@ foreach(dir shaders envmaps brdfs)
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${BRDFIBL_SHARE_DIR}/${dir} SYMBOLIC)
 endforeach()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the whole build (scripts/test-sanitizers.sh).
+option(BRDFIBL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(BRDFIBL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake package points at a missing OpenCV folder: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

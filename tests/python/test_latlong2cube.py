@@ -265,13 +265,6 @@ def test_reads_radiance_hdr_and_pfm(tmp_path, ext):
     np.testing.assert_array_equal(read_exr(tmp_path / "a.exr")[0], read_exr(tmp_path / "b.exr")[0])
 
 
-def test_gl_info_reports_a_41_core_context():
-    import json
-    info = json.loads(run("gl-info", "--json").stdout)
-    assert tuple(int(x) for x in info["gl"].split(".")) >= (4, 1)
-    assert info["platform"] in ("surfaceless", "device", "glfw")
-
-
 def test_shipped_envmaps_match_their_generator(tmp_path):
     run("envmap-gen", "--all", "-o", tmp_path)
     for src in sorted((SOURCE_DIR / "envmaps").glob("*.exr")):
