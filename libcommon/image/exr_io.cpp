@@ -14,17 +14,12 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "core/text.hpp"
 #include "image/image_io.hpp"
 
 namespace ibl {
 
 namespace {
-
-std::string firstLine(std::string message) {
-  auto nl = message.find('\n');
-  if (nl != std::string::npos) message.resize(nl);
-  return message;
-}
 
 void useEveryCore() {
   static std::once_flag once;

@@ -5,6 +5,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "image/exr_io.hpp"
 #include "image/oiio_plugin_loader.hpp"
 
@@ -13,12 +14,6 @@ namespace ibl {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 // EXR is recognised by its magic number, whatever the file is called.
 bool isExrFile(const fs::path& path) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "image/image_io.hpp"
 #include "metrics/colour_ramp.hpp"
 #include "metrics/comparison_layout.hpp"
@@ -16,15 +17,6 @@ namespace ibl {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-}  // namespace
 
 Image signedDifference(const Image& test, const Image& reference, const MetricOptions& options) {
   const ComparisonLayout layout = planComparison(test, reference, options.maskByReferenceAlpha);

@@ -4,23 +4,14 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/text.hpp"
 #include "image/oiio_plugin_api.hpp"
 
 namespace {
 
 using namespace OIIO;
-
-std::string firstLine(std::string message) {
-  auto nl = message.find('\n');
-  if (nl != std::string::npos) message.resize(nl);
-  return message.empty() ? "unknown error" : message;
-}
-
-std::string lowerExtension(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
+using ibl::firstLine;
+using ibl::lowerExtension;
 
 bool readWithOiio(const std::filesystem::path& path, ibl::Image& image, std::string& error) {
   auto in = ImageInput::open(path.string());
