@@ -1,0 +1,327 @@
+#include "brdf/check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "brdf/chi_square.hpp"
+#include "core/error.hpp"
+#include "gl/fullscreen.hpp"
+#include "gl/render_target.hpp"
+
+namespace ibl::brdf {
+
+namespace {
+
+constexpr int kMaxRings = 20, kMaxSectors = 16;  // as in shaders/brdf/check/integrate.frag
+constexpr int kQuantileRings = 16, kSubTheta = 16, kSubPhi = 16;
+constexpr double kPi = 3.14159265358979323846;
+
+struct ParameterSet {
+  std::string label;
+  std::vector<Parameter> values;
+};
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+// The defaults (with overrides), then each float at min and max and each bool flipped.
+std::vector<ParameterSet> parameterSets(const std::vector<Parameter>& params) {
+  std::vector<ParameterSet> sets{{"defaults", params}};
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const Parameter& p = params[i];
+    std::vector<float> ends;
+    if (p.type == ParamType::Float) ends = {p.min, p.max};
+    if (p.type == ParamType::Bool) ends = {p.value[0] != 0 ? 0.0f : 1.0f};
+    for (float v : ends) {
+      if (p.type == ParamType::Float && v == p.value[0]) continue;
+      ParameterSet s{p.name + "=" + number(v), params};
+      s.values[i].value[0] = v;
+      sets.push_back(std::move(s));
+    }
+  }
+  return sets;
+}
+
+struct Frame {
+  float n[3] = {0, 0, 1}, x[3] = {1, 0, 0}, y[3] = {0, 1, 0};
+  double v[3] = {0, 0, 1};
+};
+
+struct Pass {
+  gl::ShaderProgram program;
+  gl::FloatRenderTarget target;
+};
+
+void setCommon(const gl::ShaderProgram& p, const Frame& f, int width, std::uint32_t seed) {
+  glUniform3fv(p.uniform("ibl_uN"), 1, f.n);
+  glUniform3fv(p.uniform("ibl_uX"), 1, f.x);
+  glUniform3fv(p.uniform("ibl_uY"), 1, f.y);
+  glUniform3f(p.uniform("ibl_uV"), static_cast<float>(f.v[0]), static_cast<float>(f.v[1]), static_cast<float>(f.v[2]));
+  glUniform1i(p.uniform("ibl_uWidth"), width);
+  glUniform1ui(p.uniform("ibl_uSeed"), seed);
+}
+
+std::vector<float> draw(const Pass& pass, const gl::FullscreenTriangle& tri) {
+  pass.target.bind();
+  tri.draw();
+  return pass.target.readRgba();
+}
+
+bool bad(float v) { return !std::isfinite(v) || v < 0; }
+
+struct Angles {
+  double theta, phi;
+};
+// Angles around N (frame X, Y, N = the axes) of a direction, in double.
+Angles anglesOf(double x, double y, double z) {
+  return {std::atan2(std::sqrt(x * x + y * y), z), std::atan2(y, x)};
+}
+
+// Edges at quantiles of sorted values over [lo, hi], strictly increasing.
+std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, double hi) {
+  std::vector<double> e{lo};
+  if (v.size() >= static_cast<std::size_t>(cells) * 8) {
+    std::sort(v.begin(), v.end());
+    for (int k = 1; k < cells; ++k) e.push_back(v[v.size() * k / cells]);
+  } else {
+    for (int k = 1; k < cells; ++k) e.push_back(lo + (hi - lo) * k / cells);
+  }
+  e.push_back(hi);
+  for (std::size_t i = 1; i < e.size(); ++i) e[i] = std::max(e[i], e[i - 1]);
+  return e;
+}
+
+int findCell(const std::vector<double>& edges, double x) {
+  const auto it = std::upper_bound(edges.begin() + 1, edges.end() - 1, x);
+  return static_cast<int>(it - edges.begin()) - 1;
+}
+
+}  // namespace
+
+bool CheckReport::passed() const {
+  return std::none_of(cases.begin(), cases.end(), [](const CaseResult& c) { return c.failed(); });
+}
+
+int CheckReport::warnings() const {
+  return static_cast<int>(
+      std::count_if(cases.begin(), cases.end(), [](const CaseResult& c) { return c.warnAlbedo || c.warnReciprocity; }));
+}
+
+CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
+  if (!brdf.provided.hasPdf())
+    throw ToolError("", brdf.displayName + ":" + std::to_string(brdf.provided.sampleLine) +
+                            ": --check needs pdfBRDF next to sampleBRDF");
+  const int binSide = 256;
+  static_assert(kMaxRings * kMaxSectors * kSubTheta * kSubPhi <= 320 * 256);
+  Pass eval{buildProgram(brdf.displayName, brdf.library, "brdf/check/eval.frag"),
+            gl::FloatRenderTarget(o.evalSide, o.evalSide)};
+  Pass sample{buildProgram(brdf.displayName, brdf.library, "brdf/check/sample.frag"),
+              gl::FloatRenderTarget(o.sampleWidth, o.sampleHeight)};
+  Pass pilot{buildProgram(brdf.displayName, brdf.library, "brdf/check/sample.frag"),
+             gl::FloatRenderTarget(o.pilotSide, o.pilotSide)};
+  Pass integrate{buildProgram(brdf.displayName, brdf.library, "brdf/check/integrate.frag"),
+                 gl::FloatRenderTarget(binSide * kMaxRings * kMaxSectors * kSubTheta * kSubPhi / (256 * 256), binSide)};
+  const gl::FullscreenTriangle tri;
+  glDisable(GL_BLEND);
+
+  const auto sets = parameterSets(brdf.parameters);
+  CheckReport report;
+  report.brdf = brdf.displayName;
+  const int tests = static_cast<int>(sets.size() * o.viewAngles.size());
+  report.pThreshold = sidakLevel(o.familyLevel, tests);
+  std::uint32_t caseIndex = 0;
+  for (const ParameterSet& set : sets) {
+    for (double angle : o.viewAngles) {
+      ++caseIndex;
+      CaseResult r;
+      r.set = set.label;
+      r.viewAngle = angle;
+      Frame f;
+      const double t = angle * kPi / 180;
+      f.v[0] = std::sin(t) * std::cos(o.viewPhi), f.v[1] = std::sin(t) * std::sin(o.viewPhi), f.v[2] = std::cos(t);
+      const std::uint32_t seed = o.seed * 7919u + caseIndex * 4u;
+
+      // 1. Values and reciprocity at random L.
+      eval.program.use();
+      setParameterUniforms(eval.program, set.values);
+      setCommon(eval.program, f, o.evalSide, seed);
+      const auto ev = draw(eval, tri);
+      for (std::size_t i = 0; i < ev.size(); i += 4) {
+        if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2])) ++r.badValues;
+        else if (std::isfinite(ev[i + 3])) r.reciprocity = std::max(r.reciprocity, double(ev[i + 3]));
+      }
+
+      // Pilot samples (another seed) place the bin edges.
+      pilot.program.use();
+      setParameterUniforms(pilot.program, set.values);
+      setCommon(pilot.program, f, o.pilotSide, seed + 1);
+      glUniform1i(pilot.program.uniform("ibl_uStage"), 0);
+      const auto pv = draw(pilot, tri);
+      std::vector<Angles> pilotAngles;
+      std::vector<double> thetas;
+      for (std::size_t i = 0; i < pv.size(); i += 4) {
+        if (!(pv[i + 3] > 0) || !std::isfinite(pv[i + 3])) continue;
+        pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
+        thetas.push_back(pilotAngles.back().theta);
+      }
+      std::vector<double> thetaEdges = quantileEdges(thetas, kQuantileRings, 0, kPi);
+      thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
+      std::sort(thetaEdges.begin(), thetaEdges.end());
+      thetaEdges.erase(std::unique(thetaEdges.begin(), thetaEdges.end()), thetaEdges.end());
+      const int rings = static_cast<int>(thetaEdges.size()) - 1;
+      std::vector<std::vector<double>> phiEdges(rings);
+      for (int ring = 0; ring < rings; ++ring) {
+        std::vector<double> phis;
+        for (const Angles& a : pilotAngles)
+          if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
+        phiEdges[ring] = quantileEdges(phis, kMaxSectors, -kPi, kPi);
+      }
+
+      // 2. Expected counts: the integral of pdfBRDF over each bin.
+      integrate.program.use();
+      setParameterUniforms(integrate.program, set.values);
+      setCommon(integrate.program, f, integrate.target.width(), seed);
+      {
+        const auto& p = integrate.program;
+        std::vector<float> te(kMaxRings + 1, 0.0f), pe(kMaxRings * (kMaxSectors + 1), 0.0f);
+        for (int i = 0; i <= rings; ++i) te[i] = static_cast<float>(thetaEdges[i]);
+        for (int ring = 0; ring < rings; ++ring)
+          for (int s = 0; s <= kMaxSectors; ++s) pe[ring * (kMaxSectors + 1) + s] = static_cast<float>(phiEdges[ring][s]);
+        glUniform3fv(p.uniform("ibl_uAxis"), 1, f.n);
+        glUniform3fv(p.uniform("ibl_uT1"), 1, f.x);
+        glUniform3fv(p.uniform("ibl_uT2"), 1, f.y);
+        glUniform1fv(p.uniform("ibl_uThetaEdges"), kMaxRings + 1, te.data());
+        glUniform1fv(p.uniform("ibl_uPhiEdges"), kMaxRings * (kMaxSectors + 1), pe.data());
+        glUniform1i(p.uniform("ibl_uRings"), rings);
+        glUniform1i(p.uniform("ibl_uSectors"), kMaxSectors);
+        glUniform1i(p.uniform("ibl_uSubTheta"), kSubTheta);
+        glUniform1i(p.uniform("ibl_uSubPhi"), kSubPhi);
+      }
+      const auto iv = draw(integrate, tri);
+      const int bins = rings * kMaxSectors;
+      std::vector<double> integral(bins + 1, 0.0);
+      for (std::size_t i = 0; i < iv.size(); i += 4) {
+        const int bin = static_cast<int>(iv[i + 1]);
+        if (bin < 0 || bin >= bins) continue;
+        if (bad(iv[i + 2]) || bad(iv[i])) ++r.badValues;
+        else integral[bin] += iv[i];
+      }
+      double total = 0;
+      for (int b = 0; b < bins; ++b) total += integral[b];
+      r.pdfIntegral = total;
+
+      // The samples, then pdfBRDF and the albedo weight at the same directions.
+      sample.program.use();
+      setParameterUniforms(sample.program, set.values);
+      setCommon(sample.program, f, o.sampleWidth, seed + 2);
+      glUniform1i(sample.program.uniform("ibl_uStage"), 0);
+      const auto sv = draw(sample, tri);
+      glUniform1i(sample.program.uniform("ibl_uStage"), 1);
+      const auto sw = draw(sample, tri);
+      const double n = static_cast<double>(sv.size() / 4);
+      std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
+      long mismatches = 0;
+      double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
+      for (std::size_t i = 0; i < sv.size(); i += 4) {
+        const float pdf = sv[i + 3], pdfEval = sw[i];
+        if (!std::isfinite(pdf) || pdf < 0 || bad(pdfEval) || !std::isfinite(sw[i + 1]) ||
+            !std::isfinite(sw[i + 2]) || !std::isfinite(sw[i + 3])) {
+          ++r.badValues;
+          continue;
+        }
+        if (pdf == 0) {
+          observed[bins] += 1;
+          continue;
+        }
+        const Angles a = anglesOf(sv[i], sv[i + 1], sv[i + 2]);
+        const int ring = findCell(thetaEdges, a.theta);
+        observed[ring * kMaxSectors + findCell(phiEdges[ring], a.phi)] += 1;
+        const double rel = std::abs(double(pdf) - pdfEval) / std::max(double(pdf), double(pdfEval));
+        r.maxMismatch = std::max(r.maxMismatch, rel);
+        if (rel > o.pdfTolerance) ++mismatches;
+        for (int c = 0; c < 3; ++c) sum[c] += sw[i + 1 + c], sumSq[c] += double(sw[i + 1 + c]) * sw[i + 1 + c];
+      }
+      std::vector<double> expected(bins + 1);
+      for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
+      expected[bins] = std::max(0.0, 1.0 - total) * n;
+      const ChiSquareResult chi = chiSquareTest(observed, expected);
+      r.chiSquare = chi.statistic, r.dof = chi.degreesOfFreedom, r.pValue = chi.pValue;
+      r.mismatchShare = mismatches / n;
+      for (int c = 0; c < 3; ++c) {
+        const double mean = sum[c] / n, var = std::max(0.0, sumSq[c] / n - mean * mean);
+        if (mean >= r.albedo) r.albedo = mean, r.albedoError = std::sqrt(var / n);
+      }
+      r.failValues = r.badValues > 0;
+      r.failChiSquare = !(r.pValue >= report.pThreshold);
+      r.failIntegral = !(r.pdfIntegral <= 1 + o.integralTolerance);
+      r.failMismatch = r.mismatchShare > o.mismatchFraction;
+      r.warnAlbedo = r.albedo - 3 * r.albedoError > 1 + 1e-3;
+      r.warnReciprocity = r.reciprocity > o.reciprocityTolerance;
+      report.cases.push_back(r);
+    }
+  }
+  return report;
+}
+
+void printCheckTable(std::ostream& out, const CheckReport& report) {
+  out << report.brdf << ": --check, chi-square p threshold " << std::setprecision(3) << report.pThreshold << "\n";
+  out << std::left << std::setw(28) << "parameter set" << std::right << std::setw(7) << "bad" << std::setw(11)
+      << "min p" << std::setw(10) << "max int" << std::setw(11) << "pdf diff" << std::setw(9) << "albedo"
+      << std::setw(10) << "recip" << "  verdict\n";
+  std::vector<std::string> order;
+  for (const CaseResult& c : report.cases)
+    if (std::find(order.begin(), order.end(), c.set) == order.end()) order.push_back(c.set);
+  for (const std::string& set : order) {
+    long bad = 0;
+    double minP = 1, maxInt = 0, diff = 0, albedo = 0, recip = 0;
+    std::string failures, worstAngle;
+    bool warn = false;
+    for (const CaseResult& c : report.cases) {
+      if (c.set != set) continue;
+      bad += c.badValues;
+      if (c.pValue < minP) minP = c.pValue;
+      maxInt = std::max(maxInt, c.pdfIntegral), diff = std::max(diff, c.mismatchShare);
+      albedo = std::max(albedo, c.albedo), recip = std::max(recip, c.reciprocity);
+      warn = warn || c.warnAlbedo || c.warnReciprocity;
+      const std::string at = "@" + number(c.viewAngle);
+      if (c.failValues) failures += " values" + at;
+      if (c.failChiSquare) failures += " chi2" + at;
+      if (c.failIntegral) failures += " integral" + at;
+      if (c.failMismatch) failures += " pdf" + at;
+    }
+    out << std::left << std::setw(28) << set.substr(0, 27) << std::right << std::setw(7) << bad << std::setw(11)
+        << std::setprecision(3) << minP << std::setw(10) << std::setprecision(4) << maxInt << std::setw(11)
+        << std::setprecision(3) << diff << std::setw(9) << std::setprecision(4) << albedo << std::setw(10)
+        << std::setprecision(3) << recip << "  " << (failures.empty() ? (warn ? "pass (warning)" : "pass") : "FAIL:" + failures)
+        << "\n";
+  }
+  out << (report.passed() ? "PASS" : "FAIL") << " (" << report.cases.size() << " cases, " << report.warnings()
+      << " with warnings)\n";
+}
+
+std::string checkJson(const CheckReport& report) {
+  std::ostringstream s;
+  s << std::setprecision(9);
+  s << "{\"passed\": " << (report.passed() ? "true" : "false") << ", \"p_threshold\": " << report.pThreshold
+    << ", \"cases\": [";
+  for (std::size_t i = 0; i < report.cases.size(); ++i) {
+    const CaseResult& c = report.cases[i];
+    s << (i ? ", " : "") << "{\"set\": \"" << c.set << "\", \"view_angle\": " << c.viewAngle
+      << ", \"bad_values\": " << c.badValues << ", \"chi_square\": " << c.chiSquare << ", \"dof\": " << c.dof
+      << ", \"p_value\": " << c.pValue << ", \"pdf_integral\": " << c.pdfIntegral
+      << ", \"pdf_mismatch_share\": " << c.mismatchShare << ", \"pdf_max_mismatch\": " << c.maxMismatch
+      << ", \"albedo\": " << c.albedo << ", \"reciprocity\": " << c.reciprocity
+      << ", \"failed\": " << (c.failed() ? "true" : "false") << ", \"warnings\": "
+      << ((c.warnAlbedo || c.warnReciprocity) ? "true" : "false") << "}";
+  }
+  s << "]}";
+  return s.str();
+}
+
+}  // namespace ibl::brdf

@@ -1,0 +1,65 @@
+#include "brdf/chi_square.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ibl::brdf {
+
+double upperIncompleteGammaQ(double a, double x) {
+  if (x <= 0) return 1.0;
+  const double lnPrefix = -x + a * std::log(x) - std::lgamma(a);
+  if (x < a + 1) {  // series for P, then Q = 1 - P
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 100000 && std::abs(term) > std::abs(sum) * 1e-15; ++n) sum += term *= x / (a + n);
+    return std::clamp(1.0 - sum * std::exp(lnPrefix), 0.0, 1.0);
+  }
+  // Continued fraction for Q (modified Lentz).
+  const double tiny = 1e-300;
+  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
+  for (int i = 1; i < 100000; ++i) {
+    const double an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::abs(delta - 1) < 1e-15) break;
+  }
+  return std::clamp(std::exp(lnPrefix) * h, 0.0, 1.0);
+}
+
+double sidakLevel(double familyLevel, int tests) {
+  return 1.0 - std::pow(1.0 - familyLevel, 1.0 / std::max(tests, 1));
+}
+
+ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::vector<double>& expected) {
+  std::vector<std::size_t> order(expected.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return expected[a] < expected[b]; });
+  ChiSquareResult r;
+  double pooledO = 0, pooledE = 0;
+  for (std::size_t idx : order) {
+    const double o = observed[idx], e = expected[idx];
+    if (pooledE < kMinExpected) {  // keep pooling the smallest cells until the pool is large enough
+      pooledO += o, pooledE += e;
+      continue;
+    }
+    r.statistic += (o - e) * (o - e) / e;
+    ++r.cells;
+  }
+  if (pooledE > 0 || pooledO > 0) {
+    // A pool still under kMinExpected is kept: samples where the pdf says almost none must fail.
+    const double e = std::max(pooledE, 1e-12);
+    r.statistic += (pooledO - e) * (pooledO - e) / e;
+    ++r.cells;
+  }
+  r.degreesOfFreedom = std::max(r.cells - 1, 1);
+  r.pValue = upperIncompleteGammaQ(0.5 * r.degreesOfFreedom, 0.5 * r.statistic);
+  return r;
+}
+
+}  // namespace ibl::brdf
