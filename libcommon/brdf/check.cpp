@@ -10,13 +10,16 @@
 #include "core/error.hpp"
 #include "gl/fullscreen.hpp"
 #include "gl/render_target.hpp"
+#include "gl/texture_upload.hpp"
 
 namespace ibl::brdf {
 
 namespace {
 
-constexpr int kMaxRings = 20, kMaxSectors = 16;  // as in shaders/brdf/check/integrate.frag
-constexpr int kQuantileRings = 16, kSubTheta = 16, kSubPhi = 16;
+constexpr int kQuantileCells = 16;           // rings, and sectors per ring, from the pilot's quantiles
+constexpr int kSubTheta = 16, kSubPhi = 16;   // midpoint sub-cells per bin
+constexpr int kMaxBins = 4096;               // one texture row
+constexpr double kMaxRatio = 3;              // neighbouring bins differ in width by at most this
 constexpr double kPi = 3.14159265358979323846;
 
 struct ParameterSet {
@@ -54,7 +57,7 @@ struct Frame {
 };
 
 struct Pass {
-  gl::ShaderProgram program;
+  const gl::ShaderProgram& program;
   gl::FloatRenderTarget target;
 };
 
@@ -97,6 +100,33 @@ std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, d
   return e;
 }
 
+// Splits cells much wider than a neighbour geometrically, so that no cell is more
+// than kMaxRatio times wider than the next: a lobe's tail, next to a narrow
+// quantile cell, then meets cells no wider than its distance to the lobe, and
+// the midpoint sub-cells resolve it. Zero-width cells are dropped first.
+std::vector<double> refineEdges(std::vector<double> e) {
+  std::sort(e.begin(), e.end());
+  std::vector<double> u{e.front()};
+  for (double x : e)
+    if (x > u.back() + 1e-7) u.push_back(x);
+  if (u.back() < e.back()) u.back() = e.back();
+  for (bool changed = true; changed && u.size() < 200;) {
+    changed = false;
+    for (std::size_t i = 0; i + 1 < u.size(); ++i) {
+      const double w = u[i + 1] - u[i];
+      const double left = i > 0 ? u[i] - u[i - 1] : w, right = i + 2 < u.size() ? u[i + 2] - u[i + 1] : w;
+      if (w > kMaxRatio * left * 1.0001) {
+        u.insert(u.begin() + i + 1, u[i] + kMaxRatio * left);
+        changed = true;
+      } else if (w > kMaxRatio * right * 1.0001) {
+        u.insert(u.begin() + i + 1, u[i + 1] - kMaxRatio * right);
+        changed = true;
+      }
+    }
+  }
+  return u;
+}
+
 int findCell(const std::vector<double>& edges, double x) {
   const auto it = std::upper_bound(edges.begin() + 1, edges.end() - 1, x);
   return static_cast<int>(it - edges.begin()) - 1;
@@ -117,16 +147,12 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
   if (!brdf.provided.hasPdf())
     throw ToolError("", brdf.displayName + ":" + std::to_string(brdf.provided.sampleLine) +
                             ": --check needs pdfBRDF next to sampleBRDF");
-  const int binSide = 256;
-  static_assert(kMaxRings * kMaxSectors * kSubTheta * kSubPhi <= 320 * 256);
-  Pass eval{buildProgram(brdf.displayName, brdf.library, "brdf/check/eval.frag"),
-            gl::FloatRenderTarget(o.evalSide, o.evalSide)};
-  Pass sample{buildProgram(brdf.displayName, brdf.library, "brdf/check/sample.frag"),
-              gl::FloatRenderTarget(o.sampleWidth, o.sampleHeight)};
-  Pass pilot{buildProgram(brdf.displayName, brdf.library, "brdf/check/sample.frag"),
-             gl::FloatRenderTarget(o.pilotSide, o.pilotSide)};
-  Pass integrate{buildProgram(brdf.displayName, brdf.library, "brdf/check/integrate.frag"),
-                 gl::FloatRenderTarget(binSide * kMaxRings * kMaxSectors * kSubTheta * kSubPhi / (256 * 256), binSide)};
+  const gl::ShaderProgram evalProgram = buildProgram(brdf.displayName, brdf.library, "brdf/check/eval.frag");
+  const gl::ShaderProgram sampleProgram = buildProgram(brdf.displayName, brdf.library, "brdf/check/sample.frag");
+  const Pass eval{evalProgram, gl::FloatRenderTarget(o.evalSide, o.evalSide)};
+  const Pass sample{sampleProgram, gl::FloatRenderTarget(o.sampleWidth, o.sampleHeight)};
+  const Pass pilot{sampleProgram, gl::FloatRenderTarget(o.pilotSide, o.pilotSide)};
+  const gl::ShaderProgram integrateProgram = buildProgram(brdf.displayName, brdf.library, "brdf/check/integrate.frag");
   const gl::FullscreenTriangle tri;
   glDisable(GL_BLEND);
 
@@ -170,41 +196,40 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
         pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
         thetas.push_back(pilotAngles.back().theta);
       }
-      std::vector<double> thetaEdges = quantileEdges(thetas, kQuantileRings, 0, kPi);
+      std::vector<double> thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
       thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-      std::sort(thetaEdges.begin(), thetaEdges.end());
-      thetaEdges.erase(std::unique(thetaEdges.begin(), thetaEdges.end()), thetaEdges.end());
+      thetaEdges = refineEdges(thetaEdges);
       const int rings = static_cast<int>(thetaEdges.size()) - 1;
       std::vector<std::vector<double>> phiEdges(rings);
+      std::vector<int> ringStart(rings + 1, 0);
       for (int ring = 0; ring < rings; ++ring) {
         std::vector<double> phis;
         for (const Angles& a : pilotAngles)
           if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
-        phiEdges[ring] = quantileEdges(phis, kMaxSectors, -kPi, kPi);
+        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi));
+        ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
       }
+      const int bins = ringStart[rings];
+      if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
+      std::vector<float> cells;
+      for (int ring = 0; ring < rings; ++ring)
+        for (std::size_t s = 0; s + 1 < phiEdges[ring].size(); ++s)
+          for (double v : {thetaEdges[ring], thetaEdges[ring + 1], phiEdges[ring][s], phiEdges[ring][s + 1]})
+            cells.push_back(static_cast<float>(v));
+      const gl::Texture binTexture = gl::createFloatTexture2D(bins, 1, 4, cells.data());
 
       // 2. Expected counts: the integral of pdfBRDF over each bin.
+      const Pass integrate{integrateProgram, gl::FloatRenderTarget(512, (bins * kSubTheta * kSubPhi + 511) / 512)};
       integrate.program.use();
       setParameterUniforms(integrate.program, set.values);
       setCommon(integrate.program, f, integrate.target.width(), seed);
-      {
-        const auto& p = integrate.program;
-        std::vector<float> te(kMaxRings + 1, 0.0f), pe(kMaxRings * (kMaxSectors + 1), 0.0f);
-        for (int i = 0; i <= rings; ++i) te[i] = static_cast<float>(thetaEdges[i]);
-        for (int ring = 0; ring < rings; ++ring)
-          for (int s = 0; s <= kMaxSectors; ++s) pe[ring * (kMaxSectors + 1) + s] = static_cast<float>(phiEdges[ring][s]);
-        glUniform3fv(p.uniform("ibl_uAxis"), 1, f.n);
-        glUniform3fv(p.uniform("ibl_uT1"), 1, f.x);
-        glUniform3fv(p.uniform("ibl_uT2"), 1, f.y);
-        glUniform1fv(p.uniform("ibl_uThetaEdges"), kMaxRings + 1, te.data());
-        glUniform1fv(p.uniform("ibl_uPhiEdges"), kMaxRings * (kMaxSectors + 1), pe.data());
-        glUniform1i(p.uniform("ibl_uRings"), rings);
-        glUniform1i(p.uniform("ibl_uSectors"), kMaxSectors);
-        glUniform1i(p.uniform("ibl_uSubTheta"), kSubTheta);
-        glUniform1i(p.uniform("ibl_uSubPhi"), kSubPhi);
-      }
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, binTexture.id());
+      glUniform1i(integrate.program.uniform("ibl_uBins"), 0);
+      glUniform1i(integrate.program.uniform("ibl_uBinCount"), bins);
+      glUniform1i(integrate.program.uniform("ibl_uSubTheta"), kSubTheta);
+      glUniform1i(integrate.program.uniform("ibl_uSubPhi"), kSubPhi);
       const auto iv = draw(integrate, tri);
-      const int bins = rings * kMaxSectors;
       std::vector<double> integral(bins + 1, 0.0);
       for (std::size_t i = 0; i < iv.size(); i += 4) {
         const int bin = static_cast<int>(iv[i + 1]);
@@ -241,7 +266,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
         }
         const Angles a = anglesOf(sv[i], sv[i + 1], sv[i + 2]);
         const int ring = findCell(thetaEdges, a.theta);
-        observed[ring * kMaxSectors + findCell(phiEdges[ring], a.phi)] += 1;
+        observed[ringStart[ring] + findCell(phiEdges[ring], a.phi)] += 1;
         const double rel = std::abs(double(pdf) - pdfEval) / std::max(double(pdf), double(pdfEval));
         r.maxMismatch = std::max(r.maxMismatch, rel);
         if (rel > o.pdfTolerance) ++mismatches;
