@@ -41,18 +41,21 @@ ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::ve
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return expected[a] < expected[b]; });
   ChiSquareResult r;
+  // Every cell expecting fewer than kMinExpected goes into one pool; while the pool
+  // itself is under it, the smallest regular cell joins it.
   double pooledO = 0, pooledE = 0;
-  for (std::size_t idx : order) {
-    const double o = observed[idx], e = expected[idx];
-    if (pooledE < kMinExpected) {  // keep pooling the smallest cells until the pool is large enough
-      pooledO += o, pooledE += e;
-      continue;
-    }
+  std::size_t first = 0;
+  for (; first < order.size(); ++first) {
+    if (expected[order[first]] >= kMinExpected && (first == 0 || pooledE >= kMinExpected)) break;
+    pooledO += observed[order[first]], pooledE += expected[order[first]];
+  }
+  for (std::size_t i = first; i < order.size(); ++i) {
+    const double o = observed[order[i]], e = expected[order[i]];
     r.statistic += (o - e) * (o - e) / e;
     ++r.cells;
   }
   if (pooledE > 0 || pooledO > 0) {
-    // A pool still under kMinExpected is kept: samples where the pdf says almost none must fail.
+    // A pool still under kMinExpected (all cells tiny) is kept: samples where the pdf says none must fail.
     const double e = std::max(pooledE, 1e-12);
     r.statistic += (pooledO - e) * (pooledO - e) / e;
     ++r.cells;
