@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -18,7 +20,7 @@ namespace {
 
 constexpr int kQuantileCells = 16;           // rings, and sectors per ring, from the pilot's quantiles
 constexpr int kSubTheta = 16, kSubPhi = 16;   // midpoint sub-cells per bin
-constexpr int kMaxBins = 4096;               // one texture row
+constexpr int kMaxBins = 8192;
 constexpr double kMaxRatio = 3;              // neighbouring bins differ in width by at most this
 constexpr double kPi = 3.14159265358979323846;
 
@@ -104,17 +106,20 @@ std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, d
 // than kMaxRatio times wider than the next: a lobe's tail, next to a narrow
 // quantile cell, then meets cells no wider than its distance to the lobe, and
 // the midpoint sub-cells resolve it. Zero-width cells are dropped first.
-std::vector<double> refineEdges(std::vector<double> e) {
+// cyclic: the first and last cells are neighbours (phi wraps around).
+std::vector<double> refineEdges(std::vector<double> e, bool cyclic) {
   std::sort(e.begin(), e.end());
   std::vector<double> u{e.front()};
   for (double x : e)
     if (x > u.back() + 1e-7) u.push_back(x);
   if (u.back() < e.back()) u.back() = e.back();
-  for (bool changed = true; changed && u.size() < 200;) {
+  for (bool changed = true; changed && u.size() < 400;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < u.size(); ++i) {
       const double w = u[i + 1] - u[i];
-      const double left = i > 0 ? u[i] - u[i - 1] : w, right = i + 2 < u.size() ? u[i + 2] - u[i + 1] : w;
+      const double first = u[1] - u[0], last = u[u.size() - 1] - u[u.size() - 2];
+      const double left = i > 0 ? u[i] - u[i - 1] : (cyclic ? last : w);
+      const double right = i + 2 < u.size() ? u[i + 2] - u[i + 1] : (cyclic ? first : w);
       if (w > kMaxRatio * left * 1.0001) {
         u.insert(u.begin() + i + 1, u[i] + kMaxRatio * left);
         changed = true;
@@ -198,44 +203,64 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       }
       std::vector<double> thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
       thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-      thetaEdges = refineEdges(thetaEdges);
+      thetaEdges = refineEdges(thetaEdges, false);
       const int rings = static_cast<int>(thetaEdges.size()) - 1;
       std::vector<std::vector<double>> phiEdges(rings);
       std::vector<int> ringStart(rings + 1, 0);
+      std::vector<double> allPhis;
+      for (const Angles& a : pilotAngles) allPhis.push_back(a.phi);
       for (int ring = 0; ring < rings; ++ring) {
         std::vector<double> phis;
         for (const Angles& a : pilotAngles)
           if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
-        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi));
+        // A ring with too few pilot samples for its own quantiles (a lobe's edge) uses everyone's.
+        if (phis.size() < static_cast<std::size_t>(kQuantileCells) * 8) phis = allPhis;
+        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true);
         ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
       }
       const int bins = ringStart[rings];
       if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
-      std::vector<float> cells;
-      for (int ring = 0; ring < rings; ++ring)
-        for (std::size_t s = 0; s + 1 < phiEdges[ring].size(); ++s)
-          for (double v : {thetaEdges[ring], thetaEdges[ring + 1], phiEdges[ring][s], phiEdges[ring][s + 1]})
-            cells.push_back(static_cast<float>(v));
-      const gl::Texture binTexture = gl::createFloatTexture2D(bins, 1, 4, cells.data());
-
-      // 2. Expected counts: the integral of pdfBRDF over each bin.
-      const Pass integrate{integrateProgram, gl::FloatRenderTarget(512, (bins * kSubTheta * kSubPhi + 511) / 512)};
+      // 2. Expected counts: the integral of pdfBRDF over each bin, by midpoints of
+      // sub-cells uniform in theta and phi, each with its exact solid angle.
+      const int perBin = kSubTheta * kSubPhi, width = 512;
+      const int height = (bins * perBin + width - 1) / width;
+      std::vector<float> directions(static_cast<std::size_t>(width) * height * 4, 0.0f);
+      std::vector<double> solidAngle(static_cast<std::size_t>(width) * height, 0.0);
+      std::vector<float> cells;  // (theta0, theta1, phi0, phi1) per bin, for debugging output
+      for (int ring = 0, bin = 0; ring < rings; ++ring) {
+        const double t0 = thetaEdges[ring], t1 = thetaEdges[ring + 1];
+        for (std::size_t sec = 0; sec + 1 < phiEdges[ring].size(); ++sec, ++bin) {
+          const double p0 = phiEdges[ring][sec], p1 = phiEdges[ring][sec + 1];
+          for (double v : {t0, t1, p0, p1}) cells.push_back(static_cast<float>(v));
+          for (int a = 0; a < kSubTheta; ++a) {
+            const double ta = t0 + (t1 - t0) * a / kSubTheta, tb = t0 + (t1 - t0) * (a + 1) / kSubTheta;
+            const double dcos = 2 * std::sin(0.5 * (ta + tb)) * std::sin(0.5 * (tb - ta));
+            const double c = std::cos(ta) - 0.5 * dcos, sn = std::sqrt(std::max(0.0, 1 - c * c));
+            for (int b = 0; b < kSubPhi; ++b) {
+              const double phi = p0 + (p1 - p0) * (b + 0.5) / kSubPhi;
+              const std::size_t k = static_cast<std::size_t>(bin) * perBin + a * kSubPhi + b;
+              directions[4 * k] = static_cast<float>(sn * std::cos(phi));
+              directions[4 * k + 1] = static_cast<float>(sn * std::sin(phi));
+              directions[4 * k + 2] = static_cast<float>(c);
+              directions[4 * k + 3] = 1.0f;
+              solidAngle[k] = dcos * (p1 - p0) / kSubPhi;
+            }
+          }
+        }
+      }
+      const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, directions.data());
+      const Pass integrate{integrateProgram, gl::FloatRenderTarget(width, height)};
       integrate.program.use();
       setParameterUniforms(integrate.program, set.values);
-      setCommon(integrate.program, f, integrate.target.width(), seed);
+      setCommon(integrate.program, f, width, seed);
       glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, binTexture.id());
-      glUniform1i(integrate.program.uniform("ibl_uBins"), 0);
-      glUniform1i(integrate.program.uniform("ibl_uBinCount"), bins);
-      glUniform1i(integrate.program.uniform("ibl_uSubTheta"), kSubTheta);
-      glUniform1i(integrate.program.uniform("ibl_uSubPhi"), kSubPhi);
+      glBindTexture(GL_TEXTURE_2D, directionTexture.id());
+      glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
       const auto iv = draw(integrate, tri);
       std::vector<double> integral(bins + 1, 0.0);
-      for (std::size_t i = 0; i < iv.size(); i += 4) {
-        const int bin = static_cast<int>(iv[i + 1]);
-        if (bin < 0 || bin >= bins) continue;
-        if (bad(iv[i + 2]) || bad(iv[i])) ++r.badValues;
-        else integral[bin] += iv[i];
+      for (std::size_t k = 0; k < static_cast<std::size_t>(bins) * perBin; ++k) {
+        if (bad(iv[4 * k])) ++r.badValues;
+        else integral[k / perBin] += iv[4 * k] * solidAngle[k];
       }
       double total = 0;
       for (int b = 0; b < bins; ++b) total += integral[b];
@@ -250,6 +275,11 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       glUniform1i(sample.program.uniform("ibl_uStage"), 1);
       const auto sw = draw(sample, tri);
       const double n = static_cast<double>(sv.size() / 4);
+      if (const char* dump = std::getenv("BRDFIBL_CHECK_DUMP"); dump && set.label == "defaults" && angle == 30.0) {
+        FILE* fp = std::fopen(dump, "wb");
+        std::fwrite(sv.data(), 4, sv.size(), fp);
+        std::fclose(fp);
+      }
       std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
       long mismatches = 0;
       double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
@@ -276,6 +306,18 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
       expected[bins] = std::max(0.0, 1.0 - total) * n;
       const ChiSquareResult chi = chiSquareTest(observed, expected);
+      if (std::getenv("BRDFIBL_CHECK_DEBUG")) {
+        std::vector<int> idx(bins);
+        for (int b = 0; b < bins; ++b) idx[b] = b;
+        std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+          return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) > std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
+        });
+        for (int k = 0; k < 8 && k < bins; ++k) {
+          const int b = idx[k];
+          std::fprintf(stderr, "%s %.1f bin %d th [%g %g] ph [%g %g] O %g E %g\n", set.label.c_str(), angle, b,
+                       cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b]);
+        }
+      }
       r.chiSquare = chi.statistic, r.dof = chi.degreesOfFreedom, r.pValue = chi.pValue;
       r.mismatchShare = mismatches / n;
       for (int c = 0; c < 3; ++c) {
