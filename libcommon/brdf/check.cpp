@@ -20,8 +20,7 @@ namespace {
 
 constexpr int kQuantileCells = 16;           // rings, and sectors per ring, from the pilot's quantiles
 constexpr int kSubTheta = 16, kSubPhi = 16;   // midpoint sub-cells per bin
-constexpr int kMaxBins = 8192;
-constexpr double kMaxRatio = 3;              // neighbouring bins differ in width by at most this
+constexpr int kMaxBins = 4096;
 constexpr double kPi = 3.14159265358979323846;
 
 struct ParameterSet {
@@ -88,17 +87,22 @@ Angles anglesOf(double x, double y, double z) {
   return {std::atan2(std::sqrt(x * x + y * y), z), std::atan2(y, x)};
 }
 
-// Edges at quantiles of sorted values over [lo, hi], strictly increasing.
+// Edges at quantiles of the values over [lo, hi]: `cells` equal-probability
+// cells, plus tail quantiles (1/64 and 1/256 from each end, where there are
+// enough values), so mass piled against an end (a lobe at the horizon) gets
+// narrow cells too. Uniform edges when there are too few values.
 std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, double hi) {
-  std::vector<double> e{lo};
+  std::vector<double> e{lo, hi};
   if (v.size() >= static_cast<std::size_t>(cells) * 8) {
     std::sort(v.begin(), v.end());
-    for (int k = 1; k < cells; ++k) e.push_back(v[v.size() * k / cells]);
+    const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))]; };
+    for (int k = 1; k < cells; ++k) e.push_back(at(double(k) / cells));
+    for (double tail : {1.0 / 64, 1.0 / 256})
+      if (tail * v.size() >= 8) e.push_back(at(tail)), e.push_back(at(1 - tail));
   } else {
     for (int k = 1; k < cells; ++k) e.push_back(lo + (hi - lo) * k / cells);
   }
-  e.push_back(hi);
-  for (std::size_t i = 1; i < e.size(); ++i) e[i] = std::max(e[i], e[i - 1]);
+  std::sort(e.begin(), e.end());
   return e;
 }
 
@@ -107,7 +111,7 @@ std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, d
 // quantile cell, then meets cells no wider than its distance to the lobe, and
 // the midpoint sub-cells resolve it. Zero-width cells are dropped first.
 // cyclic: the first and last cells are neighbours (phi wraps around).
-std::vector<double> refineEdges(std::vector<double> e, bool cyclic) {
+std::vector<double> refineEdges(std::vector<double> e, bool cyclic, double kMaxRatio) {
   std::sort(e.begin(), e.end());
   std::vector<double> u{e.front()};
   for (double x : e)
@@ -201,22 +205,34 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
         pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
         thetas.push_back(pilotAngles.back().theta);
       }
-      std::vector<double> thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
+      // Neighbouring bins differ in width by at most `ratio`; a coarser ratio when that makes too many.
+      std::vector<double> thetaEdges;
+      std::vector<std::vector<double>> phiEdges;
+      std::vector<int> ringStart;
+      int rings = 0;
+      for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
+      thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
       thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-      thetaEdges = refineEdges(thetaEdges, false);
-      const int rings = static_cast<int>(thetaEdges.size()) - 1;
-      std::vector<std::vector<double>> phiEdges(rings);
-      std::vector<int> ringStart(rings + 1, 0);
-      std::vector<double> allPhis;
-      for (const Angles& a : pilotAngles) allPhis.push_back(a.phi);
+      thetaEdges = refineEdges(thetaEdges, false, ratio);
+      rings = static_cast<int>(thetaEdges.size()) - 1;
+      phiEdges.assign(rings, {});
+      ringStart.assign(rings + 1, 0);
       for (int ring = 0; ring < rings; ++ring) {
         std::vector<double> phis;
         for (const Angles& a : pilotAngles)
           if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
-        // A ring with too few pilot samples for its own quantiles (a lobe's edge) uses everyone's.
-        if (phis.size() < static_cast<std::size_t>(kQuantileCells) * 8) phis = allPhis;
-        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true);
+        // A ring with too few pilot samples for its own quantiles (a lobe's edge)
+        // borrows those of the nearest rings, widening until there are enough.
+        for (int grow = 1; phis.size() < static_cast<std::size_t>(kQuantileCells) * 8 && grow <= rings; ++grow) {
+          const double lo = thetaEdges[std::max(0, ring - grow)], hi = thetaEdges[std::min(rings, ring + 1 + grow)];
+          phis.clear();
+          for (const Angles& a : pilotAngles)
+            if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
+        }
+        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
         ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
+      }
+        if (ringStart[rings] <= kMaxBins) break;
       }
       const int bins = ringStart[rings];
       if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
