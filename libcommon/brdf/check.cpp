@@ -291,11 +291,6 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       glUniform1i(sample.program.uniform("ibl_uStage"), 1);
       const auto sw = draw(sample, tri);
       const double n = static_cast<double>(sv.size() / 4);
-      if (const char* dump = std::getenv("BRDFIBL_CHECK_DUMP"); dump && set.label == "defaults" && angle == 30.0) {
-        FILE* fp = std::fopen(dump, "wb");
-        std::fwrite(sv.data(), 4, sv.size(), fp);
-        std::fclose(fp);
-      }
       std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
       long mismatches = 0;
       double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
@@ -322,7 +317,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
       expected[bins] = std::max(0.0, 1.0 - total) * n;
       const ChiSquareResult chi = chiSquareTest(observed, expected);
-      if (std::getenv("BRDFIBL_CHECK_DEBUG")) {
+      if (std::getenv("BRDFIBL_CHECK_DEBUG")) {  // the worst bins, to diagnose a failing case
         std::vector<int> idx(bins);
         for (int b = 0; b < bins; ++b) idx[b] = b;
         std::sort(idx.begin(), idx.end(), [&](int a, int b) {
