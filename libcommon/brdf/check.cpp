@@ -170,177 +170,192 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
   report.brdf = brdf.displayName;
   const int tests = static_cast<int>(sets.size() * o.viewAngles.size());
   report.pThreshold = sidakLevel(o.familyLevel, tests);
+  // One case; `seed` picks the pilot, the samples and the random directions.
+  auto runCase = [&](const ParameterSet& set, double angle, std::uint32_t seed) {
+    CaseResult r;
+    r.set = set.label;
+    r.viewAngle = angle;
+    Frame f;
+    const double t = angle * kPi / 180;
+    f.v[0] = std::sin(t) * std::cos(o.viewPhi), f.v[1] = std::sin(t) * std::sin(o.viewPhi), f.v[2] = std::cos(t);
+
+    // 1. Values and reciprocity at random L.
+    eval.program.use();
+    setParameterUniforms(eval.program, set.values);
+    setCommon(eval.program, f, o.evalSide, seed);
+    const auto ev = draw(eval, tri);
+    for (std::size_t i = 0; i < ev.size(); i += 4) {
+      if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2])) ++r.badValues;
+      else if (std::isfinite(ev[i + 3])) r.reciprocity = std::max(r.reciprocity, double(ev[i + 3]));
+    }
+
+    // Pilot samples (another seed) place the bin edges.
+    pilot.program.use();
+    setParameterUniforms(pilot.program, set.values);
+    setCommon(pilot.program, f, o.pilotSide, seed + 1);
+    glUniform1i(pilot.program.uniform("ibl_uStage"), 0);
+    const auto pv = draw(pilot, tri);
+    std::vector<Angles> pilotAngles;
+    std::vector<double> thetas;
+    for (std::size_t i = 0; i < pv.size(); i += 4) {
+      if (!(pv[i + 3] > 0) || !std::isfinite(pv[i + 3])) continue;
+      pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
+      thetas.push_back(pilotAngles.back().theta);
+    }
+    // Neighbouring bins differ in width by at most `ratio`; a coarser ratio when that makes too many.
+    std::vector<double> thetaEdges;
+    std::vector<std::vector<double>> phiEdges;
+    std::vector<int> ringStart;
+    int rings = 0;
+    for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
+    thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
+    thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
+    thetaEdges = refineEdges(thetaEdges, false, ratio);
+    rings = static_cast<int>(thetaEdges.size()) - 1;
+    phiEdges.assign(rings, {});
+    ringStart.assign(rings + 1, 0);
+    for (int ring = 0; ring < rings; ++ring) {
+      std::vector<double> phis;
+      for (const Angles& a : pilotAngles)
+        if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
+      // A ring with too few pilot samples for its own quantiles (a lobe's edge)
+      // borrows those of the nearest rings, widening until there are enough.
+      for (int grow = 1; phis.size() < static_cast<std::size_t>(kQuantileCells) * 8 && grow <= rings; ++grow) {
+        const double lo = thetaEdges[std::max(0, ring - grow)], hi = thetaEdges[std::min(rings, ring + 1 + grow)];
+        phis.clear();
+        for (const Angles& a : pilotAngles)
+          if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
+      }
+      phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
+      ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
+    }
+      if (ringStart[rings] <= kMaxBins) break;
+    }
+    const int bins = ringStart[rings];
+    if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
+    // 2. Expected counts: the integral of pdfBRDF over each bin, by midpoints of
+    // sub-cells uniform in theta and phi, each with its exact solid angle.
+    const int perBin = kSubTheta * kSubPhi, width = 512;
+    const int height = (bins * perBin + width - 1) / width;
+    std::vector<float> directions(static_cast<std::size_t>(width) * height * 4, 0.0f);
+    std::vector<double> solidAngle(static_cast<std::size_t>(width) * height, 0.0);
+    std::vector<float> cells;  // (theta0, theta1, phi0, phi1) per bin, for debugging output
+    for (int ring = 0, bin = 0; ring < rings; ++ring) {
+      const double t0 = thetaEdges[ring], t1 = thetaEdges[ring + 1];
+      for (std::size_t sec = 0; sec + 1 < phiEdges[ring].size(); ++sec, ++bin) {
+        const double p0 = phiEdges[ring][sec], p1 = phiEdges[ring][sec + 1];
+        for (double v : {t0, t1, p0, p1}) cells.push_back(static_cast<float>(v));
+        for (int a = 0; a < kSubTheta; ++a) {
+          const double ta = t0 + (t1 - t0) * a / kSubTheta, tb = t0 + (t1 - t0) * (a + 1) / kSubTheta;
+          const double dcos = 2 * std::sin(0.5 * (ta + tb)) * std::sin(0.5 * (tb - ta));
+          const double c = std::cos(ta) - 0.5 * dcos, sn = std::sqrt(std::max(0.0, 1 - c * c));
+          for (int b = 0; b < kSubPhi; ++b) {
+            const double phi = p0 + (p1 - p0) * (b + 0.5) / kSubPhi;
+            const std::size_t k = static_cast<std::size_t>(bin) * perBin + a * kSubPhi + b;
+            directions[4 * k] = static_cast<float>(sn * std::cos(phi));
+            directions[4 * k + 1] = static_cast<float>(sn * std::sin(phi));
+            directions[4 * k + 2] = static_cast<float>(c);
+            directions[4 * k + 3] = 1.0f;
+            solidAngle[k] = dcos * (p1 - p0) / kSubPhi;
+          }
+        }
+      }
+    }
+    const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, directions.data());
+    const Pass integrate{integrateProgram, gl::FloatRenderTarget(width, height)};
+    integrate.program.use();
+    setParameterUniforms(integrate.program, set.values);
+    setCommon(integrate.program, f, width, seed);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, directionTexture.id());
+    glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
+    const auto iv = draw(integrate, tri);
+    std::vector<double> integral(bins + 1, 0.0);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(bins) * perBin; ++k) {
+      if (bad(iv[4 * k])) ++r.badValues;
+      else integral[k / perBin] += iv[4 * k] * solidAngle[k];
+    }
+    double total = 0;
+    for (int b = 0; b < bins; ++b) total += integral[b];
+    r.pdfIntegral = total;
+
+    // The samples, then pdfBRDF and the albedo weight at the same directions.
+    sample.program.use();
+    setParameterUniforms(sample.program, set.values);
+    setCommon(sample.program, f, o.sampleWidth, seed + 2);
+    glUniform1i(sample.program.uniform("ibl_uStage"), 0);
+    const auto sv = draw(sample, tri);
+    glUniform1i(sample.program.uniform("ibl_uStage"), 1);
+    const auto sw = draw(sample, tri);
+    const double n = static_cast<double>(sv.size() / 4);
+    std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
+    long mismatches = 0;
+    double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < sv.size(); i += 4) {
+      const float pdf = sv[i + 3], pdfEval = sw[i];
+      if (!std::isfinite(pdf) || pdf < 0 || bad(pdfEval) || !std::isfinite(sw[i + 1]) ||
+          !std::isfinite(sw[i + 2]) || !std::isfinite(sw[i + 3])) {
+        ++r.badValues;
+        continue;
+      }
+      if (pdf == 0) {
+        observed[bins] += 1;
+        continue;
+      }
+      const Angles a = anglesOf(sv[i], sv[i + 1], sv[i + 2]);
+      const int ring = findCell(thetaEdges, a.theta);
+      observed[ringStart[ring] + findCell(phiEdges[ring], a.phi)] += 1;
+      const double rel = std::abs(double(pdf) - pdfEval) / std::max(double(pdf), double(pdfEval));
+      r.maxMismatch = std::max(r.maxMismatch, rel);
+      if (rel > o.pdfTolerance) ++mismatches;
+      for (int c = 0; c < 3; ++c) sum[c] += sw[i + 1 + c], sumSq[c] += double(sw[i + 1 + c]) * sw[i + 1 + c];
+    }
+    std::vector<double> expected(bins + 1);
+    for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
+    expected[bins] = std::max(0.0, 1.0 - total) * n;
+    const ChiSquareResult chi = chiSquareTest(observed, expected);
+    if (std::getenv("BRDFIBL_CHECK_DEBUG")) {  // the worst bins, to diagnose a failing case
+      std::vector<int> idx(bins);
+      for (int b = 0; b < bins; ++b) idx[b] = b;
+      std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+        return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) > std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
+      });
+      for (int k = 0; k < 8 && k < bins; ++k) {
+        const int b = idx[k];
+        std::fprintf(stderr, "%s %.1f bin %d th [%g %g] ph [%g %g] O %g E %g\n", set.label.c_str(), angle, b,
+                     cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b]);
+      }
+    }
+    r.chiSquare = chi.statistic, r.dof = chi.degreesOfFreedom, r.pValue = chi.pValue;
+    r.mismatchShare = mismatches / n;
+    for (int c = 0; c < 3; ++c) {
+      const double mean = sum[c] / n, var = std::max(0.0, sumSq[c] / n - mean * mean);
+      if (mean >= r.albedo) r.albedo = mean, r.albedoError = std::sqrt(var / n);
+    }
+    r.failValues = r.badValues > 0;
+    r.failChiSquare = !(r.pValue >= report.pThreshold);
+    r.failIntegral = !(r.pdfIntegral <= 1 + o.integralTolerance);
+    r.failMismatch = r.mismatchShare > o.mismatchFraction;
+    r.warnAlbedo = r.albedo - 3 * r.albedoError > 1 + 1e-3;
+    r.warnReciprocity = r.reciprocity > o.reciprocityTolerance;
+    return r;
+  };
   std::uint32_t caseIndex = 0;
   for (const ParameterSet& set : sets) {
     for (double angle : o.viewAngles) {
       ++caseIndex;
-      CaseResult r;
-      r.set = set.label;
-      r.viewAngle = angle;
-      Frame f;
-      const double t = angle * kPi / 180;
-      f.v[0] = std::sin(t) * std::cos(o.viewPhi), f.v[1] = std::sin(t) * std::sin(o.viewPhi), f.v[2] = std::cos(t);
-      const std::uint32_t seed = o.seed * 7919u + caseIndex * 4u;
-
-      // 1. Values and reciprocity at random L.
-      eval.program.use();
-      setParameterUniforms(eval.program, set.values);
-      setCommon(eval.program, f, o.evalSide, seed);
-      const auto ev = draw(eval, tri);
-      for (std::size_t i = 0; i < ev.size(); i += 4) {
-        if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2])) ++r.badValues;
-        else if (std::isfinite(ev[i + 3])) r.reciprocity = std::max(r.reciprocity, double(ev[i + 3]));
-      }
-
-      // Pilot samples (another seed) place the bin edges.
-      pilot.program.use();
-      setParameterUniforms(pilot.program, set.values);
-      setCommon(pilot.program, f, o.pilotSide, seed + 1);
-      glUniform1i(pilot.program.uniform("ibl_uStage"), 0);
-      const auto pv = draw(pilot, tri);
-      std::vector<Angles> pilotAngles;
-      std::vector<double> thetas;
-      for (std::size_t i = 0; i < pv.size(); i += 4) {
-        if (!(pv[i + 3] > 0) || !std::isfinite(pv[i + 3])) continue;
-        pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
-        thetas.push_back(pilotAngles.back().theta);
-      }
-      // Neighbouring bins differ in width by at most `ratio`; a coarser ratio when that makes too many.
-      std::vector<double> thetaEdges;
-      std::vector<std::vector<double>> phiEdges;
-      std::vector<int> ringStart;
-      int rings = 0;
-      for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
-      thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
-      thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-      thetaEdges = refineEdges(thetaEdges, false, ratio);
-      rings = static_cast<int>(thetaEdges.size()) - 1;
-      phiEdges.assign(rings, {});
-      ringStart.assign(rings + 1, 0);
-      for (int ring = 0; ring < rings; ++ring) {
-        std::vector<double> phis;
-        for (const Angles& a : pilotAngles)
-          if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
-        // A ring with too few pilot samples for its own quantiles (a lobe's edge)
-        // borrows those of the nearest rings, widening until there are enough.
-        for (int grow = 1; phis.size() < static_cast<std::size_t>(kQuantileCells) * 8 && grow <= rings; ++grow) {
-          const double lo = thetaEdges[std::max(0, ring - grow)], hi = thetaEdges[std::min(rings, ring + 1 + grow)];
-          phis.clear();
-          for (const Angles& a : pilotAngles)
-            if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
+      CaseResult r = runCase(set, angle, o.seed * 7919u + caseIndex * 4u);
+      if (r.failChiSquare) {
+        // A chi-square failure must repeat with independent samples and bins: the
+        // false-failure rate per case is then threshold^2, while a wrong sampler
+        // (p ~ 0) still fails. Other failures are deterministic and not retried.
+        CaseResult again = runCase(set, angle, o.seed * 7919u + caseIndex * 4u + 0x8000000u);
+        if (!again.failChiSquare) {
+          r.chiSquare = again.chiSquare, r.dof = again.dof, r.pValue = again.pValue;
+          r.failChiSquare = false;
         }
-        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
-        ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
+        r.retried = true;
       }
-        if (ringStart[rings] <= kMaxBins) break;
-      }
-      const int bins = ringStart[rings];
-      if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
-      // 2. Expected counts: the integral of pdfBRDF over each bin, by midpoints of
-      // sub-cells uniform in theta and phi, each with its exact solid angle.
-      const int perBin = kSubTheta * kSubPhi, width = 512;
-      const int height = (bins * perBin + width - 1) / width;
-      std::vector<float> directions(static_cast<std::size_t>(width) * height * 4, 0.0f);
-      std::vector<double> solidAngle(static_cast<std::size_t>(width) * height, 0.0);
-      std::vector<float> cells;  // (theta0, theta1, phi0, phi1) per bin, for debugging output
-      for (int ring = 0, bin = 0; ring < rings; ++ring) {
-        const double t0 = thetaEdges[ring], t1 = thetaEdges[ring + 1];
-        for (std::size_t sec = 0; sec + 1 < phiEdges[ring].size(); ++sec, ++bin) {
-          const double p0 = phiEdges[ring][sec], p1 = phiEdges[ring][sec + 1];
-          for (double v : {t0, t1, p0, p1}) cells.push_back(static_cast<float>(v));
-          for (int a = 0; a < kSubTheta; ++a) {
-            const double ta = t0 + (t1 - t0) * a / kSubTheta, tb = t0 + (t1 - t0) * (a + 1) / kSubTheta;
-            const double dcos = 2 * std::sin(0.5 * (ta + tb)) * std::sin(0.5 * (tb - ta));
-            const double c = std::cos(ta) - 0.5 * dcos, sn = std::sqrt(std::max(0.0, 1 - c * c));
-            for (int b = 0; b < kSubPhi; ++b) {
-              const double phi = p0 + (p1 - p0) * (b + 0.5) / kSubPhi;
-              const std::size_t k = static_cast<std::size_t>(bin) * perBin + a * kSubPhi + b;
-              directions[4 * k] = static_cast<float>(sn * std::cos(phi));
-              directions[4 * k + 1] = static_cast<float>(sn * std::sin(phi));
-              directions[4 * k + 2] = static_cast<float>(c);
-              directions[4 * k + 3] = 1.0f;
-              solidAngle[k] = dcos * (p1 - p0) / kSubPhi;
-            }
-          }
-        }
-      }
-      const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, directions.data());
-      const Pass integrate{integrateProgram, gl::FloatRenderTarget(width, height)};
-      integrate.program.use();
-      setParameterUniforms(integrate.program, set.values);
-      setCommon(integrate.program, f, width, seed);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, directionTexture.id());
-      glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
-      const auto iv = draw(integrate, tri);
-      std::vector<double> integral(bins + 1, 0.0);
-      for (std::size_t k = 0; k < static_cast<std::size_t>(bins) * perBin; ++k) {
-        if (bad(iv[4 * k])) ++r.badValues;
-        else integral[k / perBin] += iv[4 * k] * solidAngle[k];
-      }
-      double total = 0;
-      for (int b = 0; b < bins; ++b) total += integral[b];
-      r.pdfIntegral = total;
-
-      // The samples, then pdfBRDF and the albedo weight at the same directions.
-      sample.program.use();
-      setParameterUniforms(sample.program, set.values);
-      setCommon(sample.program, f, o.sampleWidth, seed + 2);
-      glUniform1i(sample.program.uniform("ibl_uStage"), 0);
-      const auto sv = draw(sample, tri);
-      glUniform1i(sample.program.uniform("ibl_uStage"), 1);
-      const auto sw = draw(sample, tri);
-      const double n = static_cast<double>(sv.size() / 4);
-      std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
-      long mismatches = 0;
-      double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
-      for (std::size_t i = 0; i < sv.size(); i += 4) {
-        const float pdf = sv[i + 3], pdfEval = sw[i];
-        if (!std::isfinite(pdf) || pdf < 0 || bad(pdfEval) || !std::isfinite(sw[i + 1]) ||
-            !std::isfinite(sw[i + 2]) || !std::isfinite(sw[i + 3])) {
-          ++r.badValues;
-          continue;
-        }
-        if (pdf == 0) {
-          observed[bins] += 1;
-          continue;
-        }
-        const Angles a = anglesOf(sv[i], sv[i + 1], sv[i + 2]);
-        const int ring = findCell(thetaEdges, a.theta);
-        observed[ringStart[ring] + findCell(phiEdges[ring], a.phi)] += 1;
-        const double rel = std::abs(double(pdf) - pdfEval) / std::max(double(pdf), double(pdfEval));
-        r.maxMismatch = std::max(r.maxMismatch, rel);
-        if (rel > o.pdfTolerance) ++mismatches;
-        for (int c = 0; c < 3; ++c) sum[c] += sw[i + 1 + c], sumSq[c] += double(sw[i + 1 + c]) * sw[i + 1 + c];
-      }
-      std::vector<double> expected(bins + 1);
-      for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
-      expected[bins] = std::max(0.0, 1.0 - total) * n;
-      const ChiSquareResult chi = chiSquareTest(observed, expected);
-      if (std::getenv("BRDFIBL_CHECK_DEBUG")) {  // the worst bins, to diagnose a failing case
-        std::vector<int> idx(bins);
-        for (int b = 0; b < bins; ++b) idx[b] = b;
-        std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-          return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) > std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
-        });
-        for (int k = 0; k < 8 && k < bins; ++k) {
-          const int b = idx[k];
-          std::fprintf(stderr, "%s %.1f bin %d th [%g %g] ph [%g %g] O %g E %g\n", set.label.c_str(), angle, b,
-                       cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b]);
-        }
-      }
-      r.chiSquare = chi.statistic, r.dof = chi.degreesOfFreedom, r.pValue = chi.pValue;
-      r.mismatchShare = mismatches / n;
-      for (int c = 0; c < 3; ++c) {
-        const double mean = sum[c] / n, var = std::max(0.0, sumSq[c] / n - mean * mean);
-        if (mean >= r.albedo) r.albedo = mean, r.albedoError = std::sqrt(var / n);
-      }
-      r.failValues = r.badValues > 0;
-      r.failChiSquare = !(r.pValue >= report.pThreshold);
-      r.failIntegral = !(r.pdfIntegral <= 1 + o.integralTolerance);
-      r.failMismatch = r.mismatchShare > o.mismatchFraction;
-      r.warnAlbedo = r.albedo - 3 * r.albedoError > 1 + 1e-3;
-      r.warnReciprocity = r.reciprocity > o.reciprocityTolerance;
       report.cases.push_back(r);
     }
   }
@@ -395,6 +410,7 @@ std::string checkJson(const CheckReport& report) {
       << ", \"p_value\": " << c.pValue << ", \"pdf_integral\": " << c.pdfIntegral
       << ", \"pdf_mismatch_share\": " << c.mismatchShare << ", \"pdf_max_mismatch\": " << c.maxMismatch
       << ", \"albedo\": " << c.albedo << ", \"reciprocity\": " << c.reciprocity
+      << ", \"chi_square_retried\": " << (c.retried ? "true" : "false")
       << ", \"failed\": " << (c.failed() ? "true" : "false") << ", \"warnings\": "
       << ((c.warnAlbedo || c.warnReciprocity) ? "true" : "false") << "}";
   }

@@ -4,7 +4,8 @@
 // at the ends of its range and each bool flipped, the others at their values):
 //   1. no NaN, Inf or negative BRDF value or pdf;
 //   2. chi-square of sampleBRDF's directions, binned on the sphere, against the
-//      integral of pdfBRDF over each bin; and that pdf integrates to at most 1;
+//      integral of pdfBRDF over each bin (a failure counts only when it repeats
+//      with an independent seed); and that pdf integrates to at most 1;
 //   3. the pdf sampleBRDF returns equals pdfBRDF of the same direction;
 //   4. (warnings) reciprocity and directional albedo at most 1.
 // Bins are rings of theta around N (one edge at the horizon, others at quantiles
@@ -45,6 +46,7 @@ struct CaseResult {
   double reciprocity = 0;                     // max relative error
   bool failValues = false, failChiSquare = false, failIntegral = false, failMismatch = false;
   bool warnAlbedo = false, warnReciprocity = false;
+  bool retried = false;  // the chi-square was repeated with another seed
   bool failed() const { return failValues || failChiSquare || failIntegral || failMismatch; }
 };
 
