@@ -14,7 +14,9 @@ namespace {
 
 constexpr const char* kBrdfSignature = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
 
-std::string at(const BrdfFile& file, int line) { return file.displayName + ":" + std::to_string(line) + ": "; }
+std::string at(const BrdfFile& file, int line) {
+  return file.displayName + ":" + std::to_string(line) + ": ";
+}
 
 int lineOf(const std::map<std::string, int>& m, const std::string& name) {
   const auto it = m.find(name);

@@ -24,7 +24,7 @@ struct Provided {
   int brdfLine = 0;    // line of `BRDF`, never 0 once analysed
   int sampleLine = 0;  // 0: not provided (the default cosine sampler is used)
   int pdfLine = 0;
-  int piLine = 0;      // 0: PI is provided by us
+  int piLine = 0;  // 0: PI is provided by us
   bool hasSampler() const { return sampleLine > 0; }
   bool hasPdf() const { return pdfLine > 0 || sampleLine == 0; }  // the default sampler has its pdf
 };

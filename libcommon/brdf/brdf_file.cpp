@@ -80,16 +80,18 @@ class Parser {
       const std::string t = trim(lines_[i]);
       if (t.empty() || t[0] == '#') continue;
       const auto words = tokens(t);
-      if (words[0] == "::end")
-        fail(name_, lineNo, "'" + t + "' without a matching ::begin");
+      if (words[0] == "::end") fail(name_, lineNo, "'" + t + "' without a matching ::begin");
       if (words[0] != "::begin")
-        fail(name_, lineNo, "unexpected text outside a block (expected ::begin parameters, shader, sampling or isFunc, or a # comment)");
+        fail(name_, lineNo,
+             "unexpected text outside a block (expected ::begin parameters, shader, sampling or isFunc, or a # "
+             "comment)");
       if (words.size() != 2) fail(name_, lineNo, "expected '::begin NAME'");
       const std::string kind = words[1];
       if (kind != "parameters" && kind != "shader" && kind != "sampling" && kind != "isFunc")
         fail(name_, lineNo, "unknown block '" + kind + "' (expected parameters, shader, sampling or isFunc)");
       if (auto it = blockLines.find(kind); it != blockLines.end())
-        fail(name_, lineNo, "second ::begin " + kind + " block (the first is at line " + std::to_string(it->second) + ")");
+        fail(name_, lineNo,
+             "second ::begin " + kind + " block (the first is at line " + std::to_string(it->second) + ")");
       blockLines[kind] = lineNo;
       i = kind == "parameters" ? parseParameters(i, file) : parseCode(i, kind, file);
     }
@@ -105,12 +107,14 @@ class Parser {
       const auto words = tokens(t);
       const int lineNo = static_cast<int>(i) + 1;
       if (words[0] == "::begin")
-        fail(name_, lineNo, "'" + t + "' inside the " + kind + " block opened at line " + std::to_string(begin + 1) +
-                                " (blocks do not nest)");
+        fail(name_, lineNo,
+             "'" + t + "' inside the " + kind + " block opened at line " + std::to_string(begin + 1) +
+                 " (blocks do not nest)");
       if (words[0] == "::end") {
         if (words.size() == 2 && words[1] == kind) return i;
-        fail(name_, lineNo, "'" + t + "' does not close the " + kind + " block opened at line " +
-                                std::to_string(begin + 1) + " (expected '::end " + kind + "')");
+        fail(name_, lineNo,
+             "'" + t + "' does not close the " + kind + " block opened at line " + std::to_string(begin + 1) +
+                 " (expected '::end " + kind + "')");
       }
       if (!code) fail(name_, lineNo, "unknown directive '" + t + "'");
     }
@@ -153,19 +157,18 @@ class Parser {
         fail(name_, lineNo, "unknown parameter type '" + w[0] + "' (expected float, bool or color)");
       }
       p.name = w.size() > 1 ? w[1] : "";
-      if (!isIdentifier(p.name))
-        fail(name_, lineNo, "parameter name '" + p.name + "' is not a GLSL identifier");
+      if (!isIdentifier(p.name)) fail(name_, lineNo, "parameter name '" + p.name + "' is not a GLSL identifier");
       if (p.name.rfind("gl_", 0) == 0 || p.name.rfind("ibl_", 0) == 0 || p.name.find("__") != std::string::npos)
         fail(name_, lineNo, "parameter name '" + p.name + "' is reserved (gl_ and ibl_ prefixes, double underscores)");
       if (const Parameter* prev = file.find(p.name))
-        fail(name_, lineNo, "duplicate parameter '" + p.name + "' (first defined at line " + std::to_string(prev->line) + ")");
+        fail(name_, lineNo,
+             "duplicate parameter '" + p.name + "' (first defined at line " + std::to_string(prev->line) + ")");
       const std::string what = "parameter '" + p.name + "'";
       if (p.type == ParamType::Float) {
         p.min = number(w[2], lineNo, what + " (min)");
         p.max = number(w[3], lineNo, what + " (max)");
         p.defaults[0] = number(w[4], lineNo, what + " (default)");
-        if (p.min > p.max)
-          fail(name_, lineNo, what + ": min " + w[2] + " is greater than max " + w[3]);
+        if (p.min > p.max) fail(name_, lineNo, what + ": min " + w[2] + " is greater than max " + w[3]);
         if (p.defaults[0] < p.min || p.defaults[0] > p.max)
           fail(name_, lineNo, what + ": default " + w[4] + " is outside [" + w[2] + ", " + w[3] + "]");
       } else if (p.type == ParamType::Bool) {
@@ -258,9 +261,12 @@ void applyOverride(BrdfFile& file, const std::string& assignment) {
            opt + ": outside the range [" + formatFloat(p->min) + ", " + formatFloat(p->max) + "] of '" + name + "'");
     p->value[0] = *v;
   } else if (p->type == ParamType::Bool) {
-    if (text == "1" || text == "true") p->value[0] = 1;
-    else if (text == "0" || text == "false") p->value[0] = 0;
-    else fail(file.displayName, line, opt + ": a bool is 0, 1, true or false");
+    if (text == "1" || text == "true")
+      p->value[0] = 1;
+    else if (text == "0" || text == "false")
+      p->value[0] = 0;
+    else
+      fail(file.displayName, line, opt + ": a bool is 0, 1, true or false");
   } else {
     std::array<float, 3> c{};
     std::istringstream in(text);

@@ -14,16 +14,16 @@ enum class ParamType { Float, Bool, Color };
 struct Parameter {
   ParamType type = ParamType::Float;
   std::string name;
-  int line = 0;                       // line of its definition in the .brdf file
-  float min = 0, max = 1;             // Float only
-  std::array<float, 3> defaults{};    // Float: [0]; Bool: [0] is 0 or 1; Color: r, g, b
-  std::array<float, 3> value{};       // what the shader gets: the default or a --param override
+  int line = 0;                     // line of its definition in the .brdf file
+  float min = 0, max = 1;           // Float only
+  std::array<float, 3> defaults{};  // Float: [0]; Bool: [0] is 0 or 1; Color: r, g, b
+  std::array<float, 3> value{};     // what the shader gets: the default or a --param override
 };
 
 // One `::begin X` ... `::end X` block of GLSL.
 struct CodeBlock {
-  std::string kind;    // "shader", "sampling" or "isFunc"
-  int firstLine = 0;   // file line of the block's first code line
+  std::string kind;   // "shader", "sampling" or "isFunc"
+  int firstLine = 0;  // file line of the block's first code line
   std::string text;
 };
 

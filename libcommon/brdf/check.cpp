@@ -19,7 +19,7 @@ namespace ibl::brdf {
 namespace {
 
 constexpr int kQuantileCells = 16;           // rings, and sectors per ring, from the pilot's quantiles
-constexpr int kSubTheta = 16, kSubPhi = 16;   // midpoint sub-cells per bin
+constexpr int kSubTheta = 16, kSubPhi = 16;  // midpoint sub-cells per bin
 constexpr int kMaxBins = 4096;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -77,7 +77,9 @@ std::vector<float> draw(const Pass& pass, const gl::FullscreenTriangle& tri) {
   return pass.target.readRgba();
 }
 
-bool bad(float v) { return !std::isfinite(v) || v < 0; }
+bool bad(float v) {
+  return !std::isfinite(v) || v < 0;
+}
 
 struct Angles {
   double theta, phi;
@@ -185,8 +187,10 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     setCommon(eval.program, f, o.evalSide, seed);
     const auto ev = draw(eval, tri);
     for (std::size_t i = 0; i < ev.size(); i += 4) {
-      if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2])) ++r.badValues;
-      else if (std::isfinite(ev[i + 3])) r.reciprocity = std::max(r.reciprocity, double(ev[i + 3]));
+      if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2]))
+        ++r.badValues;
+      else if (std::isfinite(ev[i + 3]))
+        r.reciprocity = std::max(r.reciprocity, double(ev[i + 3]));
     }
 
     // Pilot samples (another seed) place the bin edges.
@@ -208,31 +212,32 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     std::vector<int> ringStart;
     int rings = 0;
     for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
-    thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
-    thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-    thetaEdges = refineEdges(thetaEdges, false, ratio);
-    rings = static_cast<int>(thetaEdges.size()) - 1;
-    phiEdges.assign(rings, {});
-    ringStart.assign(rings + 1, 0);
-    for (int ring = 0; ring < rings; ++ring) {
-      std::vector<double> phis;
-      for (const Angles& a : pilotAngles)
-        if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
-      // A ring with too few pilot samples for its own quantiles (a lobe's edge)
-      // borrows those of the nearest rings, widening until there are enough.
-      for (int grow = 1; phis.size() < static_cast<std::size_t>(kQuantileCells) * 8 && grow <= rings; ++grow) {
-        const double lo = thetaEdges[std::max(0, ring - grow)], hi = thetaEdges[std::min(rings, ring + 1 + grow)];
-        phis.clear();
+      thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
+      thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
+      thetaEdges = refineEdges(thetaEdges, false, ratio);
+      rings = static_cast<int>(thetaEdges.size()) - 1;
+      phiEdges.assign(rings, {});
+      ringStart.assign(rings + 1, 0);
+      for (int ring = 0; ring < rings; ++ring) {
+        std::vector<double> phis;
         for (const Angles& a : pilotAngles)
-          if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
+          if (findCell(thetaEdges, a.theta) == ring) phis.push_back(a.phi);
+        // A ring with too few pilot samples for its own quantiles (a lobe's edge)
+        // borrows those of the nearest rings, widening until there are enough.
+        for (int grow = 1; phis.size() < static_cast<std::size_t>(kQuantileCells) * 8 && grow <= rings; ++grow) {
+          const double lo = thetaEdges[std::max(0, ring - grow)], hi = thetaEdges[std::min(rings, ring + 1 + grow)];
+          phis.clear();
+          for (const Angles& a : pilotAngles)
+            if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
+        }
+        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
+        ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
       }
-      phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
-      ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
-    }
       if (ringStart[rings] <= kMaxBins) break;
     }
     const int bins = ringStart[rings];
-    if (bins > kMaxBins) throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
+    if (bins > kMaxBins)
+      throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
     // 2. Expected counts: the integral of pdfBRDF over each bin, by midpoints of
     // sub-cells uniform in theta and phi, each with its exact solid angle.
     const int perBin = kSubTheta * kSubPhi, width = 512;
@@ -272,8 +277,10 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     const auto iv = draw(integrate, tri);
     std::vector<double> integral(bins + 1, 0.0);
     for (std::size_t k = 0; k < static_cast<std::size_t>(bins) * perBin; ++k) {
-      if (bad(iv[4 * k])) ++r.badValues;
-      else integral[k / perBin] += iv[4 * k] * solidAngle[k];
+      if (bad(iv[4 * k]))
+        ++r.badValues;
+      else
+        integral[k / perBin] += iv[4 * k] * solidAngle[k];
     }
     double total = 0;
     for (int b = 0; b < bins; ++b) total += integral[b];
@@ -293,8 +300,8 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
     for (std::size_t i = 0; i < sv.size(); i += 4) {
       const float pdf = sv[i + 3], pdfEval = sw[i];
-      if (!std::isfinite(pdf) || pdf < 0 || bad(pdfEval) || !std::isfinite(sw[i + 1]) ||
-          !std::isfinite(sw[i + 2]) || !std::isfinite(sw[i + 3])) {
+      if (!std::isfinite(pdf) || pdf < 0 || bad(pdfEval) || !std::isfinite(sw[i + 1]) || !std::isfinite(sw[i + 2]) ||
+          !std::isfinite(sw[i + 3])) {
         ++r.badValues;
         continue;
       }
@@ -318,7 +325,8 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       std::vector<int> idx(bins);
       for (int b = 0; b < bins; ++b) idx[b] = b;
       std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-        return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) > std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
+        return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) >
+               std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
       });
       for (int k = 0; k < 8 && k < bins; ++k) {
         const int b = idx[k];
@@ -366,7 +374,8 @@ void printCheckTable(std::ostream& out, const CheckReport& report) {
   out << report.brdf << ": --check, chi-square p threshold " << std::setprecision(3) << report.pThreshold << "\n";
   out << std::left << std::setw(28) << "parameter set" << std::right << std::setw(7) << "bad" << std::setw(11)
       << "min p" << std::setw(10) << "max int" << std::setw(11) << "pdf diff" << std::setw(9) << "albedo"
-      << std::setw(10) << "recip" << "  verdict\n";
+      << std::setw(10) << "recip"
+      << "  verdict\n";
   std::vector<std::string> order;
   for (const CaseResult& c : report.cases)
     if (std::find(order.begin(), order.end(), c.set) == order.end()) order.push_back(c.set);
@@ -391,8 +400,8 @@ void printCheckTable(std::ostream& out, const CheckReport& report) {
     out << std::left << std::setw(28) << set.substr(0, 27) << std::right << std::setw(7) << bad << std::setw(11)
         << std::setprecision(3) << minP << std::setw(10) << std::setprecision(4) << maxInt << std::setw(11)
         << std::setprecision(3) << diff << std::setw(9) << std::setprecision(4) << albedo << std::setw(10)
-        << std::setprecision(3) << recip << "  " << (failures.empty() ? (warn ? "pass (warning)" : "pass") : "FAIL:" + failures)
-        << "\n";
+        << std::setprecision(3) << recip << "  "
+        << (failures.empty() ? (warn ? "pass (warning)" : "pass") : "FAIL:" + failures) << "\n";
   }
   out << (report.passed() ? "PASS" : "FAIL") << " (" << report.cases.size() << " cases, " << report.warnings()
       << " with warnings)\n";
@@ -411,8 +420,8 @@ std::string checkJson(const CheckReport& report) {
       << ", \"pdf_mismatch_share\": " << c.mismatchShare << ", \"pdf_max_mismatch\": " << c.maxMismatch
       << ", \"albedo\": " << c.albedo << ", \"reciprocity\": " << c.reciprocity
       << ", \"chi_square_retried\": " << (c.retried ? "true" : "false")
-      << ", \"failed\": " << (c.failed() ? "true" : "false") << ", \"warnings\": "
-      << ((c.warnAlbedo || c.warnReciprocity) ? "true" : "false") << "}";
+      << ", \"failed\": " << (c.failed() ? "true" : "false")
+      << ", \"warnings\": " << ((c.warnAlbedo || c.warnReciprocity) ? "true" : "false") << "}";
   }
   s << "]}";
   return s.str();

@@ -21,15 +21,15 @@
 namespace ibl::brdf {
 
 struct CheckOptions {
-  int sampleWidth = 512, sampleHeight = 256;  // chi-square samples per case: their product
-  int pilotSide = 128;                        // pilot samples: its square
-  int evalSide = 128;                         // random (L, V) pairs for values and reciprocity
+  int sampleWidth = 512, sampleHeight = 256;                       // chi-square samples per case: their product
+  int pilotSide = 128;                                             // pilot samples: its square
+  int evalSide = 128;                                              // random (L, V) pairs for values and reciprocity
   std::vector<double> viewAngles = {0.0, 30.0, 60.0, 80.0, 89.9};  // degrees from N
   double viewPhi = 0.5;                                            // radians from X (breaks symmetry)
-  double familyLevel = 0.01;  // chance of a false failure over the whole run (Sidak-corrected)
-  double pdfTolerance = 1e-2;         // relative |pdf_sample - pdfBRDF| allowed
-  double mismatchFraction = 1e-3;     // share of samples allowed to exceed it (float noise)
-  double integralTolerance = 1e-2;    // pdf integral allowed over 1 (quadrature error)
+  double familyLevel = 0.01;        // chance of a false failure over the whole run (Sidak-corrected)
+  double pdfTolerance = 1e-2;       // relative |pdf_sample - pdfBRDF| allowed
+  double mismatchFraction = 1e-3;   // share of samples allowed to exceed it (float noise)
+  double integralTolerance = 1e-2;  // pdf integral allowed over 1 (quadrature error)
   double reciprocityTolerance = 1e-3;
   std::uint32_t seed = 1;
 };

@@ -11,8 +11,12 @@ struct Token {
   int line;
 };
 
-bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool identStart(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool identChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
 
 // Tokens of one block (identifiers, numbers, single punctuation); #define names go straight to `names`.
 std::vector<Token> tokenize(const CodeBlock& block, GlobalScan& scan) {
@@ -67,8 +71,9 @@ std::vector<Token> tokenize(const CodeBlock& block, GlobalScan& scan) {
 }
 
 bool isQualifierOrType(const std::string& t) {
-  static const char* words[] = {"const", "uniform", "float", "int", "uint", "bool", "double", "vec2", "vec3", "vec4",
-                                "mat2", "mat3", "mat4", "ivec2", "ivec3", "ivec4", "highp", "mediump", "lowp"};
+  static const char* words[] = {"const", "uniform", "float", "int",     "uint", "bool", "double",
+                                "vec2",  "vec3",    "vec4",  "mat2",    "mat3", "mat4", "ivec2",
+                                "ivec3", "ivec4",   "highp", "mediump", "lowp"};
   for (const char* w : words)
     if (t == w) return true;
   return false;
@@ -92,7 +97,8 @@ GlobalScan scanGlobals(const BrdfFile& file) {
             if (toks[j].text == ")") ++depth;
             if (toks[j].text == "(") {
               if (depth == 0) {
-                if (j > 0 && identStart(toks[j - 1].text[0])) scan.functions.emplace(toks[j - 1].text, toks[j - 1].line);
+                if (j > 0 && identStart(toks[j - 1].text[0]))
+                  scan.functions.emplace(toks[j - 1].text, toks[j - 1].line);
                 break;
               }
               --depth;

@@ -8,13 +8,16 @@ namespace ibl::brdf {
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (c == '\n') out += "\\n";
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (c == '\n')
+      out += "\\n";
     else if (static_cast<unsigned char>(c) < 0x20) {
       char b[8];
       std::snprintf(b, sizeof b, "\\u%04x", c);
       out += b;
-    } else out += c;
+    } else
+      out += c;
   }
   return out + "\"";
 }
@@ -31,7 +34,8 @@ std::string values(const Parameter& p, const std::array<float, 3>& v) {
 std::string parametersTable(const std::vector<Parameter>& parameters) {
   std::ostringstream s;
   s << std::left << std::setw(20) << "name" << std::setw(7) << "type" << std::setw(14) << "min" << std::setw(14)
-    << "max" << std::setw(20) << "default" << "value\n";
+    << "max" << std::setw(20) << "default"
+    << "value\n";
   for (const Parameter& p : parameters) {
     const bool ranged = p.type == ParamType::Float;
     std::ostringstream lo, hi;
@@ -55,9 +59,12 @@ std::string parametersJson(const std::vector<Parameter>& parameters) {
     if (p.type == ParamType::Float) s << ", \"min\": " << p.min << ", \"max\": " << p.max;
     for (const auto& [key, v] : {std::pair{"default", p.defaults}, std::pair{"value", p.value}}) {
       s << ", \"" << key << "\": ";
-      if (n == 3) s << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
-      else if (p.type == ParamType::Bool) s << (v[0] != 0 ? "true" : "false");
-      else s << v[0];
+      if (n == 3)
+        s << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+      else if (p.type == ParamType::Bool)
+        s << (v[0] != 0 ? "true" : "false");
+      else
+        s << v[0];
     }
     s << "}";
   }

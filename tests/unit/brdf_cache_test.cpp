@@ -20,7 +20,9 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+void write(const fs::path& p, const std::string& s) {
+  std::ofstream(p, std::ios::binary) << s;
+}
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -94,7 +96,8 @@ TEST(BrdfCache, RefusesWrongTruncatedCorruptAndStale) {
   write(cache, good);
   write(src, std::string(kBrdf) + "# edited\n");
   const std::string stale = refusal(cache);
-  EXPECT_NE(stale.find("stale: " + fs::absolute(src).lexically_normal().string() + " changed"), std::string::npos) << stale;
+  EXPECT_NE(stale.find("stale: " + fs::absolute(src).lexically_normal().string() + " changed"), std::string::npos)
+      << stale;
   EXPECT_NE(stale.find("rebuild it with brdf-compile " + fs::absolute(src).lexically_normal().string() + " -o "),
             std::string::npos)
       << stale;

@@ -163,7 +163,8 @@ TEST(BrdfCompileGl, CheckFailsAScaledPdfAndAMismatchedSamplerPdf) {
   EXPECT_TRUE(c.cases[0].failMismatch);
   EXPECT_FALSE(c.cases[0].failChiSquare);
   // A sampler that returns NaN somewhere fails test 1.
-  const CheckReport d = check("nan.brdf", replaced(lambert, "pdf = z / PI;", "pdf = u.x < 0.01 ? sqrt(-1.0 - u.x) : z / PI;"));
+  const CheckReport d =
+      check("nan.brdf", replaced(lambert, "pdf = z / PI;", "pdf = u.x < 0.01 ? sqrt(-1.0 - u.x) : z / PI;"));
   EXPECT_TRUE(d.cases[0].failValues);
   // And the real file passes.
   EXPECT_TRUE(check("ok.brdf", lambert).passed());

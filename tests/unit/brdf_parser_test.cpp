@@ -54,7 +54,8 @@ std::string errorOf(const std::string& text) {
 }
 
 std::string withParams(const std::string& params) {
-  return "analytic\n::begin parameters\n" + params + "\n::end parameters\n::begin shader\n"
+  return "analytic\n::begin parameters\n" + params +
+         "\n::end parameters\n::begin shader\n"
          "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(1.0); }\n::end shader\n";
 }
 
@@ -74,7 +75,7 @@ TEST(BrdfParser, LoadsUpstreamFormat) {
   ASSERT_EQ(f.blocks.size(), 2u);
   EXPECT_EQ(f.blocks[0].firstLine, 13);
   EXPECT_EQ(f.blocks[0].text.substr(0, 17), "#define SHININESS");  // preprocessor lines kept
-  EXPECT_EQ(f.compiledBlocks().size(), 1u);                     // isFunc is not compiled
+  EXPECT_EQ(f.compiledBlocks().size(), 1u);                        // isFunc is not compiled
   const Provided p = analyse(f);
   EXPECT_EQ(p.brdfLine, 16);
   EXPECT_EQ(p.piLine, 14);
@@ -106,7 +107,8 @@ TEST(BrdfParser, BadInputNamesTheLine) {
       {"analytic\n::begin shader\n::end shader\n::begin shader\n::end shader\n",
        "t.brdf:4: second ::begin shader block (the first is at line 2)"},
       {"analytic\n# no shader\n", "t.brdf:1: no ::begin shader block"},
-      {"analytic\n::begin shader\nvec3 brdf(vec3 L) { return L; }\n// vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {}\n::end shader\n",
+      {"analytic\n::begin shader\nvec3 brdf(vec3 L) { return L; }\n// vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 "
+       "Y) {}\n::end shader\n",
        "t.brdf:2: no BRDF function"},
       {"analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y);\n::end shader\n",
        "t.brdf:2: no BRDF function"},
@@ -165,9 +167,24 @@ TEST(BrdfParser, OverridesCheckNameTypeAndRange) {
 // a `t.brdf:N:` line; nothing crashes or hangs (ctest's timeout catches a hang).
 TEST(BrdfParser, FuzzedFilesNeverCrash) {
   const std::string seedText = kUpstream;
-  const std::vector<std::string> fragments = {"::begin shader\n", "::end shader\n", "::begin parameters\n",
-                                              "::end parameters\n", "float", " nan ", "1e40", "\n", "#", "{", "}",
-                                              "(", "/*", "*/", "bool x 1\n", "\\\n", "\0", "\r"};
+  const std::vector<std::string> fragments = {"::begin shader\n",
+                                              "::end shader\n",
+                                              "::begin parameters\n",
+                                              "::end parameters\n",
+                                              "float",
+                                              " nan ",
+                                              "1e40",
+                                              "\n",
+                                              "#",
+                                              "{",
+                                              "}",
+                                              "(",
+                                              "/*",
+                                              "*/",
+                                              "bool x 1\n",
+                                              "\\\n",
+                                              "\0",
+                                              "\r"};
   std::mt19937 rng(12345);
   int parsed = 0, rejected = 0;
   for (int iter = 0; iter < 3000; ++iter) {

@@ -24,8 +24,7 @@ int main(int argc, char** argv) {
   bool listParams = false, check = false, json = false;
   app.add_option("input", input, "the .brdf file")->required();
   app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)");
-  app.add_option("--param", params, "override a parameter's value: name=value (float, 0/1, or r,g,b)")
-      ->take_all();
+  app.add_option("--param", params, "override a parameter's value: name=value (float, 0/1, or r,g,b)")->take_all();
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");
   app.add_flag("--check", check, "validate the BRDF numerically on the GPU; no output is written if it fails");
   app.add_flag("--json", json, "print a JSON summary on stdout instead of text");
@@ -58,7 +57,8 @@ int main(int argc, char** argv) {
     if (passed && !output.empty()) ibl::brdf::writeBrdfc(output, brdf);
     if (json) std::cout << ibl::brdf::summaryJson(brdf, checkText) << "\n";
     if (!passed) {
-      ibl::reportError(tool, input, "--check failed" + std::string(output.empty() ? "" : "; " + output + " not written"));
+      ibl::reportError(tool, input,
+                       "--check failed" + std::string(output.empty() ? "" : "; " + output + " not written"));
       return 2;
     }
     return 0;

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Compile time and --check time per BRDF in brdfs/, the median of RUNS runs.
+# Usage: bench/brdf-compile.sh [BUILD_DIR] [RUNS]   (defaults: build, 5)
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$here/build}"
+runs="${2:-5}"
+tool="$build/bin/brdf-compile"
+[ -x "$tool" ] || { echo "bench: $tool not built" >&2; exit 1; }
+export BRDFIBL_DATA_DIR="${BRDFIBL_DATA_DIR:-$build/share/brdf-ibl}"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# Median of the numbers on stdin.
+median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+
+# Seconds one command takes (wall clock).
+seconds() {
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > /dev/null 2>&1 || { echo "bench: failed: $*" >&2; exit 1; }
+  t1=$(date +%s.%N)
+  echo "$t1 - $t0" | bc -l
+}
+
+printf '%-20s %12s %12s   (median of %d runs, %s)\n' brdf "compile s" "--check s" "$runs" \
+  "$("$build/bin/gl-info" 2>/dev/null | grep -m1 -i renderer | sed 's/^[^:]*: *//' || echo 'GL renderer unknown')"
+for brdf in "$here"/brdfs/*.brdf; do
+  name="$(basename "$brdf" .brdf)"
+  compile=$(for _ in $(seq "$runs"); do seconds "$tool" "$brdf" -o "$tmp/$name.brdfc"; done | median)
+  check=$(for _ in $(seq "$runs"); do seconds "$tool" "$brdf" --check; done | median)
+  printf '%-20s %12.3f %12.3f\n' "$name" "$compile" "$check"
+done
