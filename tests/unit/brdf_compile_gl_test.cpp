@@ -99,6 +99,20 @@ vec3 BRDF( vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y )
   fs::remove(p), fs::remove(q);
 }
 
+// Files in upstream's exact format (tests/data/upstream): they compile unchanged.
+TEST(BrdfCompileGl, UpstreamFormatFilesCompile) {
+  test::glContext();
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(BRDFIBL_SOURCE_DIR) / "tests/data/upstream")) {
+    if (e.path().extension() != ".brdf") continue;
+    EXPECT_EQ(compileError(e.path()), "") << e.path();
+    const CompiledBrdf b = compileBrdfFile(e.path().string(), {});
+    EXPECT_EQ(b.provided.sampleLine, 0) << "upstream files use the default sampler";
+    ++n;
+  }
+  EXPECT_EQ(n, 3);
+}
+
 TEST(BrdfCompileGl, EveryLibraryFileCompiles) {
   test::glContext();
   int n = 0;
