@@ -112,6 +112,28 @@ std::vector<double> quantileEdges(std::vector<double> v, int cells, double lo, d
 // than kMaxRatio times wider than the next: a lobe's tail, next to a narrow
 // quantile cell, then meets cells no wider than its distance to the lobe, and
 // the midpoint sub-cells resolve it. Zero-width cells are dropped first.
+// A narrow cluster of pilot values inside a much wider cell (a lobe squeezed
+// in phi at grazing angles, holding less mass than one quantile cell) gets
+// edges of its own, so the refinement below resolves it.
+std::vector<double> clusterEdges(std::vector<double> edges, std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t cells = edges.size() - 1;
+  for (std::size_t i = 0; i < cells; ++i) {
+    const auto lo = std::lower_bound(values.begin(), values.end(), edges[i]);
+    const auto hi = std::lower_bound(values.begin(), values.end(), edges[i + 1]);
+    const std::size_t n = static_cast<std::size_t>(hi - lo);
+    if (n < 8) continue;
+    const double a = *(lo + n / 20), b = *(lo + n - 1 - n / 20), w = edges[i + 1] - edges[i];
+    if (b - a < 0.25 * w) {
+      const double pad = 0.5 * (b - a) + 1e-6;
+      edges.push_back(std::max(edges[i], a - pad));
+      edges.push_back(std::min(edges[i + 1], b + pad));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
 // cyclic: the first and last cells are neighbours (phi wraps around).
 std::vector<double> refineEdges(std::vector<double> e, bool cyclic, double kMaxRatio) {
   std::sort(e.begin(), e.end());
@@ -211,6 +233,13 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     std::vector<std::vector<double>> phiEdges;
     std::vector<int> ringStart;
     int rings = 0;
+    // The pilot's phi values inside one ring (its own, not borrowed).
+    auto ringPhis = [&](int ring) {
+      std::vector<double> v;
+      for (const Angles& a : pilotAngles)
+        if (findCell(thetaEdges, a.theta) == ring) v.push_back(a.phi);
+      return v;
+    };
     for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
       thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
       thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
@@ -230,7 +259,8 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
           for (const Angles& a : pilotAngles)
             if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
         }
-        phiEdges[ring] = refineEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), true, ratio);
+        phiEdges[ring] =
+            refineEdges(clusterEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), ringPhis(ring)), true, ratio);
         ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
       }
       if (ringStart[rings] <= kMaxBins) break;
