@@ -183,3 +183,33 @@ TEST(BrdfCompileGl, CheckFailsAScaledPdfAndAMismatchedSamplerPdf) {
   // And the real file passes.
   EXPECT_TRUE(check("ok.brdf", lambert).passed());
 }
+
+TEST(BrdfCompileGl, DefaultSamplerPassesCheckAndSamplerWithoutPdfIsRefusedForMis) {
+  test::glContext();
+  // No sampleBRDF or pdfBRDF: shaders/brdf/default_sampling.glsl must be a correct cosine sampler.
+  const fs::path p = writeTemp("plain.brdf",
+                               "analytic\n::begin parameters\nfloat k 0 1 0.5\n::end parameters\n::begin shader\n"
+                               "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {\n"
+                               "  return dot(L, N) > 0.0 && dot(V, N) > 0.0 ? vec3(k / PI) : vec3(0.0); }\n"
+                               "::end shader\n");
+  const CompiledBrdf plain = compileBrdfFile(p.string(), {});
+  EXPECT_EQ(plain.provided.sampleLine, 0);
+  EXPECT_EQ(modeRefusal("mis", plain.provided, plain.displayName), "");
+  CheckOptions o;
+  o.viewAngles = {0.0, 70.0};
+  const CheckReport r = runCheck(plain, o);
+  EXPECT_TRUE(r.passed());
+  EXPECT_NEAR(r.cases[0].albedo, 0.5, 2e-3);
+  // A sampler without its pdf compiles, but mis and --check refuse it, naming the line.
+  std::ofstream(p)
+      << "analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(0.1); }\n"
+         "vec3 sampleBRDF(vec2 u, vec3 V, vec3 N, vec3 X, vec3 Y, out float pdf) { pdf = 1.0; return N; }\n"
+         "::end shader\n";
+  const CompiledBrdf noPdf = compileBrdfFile(p.string(), {});
+  EXPECT_NO_THROW(compileAllModes(noPdf));
+  const std::string refusal = modeRefusal("mis", noPdf.provided, noPdf.displayName);
+  EXPECT_EQ(refusal.rfind(p.string() + ":4: sampleBRDF has no pdfBRDF: the mis mode needs", 0), 0u) << refusal;
+  EXPECT_EQ(modeRefusal("brdf-is", noPdf.provided, noPdf.displayName), "");
+  EXPECT_THROW(runCheck(noPdf, o), ToolError);
+  fs::remove(p);
+}
