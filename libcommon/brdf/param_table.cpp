@@ -25,7 +25,7 @@ std::string jsonString(const std::string& s) {
 namespace {
 std::string values(const Parameter& p, const std::array<float, 3>& v) {
   std::ostringstream s;
-  s << std::setprecision(9) << v[0];
+  s << std::setprecision(6) << v[0];
   if (p.type == ParamType::Color) s << "," << v[1] << "," << v[2];
   return s.str();
 }
@@ -34,7 +34,7 @@ std::string values(const Parameter& p, const std::array<float, 3>& v) {
 std::string parametersTable(const std::vector<Parameter>& parameters) {
   std::ostringstream s;
   s << std::left << std::setw(20) << "name" << std::setw(7) << "type" << std::setw(14) << "min" << std::setw(14)
-    << "max" << std::setw(20) << "default"
+    << "max" << std::setw(24) << "default"
     << "value\n";
   for (const Parameter& p : parameters) {
     const bool ranged = p.type == ParamType::Float;
@@ -42,7 +42,7 @@ std::string parametersTable(const std::vector<Parameter>& parameters) {
     lo << std::setprecision(9) << p.min;
     hi << std::setprecision(9) << p.max;
     s << std::left << std::setw(20) << p.name << std::setw(7) << typeName(p.type) << std::setw(14)
-      << (ranged ? lo.str() : "-") << std::setw(14) << (ranged ? hi.str() : "-") << std::setw(20)
+      << (ranged ? lo.str() : "-") << std::setw(14) << (ranged ? hi.str() : "-") << std::setw(24)
       << values(p, p.defaults) << values(p, p.value) << "\n";
   }
   return s.str();
