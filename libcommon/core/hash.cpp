@@ -1,0 +1,25 @@
+#include "core/hash.hpp"
+
+#include <cstring>
+
+namespace ibl {
+
+std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint64_t h) {
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= words[k];
+    h *= kFnvPrime64;
+  }
+  return h;
+}
+
+std::uint64_t fnv1a64Floats(const float* values, std::size_t n, std::uint64_t h) {
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t w;
+    std::memcpy(&w, values + k, sizeof w);
+    h ^= w;
+    h *= kFnvPrime64;
+  }
+  return h;
+}
+
+}  // namespace ibl

@@ -1,0 +1,19 @@
+#pragma once
+// FNV-1a 64 (Fowler, Noll, Vo) applied to 32-bit words instead of bytes: four
+// times fewer serial multiplies, so hashing a 2048-face cube (300 MB) stays
+// well under the time it takes to load it. Caches use it to recognise the map
+// they were built from; it is not a cryptographic hash.
+#include <cstddef>
+#include <cstdint>
+
+namespace ibl {
+
+inline constexpr std::uint64_t kFnvOffset64 = 0xcbf29ce484222325ull;
+inline constexpr std::uint64_t kFnvPrime64 = 0x100000001b3ull;
+
+// Continues hash h over n 32-bit words.
+std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint64_t h = kFnvOffset64);
+// The same over floats, by their bit patterns (so -0 and 0 differ, as the files do).
+std::uint64_t fnv1a64Floats(const float* values, std::size_t n, std::uint64_t h = kFnvOffset64);
+
+}  // namespace ibl

@@ -1,0 +1,41 @@
+#pragma once
+// Vose's alias method (Vose 1991, "A linear algorithm for generating random
+// numbers with a given distribution") over any number of cells, built in
+// double precision and stored with a 64-bit integer threshold per cell.
+//
+// Why an alias table: one 1D float CDF over a 2048-face cube (25M texels)
+// cannot even address most texels with a 24-bit uniform, and next to a sun
+// 1e8 times brighter the sky's CDF steps round to zero width. An alias table
+// spends one uniform index draw (64-bit, so every cell is reachable) and one
+// coin per sample, whatever the dynamic range: cell k is taken with
+// probability T_k / 2^64 and otherwise gives way to alias_k. With a 64-bit T
+// the coin quantises each cell's share by at most 2^-64, so every texel's
+// probability is kept to double precision, down to weights 1e-16 of the mean.
+//
+// The probability the table really samples is enumerated from the stored
+// integers (exact 128-bit sums), and that is the pdf the sampler returns.
+#include <cstdint>
+#include <vector>
+
+namespace ibl {
+
+struct AliasCell {
+  std::uint32_t alias = 0;
+  std::uint32_t thresholdHi = 0;  // T = thresholdHi * 2^32 + thresholdLo: keep the cell when r64 < T
+  std::uint32_t thresholdLo = 0;
+  float probability = 0;  // what the table gives this cell (enumerated), for pdfs
+};
+
+// weights: non-negative and finite with a positive sum (the caller checks).
+std::vector<AliasCell> buildAliasTable(const std::vector<double>& weights);
+
+// The probability of every cell under the stored table, from its integers alone.
+std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table);
+
+// The cell a 64-bit index draw (hi, lo) and 64-bit coin (hi, lo) select:
+// index = floor((hi * 2^32 + lo) * n / 2^64), exact (what the shader computes).
+std::uint32_t aliasIndex(std::uint32_t hi, std::uint32_t lo, std::uint32_t n);
+std::uint32_t aliasSelect(const std::vector<AliasCell>& table, std::uint32_t index, std::uint32_t coinHi,
+                          std::uint32_t coinLo);
+
+}  // namespace ibl

@@ -1,0 +1,163 @@
+#include "envmap/env_distribution_file.hpp"
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/atomic_output.hpp"
+#include "core/error.hpp"
+
+namespace ibl {
+
+static_assert(std::endian::native == std::endian::little, "the .envcdf format is little-endian");
+static_assert(sizeof(AliasCell) == 16, "a cell is one RGBA32UI texel");
+
+namespace {
+
+constexpr std::size_t kFixedHeader = 80;
+
+template <class T>
+void put(std::vector<char>& out, std::size_t offset, T value) {
+  std::memcpy(out.data() + offset, &value, sizeof value);
+}
+template <class T>
+T get(const std::vector<char>& in, std::size_t offset) {
+  T value;
+  std::memcpy(&value, in.data() + offset, sizeof value);
+  return value;
+}
+
+std::size_t headerBytes(std::size_t sourceBytes, std::size_t optionBytes) {
+  return (kFixedHeader + sourceBytes + optionBytes + 15) / 16 * 16;
+}
+
+}  // namespace
+
+std::string rebuildCommand(const EnvDistributionInfo& info, const std::filesystem::path& path) {
+  return "envcdf build " + (info.source.empty() ? std::string("MAP") : info.source) + " -o " + path.string() +
+         (info.buildOptions.empty() ? "" : " " + info.buildOptions);
+}
+
+void writeEnvDistribution(const std::filesystem::path& path, const EnvDistribution& dist) {
+  const EnvDistributionInfo& info = dist.info;
+  const std::size_t hb = headerBytes(info.source.size(), info.buildOptions.size());
+  std::vector<char> head(hb, 0);
+  std::memcpy(head.data(), kEnvCdfMagic, 8);
+  put<std::uint32_t>(head, 8, kEnvCdfVersion);
+  put<std::uint32_t>(head, 12, static_cast<std::uint32_t>(hb));
+  put<std::uint64_t>(head, 16, info.sourceHash);
+  put<std::uint32_t>(head, 24, static_cast<std::uint32_t>(info.faceSize));
+  put<std::uint32_t>(head, 28, static_cast<std::uint32_t>(info.channels));
+  put<std::uint32_t>(head, 32, static_cast<std::uint32_t>(info.weighting));
+  put<std::uint32_t>(head, 36, info.misCompensated ? 1u : 0u);
+  put<double>(head, 40, info.totalPower);
+  put<double>(head, 48, info.sampledPower);
+  put<double>(head, 56, info.compensationMean);
+  put<std::uint64_t>(head, 64, dist.table.size());
+  put<std::uint32_t>(head, 72, static_cast<std::uint32_t>(info.source.size()));
+  put<std::uint32_t>(head, 76, static_cast<std::uint32_t>(info.buildOptions.size()));
+  std::memcpy(head.data() + kFixedHeader, info.source.data(), info.source.size());
+  std::memcpy(head.data() + kFixedHeader + info.source.size(), info.buildOptions.data(), info.buildOptions.size());
+
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
+    f.write(head.data(), static_cast<std::streamsize>(head.size()));
+    f.write(reinterpret_cast<const char*>(dist.table.data()),
+            static_cast<std::streamsize>(dist.table.size() * sizeof(AliasCell)));
+    f.close();
+    if (!f) throw ToolError(path.string(), "cannot write the distribution file");
+  }
+  out.commit();
+}
+
+EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ToolError(name, "cannot open the distribution file");
+  f.seekg(0, std::ios::end);
+  const auto fileBytes = static_cast<std::size_t>(f.tellg());
+  f.seekg(0);
+  const std::string rebuildHint = "; rebuild it with `envcdf build MAP -o " + name + "`";
+
+  std::vector<char> head(std::min(fileBytes, kFixedHeader));
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (std::memcmp(head.data(), kEnvCdfMagic, std::min<std::size_t>(head.size(), 8)) != 0)
+    throw ToolError(name, "is not an envcdf distribution (wrong magic)" + rebuildHint);
+  if (head.size() < kFixedHeader)
+    throw ToolError(name,
+                    "is truncated (" + std::to_string(fileBytes) + " bytes, shorter than the header)" + rebuildHint);
+  const auto version = get<std::uint32_t>(head, 8);
+  if (version > kEnvCdfVersion)
+    throw ToolError(name, "has format version " + std::to_string(version) + ", newer than this build reads (" +
+                              std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
+  if (version == 0) throw ToolError(name, "has format version 0, which does not exist" + rebuildHint);
+
+  EnvDistribution dist;
+  EnvDistributionInfo& info = dist.info;
+  const auto hb = get<std::uint32_t>(head, 12);
+  info.sourceHash = get<std::uint64_t>(head, 16);
+  info.faceSize = static_cast<int>(get<std::uint32_t>(head, 24));
+  info.channels = static_cast<int>(get<std::uint32_t>(head, 28));
+  const auto weighting = get<std::uint32_t>(head, 32);
+  const auto flags = get<std::uint32_t>(head, 36);
+  info.totalPower = get<double>(head, 40);
+  info.sampledPower = get<double>(head, 48);
+  info.compensationMean = get<double>(head, 56);
+  const auto cells = get<std::uint64_t>(head, 64);
+  const auto sourceBytes = get<std::uint32_t>(head, 72), optionBytes = get<std::uint32_t>(head, 76);
+  info.weighting = static_cast<EnvWeighting>(weighting);
+  info.misCompensated = (flags & 1u) != 0;
+
+  const std::string corrupt = "is corrupt: ";
+  if (weighting > 2 || flags > 1 || info.faceSize < 1 || info.faceSize > 16384 ||
+      hb != headerBytes(sourceBytes, optionBytes) || cells != info.cellCount())
+    throw ToolError(name, corrupt + "inconsistent header" + rebuildHint);
+  const std::uint64_t expected = hb + cells * sizeof(AliasCell);
+  if (fileBytes < expected)
+    throw ToolError(name, "is truncated (" + std::to_string(fileBytes) + " bytes of " + std::to_string(expected) + ")" +
+                              rebuildHint);
+  if (fileBytes > expected)
+    throw ToolError(name, corrupt + std::to_string(fileBytes - expected) + " bytes after the table" + rebuildHint);
+
+  std::vector<char> names(hb - kFixedHeader);
+  f.read(names.data(), static_cast<std::streamsize>(names.size()));
+  info.source.assign(names.data(), sourceBytes);
+  info.buildOptions.assign(names.data() + sourceBytes, optionBytes);
+  dist.table.resize(cells);
+  f.read(reinterpret_cast<char*>(dist.table.data()), static_cast<std::streamsize>(cells * sizeof(AliasCell)));
+  if (!f) throw ToolError(name, "cannot read the distribution file");
+  for (const AliasCell& c : dist.table)
+    if (c.alias >= cells) throw ToolError(name, corrupt + "an alias points outside the table" + rebuildHint);
+  return dist;
+}
+
+void checkDistributionMatches(const EnvDistributionInfo& info, const std::filesystem::path& path, const CubeMap& cube,
+                              const std::string& mapName) {
+  const std::uint64_t h = cubeHash(cube);
+  if (h == info.sourceHash && cube.faceSize == info.faceSize) return;
+  std::ostringstream msg;
+  msg << "was built from another environment map (hash " << std::hex << info.sourceHash << ", face size " << std::dec
+      << info.faceSize << "; " << mapName << " has hash " << std::hex << h << ", face size " << std::dec
+      << cube.faceSize << "); rebuild it with `envcdf build " << mapName << " -o " << path.string()
+      << (info.buildOptions.empty() ? "" : " " + info.buildOptions) << "`";
+  throw ToolError(path.string(), msg.str());
+}
+
+bool modeUsesEnvDistribution(const std::string& mode) {
+  return mode == "env-is" || mode == "mis";
+}
+
+void checkDistributionForMode(const EnvDistributionInfo& info, const std::filesystem::path& path,
+                              const std::string& mode) {
+  if (!modeUsesEnvDistribution(mode))
+    throw ToolError(path.string(), "the " + mode + " mode does not use an environment distribution");
+  if (info.misCompensated && mode != "mis")
+    throw ToolError(path.string(), "was built with --mis-compensation, which only the mis mode may use; for " + mode +
+                                       ", rebuild it without: `envcdf build " + info.source + " -o " + path.string() +
+                                       " --weight " + weightingName(info.weighting) + "`");
+}
+
+}  // namespace ibl

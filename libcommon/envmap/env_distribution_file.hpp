@@ -1,0 +1,47 @@
+#pragma once
+// The .envcdf cache file (docs/envcdf.md), little-endian:
+//
+//   0  char[8] magic "IBLENVCD"      40 f64 totalPower
+//   8  u32 format version (1)        48 f64 sampledPower
+//  12  u32 header bytes (table start) 56 f64 compensationMean
+//  16  u64 source hash (cubeHash)    64 u64 cell count (6 F^2, or 0 for the uniform fallback)
+//  24  u32 face size                 72 u32 source name bytes, 76 u32 build option bytes
+//  28  u32 source channels           80 source name, build options, zero padding to 16 bytes
+//  32  u32 weighting (0 luminance, 1 average, 2 max)
+//  36  u32 flags (1: MIS-compensated)
+//  then per cell, in texel order: u32 alias, u32 threshold hi, u32 threshold lo, f32 probability
+//  (the RGBA32UI texel the shader reads). The file is exactly header + 16 * cells bytes.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "envmap/cube.hpp"
+#include "envmap/env_distribution.hpp"
+
+namespace ibl {
+
+inline constexpr char kEnvCdfMagic[8] = {'I', 'B', 'L', 'E', 'N', 'V', 'C', 'D'};
+inline constexpr std::uint32_t kEnvCdfVersion = 1;
+
+// Atomic (temporary name, then rename).
+void writeEnvDistribution(const std::filesystem::path& path, const EnvDistribution& dist);
+
+// Throws ToolError naming the file for a wrong magic, a newer version, a
+// truncated or overlong file, or inconsistent contents; each message says how to rebuild.
+EnvDistribution readEnvDistribution(const std::filesystem::path& path);
+
+// Refuses a distribution built from another map than `cube` (its hash and face size).
+void checkDistributionMatches(const EnvDistributionInfo& info, const std::filesystem::path& path, const CubeMap& cube,
+                              const std::string& mapName);
+
+// Which render modes use an environment distribution at all (env-is, mis); the
+// others (uniform, brdf-is, convolution, directional) never build or read one.
+bool modeUsesEnvDistribution(const std::string& mode);
+// Refuses a distribution a mode may not use: a MIS-compensated one for anything but mis.
+void checkDistributionForMode(const EnvDistributionInfo& info, const std::filesystem::path& path,
+                              const std::string& mode);
+
+// `envcdf build SOURCE -o FILE [options]`, the command that rebuilds it.
+std::string rebuildCommand(const EnvDistributionInfo& info, const std::filesystem::path& path);
+
+}  // namespace ibl

@@ -1,0 +1,123 @@
+// envcdf: builds, inspects and samples the environment's importance distribution (docs/envcdf.md).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli/step_timer.hpp"
+#include "cli/tool_main.hpp"
+#include "core/atomic_output.hpp"
+#include "core/error.hpp"
+#include "envmap/env_distribution.hpp"
+#include "envmap/env_distribution_file.hpp"
+#include "envmap/env_distribution_report.hpp"
+#include "envmap/env_pdf_image.hpp"
+#include "envmap/environment_cube_input.hpp"
+#include "gl/context.hpp"
+#include "gl/env_sampling.hpp"
+#include "image/image_io.hpp"
+
+namespace {
+
+const std::string kTool = "envcdf";
+
+void writeSamplesCsv(const std::string& path, const std::vector<ibl::gl::GpuEnvSample>& samples) {
+  ibl::AtomicOutput out(path);
+  {
+    std::FILE* f = std::fopen(out.tempPath().c_str(), "w");
+    if (!f) throw ibl::ToolError(path, "cannot write the samples file");
+    std::fprintf(f, "sample,face,i,j,x,y,z,pdf\n");
+    for (std::size_t s = 0; s < samples.size(); ++s) {
+      const ibl::EnvSample& e = samples[s].sample;
+      std::fprintf(f, "%zu,%d,%d,%d,%.9g,%.9g,%.9g,%.9g\n", s, e.face, e.i, e.j, e.direction.x, e.direction.y,
+                   e.direction.z, e.pdf);
+    }
+    const bool ok = std::ferror(f) == 0;
+    if (std::fclose(f) != 0 || !ok) throw ibl::ToolError(path, "cannot write the samples file");
+  }
+  out.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Builds the environment map's importance distribution (a Vose alias table over every cube\n"
+      "texel, exact for any dynamic range) into a cache file, and inspects or samples it."};
+  ibl::configureApp(app, kTool);
+  app.require_subcommand(1);
+
+  std::string input, output, weighting = "luminance";
+  int faceSize = 0, threads = 0;
+  bool compensation = false, sanitize = false, verbose = false, json = false;
+  std::uint32_t count = 0, seed = 0;
+  int width = 0;
+
+  CLI::App* build = app.add_subcommand("build", "build a distribution from a cube file or a lat-long map");
+  build->add_option("input", input, "cube file (any layout; '%' in the name for faces) or lat-long map")->required();
+  build->add_option("-o,--output", output, "distribution file to write (.envcdf)")->required();
+  build->add_option("--weight", weighting, "texel measure: luminance (Rec.709 Y), average or max of R, G, B")
+      ->check(CLI::IsMember({"luminance", "average", "max"}));
+  build->add_flag("--mis-compensation", compensation,
+                  "subtract the mean and clamp at zero (Karlik et al. 2019); for the mis mode only");
+  build->add_option("--face-size", faceSize, "face size for a lat-long input (default as latlong2cube)")
+      ->check(CLI::Range(1, 16384));
+  build->add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
+  build->add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
+  build->add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
+
+  CLI::App* info = app.add_subcommand("info", "print a distribution file's header");
+  info->add_option("file", input, "distribution file")->required();
+  info->add_flag("--json", json, "print JSON instead of text");
+
+  CLI::App* sample = app.add_subcommand("sample", "draw samples on the GL driver, as the renderer does");
+  sample->add_option("file", input, "distribution file")->required();
+  sample->add_option("--count", count, "number of samples")->required()->check(CLI::Range(1u, 1u << 26));
+  sample->add_option("--seed", seed, "random seed (sample s uses key (0, 0, s, seed))");
+  sample->add_option("-o,--output", output, "CSV to write: sample,face,i,j,x,y,z,pdf")->required();
+
+  CLI::App* pdf = app.add_subcommand("pdf-image", "write the pdf (1/sr) as a lat-long image");
+  pdf->add_option("file", input, "distribution file")->required();
+  pdf->add_option("-o,--output", output, "image to write (EXR)")->required();
+  pdf->add_option("--width", width, "image width (default 4 x face size, at most 8192)")->check(CLI::Range(2, 16384));
+
+  if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
+
+  return ibl::runGuarded(kTool, [&] {
+    if (build->parsed()) {
+      ibl::StepTimer timer(kTool, verbose);
+      ibl::EnvironmentCube env = ibl::readEnvironmentCube(input, faceSize, sanitize, threads);
+      timer.step("read " + input);
+      if (env.sanitizedValues > 0)
+        ibl::reportNote(kTool, input + ": set " + std::to_string(env.sanitizedValues) +
+                                   " NaN, Inf or negative channel values to zero");
+      ibl::EnvBuildOptions options{*ibl::parseWeighting(weighting), compensation, threads};
+      ibl::EnvDistribution dist = ibl::buildEnvDistribution(env.cube, input, options);
+      if (env.fromLatlong) dist.info.buildOptions += " --face-size " + std::to_string(env.cube.faceSize);
+      if (sanitize) dist.info.buildOptions += " --sanitize";
+      timer.step("built the distribution");
+      ibl::writeEnvDistribution(output, dist);
+      timer.step("wrote " + output);
+      if (dist.info.uniformFallback())
+        ibl::reportNote(kTool, input + ": the map has no power; sampling falls back to uniform directions");
+      return 0;
+    }
+    const ibl::EnvDistribution dist = ibl::readEnvDistribution(input);
+    if (info->parsed()) {
+      const auto bytes = std::filesystem::file_size(input);
+      std::cout << (json ? ibl::envInfoJson(dist.info, input, bytes) : ibl::envInfoText(dist.info, input, bytes));
+      return 0;
+    }
+    if (sample->parsed()) {
+      const ibl::gl::Context context;
+      writeSamplesCsv(output, ibl::gl::drawEnvSamples(dist, count, seed));
+      return 0;
+    }
+    if (width % 2 != 0) throw ibl::ToolError(output, "--width must be even (a lat-long map is 2:1)", ibl::kExitUsage);
+    const int w = width > 0 ? width : std::min(8192, 4 * dist.info.faceSize);
+    ibl::writeImage(output, ibl::envPdfLatlong(dist, std::max(w, 2), 0));
+    return 0;
+  });
+}
