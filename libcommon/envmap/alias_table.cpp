@@ -1,78 +1,140 @@
 #include "envmap/alias_table.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <stdexcept>
 
 namespace ibl {
 
 namespace {
 
-constexpr double kTwo32 = 4294967296.0;
-
-// T = floor(q * 2^64) for q in [0, 1); q has 53 bits, so two exact steps.
-void setThreshold(AliasCell& cell, double q) {
-  const double hi = std::floor(q * kTwo32);
-  const double lo = std::floor((q * kTwo32 - hi) * kTwo32);
-  cell.thresholdHi = static_cast<std::uint32_t>(hi);
-  cell.thresholdLo = static_cast<std::uint32_t>(lo);
-}
+using u128 = unsigned __int128;
+constexpr u128 kCell = u128(1) << 64;  // one cell's capacity, in units of 2^-64 of a cell
+constexpr double kTwo64 = 18446744073709551616.0, kInvTwo64 = 1.0 / kTwo64;
 
 std::uint64_t threshold(const AliasCell& c) {
   return (std::uint64_t(c.thresholdHi) << 32) | c.thresholdLo;
 }
 
+void setThreshold(AliasCell& cell, std::uint64_t t) {
+  cell.thresholdHi = static_cast<std::uint32_t>(t >> 32);
+  cell.thresholdLo = static_cast<std::uint32_t>(t);
+}
+
+// Each weight as an integer share of n * 2^64 units, the shares summing to exactly
+// that: the double rounding (<= 2^-53 relative per weight) goes to the largest cell.
+class IntegerShares {
+ public:
+  explicit IntegerShares(const std::vector<float>& weights) : w_(weights) {
+    const std::size_t n = w_.size();
+    double total = 0;
+    for (float v : w_) {
+      if (!(v >= 0.0f && std::isfinite(v)))
+        throw std::invalid_argument("alias table: a weight is negative or not finite");
+      total += v;
+    }
+    if (!(total > 0) || n > 0xFFFFFFFEull) throw std::invalid_argument("alias table: no weight, or too many cells");
+    scale_ = static_cast<double>(n) / total * std::ldexp(1.0, 64);
+    u128 sum = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      sum += rounded(k);
+      if (w_[k] > w_[largest_]) largest_ = k;
+    }
+    const u128 target = u128(n) << 64;
+    add_ = sum <= target ? target - sum : 0;
+    sub_ = sum > target ? sum - target : 0;
+  }
+  u128 operator()(std::size_t k) const { return k == largest_ ? rounded(k) + add_ - sub_ : rounded(k); }
+
+ private:
+  // floor(w * scale), exact for the double product (< 2^90, 53 bits): at most one unit under.
+  u128 rounded(std::size_t k) const {
+    const double x = double(w_[k]) * scale_;
+    if (x < kTwo64) return static_cast<std::uint64_t>(x);
+    const double hi = std::floor(x * kInvTwo64);
+    return (u128(static_cast<std::uint64_t>(hi)) << 64) | static_cast<std::uint64_t>(x - hi * kTwo64);
+  }
+  const std::vector<float>& w_;
+  double scale_ = 0;
+  std::size_t largest_ = 0;
+  u128 add_ = 0, sub_ = 0;
+};
+
+constexpr std::uint32_t kPending = 0xFFFFFFFFu;  // a former big cell, now under capacity, not yet placed
+
 }  // namespace
 
-std::vector<AliasCell> buildAliasTable(const std::vector<double>& weights) {
+std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights) {
+  // Vose's method in exact integer arithmetic, as one forward sweep (no work
+  // lists, so 25M cells build in one pass over memory): the next cell s under
+  // capacity keeps its units as its threshold and takes the rest from the
+  // current big cell l. When l falls under capacity it is a small cell too:
+  // placed at once if the sweep has passed it, else parked (its remainder in
+  // its own threshold) until the sweep reaches it. Every step is exact, so each
+  // cell's probability is exactly its integer share.
   const std::size_t n = weights.size();
-  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-  std::vector<double> q(n);
-  std::vector<std::uint32_t> small, large;
-  small.reserve(n);
-  large.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    q[k] = weights[k] * (static_cast<double>(n) / total);
-    (q[k] < 1.0 ? small : large).push_back(static_cast<std::uint32_t>(k));
-  }
+  const IntegerShares share(weights);
   std::vector<AliasCell> table(n);
-  while (!small.empty() && !large.empty()) {
-    const std::uint32_t s = small.back(), l = large.back();
-    small.pop_back();
-    table[s].alias = l;
-    setThreshold(table[s], q[s]);
-    q[l] -= 1.0 - q[s];  // l gives the rest of s's cell
-    if (q[l] < 1.0) {
-      large.pop_back();
-      small.push_back(l);
+  auto nextSmall = [&](std::size_t k) {
+    while (k < n && table[k].alias != kPending && share(k) >= kCell) ++k;
+    return k;
+  };
+  auto nextLarge = [&](std::size_t k) {
+    while (k < n && share(k) < kCell) ++k;
+    return k;
+  };
+  auto place = [&](std::size_t k, std::size_t alias, u128 units) {
+    table[k].alias = static_cast<std::uint32_t>(alias);
+    setThreshold(table[k], static_cast<std::uint64_t>(units));
+  };
+  std::size_t s = nextSmall(0), l = nextLarge(0);
+  u128 rem = l < n ? share(l) : 0;
+  while (s < n && l < n) {
+    const std::size_t cur = s;
+    const u128 units = table[cur].alias == kPending ? u128(threshold(table[cur])) : share(cur);
+    place(cur, l, units);
+    rem -= kCell - units;
+    s = nextSmall(cur + 1);
+    while (rem < kCell) {  // l is under capacity now
+      const std::size_t done = l;
+      l = nextLarge(l + 1);
+      if (done > cur) {  // not swept yet: park it
+        place(done, kPending, rem);
+        s = std::min(s, done);
+        rem = l < n ? share(l) : 0;
+        break;
+      }
+      if (l >= n) {  // unreachable with exact sums; keep the cell whole
+        place(done, done, ~std::uint64_t(0));
+        break;
+      }
+      place(done, l, rem);
+      rem = share(l) - (kCell - rem);
     }
   }
-  // What is left holds q = 1 up to rounding: the cell keeps itself always.
-  for (auto* rest : {&small, &large})
-    for (std::uint32_t k : *rest) {
-      table[k].alias = k;
-      table[k].thresholdHi = table[k].thresholdLo = 0xFFFFFFFFu;
-    }
-  const std::vector<double> p = aliasProbabilities(table);
-  for (std::size_t k = 0; k < n; ++k) table[k].probability = static_cast<float>(p[k]);
+  // Left over: full cells (exactly 2^64 units) keep themselves.
+  for (std::size_t k = std::min(s, l); k < n; ++k)
+    if (table[k].alias == kPending || (k >= l && share(k) >= kCell) || (k >= s && share(k) < kCell))
+      place(k, k, ~std::uint64_t(0));
+  const double unit = std::ldexp(1.0, -64) / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) table[k].probability = static_cast<float>(static_cast<double>(share(k)) * unit);
   return table;
 }
 
 std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table) {
   // Sums of 2^-64 units, exact in 128 bits: cell k keeps T_k and gives 2^64 - T_k
   // to its alias (a cell aliased to itself keeps everything).
-  using u128 = unsigned __int128;
   const std::size_t n = table.size();
   std::vector<u128> units(n, 0);
-  const u128 one = u128(1) << 64;
   for (std::size_t k = 0; k < n; ++k) {
     const AliasCell& c = table[k];
     if (c.alias == k) {
-      units[k] += one;
+      units[k] += kCell;
       continue;
     }
     const u128 t = threshold(c);
     units[k] += t;
-    units[c.alias] += one - t;
+    units[c.alias] += kCell - t;
   }
   std::vector<double> p(n);
   const double scale = std::ldexp(1.0, -64) / static_cast<double>(n);
@@ -81,7 +143,6 @@ std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table) {
 }
 
 std::uint32_t aliasIndex(std::uint32_t hi, std::uint32_t lo, std::uint32_t n) {
-  using u128 = unsigned __int128;
   const u128 r = (u128(hi) << 32) | lo;
   return static_cast<std::uint32_t>((r * n) >> 64);
 }

@@ -1,16 +1,22 @@
 #pragma once
 // Vose's alias method (Vose 1991, "A linear algorithm for generating random
-// numbers with a given distribution") over any number of cells, built in
-// double precision and stored with a 64-bit integer threshold per cell.
+// numbers with a given distribution") over any number of cells, built in exact
+// integer arithmetic and stored with a 64-bit threshold per cell.
 //
 // Why an alias table: one 1D float CDF over a 2048-face cube (25M texels)
 // cannot even address most texels with a 24-bit uniform, and next to a sun
 // 1e8 times brighter the sky's CDF steps round to zero width. An alias table
 // spends one uniform index draw (64-bit, so every cell is reachable) and one
-// coin per sample, whatever the dynamic range: cell k is taken with
-// probability T_k / 2^64 and otherwise gives way to alias_k. With a 64-bit T
-// the coin quantises each cell's share by at most 2^-64, so every texel's
-// probability is kept to double precision, down to weights 1e-16 of the mean.
+// coin per sample, whatever the dynamic range: cell k is kept with
+// probability T_k / 2^64 and otherwise gives way to alias_k.
+//
+// Why integers: Vose's method in doubles subtracts each donation from the big
+// cell's remainder, and the rounding piles up there; a cell left with a small
+// remainder then gets a share off by up to ~1e-16 N in absolute terms (a 2x
+// error showed up on the single-texel map). Here each weight becomes an integer
+// share of n * 2^64 units (sum exact in 128 bits) and every step is exact, so a
+// texel's probability is its weight to within 2^-52 relative plus half a unit
+// (2^-65 / n): exact for every texel above 1e-16 of the mean.
 //
 // The probability the table really samples is enumerated from the stored
 // integers (exact 128-bit sums), and that is the pdf the sampler returns.
@@ -26,8 +32,8 @@ struct AliasCell {
   float probability = 0;  // what the table gives this cell (enumerated), for pdfs
 };
 
-// weights: non-negative and finite with a positive sum (the caller checks).
-std::vector<AliasCell> buildAliasTable(const std::vector<double>& weights);
+// weights: non-negative and finite with a positive sum (the caller checks); at most 2^32 cells.
+std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights);
 
 // The probability of every cell under the stored table, from its integers alone.
 std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table);

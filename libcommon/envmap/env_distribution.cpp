@@ -82,27 +82,44 @@ std::uint64_t cubeHash(const CubeMap& cube) {
   return h;
 }
 
-std::vector<double> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
-                                 double* totalOut) {
+std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
+                                double* totalOut) {
   const int F = cube.faceSize;
   const std::size_t perFace = std::size_t(F) * F;
   const std::vector<double> omega = faceSolidAngles(F);
-  std::vector<double> m(cube::kFaces * perFace);
-  parallelFor(m.size(), options.threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k)
-      m[k] = texelMeasure(&cube.faces[k / perFace][(k % perFace) * cube.channels], cube.channels, options.weighting);
+  const int threads = resolveThreadCount(options.threads);
+  // Two passes over the texels, in parallel: the power (for the mean), then the weights.
+  std::vector<double> partial(static_cast<std::size_t>(cube::kFaces) * F, 0.0);  // one per face row
+  parallelFor(partial.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t row = begin; row < end; ++row) {
+      const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
+      const double* o = &omega[(row % F) * F];
+      double sum = 0;
+      for (int i = 0; i < F; ++i) sum += texelMeasure(t + i * cube.channels, cube.channels, options.weighting) * o[i];
+      partial[row] = sum;
+    }
   });
   double total = 0;
-  for (std::size_t k = 0; k < m.size(); ++k) total += m[k] * omega[k % perFace];
+  for (double v : partial) total += v;
+  // Karlik et al. 2019: subtract the mean, clamp at zero (texels at or under the mean get nothing).
   const double mean = options.misCompensation ? total / (4.0 * M_PI) : 0.0;
-  for (std::size_t k = 0; k < m.size(); ++k) {
-    // Karlik et al. 2019: subtract the mean, clamp at zero (texels at or under the mean get nothing).
-    const double v = options.misCompensation ? std::max(m[k] - mean, 0.0) : m[k];
-    m[k] = v * omega[k % perFace];
-  }
+  std::vector<float> w(cube::kFaces * perFace);
+  parallelFor(partial.size(), threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t row = begin; row < end; ++row) {
+      const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
+      const double* o = &omega[(row % F) * F];
+      float* out = &w[row * F];
+      for (int i = 0; i < F; ++i) {
+        const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
+        // |m|: a texel the lat-long filter left slightly negative is still sampled, so the estimate of
+        // its (negative) contribution stays unbiased.
+        out[i] = static_cast<float>((options.misCompensation ? std::max(m - mean, 0.0) : std::abs(m)) * o[i]);
+      }
+    }
+  });
   if (meanOut) *meanOut = mean;
   if (totalOut) *totalOut = total;
-  return m;
+  return w;
 }
 
 EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& source, const EnvBuildOptions& options) {
@@ -116,9 +133,9 @@ EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& sou
   info.misCompensated = options.misCompensation;
   info.buildOptions =
       "--weight " + weightingName(options.weighting) + (options.misCompensation ? " --mis-compensation" : "");
-  const std::vector<double> w = texelWeights(cube, options, &info.compensationMean, &info.totalPower);
+  const std::vector<float> w = texelWeights(cube, options, &info.compensationMean, &info.totalPower);
   double sum = 0;
-  for (double v : w) sum += v;
+  for (float v : w) sum += v;
   info.sampledPower = sum;
   if (!info.uniformFallback()) dist.table = buildAliasTable(w);
   return dist;

@@ -1,8 +1,10 @@
 #pragma once
 // The environment's importance distribution over cube texels (docs/envcdf.md).
 //
-// Texel k = (face * F + j) * F + i gets weight m_k * Omega_k: m the chosen
-// channel measure, Omega the exact texel solid angle. With MIS compensation
+// Texel k = (face * F + j) * F + i gets weight |m_k| * Omega_k: m the chosen
+// channel measure, Omega the exact texel solid angle (|m|: latlong2cube's
+// filter can leave a few texels slightly negative next to a very bright one;
+// they keep a pdf > 0 so estimates of them stay unbiased). With MIS compensation
 // (Karlik et al. 2019, "MIS compensation: optimizing sampling techniques in
 // multiple importance sampling") the weight is max(m_k - mean, 0) * Omega_k,
 // mean the solid-angle mean of m over the sphere; such a table is for `mis` only.
@@ -58,10 +60,11 @@ struct EnvBuildOptions {
 // The hash a distribution records: FNV-1a 64 over face size, channel count and every face's floats.
 std::uint64_t cubeHash(const CubeMap& cube);
 
-// The target weights m_k * Omega_k (compensated if asked), in texel order; mean receives the
-// subtracted mean and totalPower the uncompensated sum.
-std::vector<double> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* mean = nullptr,
-                                 double* totalPower = nullptr);
+// The target weights m_k * Omega_k (compensated if asked), in texel order, rounded to float
+// (the table follows these to double precision); mean receives the subtracted mean and
+// totalPower the uncompensated sum (both in double).
+std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* mean = nullptr,
+                                double* totalPower = nullptr);
 
 // The cube's texels must be finite and non-negative (the caller enforces latlong2cube's rule).
 EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& source, const EnvBuildOptions& options);
