@@ -14,16 +14,15 @@ namespace ibl {
 namespace {
 
 std::size_t enforceValidCube(CubeMap& cube, const std::string& file, bool sanitize) {
-  // One face at a time as an image, so the message and the rule are pixel_check's.
+  // One face at a time as an image, so the rule and the message are pixel_check's.
   std::size_t total = 0;
   for (int face = 0; face < cube::kFaces; ++face) {
     Image img(cube.faceSize, cube.faceSize, cube.channels);
     img.pixels = std::move(cube.faces[face]);
     try {
-      total += enforceValidRadiance(img, file + " (face " + cube::faceNames()[face] + ")", sanitize);
-    } catch (...) {
-      cube.faces[face] = std::move(img.pixels);
-      throw;
+      total += enforceValidRadiance(img, file, sanitize);
+    } catch (const ToolError& e) {
+      throw ToolError(file, "face " + cube::faceNames()[face] + ": " + e.what(), e.exitCode());
     }
     cube.faces[face] = std::move(img.pixels);
   }
