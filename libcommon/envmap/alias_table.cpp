@@ -83,9 +83,12 @@ std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights) {
     while (k < n && share(k) < kCell) ++k;
     return k;
   };
+  // Each cell's probability is exactly its share, whatever the sweep does with it.
+  const double unit = std::ldexp(1.0, -64) / static_cast<double>(n);
   auto place = [&](std::size_t k, std::size_t alias, u128 units) {
     table[k].alias = static_cast<std::uint32_t>(alias);
     setThreshold(table[k], static_cast<std::uint64_t>(units));
+    table[k].probability = static_cast<float>(static_cast<double>(share(k)) * unit);
   };
   std::size_t s = nextSmall(0), l = nextLarge(0);
   u128 rem = l < n ? share(l) : 0;
@@ -116,12 +119,10 @@ std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights) {
   for (std::size_t k = std::min(s, l); k < n; ++k)
     if (table[k].alias == kPending || (k >= l && share(k) >= kCell) || (k >= s && share(k) < kCell))
       place(k, k, ~std::uint64_t(0));
-  const double unit = std::ldexp(1.0, -64) / static_cast<double>(n);
-  for (std::size_t k = 0; k < n; ++k) table[k].probability = static_cast<float>(static_cast<double>(share(k)) * unit);
   return table;
 }
 
-std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table) {
+std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
   // Sums of 2^-64 units, exact in 128 bits: cell k keeps T_k and gives 2^64 - T_k
   // to its alias (a cell aliased to itself keeps everything).
   const std::size_t n = table.size();
@@ -147,7 +148,7 @@ std::uint32_t aliasIndex(std::uint32_t hi, std::uint32_t lo, std::uint32_t n) {
   return static_cast<std::uint32_t>((r * n) >> 64);
 }
 
-std::uint32_t aliasSelect(const std::vector<AliasCell>& table, std::uint32_t index, std::uint32_t coinHi,
+std::uint32_t aliasSelect(std::span<const AliasCell> table, std::uint32_t index, std::uint32_t coinHi,
                           std::uint32_t coinLo) {
   const AliasCell& c = table[index];
   const std::uint64_t coin = (std::uint64_t(coinHi) << 32) | coinLo;

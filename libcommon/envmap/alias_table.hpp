@@ -21,6 +21,7 @@
 // The probability the table really samples is enumerated from the stored
 // integers (exact 128-bit sums), and that is the pdf the sampler returns.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace ibl {
@@ -36,12 +37,12 @@ struct AliasCell {
 std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights);
 
 // The probability of every cell under the stored table, from its integers alone.
-std::vector<double> aliasProbabilities(const std::vector<AliasCell>& table);
+std::vector<double> aliasProbabilities(std::span<const AliasCell> table);
 
 // The cell a 64-bit index draw (hi, lo) and 64-bit coin (hi, lo) select:
 // index = floor((hi * 2^32 + lo) * n / 2^64), exact (what the shader computes).
 std::uint32_t aliasIndex(std::uint32_t hi, std::uint32_t lo, std::uint32_t n);
-std::uint32_t aliasSelect(const std::vector<AliasCell>& table, std::uint32_t index, std::uint32_t coinHi,
+std::uint32_t aliasSelect(std::span<const AliasCell> table, std::uint32_t index, std::uint32_t coinHi,
                           std::uint32_t coinLo);
 
 }  // namespace ibl

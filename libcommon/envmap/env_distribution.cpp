@@ -88,14 +88,24 @@ std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& opti
   const std::size_t perFace = std::size_t(F) * F;
   const std::vector<double> omega = faceSolidAngles(F);
   const int threads = resolveThreadCount(options.threads);
-  // Two passes over the texels, in parallel: the power (for the mean), then the weights.
-  std::vector<double> partial(static_cast<std::size_t>(cube::kFaces) * F, 0.0);  // one per face row
-  parallelFor(partial.size(), threads, [&](std::size_t begin, std::size_t end) {
+  const std::size_t rows = static_cast<std::size_t>(cube::kFaces) * F;
+  std::vector<float> w(cube::kFaces * perFace);
+  std::vector<double> partial(rows, 0.0);  // the power of each face row
+  // One pass: |m| * Omega per texel and the power per row; compensation needs the mean
+  // first, so it makes a second pass over the measures.
+  parallelFor(rows, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t row = begin; row < end; ++row) {
       const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
       const double* o = &omega[(row % F) * F];
+      float* out = &w[row * F];
       double sum = 0;
-      for (int i = 0; i < F; ++i) sum += texelMeasure(t + i * cube.channels, cube.channels, options.weighting) * o[i];
+      for (int i = 0; i < F; ++i) {
+        const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
+        sum += m * o[i];
+        // |m|: a texel the lat-long filter left slightly negative is still sampled, so the estimate of
+        // its (negative) contribution stays unbiased.
+        out[i] = static_cast<float>(std::abs(m) * o[i]);
+      }
       partial[row] = sum;
     }
   });
@@ -103,20 +113,19 @@ std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& opti
   for (double v : partial) total += v;
   // Karlik et al. 2019: subtract the mean, clamp at zero (texels at or under the mean get nothing).
   const double mean = options.misCompensation ? total / (4.0 * M_PI) : 0.0;
-  std::vector<float> w(cube::kFaces * perFace);
-  parallelFor(partial.size(), threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t row = begin; row < end; ++row) {
-      const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
-      const double* o = &omega[(row % F) * F];
-      float* out = &w[row * F];
-      for (int i = 0; i < F; ++i) {
-        const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
-        // |m|: a texel the lat-long filter left slightly negative is still sampled, so the estimate of
-        // its (negative) contribution stays unbiased.
-        out[i] = static_cast<float>((options.misCompensation ? std::max(m - mean, 0.0) : std::abs(m)) * o[i]);
+  if (options.misCompensation) {
+    parallelFor(rows, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t row = begin; row < end; ++row) {
+        const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
+        const double* o = &omega[(row % F) * F];
+        float* out = &w[row * F];
+        for (int i = 0; i < F; ++i) {
+          const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
+          out[i] = static_cast<float>(std::max(m - mean, 0.0) * o[i]);
+        }
       }
-    }
-  });
+    });
+  }
   if (meanOut) *meanOut = mean;
   if (totalOut) *totalOut = total;
   return w;
@@ -137,7 +146,7 @@ EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& sou
   double sum = 0;
   for (float v : w) sum += v;
   info.sampledPower = sum;
-  if (!info.uniformFallback()) dist.table = buildAliasTable(w);
+  if (!info.uniformFallback()) dist.table = AliasCells(buildAliasTable(w));
   return dist;
 }
 

@@ -24,6 +24,7 @@
 #include <glm/glm.hpp>
 
 #include "core/random.hpp"
+#include "envmap/alias_cells.hpp"
 #include "envmap/alias_table.hpp"
 #include "envmap/cube.hpp"
 #include "envmap/env_weighting.hpp"
@@ -48,7 +49,7 @@ struct EnvDistributionInfo {
 
 struct EnvDistribution {
   EnvDistributionInfo info;
-  std::vector<AliasCell> table;  // cellCount() cells; empty for the uniform fallback
+  AliasCells table;  // cellCount() cells (built, or mapped from the cache); empty for the uniform fallback
 };
 
 struct EnvBuildOptions {

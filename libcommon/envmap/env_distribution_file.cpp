@@ -126,9 +126,9 @@ EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
   f.read(names.data(), static_cast<std::streamsize>(names.size()));
   info.source.assign(names.data(), sourceBytes);
   info.buildOptions.assign(names.data() + sourceBytes, optionBytes);
-  dist.table.resize(cells);
-  f.read(reinterpret_cast<char*>(dist.table.data()), static_cast<std::streamsize>(cells * sizeof(AliasCell)));
   if (!f) throw ToolError(name, "cannot read the distribution file");
+  f.close();
+  dist.table = AliasCells::mapFile(path, hb, cells);
   for (const AliasCell& c : dist.table)
     if (c.alias >= cells) throw ToolError(name, corrupt + "an alias points outside the table" + rebuildHint);
   return dist;

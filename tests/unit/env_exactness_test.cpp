@@ -24,10 +24,12 @@ double worstRelativeError(const CubeMap& cube, const EnvDistribution& dist) {
   double total = 0;
   for (float v : w) total += v;
   double worst = 0;
-  std::size_t zeroMissed = 0, unitMissed = 0;
+  std::size_t zeroMissed = 0, unitMissed = 0, storedMissed = 0;
   // The largest cell takes the rounding of all the others (alias_table.cpp), so it is checked relatively only.
   const std::size_t largest = std::max_element(w.begin(), w.end()) - w.begin();
   for (std::size_t k = 0; k < w.size(); ++k) {
+    // The float each cell stores for pdfs is the enumerated probability, rounded.
+    storedMissed += std::abs(double(dist.table[k].probability) - p[k]) > 1e-7 * p[k];
     if (w[k] == 0) {
       zeroMissed += p[k] != 0.0;
       continue;
@@ -38,6 +40,7 @@ double worstRelativeError(const CubeMap& cube, const EnvDistribution& dist) {
     if (target * n > 1e-16) worst = std::max(worst, std::abs(p[k] / target - 1.0));
   }
   EXPECT_EQ(zeroMissed, 0u) << "texels without weight that the table still samples";
+  EXPECT_EQ(storedMissed, 0u) << "stored probabilities that are not the table's";
   EXPECT_EQ(unitMissed, 0u) << "texels off their share by more than one 2^-64 unit";
   return worst;
 }

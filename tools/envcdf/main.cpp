@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("info", "print a distribution file's header");
   info->add_option("file", input, "distribution file")->required();
   info->add_flag("--json", json, "print JSON instead of text");
+  info->add_flag("-v,--verbose", verbose, "print the time taken to load and check the file on stderr");
 
   CLI::App* sample = app.add_subcommand("sample", "draw samples on the GL driver, as the renderer does");
   sample->add_option("file", input, "distribution file")->required();
@@ -104,7 +105,9 @@ int main(int argc, char** argv) {
         ibl::reportNote(kTool, input + ": the map has no power; sampling falls back to uniform directions");
       return 0;
     }
+    ibl::StepTimer timer(kTool, verbose);
     const ibl::EnvDistribution dist = ibl::readEnvDistribution(input);
+    timer.step("loaded " + input);
     if (info->parsed()) {
       const auto bytes = std::filesystem::file_size(input);
       std::cout << (json ? ibl::envInfoJson(dist.info, input, bytes) : ibl::envInfoText(dist.info, input, bytes));
