@@ -146,6 +146,14 @@ void checkDistributionMatches(const EnvDistributionInfo& info, const std::filesy
   throw ToolError(path.string(), msg.str());
 }
 
+EnvDistribution loadEnvDistributionFor(const std::filesystem::path& path, const CubeMap& cube,
+                                       const std::string& mapName, const std::string& mode) {
+  EnvDistribution dist = readEnvDistribution(path);
+  checkDistributionMatches(dist.info, path, cube, mapName);
+  checkDistributionForMode(dist.info, path, mode);
+  return dist;
+}
+
 bool modeUsesEnvDistribution(const std::string& mode) {
   return mode == "env-is" || mode == "mis";
 }

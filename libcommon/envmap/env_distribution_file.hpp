@@ -41,6 +41,11 @@ bool modeUsesEnvDistribution(const std::string& mode);
 void checkDistributionForMode(const EnvDistributionInfo& info, const std::filesystem::path& path,
                               const std::string& mode);
 
+// What the renderer calls for env-is and mis: reads the file and refuses it when it was built
+// from another map than `cube` (named mapName in messages) or may not serve `mode`.
+EnvDistribution loadEnvDistributionFor(const std::filesystem::path& path, const CubeMap& cube,
+                                       const std::string& mapName, const std::string& mode);
+
 // `envcdf build SOURCE -o FILE [options]`, the command that rebuilds it.
 std::string rebuildCommand(const EnvDistributionInfo& info, const std::filesystem::path& path);
 

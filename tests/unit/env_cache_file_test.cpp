@@ -104,6 +104,15 @@ TEST_F(EnvCacheFile, RefusesAnotherMap) {
   EXPECT_THROW(checkDistributionMatches(r.info, path("a.envcdf"), test::hashedCube(7, 0.0f, 1.0f, 8), "x"), ToolError);
 }
 
+TEST_F(EnvCacheFile, RendererLoadChecksMapAndMode) {
+  const CubeMap cube = test::hashedCube(5, 0.0f, 1.0f, 9);
+  writeEnvDistribution(path("m.envcdf"), buildEnvDistribution(cube, "sky.exr", {EnvWeighting::Luminance, true, 1}));
+  EXPECT_EQ(loadEnvDistributionFor(path("m.envcdf"), cube, "sky.exr", "mis").table.size(), 6u * 25u);
+  EXPECT_THROW(loadEnvDistributionFor(path("m.envcdf"), cube, "sky.exr", "env-is"), ToolError);
+  EXPECT_THROW(loadEnvDistributionFor(path("m.envcdf"), test::hashedCube(5, 0.0f, 1.0f, 10), "b.exr", "mis"),
+               ToolError);
+}
+
 TEST_F(EnvCacheFile, RefusesWrongMagic) {
   writeEnvDistribution(path("a.envcdf"), buildEnvDistribution(test::hashedCube(2, 0.0f, 1.0f, 1), "m", {}));
   std::vector<char> b = bytes(path("a.envcdf"));
