@@ -12,8 +12,8 @@
 
 namespace ibl {
 
-AliasCells::AliasCells(std::vector<AliasCell> cells)
-    : owned_(std::move(cells)), data_(owned_.data()), size_(owned_.size()) {}
+AliasCells::AliasCells(const PopulatedArray<AliasCell>& cells)
+    : mapping_(cells.memory()), data_(cells.data()), size_(cells.size()) {}
 
 AliasCells AliasCells::mapFile(const std::filesystem::path& path, std::size_t offset, std::size_t count) {
   AliasCells cells;

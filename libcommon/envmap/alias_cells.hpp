@@ -7,16 +7,17 @@
 #include <filesystem>
 #include <memory>
 #include <span>
-#include <vector>
 
-#include "envmap/alias_table.hpp"
+#include "core/populated_array.hpp"
+#include "envmap/alias_cell.hpp"
 
 namespace ibl {
 
 class AliasCells {
  public:
   AliasCells() = default;
-  explicit AliasCells(std::vector<AliasCell> cells);
+  // Takes over built cells without copying.
+  explicit AliasCells(const PopulatedArray<AliasCell>& cells);
   // count cells at byte offset of the file (offset a multiple of 4); throws ToolError naming it.
   static AliasCells mapFile(const std::filesystem::path& path, std::size_t offset, std::size_t count);
 
@@ -29,7 +30,6 @@ class AliasCells {
   operator std::span<const AliasCell>() const { return {data_, size_}; }
 
  private:
-  std::vector<AliasCell> owned_;
   std::shared_ptr<const void> mapping_;  // unmaps when the last copy goes
   const AliasCell* data_ = nullptr;
   std::size_t size_ = 0;

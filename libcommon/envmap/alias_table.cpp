@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parallel.hpp"
+
 namespace ibl {
 
 namespace {
@@ -11,6 +13,12 @@ namespace {
 using u128 = unsigned __int128;
 constexpr u128 kCell = u128(1) << 64;  // one cell's capacity, in units of 2^-64 of a cell
 constexpr double kTwo64 = 18446744073709551616.0, kInvTwo64 = 1.0 / kTwo64;
+
+// u128 to double without the (slow) library conversion.
+double toDouble(u128 v) {
+  return static_cast<double>(static_cast<std::uint64_t>(v >> 64)) * kTwo64 +
+         static_cast<double>(static_cast<std::uint64_t>(v));
+}
 
 std::uint64_t threshold(const AliasCell& c) {
   return (std::uint64_t(c.thresholdHi) << 32) | c.thresholdLo;
@@ -25,7 +33,7 @@ void setThreshold(AliasCell& cell, std::uint64_t t) {
 // that: the double rounding (<= 2^-53 relative per weight) goes to the largest cell.
 class IntegerShares {
  public:
-  explicit IntegerShares(const std::vector<float>& weights) : w_(weights) {
+  explicit IntegerShares(std::span<const float> weights) : w_(weights) {
     const std::size_t n = w_.size();
     double total = 0;
     for (float v : w_) {
@@ -33,7 +41,7 @@ class IntegerShares {
         throw std::invalid_argument("alias table: a weight is negative or not finite");
       total += v;
     }
-    if (!(total > 0) || n > 0xFFFFFFFEull) throw std::invalid_argument("alias table: no weight, or too many cells");
+    if (!(total > 0) || n > 0xFFFFFFFDull) throw std::invalid_argument("alias table: no weight, or too many cells");
     scale_ = static_cast<double>(n) / total * std::ldexp(1.0, 64);
     u128 sum = 0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -54,47 +62,59 @@ class IntegerShares {
     const double hi = std::floor(x * kInvTwo64);
     return (u128(static_cast<std::uint64_t>(hi)) << 64) | static_cast<std::uint64_t>(x - hi * kTwo64);
   }
-  const std::vector<float>& w_;
+  std::span<const float> w_;
   double scale_ = 0;
   std::size_t largest_ = 0;
   u128 add_ = 0, sub_ = 0;
 };
 
+// Markers in the alias field while building (real aliases are < n <= 2^32 - 3).
 constexpr std::uint32_t kPending = 0xFFFFFFFFu;  // a former big cell, now under capacity, not yet placed
+constexpr std::uint32_t kLarge = 0xFFFFFFFEu;    // a big cell not yet used
 
 }  // namespace
 
-std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights) {
-  // Vose's method in exact integer arithmetic, as one forward sweep (no work
-  // lists, so 25M cells build in one pass over memory): the next cell s under
-  // capacity keeps its units as its threshold and takes the rest from the
-  // current big cell l. When l falls under capacity it is a small cell too:
-  // placed at once if the sweep has passed it, else parked (its remainder in
-  // its own threshold) until the sweep reaches it. Every step is exact, so each
-  // cell's probability is exactly its integer share.
+AliasCells buildAliasTable(std::span<const float> weights) {
   const std::size_t n = weights.size();
   const IntegerShares share(weights);
-  std::vector<AliasCell> table(n);
+  PopulatedArray<AliasCell> table(n);
+  // Each cell's probability is exactly its share, whatever the sweep does with it. In parallel, first:
+  // every probability, and each small cell's share as its threshold; big cells are marked.
+  const double unit = std::ldexp(1.0, -64) / static_cast<double>(n);
+  parallelFor(n, 0, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const u128 units = share(k);
+      AliasCell& c = table[k];
+      c.probability = static_cast<float>(toDouble(units) * unit);
+      if (units < kCell)
+        setThreshold(c, static_cast<std::uint64_t>(units));
+      else
+        c.alias = kLarge;
+    }
+  });
+  // Vose's method in exact integer arithmetic, as one forward sweep (no work
+  // lists): the next cell s under capacity keeps its units as its threshold and
+  // takes the rest from the current big cell l. When l falls under capacity it
+  // is a small cell too: placed at once if the sweep has passed it, else parked
+  // (its remainder in its own threshold) until the sweep reaches it. Every step
+  // is exact, so no rounding piles up in the big cells.
   auto nextSmall = [&](std::size_t k) {
-    while (k < n && table[k].alias != kPending && share(k) >= kCell) ++k;
+    while (k < n && table[k].alias == kLarge) ++k;
     return k;
   };
   auto nextLarge = [&](std::size_t k) {
-    while (k < n && share(k) < kCell) ++k;
+    while (k < n && table[k].alias != kLarge) ++k;
     return k;
   };
-  // Each cell's probability is exactly its share, whatever the sweep does with it.
-  const double unit = std::ldexp(1.0, -64) / static_cast<double>(n);
   auto place = [&](std::size_t k, std::size_t alias, u128 units) {
     table[k].alias = static_cast<std::uint32_t>(alias);
     setThreshold(table[k], static_cast<std::uint64_t>(units));
-    table[k].probability = static_cast<float>(static_cast<double>(share(k)) * unit);
   };
   std::size_t s = nextSmall(0), l = nextLarge(0);
   u128 rem = l < n ? share(l) : 0;
   while (s < n && l < n) {
     const std::size_t cur = s;
-    const u128 units = table[cur].alias == kPending ? u128(threshold(table[cur])) : share(cur);
+    const u128 units = threshold(table[cur]);  // a small cell's share, or a parked remainder
     place(cur, l, units);
     rem -= kCell - units;
     s = nextSmall(cur + 1);
@@ -115,11 +135,12 @@ std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights) {
       rem = share(l) - (kCell - rem);
     }
   }
-  // Left over: full cells (exactly 2^64 units) keep themselves.
+  // Left over: full cells (exactly 2^64 units) keep themselves; so would small cells
+  // if the big ones ran out first, which exact sums rule out.
   for (std::size_t k = std::min(s, l); k < n; ++k)
-    if (table[k].alias == kPending || (k >= l && share(k) >= kCell) || (k >= s && share(k) < kCell))
+    if (table[k].alias == kLarge || table[k].alias == kPending || (k >= s && share(k) < kCell))
       place(k, k, ~std::uint64_t(0));
-  return table;
+  return AliasCells(table);
 }
 
 std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
@@ -139,7 +160,7 @@ std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
   }
   std::vector<double> p(n);
   const double scale = std::ldexp(1.0, -64) / static_cast<double>(n);
-  for (std::size_t k = 0; k < n; ++k) p[k] = static_cast<double>(units[k]) * scale;
+  for (std::size_t k = 0; k < n; ++k) p[k] = toDouble(units[k]) * scale;
   return p;
 }
 

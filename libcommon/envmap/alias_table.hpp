@@ -24,17 +24,12 @@
 #include <span>
 #include <vector>
 
+#include "envmap/alias_cells.hpp"
+
 namespace ibl {
 
-struct AliasCell {
-  std::uint32_t alias = 0;
-  std::uint32_t thresholdHi = 0;  // T = thresholdHi * 2^32 + thresholdLo: keep the cell when r64 < T
-  std::uint32_t thresholdLo = 0;
-  float probability = 0;  // what the table gives this cell (enumerated), for pdfs
-};
-
 // weights: non-negative and finite with a positive sum (the caller checks); at most 2^32 cells.
-std::vector<AliasCell> buildAliasTable(const std::vector<float>& weights);
+AliasCells buildAliasTable(std::span<const float> weights);
 
 // The probability of every cell under the stored table, from its integers alone.
 std::vector<double> aliasProbabilities(std::span<const AliasCell> table);

@@ -82,14 +82,14 @@ std::uint64_t cubeHash(const CubeMap& cube) {
   return h;
 }
 
-std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
-                                double* totalOut) {
+PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
+                                   double* totalOut) {
   const int F = cube.faceSize;
   const std::size_t perFace = std::size_t(F) * F;
   const std::vector<double> omega = faceSolidAngles(F);
   const int threads = resolveThreadCount(options.threads);
   const std::size_t rows = static_cast<std::size_t>(cube::kFaces) * F;
-  std::vector<float> w(cube::kFaces * perFace);
+  PopulatedArray<float> w(cube::kFaces * perFace);
   std::vector<double> partial(rows, 0.0);  // the power of each face row
   // One pass: |m| * Omega per texel and the power per row; compensation needs the mean
   // first, so it makes a second pass over the measures.
@@ -142,11 +142,11 @@ EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& sou
   info.misCompensated = options.misCompensation;
   info.buildOptions =
       "--weight " + weightingName(options.weighting) + (options.misCompensation ? " --mis-compensation" : "");
-  const std::vector<float> w = texelWeights(cube, options, &info.compensationMean, &info.totalPower);
+  const PopulatedArray<float> w = texelWeights(cube, options, &info.compensationMean, &info.totalPower);
   double sum = 0;
   for (float v : w) sum += v;
   info.sampledPower = sum;
-  if (!info.uniformFallback()) dist.table = AliasCells(buildAliasTable(w));
+  if (!info.uniformFallback()) dist.table = buildAliasTable(w);
   return dist;
 }
 

@@ -23,6 +23,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/populated_array.hpp"
 #include "core/random.hpp"
 #include "envmap/alias_cells.hpp"
 #include "envmap/alias_table.hpp"
@@ -64,8 +65,8 @@ std::uint64_t cubeHash(const CubeMap& cube);
 // The target weights m_k * Omega_k (compensated if asked), in texel order, rounded to float
 // (the table follows these to double precision); mean receives the subtracted mean and
 // totalPower the uncompensated sum (both in double).
-std::vector<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* mean = nullptr,
-                                double* totalPower = nullptr);
+PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* mean = nullptr,
+                                   double* totalPower = nullptr);
 
 // The cube's texels must be finite and non-negative (the caller enforces latlong2cube's rule).
 EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& source, const EnvBuildOptions& options);

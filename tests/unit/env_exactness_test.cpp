@@ -19,7 +19,7 @@ namespace {
 // The table's unit is 2^-64 of a cell (alias_table.hpp): every texel is within one
 // unit, and texels above 1e-16 of the mean weight (>= 1800 units) within 1e-3.
 double worstRelativeError(const CubeMap& cube, const EnvDistribution& dist) {
-  const std::vector<float> w = texelWeights(cube, {dist.info.weighting, dist.info.misCompensated, 2});
+  const auto w = texelWeights(cube, {dist.info.weighting, dist.info.misCompensated, 2});
   const std::vector<double> p = aliasProbabilities(dist.table);
   double total = 0;
   for (float v : w) total += v;
@@ -48,7 +48,7 @@ double worstRelativeError(const CubeMap& cube, const EnvDistribution& dist) {
 }  // namespace
 
 TEST(AliasTable, HandComputedProbabilities) {
-  const std::vector<AliasCell> t = buildAliasTable(std::vector<float>{1, 2, 3, 4, 0});
+  const AliasCells t = buildAliasTable(std::vector<float>{1, 2, 3, 4, 0});
   const std::vector<double> p = aliasProbabilities(t);
   const double expected[] = {0.1, 0.2, 0.3, 0.4, 0.0};
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(p[k], expected[k], 1e-15) << k;
@@ -71,7 +71,7 @@ TEST(AliasTable, IndexDrawIsExactFloorOverTheWholeRange) {
 }
 
 TEST(AliasTable, CoinKeepsBelowThresholdOnly) {
-  const std::vector<AliasCell> t = buildAliasTable(std::vector<float>{1, 3});  // q0 = 0.5: T = 2^63
+  const AliasCells t = buildAliasTable(std::vector<float>{1, 3});  // q0 = 0.5: T = 2^63
   ASSERT_EQ(t[0].alias, 1u);
   EXPECT_EQ(aliasSelect(t, 0, 0x7FFFFFFFu, 0xFFFFFFFFu), 0u);
   EXPECT_EQ(aliasSelect(t, 0, 0x80000000u, 0u), 1u);
@@ -113,7 +113,7 @@ TEST(EnvExactness, Sun1e8At2048Faces) {
   const int F = 2048;
   const CubeMap cube = test::sunCube(F, 1, 1.0f, 1e8f, 4, 1000, 1001);
   const EnvDistribution dist = buildEnvDistribution(cube, "sun", {EnvWeighting::Luminance, false, 2});
-  const std::vector<float> w = texelWeights(cube, {EnvWeighting::Luminance, false, 2});
+  const auto w = texelWeights(cube, {EnvWeighting::Luminance, false, 2});
   double total = 0;
   for (float v : w) total += v;
 
