@@ -15,19 +15,22 @@ double areaElement(double x, double y) {
   return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));
 }
 
-// Texel solid angles of one face (all faces alike), from one shared grid of corners:
-// (F+1)^2 atan2 calls instead of 4 per texel.
-std::vector<double> faceSolidAngles(int F) {
+// Texel solid angles of one face (all faces alike), from corner rows computed once each:
+// (F+1)^2 atan2 calls instead of 4 per texel, and no corner grid in memory.
+PopulatedArray<double> faceSolidAngles(int F) {
   const std::size_t n1 = std::size_t(F) + 1;
-  std::vector<double> corner(n1 * n1);
-  for (std::size_t y = 0; y < n1; ++y)
-    for (std::size_t x = 0; x < n1; ++x)
-      corner[y * n1 + x] = areaElement(2.0 * double(x) / F - 1.0, 2.0 * double(y) / F - 1.0);
-  std::vector<double> omega(std::size_t(F) * F);
-  for (std::size_t j = 0; j < std::size_t(F); ++j)
+  std::vector<double> above(n1), below(n1);
+  auto cornerRow = [&](std::vector<double>& row, std::size_t y) {
+    for (std::size_t x = 0; x < n1; ++x) row[x] = areaElement(2.0 * double(x) / F - 1.0, 2.0 * double(y) / F - 1.0);
+  };
+  PopulatedArray<double> omega(std::size_t(F) * F);
+  cornerRow(above, 0);
+  for (std::size_t j = 0; j < std::size_t(F); ++j) {
+    cornerRow(below, j + 1);
     for (std::size_t i = 0; i < std::size_t(F); ++i)
-      omega[j * F + i] =
-          corner[j * n1 + i] - corner[(j + 1) * n1 + i] - corner[j * n1 + i + 1] + corner[(j + 1) * n1 + i + 1];
+      omega[j * F + i] = above[i] - below[i] - above[i + 1] + below[i + 1];
+    std::swap(above, below);
+  }
   return omega;
 }
 
@@ -86,7 +89,7 @@ PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& o
                                    double* totalOut) {
   const int F = cube.faceSize;
   const std::size_t perFace = std::size_t(F) * F;
-  const std::vector<double> omega = faceSolidAngles(F);
+  const PopulatedArray<double> omega = faceSolidAngles(F);
   const int threads = resolveThreadCount(options.threads);
   const std::size_t rows = static_cast<std::size_t>(cube::kFaces) * F;
   PopulatedArray<float> w(cube::kFaces * perFace);
