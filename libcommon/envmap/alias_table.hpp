@@ -11,15 +11,17 @@
 // probability T_k / 2^64 and otherwise gives way to alias_k.
 //
 // Why integers: Vose's method in doubles subtracts each donation from the big
-// cell's remainder, and the rounding piles up there; a cell left with a small
-// remainder then gets a share off by up to ~1e-16 N in absolute terms (a 2x
-// error showed up on the single-texel map). Here each weight becomes an integer
-// share of n * 2^64 units (sum exact in 128 bits) and every step is exact, so a
-// texel's probability is its weight to within 2^-52 relative plus half a unit
-// (2^-65 / n): exact for every texel above 1e-16 of the mean.
+// cell's remainder, and the rounding piles up there (a first version in
+// doubles was off by ~1e-8 relative on a real HDRI; the error grows with the
+// big cell's share, so with the sun). Here each weight becomes an integer
+// share of n * 2^64 units (floor of the double product; the shares' sum is
+// made exact in 128 bits by the largest cell) and every step is exact, so a
+// texel's probability is its weight to within 2^-52 relative plus one unit
+// (2^-64 / n): 1e-3 relative for every texel above ~3e-17 of the mean.
 //
-// The probability the table really samples is enumerated from the stored
-// integers (exact 128-bit sums), and that is the pdf the sampler returns.
+// Each cell's stored probability (for pdfs) is its share, which is exactly
+// what the table samples; aliasProbabilities recomputes it from the stored
+// integers alone, for tests.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -28,7 +30,8 @@
 
 namespace ibl {
 
-// weights: non-negative and finite with a positive sum (the caller checks); at most 2^32 cells.
+// weights: non-negative and finite with a positive sum, at most 2^32 - 3 of them
+// (std::invalid_argument otherwise: callers check their input first).
 AliasCells buildAliasTable(std::span<const float> weights);
 
 // The probability of every cell under the stored table, from its integers alone.
