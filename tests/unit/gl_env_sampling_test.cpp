@@ -70,18 +70,22 @@ CubeMap testMap(int F) {
 
 TEST(GlEnvSampling, GpuMatchesTheCpuTwin) {
   test::glContext();
-  const EnvDistribution dist = buildEnvDistribution(testMap(16), "mem", {});
-  const auto gpu = gl::drawEnvSamples(dist, 1u << 16, 42);
-  std::size_t farOff = 0;
-  for (std::uint32_t s = 0; s < gpu.size(); ++s) {
-    const EnvSample c = gl::sampleEnvCpu(dist, s, 42);
-    const EnvSample& g = gpu[s].sample;
-    ASSERT_EQ(g.face, c.face) << "sample " << s;
-    ASSERT_EQ(g.i, c.i) << "sample " << s;
-    ASSERT_EQ(g.j, c.j) << "sample " << s;
-    farOff += glm::length(g.direction - c.direction) > 1e-5f || std::abs(g.pdf / c.pdf - 1.0f) > 1e-5f;
+  // 600 faces: 2.16M texels, so the 64-bit index draw (umulExtended) matters.
+  for (int F : {16, 600}) {
+    SCOPED_TRACE("face size " + std::to_string(F));
+    const EnvDistribution dist = buildEnvDistribution(testMap(F), "mem", {});
+    const auto gpu = gl::drawEnvSamples(dist, 1u << 16, 42);
+    std::size_t farOff = 0;
+    for (std::uint32_t s = 0; s < gpu.size(); ++s) {
+      const EnvSample c = gl::sampleEnvCpu(dist, s, 42);
+      const EnvSample& g = gpu[s].sample;
+      ASSERT_EQ(g.face, c.face) << "sample " << s;
+      ASSERT_EQ(g.i, c.i) << "sample " << s;
+      ASSERT_EQ(g.j, c.j) << "sample " << s;
+      farOff += glm::length(g.direction - c.direction) > 1e-5f || std::abs(g.pdf / c.pdf - 1.0f) > 1e-5f;
+    }
+    EXPECT_EQ(farOff, 0u);
   }
-  EXPECT_EQ(farOff, 0u);
 }
 
 TEST(GlEnvSampling, TexelHistogramFitsTheTable) {
