@@ -94,7 +94,7 @@ PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& o
   const std::size_t rows = static_cast<std::size_t>(cube::kFaces) * F;
   PopulatedArray<float> w(cube::kFaces * perFace);
   std::vector<double> partial(rows, 0.0);  // the power of each face row
-  // One pass: |m| * Omega per texel and the power per row; compensation needs the mean
+  // One pass: m * Omega per texel and the power per row; compensation needs the mean
   // first, so it makes a second pass over the measures.
   parallelFor(rows, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t row = begin; row < end; ++row) {
@@ -105,9 +105,7 @@ PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& o
       for (int i = 0; i < F; ++i) {
         const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
         sum += m * o[i];
-        // |m|: a texel the lat-long filter left slightly negative is still sampled, so the estimate of
-        // its (negative) contribution stays unbiased.
-        out[i] = static_cast<float>(std::abs(m) * o[i]);
+        out[i] = static_cast<float>(m * o[i]);
       }
       partial[row] = sum;
     }

@@ -1,10 +1,9 @@
 #pragma once
 // The environment's importance distribution over cube texels (docs/envcdf.md).
 //
-// Texel k = (face * F + j) * F + i gets weight |m_k| * Omega_k: m the chosen
-// channel measure, Omega the exact texel solid angle (|m|: latlong2cube's
-// filter can leave a few texels slightly negative next to a very bright one;
-// they keep a pdf > 0 so estimates of them stay unbiased). With MIS compensation
+// Texel k = (face * F + j) * F + i gets weight m_k * Omega_k: m the chosen
+// channel measure (texels are finite and non-negative: latlong2cube's rule),
+// Omega the exact texel solid angle. With MIS compensation
 // (Karlik et al. 2019, "MIS compensation: optimizing sampling techniques in
 // multiple importance sampling") the weight is max(m_k - mean, 0) * Omega_k,
 // mean the solid-angle mean of m over the sphere; such a table is for `mis` only.

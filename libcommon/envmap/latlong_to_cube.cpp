@@ -85,9 +85,12 @@ struct FacePlane {
   glm::dvec3 at(double a, double b) const { return origin + a * ea + b * eb; }
 };
 
+// Exact atan2 here, not fastAtan2: the closed-form integral mixes theta with
+// its cosine and sine, and a 1e-7 rad error in theta alone, times the steep
+// slope next to a bright texel, made values overshoot or go negative.
 ThetaPoint thetaOf(const glm::dvec3& p) {
   const double horizontal = std::sqrt(p.x * p.x + p.z * p.z), len = std::sqrt(horizontal * horizontal + p.y * p.y);
-  return {fastAtan2(horizontal, p.y), p.y / len, horizontal / len};
+  return {std::atan2(horizontal, p.y), p.y / len, horizontal / len};
 }
 
 double phiOf(const glm::dvec3& p) {

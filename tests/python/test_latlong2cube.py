@@ -111,6 +111,8 @@ def test_energy_preserved_on_synthetic_maps(tmp_path, name):
     faces = strip_faces(read_exr(tmp_path / "c.exr")[0])
     # Even a 1-degree sun or a single texel keeps its energy (the issue asks 0.2%).
     np.testing.assert_allclose(cube_energy(faces), latlong_energy(img), rtol=1e-4)
+    # Means of a non-negative reconstruction: never negative, never above the source's maximum.
+    assert faces.min() >= 0.0 and faces.max() <= img.max() * (1 + 1e-6)
     if name == "furnace":
         np.testing.assert_allclose(faces, 1.0, rtol=1e-6)
 
@@ -124,6 +126,7 @@ def test_energy_preserved_on_real_hdris(tmp_path, blender_worlds):
         faces = strip_faces(read_exr(out)[0])
         # The issue asks 0.2%; exact footprint integration gives about 2e-6.
         np.testing.assert_allclose(cube_energy(faces), latlong_energy(img), rtol=1e-4, err_msg=src.name)
+        assert faces.min() >= 0.0 and faces.max() <= img.max() * (1 + 1e-6), src.name
 
 
 def smooth_map(w, h):
