@@ -8,22 +8,34 @@
 
 namespace ibl::gl {
 
-FloatRenderTarget::FloatRenderTarget(int width, int height)
-    : width_(width), height_(height), texture_(Texture::create()), fbo_(Framebuffer::create()) {
+FloatRenderTarget::FloatRenderTarget(int width, int height, int attachments)
+    : width_(width), height_(height), fbo_(Framebuffer::create()) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if (width < 1 || height < 1 || width > maxSize || height > maxSize)
     throw ToolError("", "render target " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1.." +
                             std::to_string(maxSize));
-  glBindTexture(GL_TEXTURE_2D, texture_.id());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-  // Nearest and one level: the target is read texel for texel, never filtered.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  GLint maxAttachments = 0;
+  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxAttachments);
+  if (attachments < 1 || attachments > maxAttachments)
+    throw ToolError("", "render target with " + std::to_string(attachments) + " attachments: the driver allows 1.." +
+                            std::to_string(maxAttachments));
+  std::vector<GLenum> drawBuffers;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
+  for (int k = 0; k < attachments; ++k) {
+    textures_.push_back(Texture::create());
+    const GLuint texture = textures_.back().id();
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    // Nearest and one level: the target is read texel for texel, never filtered.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + k, GL_TEXTURE_2D, texture, 0);
+    drawBuffers.push_back(GL_COLOR_ATTACHMENT0 + k);
+  }
+  glDrawBuffers(attachments, drawBuffers.data());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE)
@@ -39,14 +51,14 @@ void FloatRenderTarget::bind() const {
 void FloatRenderTarget::clear(float r, float g, float b, float a) const {
   bind();
   const GLfloat colour[4] = {r, g, b, a};
-  glClearBufferfv(GL_COLOR, 0, colour);
+  for (int k = 0; k < attachments(); ++k) glClearBufferfv(GL_COLOR, k, colour);
 }
 
-std::vector<float> FloatRenderTarget::readRgba() const {
+std::vector<float> FloatRenderTarget::readRgba(int attachment) const {
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   std::vector<float> gl(row * height_), out(row * height_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadBuffer(GL_COLOR_ATTACHMENT0 + attachment);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, gl.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -58,9 +70,9 @@ std::vector<float> FloatRenderTarget::readRgba() const {
   return out;
 }
 
-Image FloatRenderTarget::readImage() const {
+Image FloatRenderTarget::readImage(int attachment) const {
   Image image(width_, height_, 4);
-  image.pixels = readRgba();
+  image.pixels = readRgba(attachment);
   return image;
 }
 

@@ -1,0 +1,29 @@
+#pragma once
+// From the accumulation targets (shaders/render/lib/accumulate.glsl) to images:
+// the mean per object pixel, the background where no sample was taken, the
+// per-pixel variance of the mean, and the NaN/Inf count.
+#include <cstdint>
+
+#include "image/image.hpp"
+#include "render/render_settings.hpp"
+
+namespace ibl::render {
+
+struct Accumulation {
+  Image sum;         // RGBA: rgb sum of sample values, a = sample count
+  Image moments;     // RGBA: rgb sum of squared unit values, a = NaN/Inf count
+  Image background;  // RGBA: the environment behind background pixels
+  int samplesPerUnit = 1;
+};
+
+struct Resolved {
+  Image colour;    // RGBA: the estimate on the object, the background elsewhere (alpha 0 if transparent)
+  Image variance;  // RGB: variance of each object pixel's mean (0 elsewhere)
+  std::uint64_t nanCount = 0;
+  std::uint64_t objectPixels = 0;
+  double samples = 0;  // over all object pixels
+};
+
+Resolved resolve(const Accumulation& accumulation, Background background);
+
+}  // namespace ibl::render

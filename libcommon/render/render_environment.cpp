@@ -1,0 +1,20 @@
+#include "render/render_environment.hpp"
+
+#include "envmap/env_distribution_file.hpp"
+
+namespace ibl::render {
+
+RenderEnvironment loadRenderEnvironment(const std::filesystem::path& path, const std::string& cdfPath,
+                                        const std::string& mode, bool sanitize) {
+  RenderEnvironment env;
+  env.path = path;
+  env.input = readEnvironmentCube(path, 0, sanitize, 0);
+  env.hash = cubeHash(env.input.cube);
+  if (!cdfPath.empty())
+    env.distribution = loadEnvDistributionFor(cdfPath, env.input.cube, path.string(), mode);
+  else if (modeUsesEnvDistribution(mode))
+    env.distribution = buildEnvDistribution(env.input.cube, path.string(), {});
+  return env;
+}
+
+}  // namespace ibl::render

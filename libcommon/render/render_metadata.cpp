@@ -1,0 +1,65 @@
+#include "render/render_metadata.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ibl::render {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << v;
+  return s.str();
+}
+
+std::string parameterValue(const brdf::Parameter& p) {
+  if (p.type != brdf::ParamType::Color) return number(p.value[0]);
+  return number(p.value[0]) + "," + number(p.value[1]) + "," + number(p.value[2]);
+}
+
+}  // namespace
+
+std::string hex64(std::uint64_t value) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
+  return buf;
+}
+
+std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                                                  const RunFacts& f) {
+  std::map<std::string, std::string> m;
+  m["brdfibl:tool"] = "brdf-render";
+  m["brdfibl:mode"] = modeName(s.mode);
+  m["brdfibl:spp"] = std::to_string(static_cast<long long>(s.mode == Mode::Directional ? 1 : s.samples) * s.passes);
+  m["brdfibl:samplesPerPass"] = std::to_string(s.samples);
+  m["brdfibl:passes"] = std::to_string(s.passes);
+  m["brdfibl:renderSeconds"] = number(f.renderSeconds);
+  m["brdfibl:totalSeconds"] = number(f.totalSeconds);
+  m["brdfibl:brdf"] = brdf.sourcePath;
+  m["brdfibl:brdfHash"] = hex64(brdf.sourceHash);
+  std::string params;
+  for (const auto& p : brdf.parameters) params += (params.empty() ? "" : " ") + p.name + "=" + parameterValue(p);
+  m["brdfibl:parameters"] = params;
+  if (s.mode != Mode::Directional) {
+    m["brdfibl:environment"] = f.environment;
+    m["brdfibl:environmentHash"] = hex64(f.environmentHash);
+    if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
+    m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
+  }
+  m["brdfibl:theta"] = number(s.thetaDeg);
+  m["brdfibl:phi"] = number(s.phiDeg);
+  m["brdfibl:seed"] = std::to_string(s.seed);
+  if (s.mode == Mode::Mis) {
+    m["brdfibl:misHeuristic"] = heuristicName(s.heuristic);
+    m["brdfibl:misSampling"] = misSamplingName(s.misSampling);
+  }
+  m["brdfibl:nanCount"] = std::to_string(f.nanCount);
+  m["brdfibl:background"] = backgroundName(s.background);
+  m["brdfibl:glRenderer"] = f.glRenderer;
+  m["brdfibl:camera"] = "ortho halfHeight=1.1";
+  return m;
+}
+
+}  // namespace ibl::render

@@ -1,0 +1,29 @@
+#pragma once
+// The EXR metadata of a render (docs/brdf-render.md lists the keys), all brdfibl:*.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "brdf/compiled_brdf.hpp"
+#include "render/render_settings.hpp"
+
+namespace ibl::render {
+
+struct RunFacts {
+  std::string environment;  // the map's path
+  std::uint64_t environmentHash = 0;
+  std::string cdf;  // "" when built in memory or unused
+  double renderSeconds = 0;
+  double totalSeconds = 0;
+  std::uint64_t nanCount = 0;
+  std::uint64_t sanitizedTexels = 0;
+  std::string glRenderer;
+};
+
+std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                                                  const RunFacts& facts);
+
+// 16 lower-case hex digits.
+std::string hex64(std::uint64_t value);
+
+}  // namespace ibl::render

@@ -1,0 +1,64 @@
+#include "render/render_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+#include "image/image_io.hpp"
+
+namespace ibl::render {
+
+std::vector<std::filesystem::path> exportFiles(const std::filesystem::path& exportPath) {
+  const std::string ext = lowerExtension(exportPath.string());
+  if (ext.empty()) {
+    std::filesystem::path exr = exportPath, png = exportPath;
+    exr += ".exr";
+    png += ".png";
+    return {exr, png};
+  }
+  if (ext == ".exr" || ext == ".png") return {exportPath};
+  throw ToolError(exportPath.string(), "--export: give a path without extension, or ending in .exr or .png",
+                  kExitUsage);
+}
+
+float srgbEncode(float linear) {
+  const float x = std::clamp(std::isnan(linear) ? 0.0f : linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+Image toneMapped(const Image& linear, double exposureEv) {
+  Image out = linear;
+  const float scale = static_cast<float>(std::exp2(exposureEv));
+  const int alpha = linear.alphaChannel();
+  for (std::size_t p = 0; p < linear.pixelCount(); ++p)
+    for (int c = 0; c < linear.channels; ++c) {
+      float& v = out.pixels[p * linear.channels + c];
+      v = c == alpha ? std::clamp(v, 0.0f, 1.0f) : srgbEncode(v * scale);
+    }
+  return out;
+}
+
+void writeRenderOutputs(const std::filesystem::path& exportPath, const Image& colour, const Image* variance,
+                        double exposureEv) {
+  const auto files = exportFiles(exportPath);
+  for (const auto& file : files) {
+    if (lowerExtension(file.string()) == ".exr") {
+      writeImage(file, colour);
+      if (variance) {
+        std::filesystem::path v = file;
+        v.replace_extension(".variance.exr");
+        Image copy = *variance;
+        copy.metadata = colour.metadata;
+        copy.metadata["brdfibl:content"] = "variance of each pixel's mean";
+        writeImage(v, copy);
+      }
+    } else {
+      Image png = toneMapped(colour, exposureEv);
+      png.metadata.clear();
+      writeImage(file, png);
+    }
+  }
+}
+
+}  // namespace ibl::render

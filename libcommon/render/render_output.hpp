@@ -1,0 +1,29 @@
+#pragma once
+// What brdf-render writes: the EXR (linear RGBA, metadata brdfibl:*), the PNG
+// (the EXR exposed by 2^EV and sRGB-encoded) and, with --variance, the
+// per-pixel variance of the mean as <name>.variance.exr.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace ibl::render {
+
+// PATH without an extension: PATH.exr and PATH.png; with .exr or .png: that file only.
+// ToolError for another extension.
+std::vector<std::filesystem::path> exportFiles(const std::filesystem::path& exportPath);
+
+// The sRGB transfer function of a linear value, clamped to [0, 1] first.
+float srgbEncode(float linear);
+
+// RGBA, each colour value times 2^exposure and sRGB-encoded, alpha kept: ready for an 8-bit writer.
+Image toneMapped(const Image& linear, double exposureEv);
+
+// Writes the files of exportFiles (atomically each); variance, when not empty, next to the EXR.
+void writeRenderOutputs(const std::filesystem::path& exportPath, const Image& colour, const Image* variance,
+                        double exposureEv);
+
+}  // namespace ibl::render

@@ -1,0 +1,27 @@
+#pragma once
+// A render mode's program for one BRDF: the BRDF library, the mode's defines
+// (MIS heuristic and sampling) and shaders/render/<mode>.frag, plus the
+// uniforms every mode shares (camera, environment, rotation).
+#include "brdf/compiled_brdf.hpp"
+#include "gl/program.hpp"
+#include "render/render_settings.hpp"
+
+namespace ibl::render {
+
+// World units from the image centre to its top edge (CONVENTIONS: 1.1).
+inline constexpr double kHalfHeight = 1.1;
+
+// ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
+gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings);
+
+// The background pass (shaders/render/lib/background.frag).
+gl::ShaderProgram buildBackgroundProgram();
+
+// Samples one loop iteration of the mode's shader evaluates (2 for two-sample mis).
+int samplesPerIteration(const RenderSettings& settings);
+
+// Sets ibl_uResolution, ibl_uHalfExtent, ibl_uEnvToWorld and ibl_uEnvCube (= cubeUnit);
+// the program must be in use. Uniforms the mode does not use are skipped.
+void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& settings, int cubeUnit);
+
+}  // namespace ibl::render

@@ -1,0 +1,104 @@
+#include "render/render_settings.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "core/error.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+template <class E>
+E parseNamed(const std::string& what, const std::string& name, const std::vector<std::string>& names) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw ToolError("", "unknown " + what + " '" + name + "' (one of: " + list + ")", kExitUsage);
+  }
+  return static_cast<E>(it - names.begin());
+}
+
+const std::vector<std::string>& heuristicNames() {
+  static const std::vector<std::string> names{"balance", "power"};
+  return names;
+}
+const std::vector<std::string>& misSamplingNames() {
+  static const std::vector<std::string> names{"two-sample", "one-sample"};
+  return names;
+}
+const std::vector<std::string>& backgroundNames() {
+  static const std::vector<std::string> names{"env", "black", "transparent"};
+  return names;
+}
+
+bool parsePositive(const std::string& text, int& value) {
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, value);
+  return r.ec == std::errc() && r.ptr == end && value >= 1;
+}
+
+}  // namespace
+
+const std::vector<std::string>& modeNames() {
+  static const std::vector<std::string> names{"uniform", "env-is", "brdf-is", "mis", "directional"};
+  return names;
+}
+std::string modeName(Mode mode) {
+  return modeNames()[static_cast<int>(mode)];
+}
+Mode parseMode(const std::string& name) {
+  return parseNamed<Mode>("mode", name, modeNames());
+}
+std::string heuristicName(MisHeuristic h) {
+  return heuristicNames()[static_cast<int>(h)];
+}
+MisHeuristic parseHeuristic(const std::string& name) {
+  return parseNamed<MisHeuristic>("MIS heuristic", name, heuristicNames());
+}
+std::string misSamplingName(MisSampling s) {
+  return misSamplingNames()[static_cast<int>(s)];
+}
+MisSampling parseMisSampling(const std::string& name) {
+  return parseNamed<MisSampling>("MIS sampling", name, misSamplingNames());
+}
+std::string backgroundName(Background b) {
+  return backgroundNames()[static_cast<int>(b)];
+}
+Background parseBackground(const std::string& name) {
+  return parseNamed<Background>("background", name, backgroundNames());
+}
+
+void parseResolution(const std::string& text, int& width, int& height) {
+  const auto x = text.find_first_of("xX");
+  bool ok = false;
+  if (x == std::string::npos) {
+    ok = parsePositive(text, width);
+    height = width;
+  } else {
+    ok = parsePositive(text.substr(0, x), width) && parsePositive(text.substr(x + 1), height);
+  }
+  if (!ok) throw ToolError("", "--resolution '" + text + "': give N or WxH with positive integers", kExitUsage);
+}
+
+bool usesEnvDistribution(Mode mode) {
+  return mode == Mode::EnvIs || mode == Mode::Mis;
+}
+
+std::string modeShaderFile(Mode mode) {
+  return "render/" + modeName(mode) + ".frag";
+}
+
+void validate(const RenderSettings& s) {
+  if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
+  if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
+  if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
+  if (s.mode == Mode::Mis && s.misSampling == MisSampling::TwoSample && s.samples % 2 != 0)
+    throw ToolError("",
+                    "--samples " + std::to_string(s.samples) +
+                        ": two-sample mis draws one sample of each technique per step, so give an even count",
+                    kExitUsage);
+}
+
+}  // namespace ibl::render

@@ -1,0 +1,51 @@
+#pragma once
+// What one brdf-render run renders: mode, image size, sample counts, the
+// environment's rotation, the seed and the MIS variant (docs/brdf-render.md).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ibl::render {
+
+enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Directional };
+enum class MisHeuristic { Balance, Power };
+enum class MisSampling { TwoSample, OneSample };
+enum class Background { Env, Black, Transparent };
+
+struct RenderSettings {
+  Mode mode = Mode::Mis;
+  int width = 512;
+  int height = 512;
+  int samples = 64;  // per pixel and pass
+  int passes = 1;
+  double thetaDeg = 0;  // environment rotation about world +X
+  double phiDeg = 0;    // about world +Y
+  std::uint32_t seed = 0;
+  MisHeuristic heuristic = MisHeuristic::Balance;
+  MisSampling misSampling = MisSampling::TwoSample;
+  Background background = Background::Env;
+};
+
+// The names used on command lines, in files and in metadata.
+const std::vector<std::string>& modeNames();
+std::string modeName(Mode mode);
+Mode parseMode(const std::string& name);  // ToolError listing the modes when unknown
+std::string heuristicName(MisHeuristic h);
+MisHeuristic parseHeuristic(const std::string& name);
+std::string misSamplingName(MisSampling s);
+MisSampling parseMisSampling(const std::string& name);
+std::string backgroundName(Background b);
+Background parseBackground(const std::string& name);
+
+// "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
+void parseResolution(const std::string& text, int& width, int& height);
+
+// Whether the mode samples the environment's distribution (needs a table).
+bool usesEnvDistribution(Mode mode);
+// The shader file under shaders/ of a mode: render/<name>.frag.
+std::string modeShaderFile(Mode mode);
+
+// ToolError when samples or passes are below 1 or the image is empty.
+void validate(const RenderSettings& settings);
+
+}  // namespace ibl::render

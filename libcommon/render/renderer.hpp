@@ -1,0 +1,41 @@
+#pragma once
+// The GPU renderer: the environment as a NEAREST cube texture (and envcdf's
+// table when a mode samples it), and per BRDF and settings the passes of
+// --samples samples per pixel, each split into draws under the driver's loop
+// limit and added into the accumulation targets. Needs a current GL context.
+#include <cstdint>
+#include <optional>
+
+#include "brdf/compiled_brdf.hpp"
+#include "envmap/cube.hpp"
+#include "envmap/env_distribution.hpp"
+#include "gl/env_sampling.hpp"
+#include "gl/objects.hpp"
+#include "render/accumulation.hpp"
+#include "render/render_settings.hpp"
+
+namespace ibl::render {
+
+struct RenderRun {
+  Accumulation accumulation;
+  double renderSeconds = 0;  // first pass to glFinish after the last
+  int draws = 0;
+};
+
+class Renderer {
+ public:
+  // dist: needed for env-is and mis, ignored otherwise (may be null then).
+  Renderer(const CubeMap& cube, const EnvDistribution* dist);
+
+  RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) const;
+
+ private:
+  gl::Texture cube_;
+  std::optional<gl::EnvSamplingTextures> envTable_;
+};
+
+// The directional mode's light: direction toward it (world) and irradiance.
+glm::vec3 directionalLightDirection();
+inline constexpr float kDirectionalIrradiance = 3.14159265358979f;
+
+}  // namespace ibl::render
