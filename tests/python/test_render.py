@@ -1,0 +1,289 @@
+"""brdf-render end to end: furnace, modes agreeing under real maps (z-test on
+the variance images), a NumPy oracle from cube texels, orientation, seeds,
+stiff BRDFs without NaN, and bad input. Images are small: llvmpipe is slow."""
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from statistics import NormalDist
+
+from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_directions, cube_solid_angles, face_direction, read_exr,
+                      run, strip_faces, write_exr)
+
+BRDFS = SOURCE_DIR / "brdfs"
+ENVMAPS = SOURCE_DIR / "envmaps"
+MC_MODES = ["uniform", "env-is", "brdf-is", "mis"]
+
+
+def render(tmp_path, name, brdf, *args):
+    out = tmp_path / name
+    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
+    pixels, attrs = read_exr(f"{out}.exr")
+    return pixels, attrs
+
+
+def object_mask(pixels):
+    return sphere_mask(pixels.shape[1], pixels.shape[0])[0]
+
+
+def sphere_mask(w, h):
+    """Object pixels of the default ortho camera, computed here from the conventions."""
+    x = ((np.arange(w) + 0.5) / w * 2 - 1) * 1.1 * w / h
+    y = -((np.arange(h) + 0.5) / h * 2 - 1) * 1.1
+    xx, yy = np.meshgrid(x, y)
+    return xx * xx + yy * yy < 1, xx, yy
+
+
+# ---- furnace ----
+
+@pytest.mark.parametrize("mode", MC_MODES)
+def test_furnace_gives_the_albedo_on_every_object_pixel(tmp_path, mode):
+    # Only brdf-is (cosine) is exact here; uniform has variance a^2/3 per sample: 2^20 samples keep 1e-3 at > 6 sigma.
+    spp = ["--samples", "65536", "--passes", "16"] if mode != "brdf-is" else ["--samples", "4096"]
+    pixels, attrs = render(tmp_path, "f", "lambert.brdf", "--ibl", ENVMAPS / "furnace.exr", "--mode", mode,
+                           "--resolution", "8", "--param", "albedo=0.25,0.25,0.25", "--background",
+                           "transparent", *spp)
+    mask, _, _ = sphere_mask(8, 8)
+    assert np.array_equal(object_mask(pixels), mask)
+    assert np.all(np.abs(pixels[mask][:, :3] - 0.25) < 1e-3), pixels[mask][:, :3]
+    assert attrs["brdfibl:nanCount"] == "0"
+
+
+# ---- modes agree (z-test against a high-sample reference) ----
+
+@pytest.fixture(scope="module")
+def maps(tmp_path_factory):
+    """The sun map and a real HDRI (courtyard, --sanitize: it has negative texels) as cubes with their cdfs."""
+    tmp = tmp_path_factory.mktemp("maps")
+    hdri = BLENDER_WORLDS / "courtyard.exr"
+    out = {}
+    for name, src, extra in [("sky-sun", ENVMAPS / "sky-sun.exr", []), ("courtyard", hdri, ["--sanitize"])]:
+        if not src.exists():
+            continue
+        cube = tmp / f"{name}.exr"
+        run("latlong2cube", src, "-o", cube, "--face-size", "64", *extra)
+        run("envcdf", "build", cube, "-o", tmp / f"{name}.envcdf")
+        out[name] = (cube, tmp / f"{name}.envcdf")
+    return out
+
+
+AGREE_BRDFS = [("lambert.brdf", []), ("ggx.brdf", ["--param", "alpha=0.1"]),
+               ("ward.brdf", ["--param", "alpha=0.15", "--param", "anisotropy=0.8"])]
+
+
+def z_test_pass_fraction(x, vx, ref, vref, mask, alpha=0.01):
+    n = int(mask.sum()) * 3
+    level = 1 - (1 - alpha) ** (1 / n)  # Sidak
+    zc = NormalDist().inv_cdf(1 - level / 2)
+    z = np.abs(x[mask][:, :3] - ref[mask][:, :3]) / np.sqrt(vx[mask] + vref[mask] + 1e-30)
+    return np.mean(np.all(z < zc, axis=1))
+
+
+@pytest.mark.parametrize("brdf,params", AGREE_BRDFS, ids=["lambert", "ggx", "ward"])
+@pytest.mark.parametrize("env", ["courtyard", "sky-sun"])
+def test_modes_agree_with_a_reference(tmp_path, maps, env, brdf, params):
+    if env not in maps:
+        pytest.skip("blender-data is not installed")
+    cube, cdf = maps[env]
+    common = ["--ibl", cube, "--resolution", "24", "--variance", *params]
+    ref, _ = render(tmp_path, "ref", brdf, *common, "--mode", "mis", "--cdf", cdf, "--samples", "65536",
+                    "--seed", "99")
+    vref, _ = read_exr(tmp_path / "ref.variance.exr")
+    mask = object_mask(ref)
+    # Uniform and brdf-is cannot find the sun map's 1e4-bright sun texels at test sample
+    # counts (their sample variance would not show it yet), so that map tests env-is and mis.
+    modes = MC_MODES if env == "courtyard" else ["env-is", "mis"]
+    for mode in modes + ["mis-power", "mis-one-sample"]:
+        args = ["--mode", mode.split("-")[0] if mode.startswith("mis") else mode]
+        if mode == "mis-power":
+            args += ["--mis-heuristic", "power"]
+        if mode == "mis-one-sample":
+            args += ["--mis-sampling", "one-sample"]
+        if mode.startswith("mis") or mode == "env-is":
+            args += ["--cdf", cdf]
+        # Enough samples that the glossy lobes' rare large values show in the sample
+        # variance (at 1024 env-is under ggx still underestimates it: mean z -1.5).
+        spp = "8192" if env == "courtyard" else "32768"  # the sun: a tail heavier still
+        x, attrs = render(tmp_path, mode, brdf, *common, *args, "--samples", spp)
+        vx, _ = read_exr(tmp_path / f"{mode}.variance.exr")
+        assert attrs["brdfibl:nanCount"] == "0"
+        frac = z_test_pass_fraction(x, vx, ref, vref, mask)
+        assert frac >= 0.975, f"{mode}: only {frac:.3f} of object pixels pass the z-test"
+
+
+def test_mse_falls_as_one_over_spp(tmp_path, maps):
+    if "courtyard" not in maps:
+        pytest.skip("blender-data is not installed")
+    cube, cdf = maps["courtyard"]
+    common = ["--ibl", cube, "--cdf", cdf, "--resolution", "24", "--mode", "env-is", "--param", "alpha=0.1"]
+    ref, _ = render(tmp_path, "ref", "ggx.brdf", *common, "--samples", "65536", "--seed", "7")
+    mask = object_mask(ref)
+    mse = []
+    for spp in (64, 256, 1024):
+        x, _ = render(tmp_path, f"x{spp}", "ggx.brdf", *common, "--samples", str(spp))
+        mse.append(np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2))
+    for a, b in zip(mse, mse[1:]):
+        assert 2.5 < a / b < 6.5, mse
+
+
+# ---- an independent oracle from the cube texels ----
+
+def test_numpy_oracle_from_cube_texels(tmp_path):
+    # A strip cube of face size 16 made here; lambert under it, integrated over
+    # 4x4 sub-points per texel (the cosine varies inside a texel) in NumPy.
+    f = 16
+    rng = np.random.default_rng(3)
+    faces = rng.uniform(0.0, 2.0, size=(6, f, f, 3)).astype(np.float32)
+    faces[2] *= 4  # a brighter +Y face
+    strip = np.concatenate(list(faces), axis=1)
+    cube = tmp_path / "cube.exr"
+    write_exr(cube, strip, {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"})
+    pixels, _ = render(tmp_path, "r", "lambert.brdf", "--ibl", cube, "--resolution", "16", "--mode", "mis",
+                       "--samples", "65536", "--variance", "--param", "albedo=0.5,0.5,0.5")
+    var, _ = read_exr(tmp_path / "r.variance.exr")
+    assert np.array_equal(strip_faces(read_exr(cube)[0]), faces)
+    # k x k sub-texels per texel, each with its exact solid angle.
+    k = 4
+    s = (np.arange(f * k) + 0.5) / (f * k) * 2 - 1
+    a, b = np.meshgrid(s, s)
+    sub_angles = cube_solid_angles(f * k)  # exact, corner formula
+    dirs, weights, radiance = [], [], []
+    for face in range(6):
+        d = np.stack(face_direction(face, a, b), axis=-1)
+        dirs.append((d / np.linalg.norm(d, axis=-1, keepdims=True)).reshape(-1, 3))
+        weights.append(sub_angles.reshape(-1))
+        radiance.append(np.repeat(np.repeat(faces[face], k, axis=0), k, axis=1).reshape(-1, 3))
+    dirs, weights, radiance = map(np.concatenate, (dirs, weights, radiance))
+    assert abs(weights.sum() - 4 * np.pi) < 1e-6
+    mask, xx, yy = sphere_mask(16, 16)
+    checked = 0
+    for j, i in [(8, 8), (3, 8), (8, 2), (12, 11), (5, 4)]:
+        assert mask[j, i]
+        n = np.array([xx[j, i], yy[j, i], math.sqrt(1 - xx[j, i] ** 2 - yy[j, i] ** 2)])
+        cos = np.maximum(dirs @ n, 0)
+        expected = (0.5 / np.pi) * (radiance * (cos * weights)[:, None]).sum(axis=0)
+        tol = 5 * np.sqrt(var[j, i]) + 2e-3 * expected
+        assert np.all(np.abs(pixels[j, i, :3] - expected) < tol), (j, i, pixels[j, i, :3], expected)
+        checked += 1
+    assert checked == 5
+
+
+# ---- orientation ----
+
+def axis_colours():
+    # envmaps/orientation.exr at the six axes: +X red, -X cyan, +Y green, -Y magenta, +Z blue, -Z yellow.
+    return {"+X": (1, 0, 0), "-X": (0, 1, 1), "+Y": (0, 1, 0), "-Y": (1, 0, 1), "+Z": (0, 0, 1), "-Z": (1, 1, 0)}
+
+
+@pytest.mark.parametrize("theta,phi,expect", [
+    (0, 0, {"centre": "+Z", "right": "+X", "left": "-X", "top": "+Y", "bottom": "-Y"}),
+    # L'(w) = L(Ry(-90) w): world +X shows the map's +Z, world +Z the map's -X.
+    (0, 90, {"centre": "-X", "right": "+Z", "left": "-Z", "top": "+Y", "bottom": "-Y"}),
+    # L'(w) = L(Rx(-90) w): world +Y shows the map's -Z, world +Z the map's +Y.
+    (90, 0, {"centre": "+Y", "right": "+X", "left": "-X", "top": "-Z", "bottom": "+Z"}),
+])
+def test_mirror_sphere_shows_the_axis_colours(tmp_path, theta, phi, expect):
+    pixels, _ = render(tmp_path, "o", "ggx.brdf", "--ibl", ENVMAPS / "orientation.exr", "--mode", "brdf-is",
+                       "--param", "alpha=0.001", "--param", "f0=1", "--resolution", "45", "--samples", "16",
+                       "--theta", str(theta), "--phi", str(phi))
+    # A mirror at N reflects V = +Z to 2 (N.V) N - V: N at 45 degrees reflects an axis.
+    r = 1 / math.sqrt(2)
+    where = {"centre": (0, 0), "right": (r, 0), "left": (-r, 0), "top": (0, r), "bottom": (0, -r)}
+    colours = axis_colours()
+    for place, axis in expect.items():
+        x, y = where[place]
+        i = int((x / 1.1 + 1) / 2 * 45)
+        j = int((1 - (y / 1.1 + 1) / 2) * 45)
+        got = pixels[j, i, :3]
+        nearest = min(colours, key=lambda k: np.sum((np.array(colours[k]) - got) ** 2))
+        assert nearest == axis, (place, got, nearest, axis)
+
+
+# ---- seeds ----
+
+def test_same_seed_same_bits_other_seed_other_noise(tmp_path):
+    args = ["--mode", "mis", "--resolution", "32", "--samples", "16", "--passes", "2"]
+    a, _ = render(tmp_path, "a", "ggx.brdf", *args, "--seed", "5")
+    b, _ = render(tmp_path, "b", "ggx.brdf", *args, "--seed", "5")
+    c, _ = render(tmp_path, "c", "ggx.brdf", *args, "--seed", "6")
+    assert a.tobytes() == b.tobytes()
+    mask = object_mask(a)
+    assert np.mean(a[mask][:, :3] != c[mask][:, :3]) > 0.9
+
+
+def test_passes_add_up_to_their_samples(tmp_path):
+    _, attrs = render(tmp_path, "p", "lambert.brdf", "--mode", "env-is", "--resolution", "8", "--samples", "4",
+                      "--passes", "3")
+    assert attrs["brdfibl:spp"] == "12" and attrs["brdfibl:passes"] == "3"
+    for key in ["mode", "renderSeconds", "totalSeconds", "brdf", "brdfHash", "parameters", "environment",
+                "environmentHash", "theta", "phi", "seed", "nanCount", "glRenderer"]:
+        assert f"brdfibl:{key}" in attrs, key
+    assert Path(tmp_path / "p.png").exists()
+
+
+# ---- stiff cases ----
+
+@pytest.fixture(scope="module")
+def black_map(tmp_path_factory):
+    path = tmp_path_factory.mktemp("black") / "black.exr"
+    write_exr(path, np.zeros((32, 64, 3), np.float32))
+    return path
+
+
+@pytest.mark.parametrize("brdf,params", [("ggx.brdf", ["alpha=0.001"]), ("phong.brdf", ["n=1000000"]),
+                                         ("ward.brdf", ["alpha=0.001"])], ids=["ggx", "phong", "ward"])
+@pytest.mark.parametrize("env", ["sky-sun", "black"])
+def test_stiff_cases_have_no_nan(tmp_path, black_map, brdf, params, env):
+    ibl = ENVMAPS / "sky-sun.exr" if env == "sky-sun" else black_map
+    for mode in MC_MODES + ["directional"]:
+        x, attrs = render(tmp_path, mode, brdf, "--ibl", ibl, "--mode", mode, "--resolution", "48",
+                          "--samples", "64", *sum((["--param", p] for p in params), []))
+        assert attrs["brdfibl:nanCount"] == "0", mode
+        assert np.all(np.isfinite(x)), mode
+        if env == "black" and mode != "directional":
+            assert np.all(x[object_mask(x)][:, :3] == 0), mode
+
+
+# ---- bad input ----
+
+def test_bad_input_is_one_line_and_no_output(tmp_path, maps):
+    out = tmp_path / "bad"
+    other_cdf = maps["sky-sun"][1]
+    tmp_cdf = tmp_path / "comp.envcdf"
+    run("envcdf", "build", ENVMAPS / "furnace.exr", "-o", tmp_cdf, "--mis-compensation")
+    nopdf = tmp_path / "nopdf.brdf"
+    nopdf.write_text("analytic\n::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) "
+                     "{ return vec3(0.3); }\nvec3 sampleBRDF(vec2 u, vec3 V, vec3 N, vec3 X, vec3 Y, out float pdf)"
+                     " { pdf = 1.0; return N; }\n::end shader\n")
+    cases = [
+        ["lambert.brdf", "--mode", "nonsense"],
+        ["missing.brdf"],
+        ["lambert.brdf", "--ibl", tmp_path / "missing.exr"],
+        ["lambert.brdf", "--mode", "env-is", "--ibl", ENVMAPS / "studio.exr", "--cdf", other_cdf],
+        ["lambert.brdf", "--mode", "env-is", "--ibl", ENVMAPS / "furnace.exr", "--cdf", tmp_cdf],
+        [nopdf, "--mode", "mis"],
+        ["lambert.brdf", "--samples", "0"],
+        ["lambert.brdf", "--samples", "-3"],
+        ["lambert.brdf", "--passes", "0"],
+        ["lambert.brdf", "--resolution", "100000"],
+        ["lambert.brdf", "--resolution", "0x5"],
+        ["lambert.brdf", "--ibl", BLENDER_WORLDS / "courtyard.exr"] if BLENDER_WORLDS.exists() else None,
+    ]
+    for case in filter(None, cases):
+        brdf = case[0] if isinstance(case[0], Path) else BRDFS / case[0]
+        proc = run("brdf-render", brdf, *case[1:], "--export", out, "--resolution" if False else "--quiet",
+                   check=False)
+        assert proc.returncode != 0, case
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("brdf-render: "), (case, proc.stderr)
+        assert not list(tmp_path.glob("bad*")), case
+
+
+def test_seed_aliases(tmp_path):
+    out = tmp_path / "alias"
+    run("brdf-render", BRDFS / "lambert.brdf", "-rendering", "env-is", "-resolution", "8", "-samples", "4",
+        "-passes", "2", "-theta", "10", "-phi", "20", "-export", out, "-ibl", ENVMAPS / "studio.exr", "--quiet")
+    _, attrs = read_exr(f"{out}.exr")
+    assert attrs["brdfibl:mode"] == "env-is" and attrs["brdfibl:spp"] == "8"
+    assert float(attrs["brdfibl:theta"]) == 10 and float(attrs["brdfibl:phi"]) == 20
