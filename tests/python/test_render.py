@@ -272,7 +272,7 @@ def test_bad_input_is_one_line_and_no_output(tmp_path, maps):
     ]
     for case in filter(None, cases):
         brdf = case[0] if isinstance(case[0], Path) else BRDFS / case[0]
-        proc = run("brdf-render", brdf, *case[1:], "--export", out, "--resolution" if False else "--quiet",
+        proc = run("brdf-render", brdf, *case[1:], "--export", out, "--quiet",
                    check=False)
         assert proc.returncode != 0, case
         lines = proc.stderr.strip().splitlines()
