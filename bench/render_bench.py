@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import OpenImageIO as oiio
 
-build, runs, budget, ref_spp = Path(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+build, runs, budget, ref_spp = Path(sys.argv[1]).resolve(), int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
 here = Path(__file__).resolve().parents[1]
 hdri = Path("/usr/share/blender/datafiles/studiolights/world/courtyard.exr")
 res = 256
@@ -27,9 +27,10 @@ def read(path):
 def render(tmp, name, mode, spp, seed=0):
     out = Path(tmp) / name
     subprocess.run([str(build / "bin/brdf-render"), str(here / "brdfs/ggx.brdf"), "--param", "alpha=0.1",
-                    "--ibl", str(tmp / "cube.exr"), "--cdf", str(tmp / "cube.envcdf"), "--mode", mode,
+                    "--ibl", str(tmp / "cube.exr"), "--mode", mode,
                     "--resolution", str(res), "--samples", str(spp), "--seed", str(seed), "--export", str(out),
-                    "--quiet"], check=True)
+                    "--quiet"] + (["--cdf", str(tmp / "cube.envcdf")] if mode in ("env-is", "mis") else []),
+                   check=True)
     return read(f"{out}.exr")
 
 
@@ -51,8 +52,8 @@ with tempfile.TemporaryDirectory() as t:
     for mode in modes:
         sps = []
         for r in range(runs):
-            _, a = render(tmp, f"{mode}-rate", mode, 64, seed=r + 1)
-            sps.append(objects * 64 / float(a["brdfibl:renderSeconds"]))
+            _, a = render(tmp, f"{mode}-rate", mode, 512, seed=r + 1)
+            sps.append(objects * 512 / float(a["brdfibl:renderSeconds"]))
         rate[mode] = statistics.median(sps)
     print(f"GGX alpha 0.1, sphere {res}x{res}, {hdri.name}; {renderer}; reference mis {ref_spp} spp;"
           f" fixed time {budget} s; median of {runs} runs")
