@@ -38,7 +38,8 @@ Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(upl
   if (dist) envTable_.emplace(*dist);
 }
 
-RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) const {
+RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                           const PassObserver& observer) const {
   validate(settings);
   if (usesEnvDistribution(settings.mode) && !envTable_)
     throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
@@ -49,6 +50,22 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
 
   glActiveTexture(GL_TEXTURE0 + kCubeUnit);
   glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
+  background.clear();
+  background.bind();
+  backgroundProgram.use();
+  setFrameUniforms(backgroundProgram, settings, kCubeUnit);
+  gl::FullscreenTriangle().draw();
+  gl::checkGlError("drawing the background");
+  const Image backgroundImage = background.readImage();
+  const int samplesPerUnit = settings.mode == Mode::Directional ? 1 : samplesPerIteration(settings);
+  const auto read = [&] {
+    Accumulation a;
+    a.sum = target.readImage(0);
+    a.moments = target.readImage(1);
+    a.background = backgroundImage;
+    a.samplesPerUnit = samplesPerUnit;
+    return a;
+  };
   program.use();
   setFrameUniforms(program, settings, kCubeUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
@@ -66,6 +83,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   const int iterations = settings.mode == Mode::Directional ? 1 : settings.samples / samplesPerIteration(settings);
 
   RenderRun run;
+  double observerSeconds = 0;  // left out of the render seconds
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   for (int pass = 0; pass < settings.passes; ++pass) {
@@ -75,21 +93,20 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
     options.clear = pass == 0;
     run.draws += gl::drawSplit(target, program, iterations, options,
                                [&](const gl::IterationRange&) { glUniform1ui(passLoc, static_cast<GLuint>(pass)); });
+    run.passesDone = pass + 1;
+    if (observer) {
+      glFinish();
+      const auto now = std::chrono::steady_clock::now();
+      const double seconds = std::chrono::duration<double>(now - start).count() - observerSeconds;
+      const bool more = observer({run.passesDone, seconds, read});
+      observerSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+      program.use();  // the observer may have drawn or read
+      if (!more) break;
+    }
   }
   glFinish();
-  run.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  background.clear();
-  background.bind();
-  backgroundProgram.use();
-  setFrameUniforms(backgroundProgram, settings, kCubeUnit);
-  gl::FullscreenTriangle().draw();
-  gl::checkGlError("drawing the background");
-
-  run.accumulation.sum = target.readImage(0);
-  run.accumulation.moments = target.readImage(1);
-  run.accumulation.background = background.readImage();
-  run.accumulation.samplesPerUnit = settings.mode == Mode::Directional ? 1 : samplesPerIteration(settings);
+  run.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - observerSeconds;
+  run.accumulation = read();
   return run;
 }
 

@@ -4,6 +4,7 @@
 // --samples samples per pixel, each split into draws under the driver's loop
 // limit and added into the accumulation targets. Needs a current GL context.
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "brdf/compiled_brdf.hpp"
@@ -20,14 +21,26 @@ struct RenderRun {
   Accumulation accumulation;
   double renderSeconds = 0;  // first pass to glFinish after the last
   int draws = 0;
+  int passesDone = 0;  // fewer than settings.passes when the observer stopped it
 };
+
+// After each pass (GPU work finished): the passes done, the render seconds so far,
+// and a reader of the accumulation as it stands. Returns false to stop there.
+struct PassProgress {
+  int passesDone = 0;
+  double seconds = 0;
+  std::function<Accumulation()> read;
+};
+using PassObserver = std::function<bool(const PassProgress&)>;
 
 class Renderer {
  public:
   // dist: needed for env-is and mis, ignored otherwise (may be null then).
   Renderer(const CubeMap& cube, const EnvDistribution* dist);
 
-  RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) const;
+  // With an observer, every pass ends with glFinish (so its seconds are real).
+  RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                   const PassObserver& observer = {}) const;
 
  private:
   gl::Texture cube_;

@@ -287,3 +287,32 @@ def test_seed_aliases(tmp_path):
     _, attrs = read_exr(f"{out}.exr")
     assert attrs["brdfibl:mode"] == "env-is" and attrs["brdfibl:spp"] == "8"
     assert float(attrs["brdfibl:theta"]) == 10 and float(attrs["brdfibl:phi"]) == 20
+
+
+# ---- step 4: error log, time budget, stats ----
+
+def test_error_log_time_budget_and_stats(tmp_path):
+    import json
+    ref = tmp_path / "ref"
+    run("brdf-render", BRDFS / "ggx.brdf", "--resolution", "32", "--samples", "8192", "--export", ref, "--quiet")
+    out = tmp_path / "t"
+    run("brdf-render", BRDFS / "ggx.brdf", "--resolution", "32", "--samples", "16", "--passes", "6", "--export", out,
+        "--reference", f"{ref}.exr", "--error-log", tmp_path / "log.csv", "--stats", tmp_path / "s.json", "--quiet")
+    rows = (tmp_path / "log.csv").read_text().splitlines()
+    assert rows[0] == "pass,spp,seconds,mse,relmse,nan_count" and len(rows) == 7
+    values = [r.split(",") for r in rows[1:]]
+    assert [int(v[1]) for v in values] == [16, 32, 48, 64, 80, 96]
+    mse = [float(v[3]) for v in values]
+    assert mse[-1] < mse[0] / 3  # ~1/spp: 6x the samples
+    stats = json.loads((tmp_path / "s.json").read_text())
+    assert stats[0]["spp"] == 96 and stats[0]["passes"] == 6 and stats[0]["nan_count"] == 0
+    # The pass that crosses the budget is the last one.
+    _, attrs = render(tmp_path, "tb", "ggx.brdf", "--resolution", "32", "--samples", "64", "--passes", "100000",
+                      "--time-budget", "0.2")
+    passes = int(attrs["brdfibl:passes"])
+    assert 1 <= passes < 100000 and int(attrs["brdfibl:spp"]) == 64 * passes
+    assert float(attrs["brdfibl:renderSeconds"]) >= 0.2
+    # A reference of another size: an error, and no output.
+    proc = run("brdf-render", BRDFS / "ggx.brdf", "--resolution", "16", "--export", tmp_path / "bad",
+               "--reference", f"{ref}.exr", "--error-log", tmp_path / "bad.csv", check=False)
+    assert proc.returncode != 0 and not list(tmp_path.glob("bad*"))

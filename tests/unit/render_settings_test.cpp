@@ -8,6 +8,7 @@
 #include "render/accumulation.hpp"
 #include "render/env_rotation.hpp"
 #include "render/legacy_arguments.hpp"
+#include "render/progress_bar.hpp"
 #include "render/render_output.hpp"
 #include "render/render_settings.hpp"
 
@@ -103,4 +104,9 @@ TEST(Accumulation, MeanVarianceBackgroundAndNanCount) {
   const r::Resolved clear = r::resolve(a, r::Background::Transparent);
   EXPECT_FLOAT_EQ(clear.colour.at(1, 0, 0), 0);
   EXPECT_FLOAT_EQ(clear.colour.at(1, 0, 3), 0);
+}
+
+TEST(ProgressBar, LineShowsPassSamplesAndEta) {
+  EXPECT_EQ(ibl::render::ProgressBar::line("x", 5, 10, 64, 2.0),
+            "x [##########..........] pass 5/10  320 spp  2.0 s  ETA 2.0 s");
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -12,10 +13,13 @@
 #include "gl/context.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
+#include "render/error_log.hpp"
 #include "render/legacy_arguments.hpp"
+#include "render/progress_bar.hpp"
 #include "render/render_environment.hpp"
 #include "render/render_metadata.hpp"
 #include "render/render_output.hpp"
+#include "render/render_stats.hpp"
 #include "render/renderer.hpp"
 
 int main(int argc, char** argv) {
@@ -32,7 +36,8 @@ int main(int argc, char** argv) {
   std::string mode = "mis", ibl, cdf, resolution = "512", exportPath, heuristic = "balance", misSampling = "two-sample",
               background = "env";
   r::RenderSettings s;
-  double exposure = 0;
+  double exposure = 0, timeBudget = 0;
+  std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
   app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
   app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis or directional")->capture_default_str();
@@ -54,7 +59,12 @@ int main(int argc, char** argv) {
   app.add_option("--mis-sampling", misSampling, "two-sample or one-sample")->capture_default_str();
   app.add_flag("--variance", variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
-  app.add_flag("--quiet", quiet, "print nothing but errors");
+  app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
+  app.add_option("--reference", reference, "a reference EXR for --error-log");
+  app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
+      ->needs(app.get_option("--reference"));
+  app.add_option("--stats", statsPath, "write a JSON summary of each render");
+  app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
 
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
@@ -70,6 +80,15 @@ int main(int argc, char** argv) {
     r::validate(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
+    if (timeBudget < 0) throw ibl::ToolError("", "--time-budget must not be negative", ibl::kExitUsage);
+    if (!reference.empty() && errorLog.empty())
+      throw ibl::ToolError(reference, "--reference is for --error-log: give both", ibl::kExitUsage);
+    std::optional<r::ErrorLog> log;
+    if (!errorLog.empty()) {
+      if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
+      log.emplace(reference);
+    }
+    std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
     for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
     std::vector<fs::path> exports;
@@ -89,7 +108,20 @@ int main(int argc, char** argv) {
     ibl::gl::Context context;
     const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
-      const r::RenderRun run = renderer.render(loaded[k], s);
+      const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
+      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
+      const bool observe = log || timeBudget > 0 || bar.enabled();
+      const r::PassObserver observer = [&](const r::PassProgress& p) {
+        bar.update(p.passesDone, p.seconds);
+        if (log) {
+          const r::Resolved now = r::resolve(p.read(), s.background);
+          log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
+        }
+        return !(timeBudget > 0 && p.seconds >= timeBudget);
+      };
+      const r::RenderRun run = renderer.render(loaded[k], s, observe ? observer : r::PassObserver{});
+      r::RenderSettings done = s;
+      done.passes = run.passesDone;
       r::Resolved out = r::resolve(run.accumulation, s.background);
       r::RunFacts facts;
       facts.environment = iblPath.string();
@@ -100,8 +132,13 @@ int main(int argc, char** argv) {
       facts.sanitizedTexels = env.input.sanitizedValues;
       facts.glRenderer = context.info().renderer;
       facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      out.colour.metadata = r::renderMetadata(loaded[k], s, facts);
+      out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+      if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
+      if (log) log->write(errorLog);
+      stats.push_back({loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
+                       run.passesDone, run.draws, run.renderSeconds, facts.totalSeconds, out.objectPixels, out.samples,
+                       out.nanCount});
       if (!quiet) {
         const double sps = run.renderSeconds > 0 ? out.samples / run.renderSeconds : 0;
         std::cerr << tool << ": " << exports[k].string() << ": " << r::modeName(s.mode) << ", "
@@ -109,6 +146,7 @@ int main(int argc, char** argv) {
                   << " M object samples/s, " << out.nanCount << " NaN\n";
       }
     }
+    if (!statsPath.empty()) r::writeStats(statsPath, stats);
     return 0;
   });
 }

@@ -1,0 +1,23 @@
+#pragma once
+// --stats FILE.json: one object per rendered BRDF, in a JSON array, written atomically.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ibl::render {
+
+struct RenderStats {
+  std::string brdf, output, mode;
+  long long spp = 0;
+  int passes = 0;
+  int draws = 0;
+  double renderSeconds = 0, totalSeconds = 0;
+  unsigned long long objectPixels = 0;
+  double objectSamples = 0;
+  unsigned long long nanCount = 0;
+};
+
+std::string statsJson(const std::vector<RenderStats>& stats);
+void writeStats(const std::filesystem::path& path, const std::vector<RenderStats>& stats);
+
+}  // namespace ibl::render
