@@ -58,7 +58,8 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
-  m["brdfibl:camera"] = "ortho halfHeight=1.1";
+  m["brdfibl:camera"] =
+      s.camera == Camera::Ortho ? "ortho halfHeight=1.1" : "persp fov=" + number(s.fovDeg) + " halfHeight=1.1";
   return m;
 }
 

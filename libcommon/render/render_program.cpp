@@ -1,5 +1,7 @@
 #include "render/render_program.hpp"
 
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "brdf/assembly.hpp"
@@ -9,11 +11,23 @@
 
 namespace ibl::render {
 
+namespace {
+
+std::string cameraDefines(const RenderSettings& settings) {
+  return settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "";
+}
+
+}  // namespace
+
+double cameraDistance(const RenderSettings& settings) {
+  return kHalfHeight / std::tan(settings.fovDeg * M_PI / 360.0);
+}
+
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) {
   const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
   if (!refusal.empty()) throw ToolError("", refusal);
   std::vector<gl::SourceChunk> library = brdf.library;
-  std::string defines;
+  std::string defines = cameraDefines(settings);
   if (settings.mode == Mode::Mis) {
     if (settings.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
     if (settings.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
@@ -22,8 +36,14 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
   return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
 }
 
-gl::ShaderProgram buildBackgroundProgram() {
-  return gl::loadProgram(gl::kFullscreenVertexShader, "render/lib/background.frag");
+gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings) {
+  gl::ShaderSource fragment;
+  const std::string defines = cameraDefines(settings);
+  if (!defines.empty()) fragment.addText("brdf-render (generated)", 1, defines);
+  fragment.addFile("render/lib/background.frag");
+  return gl::ShaderProgram(
+      "render/lib/background.frag",
+      {{GL_VERTEX_SHADER, gl::ShaderSource(gl::kFullscreenVertexShader)}, {GL_FRAGMENT_SHADER, fragment}});
 }
 
 int samplesPerIteration(const RenderSettings& settings) {
@@ -38,6 +58,7 @@ void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& se
   const glm::mat3 r(envToWorld(settings.thetaDeg, settings.phiDeg));
   glUniformMatrix3fv(program.uniform("ibl_uEnvToWorld"), 1, GL_FALSE, glm::value_ptr(r));
   glUniform1i(program.uniform("ibl_uEnvCube"), cubeUnit);
+  glUniform1f(program.uniform("ibl_uCameraDistance"), static_cast<float>(cameraDistance(settings)));
 }
 
 }  // namespace ibl::render

@@ -15,7 +15,10 @@ inline constexpr double kHalfHeight = 1.1;
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings);
 
 // The background pass (shaders/render/lib/background.frag).
-gl::ShaderProgram buildBackgroundProgram();
+gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);
+
+// Persp: the camera's distance from the origin, so the plane through the origin spans the half-height.
+double cameraDistance(const RenderSettings& settings);
 
 // Samples one loop iteration of the mode's shader evaluates (2 for two-sample mis).
 int samplesPerIteration(const RenderSettings& settings);

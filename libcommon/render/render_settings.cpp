@@ -33,6 +33,11 @@ const std::vector<std::string>& backgroundNames() {
   return names;
 }
 
+const std::vector<std::string>& cameraNames() {
+  static const std::vector<std::string> names{"ortho", "persp"};
+  return names;
+}
+
 bool parsePositive(const std::string& text, int& value) {
   const char* end = text.data() + text.size();
   const auto r = std::from_chars(text.data(), end, value);
@@ -70,6 +75,13 @@ Background parseBackground(const std::string& name) {
   return parseNamed<Background>("background", name, backgroundNames());
 }
 
+std::string cameraName(Camera c) {
+  return cameraNames()[static_cast<int>(c)];
+}
+Camera parseCamera(const std::string& name) {
+  return parseNamed<Camera>("camera", name, cameraNames());
+}
+
 void parseResolution(const std::string& text, int& width, int& height) {
   const auto x = text.find_first_of("xX");
   bool ok = false;
@@ -94,6 +106,8 @@ void validate(const RenderSettings& s) {
   if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
   if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
+  if (!(s.fovDeg > 0 && s.fovDeg < 180))
+    throw ToolError("", "--fov must be between 0 and 180 degrees, got " + std::to_string(s.fovDeg), kExitUsage);
   if (s.mode == Mode::Mis && s.misSampling == MisSampling::TwoSample && s.samples % 2 != 0)
     throw ToolError("",
                     "--samples " + std::to_string(s.samples) +

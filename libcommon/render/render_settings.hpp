@@ -11,6 +11,7 @@ enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Directional };
 enum class MisHeuristic { Balance, Power };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
+enum class Camera { Ortho, Persp };
 
 struct RenderSettings {
   Mode mode = Mode::Mis;
@@ -24,6 +25,8 @@ struct RenderSettings {
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
   Background background = Background::Env;
+  Camera camera = Camera::Ortho;
+  double fovDeg = 30;  // persp: vertical field of view
 };
 
 // The names used on command lines, in files and in metadata.
@@ -36,6 +39,8 @@ std::string misSamplingName(MisSampling s);
 MisSampling parseMisSampling(const std::string& name);
 std::string backgroundName(Background b);
 Background parseBackground(const std::string& name);
+std::string cameraName(Camera c);
+Camera parseCamera(const std::string& name);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);
@@ -45,7 +50,7 @@ bool usesEnvDistribution(Mode mode);
 // The shader file under shaders/ of a mode: render/<name>.frag.
 std::string modeShaderFile(Mode mode);
 
-// ToolError when samples or passes are below 1 or the image is empty.
+// ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180).
 void validate(const RenderSettings& settings);
 
 }  // namespace ibl::render

@@ -44,7 +44,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   if (usesEnvDistribution(settings.mode) && !envTable_)
     throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
   const gl::ShaderProgram program = buildModeProgram(brdf, settings);
-  const gl::ShaderProgram backgroundProgram = buildBackgroundProgram();
+  const gl::ShaderProgram backgroundProgram = buildBackgroundProgram(settings);
   gl::FloatRenderTarget target(settings.width, settings.height, 2);
   gl::FloatRenderTarget background(settings.width, settings.height);
 

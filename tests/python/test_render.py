@@ -316,3 +316,24 @@ def test_error_log_time_budget_and_stats(tmp_path):
     proc = run("brdf-render", BRDFS / "ggx.brdf", "--resolution", "16", "--export", tmp_path / "bad",
                "--reference", f"{ref}.exr", "--error-log", tmp_path / "bad.csv", check=False)
     assert proc.returncode != 0 and not list(tmp_path.glob("bad*"))
+
+
+def test_perspective_camera_furnace_and_silhouette(tmp_path):
+    # From (0, 0, d), d = 1.1 / tan(fov / 2), the sphere covers the pixels whose ray
+    # passes within 1 of the origin; in the furnace each shows the albedo (brdf-is is exact).
+    fov, n = 40.0, 32
+    pixels, attrs = render(tmp_path, "p", "lambert.brdf", "--ibl", ENVMAPS / "furnace.exr", "--camera", "persp",
+                           "--fov", str(fov), "--mode", "brdf-is", "--resolution", str(n), "--samples", "64",
+                           "--background", "transparent", "--param", "albedo=0.5,0.5,0.5")
+    d = 1.1 / math.tan(math.radians(fov) / 2)
+    _, xx, yy = sphere_mask(n, n)
+    rays = np.stack([xx, yy, -d * np.ones_like(xx)], axis=-1)
+    rays /= np.linalg.norm(rays, axis=-1, keepdims=True)
+    o = np.array([0, 0, d])
+    b = rays @ o
+    hit = b * b - (d * d - 1) > 0
+    assert np.array_equal(pixels[..., 3] > 0, hit)
+    assert np.all(np.abs(pixels[hit][:, :3] - 0.5) < 1e-3)
+    assert attrs["brdfibl:camera"].startswith("persp")
+    assert run("brdf-render", BRDFS / "lambert.brdf", "--camera", "persp", "--fov", "180", "--export",
+               tmp_path / "bad", check=False).returncode != 0

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
                  "output path: without extension writes PATH.exr and PATH.png (default: the BRDF's name; "
                  "with several BRDFs PATH-<name>)");
   app.add_option("--param", params, "override a parameter: name=value (float, 0/1, or r,g,b)")->take_all();
+  std::string camera = "ortho";
+  app.add_option("--camera", camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
+  app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
     s.heuristic = r::parseHeuristic(heuristic);
     s.misSampling = r::parseMisSampling(misSampling);
     s.background = r::parseBackground(background);
+    s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
     r::validate(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))

@@ -1,7 +1,7 @@
-#version 410 core
-// Background pixels (no samples): the rotated environment seen through the image
-// plane from a pinhole one unit behind it, direction normalize(x, y, -1); object
-// pixels are 0. brdf-render composites this where the accumulation counted no sample.
+// Background pixels (no samples): the rotated environment along the view ray
+// (ortho: from a pinhole one unit behind the image plane); object pixels are 0.
+// No #version: the program starts with the camera's #define (render_program.cpp).
+// brdf-render composites this where the accumulation counted no sample.
 #include "render/lib/frame.glsl"
 out vec4 ibl_fragColour;
 void main() {
@@ -10,5 +10,5 @@ void main() {
     ibl_fragColour = vec4(0.0);
     return;
   }
-  ibl_fragColour = vec4(ibl_worldRadiance(normalize(vec3(ibl_imagePoint(), -1.0))), 1.0);
+  ibl_fragColour = vec4(ibl_worldRadiance(ibl_viewRay()), 1.0);
 }

@@ -1,12 +1,17 @@
 // The camera, the object and the environment lookup every render pass shares
 // (docs/brdf-render.md; set by libcommon/render/render_program.cpp).
-// Orthographic camera on +Z looking toward -Z, image up +Y, right +X; the
-// object is the unit sphere at the origin; the sphere's tangent frame follows
+// Orthographic camera on +Z looking toward -Z, image up +Y, right +X (or with
+// IBL_CAMERA_PERSP a pinhole at (0, 0, ibl_uCameraDistance) whose image plane
+// through the origin spans ibl_uHalfExtent); the object is the unit sphere at
+// the origin; the sphere's tangent frame follows
 // CONVENTIONS: X = normalize(cross(+Y, N)), Y = cross(N, X), X = +X near the poles.
 uniform ivec2 ibl_uResolution;  // target size in pixels
 uniform vec2 ibl_uHalfExtent;   // half-width, half-height of the view in world units
 uniform samplerCube ibl_uEnvCube;  // GL_NEAREST: piecewise constant per texel
 uniform mat3 ibl_uEnvToWorld;   // R = Rx(theta) Ry(phi): L'(w) = L(R^T w)
+#ifdef IBL_CAMERA_PERSP
+uniform float ibl_uCameraDistance;
+#endif
 
 struct ibl_Shading {
   vec3 N, X, Y, V;
@@ -17,17 +22,36 @@ vec2 ibl_imagePoint() {
   return (gl_FragCoord.xy / vec2(ibl_uResolution) * 2.0 - 1.0) * ibl_uHalfExtent;
 }
 
+// The direction the camera looks along through this fragment (what a background pixel shows).
+vec3 ibl_viewRay() {
+#ifdef IBL_CAMERA_PERSP
+  return normalize(vec3(ibl_imagePoint(), -ibl_uCameraDistance));
+#else
+  // An orthographic camera alone would show one colour: a pinhole one unit behind the plane.
+  return normalize(vec3(ibl_imagePoint(), -1.0));
+#endif
+}
+
 bool ibl_shadingPoint(out ibl_Shading s) {
+  s.V = vec3(0.0, 0.0, 1.0);
+  s.N = s.V;
+  s.X = vec3(1.0, 0.0, 0.0);
+  s.Y = vec3(0.0, 1.0, 0.0);
+#ifdef IBL_CAMERA_PERSP
+  vec3 o = vec3(0.0, 0.0, ibl_uCameraDistance);
+  vec3 d = ibl_viewRay();
+  float b = dot(o, d);
+  float disc = b * b - (dot(o, o) - 1.0);
+  if (disc <= 0.0) return false;
+  s.N = normalize(o + (-b - sqrt(disc)) * d);
+  s.V = -d;
+  if (dot(s.N, s.V) <= 0.0) return false;
+#else
   vec2 p = ibl_imagePoint();
   float r2 = dot(p, p);
-  s.V = vec3(0.0, 0.0, 1.0);
-  if (r2 >= 1.0) {
-    s.N = s.V;
-    s.X = vec3(1.0, 0.0, 0.0);
-    s.Y = vec3(0.0, 1.0, 0.0);
-    return false;
-  }
+  if (r2 >= 1.0) return false;
   s.N = vec3(p, sqrt(1.0 - r2));
+#endif
   s.X = abs(s.N.y) > 0.9999 ? vec3(1.0, 0.0, 0.0) : normalize(cross(vec3(0.0, 1.0, 0.0), s.N));
   s.Y = cross(s.N, s.X);
   return true;
