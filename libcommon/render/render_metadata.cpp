@@ -1,5 +1,6 @@
 #include "render/render_metadata.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 
@@ -14,9 +15,16 @@ std::string number(double v) {
   return s.str();
 }
 
+// The shortest text that reads back as the same float.
+std::string shortest(float v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 std::string parameterValue(const brdf::Parameter& p) {
-  if (p.type != brdf::ParamType::Color) return number(p.value[0]);
-  return number(p.value[0]) + "," + number(p.value[1]) + "," + number(p.value[2]);
+  if (p.type != brdf::ParamType::Color) return shortest(p.value[0]);
+  return shortest(p.value[0]) + "," + shortest(p.value[1]) + "," + shortest(p.value[2]);
 }
 
 }  // namespace

@@ -337,3 +337,13 @@ def test_perspective_camera_furnace_and_silhouette(tmp_path):
     assert attrs["brdfibl:camera"].startswith("persp")
     assert run("brdf-render", BRDFS / "lambert.brdf", "--camera", "persp", "--fov", "180", "--export",
                tmp_path / "bad", check=False).returncode != 0
+
+
+def test_compiled_brdf_with_param_override(tmp_path):
+    brdfc = tmp_path / "g.brdfc"
+    run("brdf-compile", BRDFS / "ggx.brdf", "-o", brdfc)
+    out = tmp_path / "gc"
+    run("brdf-render", brdfc, "--param", "alpha=0.2", "--resolution", "16", "--samples", "8", "--export", out,
+        "--quiet")
+    _, attrs = read_exr(f"{out}.exr")
+    assert "alpha=0.2 " in attrs["brdfibl:parameters"] and attrs["brdfibl:brdf"].endswith("ggx.brdf")
