@@ -347,3 +347,13 @@ def test_compiled_brdf_with_param_override(tmp_path):
         "--quiet")
     _, attrs = read_exr(f"{out}.exr")
     assert "alpha=0.2 " in attrs["brdfibl:parameters"] and attrs["brdfibl:brdf"].endswith("ggx.brdf")
+
+
+def test_error_log_geometric_schedule(tmp_path):
+    ref = tmp_path / "ref"
+    run("brdf-render", BRDFS / "lambert.brdf", "--resolution", "8", "--samples", "256", "--export", ref, "--quiet")
+    run("brdf-render", BRDFS / "lambert.brdf", "--resolution", "8", "--samples", "2", "--passes", "11", "--export",
+        tmp_path / "t", "--reference", f"{ref}.exr", "--error-log", tmp_path / "log.csv", "--error-log-schedule",
+        "geometric", "--quiet")
+    rows = (tmp_path / "log.csv").read_text().splitlines()[1:]
+    assert [int(r.split(",")[0]) for r in rows] == [1, 2, 4, 8, 11]

@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
   app.add_option("--reference", reference, "a reference EXR for --error-log");
   app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
       ->needs(app.get_option("--reference"));
+  std::string schedule = "every";
+  app.add_option("--error-log-schedule", schedule, "every pass, or geometric: passes 1, 2, 4, 8... and the last")
+      ->check(CLI::IsMember({"every", "geometric"}))
+      ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
 
@@ -117,7 +121,9 @@ int main(int argc, char** argv) {
       const bool observe = log || timeBudget > 0 || bar.enabled();
       const r::PassObserver observer = [&](const r::PassProgress& p) {
         bar.update(p.passesDone, p.seconds);
-        if (log) {
+        const bool last = p.passesDone == s.passes || (timeBudget > 0 && p.seconds >= timeBudget);
+        const bool due = schedule == "every" || last || (p.passesDone & (p.passesDone - 1)) == 0;
+        if (log && due) {
           const r::Resolved now = r::resolve(p.read(), s.background);
           log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
         }
