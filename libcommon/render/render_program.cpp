@@ -1,0 +1,64 @@
+#include "render/render_program.hpp"
+
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "brdf/assembly.hpp"
+#include "core/error.hpp"
+#include "gl/fullscreen.hpp"
+#include "render/env_rotation.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+std::string cameraDefines(const RenderSettings& settings) {
+  return settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "";
+}
+
+}  // namespace
+
+double cameraDistance(const RenderSettings& settings) {
+  return kHalfHeight / std::tan(settings.fovDeg * M_PI / 360.0);
+}
+
+gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) {
+  const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
+  if (!refusal.empty()) throw ToolError("", refusal);
+  std::vector<gl::SourceChunk> library = brdf.library;
+  std::string defines = cameraDefines(settings);
+  if (settings.mode == Mode::Mis) {
+    if (settings.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
+    if (settings.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
+  }
+  if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
+  return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
+}
+
+gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings) {
+  gl::ShaderSource fragment;
+  const std::string defines = cameraDefines(settings);
+  if (!defines.empty()) fragment.addText("brdf-render (generated)", 1, defines);
+  fragment.addFile("render/lib/background.frag");
+  return gl::ShaderProgram(
+      "render/lib/background.frag",
+      {{GL_VERTEX_SHADER, gl::ShaderSource(gl::kFullscreenVertexShader)}, {GL_FRAGMENT_SHADER, fragment}});
+}
+
+int samplesPerIteration(const RenderSettings& settings) {
+  return settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample ? 2 : 1;
+}
+
+void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& settings, int cubeUnit) {
+  glUniform2i(program.uniform("ibl_uResolution"), settings.width, settings.height);
+  const double aspect = static_cast<double>(settings.width) / settings.height;
+  glUniform2f(program.uniform("ibl_uHalfExtent"), static_cast<float>(kHalfHeight * aspect),
+              static_cast<float>(kHalfHeight));
+  const glm::mat3 r(envToWorld(settings.thetaDeg, settings.phiDeg));
+  glUniformMatrix3fv(program.uniform("ibl_uEnvToWorld"), 1, GL_FALSE, glm::value_ptr(r));
+  glUniform1i(program.uniform("ibl_uEnvCube"), cubeUnit);
+  glUniform1f(program.uniform("ibl_uCameraDistance"), static_cast<float>(cameraDistance(settings)));
+}
+
+}  // namespace ibl::render

@@ -1,0 +1,162 @@
+// brdf-render: the unit sphere lit by an environment map through a BRDF,
+// Monte Carlo on the GPU in passes, written as EXR and PNG (docs/brdf-render.md).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/tool_main.hpp"
+#include "core/data_paths.hpp"
+#include "core/error.hpp"
+#include "gl/context.hpp"
+#include "render/accumulation.hpp"
+#include "render/brdf_loading.hpp"
+#include "render/error_log.hpp"
+#include "render/legacy_arguments.hpp"
+#include "render/progress_bar.hpp"
+#include "render/render_environment.hpp"
+#include "render/render_metadata.hpp"
+#include "render/render_output.hpp"
+#include "render/render_stats.hpp"
+#include "render/renderer.hpp"
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  namespace r = ibl::render;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string tool = "brdf-render";
+  CLI::App app{
+      "Renders the unit sphere lit by an environment map through each BRDF (.brdf or .brdfc),\n"
+      "Monte Carlo on the GPU in passes, and writes EXR (with metadata) and PNG.\n"
+      "The seed's -rendering -ibl -resolution -export -samples -passes -theta -phi work too."};
+  ibl::configureApp(app, tool);
+  std::vector<std::string> brdfs, params;
+  std::string mode = "mis", ibl, cdf, resolution = "512", exportPath, heuristic = "balance", misSampling = "two-sample",
+              background = "env";
+  r::RenderSettings s;
+  double exposure = 0, timeBudget = 0;
+  std::string reference, errorLog, statsPath;
+  bool quiet = false, variance = false, sanitize = false;
+  app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
+  app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis or directional")->capture_default_str();
+  app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
+  app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
+  app.add_option("--resolution", resolution, "N or WxH")->capture_default_str();
+  app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
+  app.add_option("--passes", s.passes, "passes, each adding --samples samples per pixel")->capture_default_str();
+  app.add_option("--theta", s.thetaDeg, "environment rotation about world +X, degrees")->capture_default_str();
+  app.add_option("--phi", s.phiDeg, "environment rotation about world +Y, degrees")->capture_default_str();
+  app.add_option("--export", exportPath,
+                 "output path: without extension writes PATH.exr and PATH.png (default: the BRDF's name; "
+                 "with several BRDFs PATH-<name>)");
+  app.add_option("--param", params, "override a parameter: name=value (float, 0/1, or r,g,b)")->take_all();
+  std::string camera = "ortho";
+  app.add_option("--camera", camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
+  app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
+  app.add_option("--background", background, "env, black or transparent")->capture_default_str();
+  app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
+  app.add_option("--seed", s.seed, "random seed")->capture_default_str();
+  app.add_option("--mis-heuristic", heuristic, "balance or power")->capture_default_str();
+  app.add_option("--mis-sampling", misSampling, "two-sample or one-sample")->capture_default_str();
+  app.add_flag("--variance", variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
+  app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
+  app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
+  app.add_option("--reference", reference, "a reference EXR for --error-log");
+  app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
+      ->needs(app.get_option("--reference"));
+  std::string schedule = "every";
+  app.add_option("--error-log-schedule", schedule, "every pass, or geometric: passes 1, 2, 4, 8... and the last")
+      ->check(CLI::IsMember({"every", "geometric"}))
+      ->capture_default_str();
+  app.add_option("--stats", statsPath, "write a JSON summary of each render");
+  app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+
+  std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
+  std::vector<char*> args;
+  for (auto& a : rewritten) args.push_back(a.data());
+  if (auto code = ibl::parseCommandLine(app, static_cast<int>(args.size()), args.data())) return *code;
+
+  return ibl::runGuarded(tool, [&] {
+    s.mode = r::parseMode(mode);
+    s.heuristic = r::parseHeuristic(heuristic);
+    s.misSampling = r::parseMisSampling(misSampling);
+    s.background = r::parseBackground(background);
+    s.camera = r::parseCamera(camera);
+    r::parseResolution(resolution, s.width, s.height);
+    r::validate(s);
+    if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
+      throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
+    if (timeBudget < 0) throw ibl::ToolError("", "--time-budget must not be negative", ibl::kExitUsage);
+    if (!reference.empty() && errorLog.empty())
+      throw ibl::ToolError(reference, "--reference is for --error-log: give both", ibl::kExitUsage);
+    std::optional<r::ErrorLog> log;
+    if (!errorLog.empty()) {
+      if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
+      log.emplace(reference);
+    }
+    std::vector<r::RenderStats> stats;
+    std::vector<ibl::brdf::CompiledBrdf> loaded;
+    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
+    std::vector<fs::path> exports;
+    for (const auto& b : loaded) {
+      const std::string stem = fs::path(b.displayName).stem().string();
+      fs::path e = exportPath.empty()   ? fs::path(stem)
+                   : loaded.size() == 1 ? fs::path(exportPath)
+                                        : fs::path(exportPath + "-" + stem);
+      r::exportFiles(e);  // refuses a bad extension before any work
+      exports.push_back(e);
+    }
+    const fs::path iblPath = ibl.empty() ? ibl::dataPath("envmaps/sky-sun.exr") : fs::path(ibl);
+    const r::RenderEnvironment env = r::loadRenderEnvironment(iblPath, cdf, mode, sanitize);
+    if (env.input.sanitizedValues > 0 && !quiet)
+      ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
+                                " NaN, Inf or negative values set to 0 (--sanitize)");
+    ibl::gl::Context context;
+    const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    for (std::size_t k = 0; k < loaded.size(); ++k) {
+      const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
+      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
+      const bool observe = log || timeBudget > 0 || bar.enabled();
+      const r::PassObserver observer = [&](const r::PassProgress& p) {
+        bar.update(p.passesDone, p.seconds);
+        const bool last = p.passesDone == s.passes || (timeBudget > 0 && p.seconds >= timeBudget);
+        const bool due = schedule == "every" || last || (p.passesDone & (p.passesDone - 1)) == 0;
+        if (log && due) {
+          const r::Resolved now = r::resolve(p.read(), s.background);
+          log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
+        }
+        return !(timeBudget > 0 && p.seconds >= timeBudget);
+      };
+      const r::RenderRun run = renderer.render(loaded[k], s, observe ? observer : r::PassObserver{});
+      r::RenderSettings done = s;
+      done.passes = run.passesDone;
+      r::Resolved out = r::resolve(run.accumulation, s.background);
+      r::RunFacts facts;
+      facts.environment = iblPath.string();
+      facts.environmentHash = env.hash;
+      facts.cdf = cdf;
+      facts.renderSeconds = run.renderSeconds;
+      facts.nanCount = out.nanCount;
+      facts.sanitizedTexels = env.input.sanitizedValues;
+      facts.glRenderer = context.info().renderer;
+      facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+      if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
+      r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
+      if (log) log->write(errorLog);
+      stats.push_back({loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
+                       run.passesDone, run.draws, run.renderSeconds, facts.totalSeconds, out.objectPixels, out.samples,
+                       out.nanCount});
+      if (!quiet) {
+        const double sps = run.renderSeconds > 0 ? out.samples / run.renderSeconds : 0;
+        std::cerr << tool << ": " << exports[k].string() << ": " << r::modeName(s.mode) << ", "
+                  << out.colour.metadata["brdfibl:spp"] << " spp, " << run.renderSeconds << " s render, " << sps / 1e6
+                  << " M object samples/s, " << out.nanCount << " NaN\n";
+      }
+    }
+    if (!statsPath.empty()) r::writeStats(statsPath, stats);
+    return 0;
+  });
+}
