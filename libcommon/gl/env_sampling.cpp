@@ -36,9 +36,9 @@ void EnvSamplingTextures::bind(const ShaderProgram& program, int unit) const {
   glActiveTexture(GL_TEXTURE0 + unit);
   glBindTexture(GL_TEXTURE_2D_ARRAY, table_.id());
   glActiveTexture(GL_TEXTURE0);
-  glUniform1i(program.requireUniform("uEnvTable"), unit);
-  glUniform1i(program.uniform("uEnvFaceSize"), faceSize_);
-  glUniform1i(program.uniform("uEnvUniform"), uniform_ ? 1 : 0);
+  glUniform1i(program.requireUniform("ibl_uEnvTable"), unit);
+  glUniform1i(program.uniform("ibl_uEnvFaceSize"), faceSize_);
+  glUniform1i(program.uniform("ibl_uEnvUniform"), uniform_ ? 1 : 0);
 }
 
 EnvSample sampleEnvCpu(const EnvDistribution& dist, std::uint32_t sample, std::uint32_t seed) {

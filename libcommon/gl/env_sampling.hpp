@@ -14,7 +14,7 @@ namespace ibl::gl {
 class EnvSamplingTextures {
  public:
   explicit EnvSamplingTextures(const EnvDistribution& dist);
-  // Binds the table to texture unit `unit` and sets uEnvTable, uEnvFaceSize, uEnvUniform
+  // Binds the table to texture unit `unit` and sets ibl_uEnvTable, ibl_uEnvFaceSize, ibl_uEnvUniform
   // on the program (which must be in use).
   void bind(const ShaderProgram& program, int unit) const;
 

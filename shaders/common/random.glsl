@@ -1,9 +1,9 @@
 // Counter-based random numbers, the same function as libcommon/core/random.hpp
-// (CONVENTIONS: a hash of pixel, pass, sample, seed). pcg4d: Jarzynski and
+// (CONVENTIONS: a hash of pixel, pass, sample, seed). ibl_pcg4d: Jarzynski and
 // Olano 2020, "Hash functions for GPU rendering" (JCGT 9(3)).
-// Block b of a sample's stream is pcg4d(pcg4d(key) + b), key = (pixel, pass, sample, seed).
+// Block b of a sample's stream is ibl_pcg4d(ibl_pcg4d(key) + b), key = (pixel, pass, sample, seed).
 
-uvec4 pcg4d(uvec4 v) {
+uvec4 ibl_pcg4d(uvec4 v) {
   v = v * 1664525u + 1013904223u;
   v.x += v.y * v.w;
   v.y += v.z * v.x;
@@ -17,11 +17,11 @@ uvec4 pcg4d(uvec4 v) {
   return v;
 }
 
-uvec4 randomBlock(uvec4 key, uint block) {
-  return pcg4d(pcg4d(key) + uvec4(block));
+uvec4 ibl_randomBlock(uvec4 key, uint block) {
+  return ibl_pcg4d(ibl_pcg4d(key) + uvec4(block));
 }
 
 // The top 24 bits as a float in (0, 1), at cell midpoints: exact, never 0 or 1.
-float unitFloat(uint r) {
+float ibl_unitFloat(uint r) {
   return float(r >> 8u) * (1.0 / 16777216.0) + (1.0 / 33554432.0);
 }

@@ -2,30 +2,30 @@
 // GPU twin of libcommon/envmap/env_distribution.cpp: same integers, same floats.
 //
 // Needs (set by ibl::gl::EnvSamplingTextures::bind):
-//   uEnvTable    usampler2DArray, RGBA32UI, F x F x 6 (layer = face, row j, column i):
+//   ibl_uEnvTable    usampler2DArray, RGBA32UI, F x F x 6 (layer = face, row j, column i):
 //                (alias, threshold hi, threshold lo, floatBits(texel probability))
-//   uEnvFaceSize int F
-//   uEnvUniform  bool: the map has no power; sample the sphere uniformly, pdf 1/(4 pi)
+//   ibl_uEnvFaceSize int F
+//   ibl_uEnvUniform  bool: the map has no power; sample the sphere uniformly, pdf 1/(4 pi)
 //
-// sampleEnv(bits, u): bits = 4 random uints (64-bit texel index, 64-bit alias coin),
+// ibl_sampleEnv(bits, u): bits = 4 random uints (64-bit texel index, 64-bit alias coin),
 // u = 2 floats in (0, 1) for the position inside the texel. The direction is uniform
 // in the texel's square on the face plane, so its solid-angle pdf is
-// P_texel * F^2/4 * (1 + a^2 + b^2)^(3/2); pdfEnv(d) returns that for any direction.
+// P_texel * F^2/4 * (1 + a^2 + b^2)^(3/2); ibl_pdfEnv(d) returns that for any direction.
 
-uniform usampler2DArray uEnvTable;
-uniform int uEnvFaceSize;
-uniform bool uEnvUniform;
+uniform usampler2DArray ibl_uEnvTable;
+uniform int ibl_uEnvFaceSize;
+uniform bool ibl_uEnvUniform;
 
-struct EnvSample {
+struct ibl_EnvSample {
   vec3 direction;  // unit, world frame
   float pdf;       // solid angle
   int face;
   ivec2 texel;     // (i, j)
 };
 
-const float kEnvInvFourPi = 0.0795774715459476678;
+const float ibl_kEnvInvFourPi = 0.0795774715459476678;
 
-vec3 envFaceDirection(int face, float a, float b) {
+vec3 ibl_envFaceDirection(int face, float a, float b) {
   if (face == 0) return vec3(1.0, -b, -a);
   if (face == 1) return vec3(-1.0, -b, a);
   if (face == 2) return vec3(a, 1.0, b);
@@ -35,7 +35,7 @@ vec3 envFaceDirection(int face, float a, float b) {
 }
 
 // The face a direction selects (OpenGL's major-axis rule) and its coordinates (a, b).
-int envFaceCoord(vec3 d, out vec2 ab) {
+int ibl_envFaceCoord(vec3 d, out vec2 ab) {
   vec3 m = abs(d);
   if (m.x >= m.y && m.x >= m.z) {
     ab = vec2(d.x >= 0.0 ? -d.z : d.z, -d.y) / m.x;
@@ -49,31 +49,31 @@ int envFaceCoord(vec3 d, out vec2 ab) {
   return d.z >= 0.0 ? 4 : 5;
 }
 
-ivec2 envTexelOfCoord(vec2 ab) {
-  ivec2 k = ivec2((ab + 1.0) * 0.5 * float(uEnvFaceSize));
-  return clamp(k, ivec2(0), ivec2(uEnvFaceSize - 1));
+ivec2 ibl_envTexelOfCoord(vec2 ab) {
+  ivec2 k = ivec2((ab + 1.0) * 0.5 * float(ibl_uEnvFaceSize));
+  return clamp(k, ivec2(0), ivec2(ibl_uEnvFaceSize - 1));
 }
 
-float envTexelDensity(float probability, vec2 ab) {
+float ibl_envTexelDensity(float probability, vec2 ab) {
   float r2 = 1.0 + ab.x * ab.x + ab.y * ab.y;
-  float F = float(uEnvFaceSize);
+  float F = float(ibl_uEnvFaceSize);
   return probability * (F * F * 0.25) * (r2 * sqrt(r2));
 }
 
-EnvSample sampleEnv(uvec4 bits, vec2 u) {
-  EnvSample s;
-  if (uEnvUniform) {
+ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
+  ibl_EnvSample s;
+  if (ibl_uEnvUniform) {
     float z = 1.0 - 2.0 * u.x;
     float r = sqrt(max(0.0, 1.0 - z * z));
     float phi = 6.28318530717958648 * u.y;
     s.direction = vec3(r * cos(phi), r * sin(phi), z);
-    s.pdf = kEnvInvFourPi;
+    s.pdf = ibl_kEnvInvFourPi;
     vec2 ab;
-    s.face = envFaceCoord(s.direction, ab);
-    s.texel = envTexelOfCoord(ab);
+    s.face = ibl_envFaceCoord(s.direction, ab);
+    s.texel = ibl_envTexelOfCoord(ab);
     return s;
   }
-  uint F = uint(uEnvFaceSize);
+  uint F = uint(ibl_uEnvFaceSize);
   uint perFace = F * F;
   uint n = 6u * perFace;
   // index = floor((hi * 2^32 + lo) * n / 2^64), exactly: every texel reachable, bias <= n / 2^64.
@@ -82,24 +82,24 @@ EnvSample sampleEnv(uvec4 bits, vec2 u) {
   umulExtended(bits.y, n, bhi, blo);
   uaddCarry(alo, bhi, carry);
   uint k = ahi + carry;
-  uvec4 cell = texelFetch(uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
+  uvec4 cell = texelFetch(ibl_uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
   bool keep = bits.z < cell.y || (bits.z == cell.y && bits.w < cell.z);
   if (!keep) {
     k = cell.x;
-    cell = texelFetch(uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
+    cell = texelFetch(ibl_uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
   }
   s.face = int(k / perFace);
   s.texel = ivec2(int(k % F), int((k % perFace) / F));
   vec2 ab = -1.0 + 2.0 * (vec2(s.texel) + u) / float(F);
-  s.direction = normalize(envFaceDirection(s.face, ab.x, ab.y));
-  s.pdf = envTexelDensity(uintBitsToFloat(cell.w), ab);
+  s.direction = normalize(ibl_envFaceDirection(s.face, ab.x, ab.y));
+  s.pdf = ibl_envTexelDensity(uintBitsToFloat(cell.w), ab);
   return s;
 }
 
-float pdfEnv(vec3 d) {
-  if (uEnvUniform) return kEnvInvFourPi;
+float ibl_pdfEnv(vec3 d) {
+  if (ibl_uEnvUniform) return ibl_kEnvInvFourPi;
   vec2 ab;
-  int face = envFaceCoord(d, ab);
-  ivec2 t = envTexelOfCoord(ab);
-  return envTexelDensity(uintBitsToFloat(texelFetch(uEnvTable, ivec3(t, face), 0).w), ab);
+  int face = ibl_envFaceCoord(d, ab);
+  ivec2 t = ibl_envTexelOfCoord(ab);
+  return ibl_envTexelDensity(uintBitsToFloat(texelFetch(ibl_uEnvTable, ivec3(t, face), 0).w), ab);
 }

@@ -8,7 +8,7 @@ void main() {
   ibl_Accum acc = ibl_accumStart();
   for (int i = 0; i < ibl_uCount; ++i) {
     uvec4 key = ibl_key(uint(ibl_uFirst + i));
-    EnvSample e = sampleEnv(randomBlock(key, 0u), ibl_unit2(randomBlock(key, 1u)));
+    ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
     vec3 L = ibl_uEnvToWorld * e.direction;
     vec3 c = vec3(0.0);
     if (e.pdf > 0.0 && dot(s.N, L) > 0.0) c = ibl_finite(ibl_integrand(L, e.direction, s) / e.pdf, acc);

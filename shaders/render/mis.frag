@@ -22,7 +22,7 @@ float ibl_misWeight(float pdfThis, float pdfOther) {
 
 // Value 2 w f / p of an environment sample (0 when it cannot contribute).
 vec3 ibl_envTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
-  EnvSample e = sampleEnv(randomBlock(key, 0u), ibl_unit2(randomBlock(key, 1u)));
+  ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
   vec3 L = ibl_uEnvToWorld * e.direction;
   if (!(e.pdf > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
   float pb = pdfBRDF(L, s.V, s.N, s.X, s.Y);
@@ -31,10 +31,10 @@ vec3 ibl_envTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
 
 vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   float pb = 0.0;
-  vec3 L = sampleBRDF(ibl_unit2(randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
+  vec3 L = sampleBRDF(ibl_unit2(ibl_randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
   if (!(pb > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
   vec3 m = ibl_worldToMap(L);
-  float pe = pdfEnv(m);
+  float pe = ibl_pdfEnv(m);
   return ibl_finite(ibl_integrand(L, m, s) * (2.0 * ibl_misWeight(pb, pe) / pb), acc);
 }
 
@@ -45,7 +45,7 @@ void main() {
   for (int i = 0; i < ibl_uCount; ++i) {
     uvec4 key = ibl_key(uint(ibl_uFirst + i));
 #ifdef IBL_MIS_ONE_SAMPLE
-    bool env = unitFloat(randomBlock(key, 3u).x) < 0.5;
+    bool env = ibl_unitFloat(ibl_randomBlock(key, 3u).x) < 0.5;
     ibl_addUnit(acc, env ? ibl_envTechnique(key, s, acc) : ibl_brdfTechnique(key, s, acc), 1.0);
 #else
     vec3 ce = ibl_envTechnique(key, s, acc);

@@ -5,7 +5,7 @@ void main() {
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
   for (int i = 0; i < ibl_uCount; ++i) {
-    vec2 u = ibl_unit2(randomBlock(ibl_key(uint(ibl_uFirst + i)), 0u));
+    vec2 u = ibl_unit2(ibl_randomBlock(ibl_key(uint(ibl_uFirst + i)), 0u));
     float z = u.x;
     float r = sqrt(max(0.0, 1.0 - z * z));
     float phi = 2.0 * ibl_PI * u.y;

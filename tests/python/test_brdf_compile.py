@@ -110,3 +110,34 @@ def test_cache_header_and_atomic_write(tmp_path):
     assert int.from_bytes(data[12:20], "little") == len(data) - 28
     assert b"scale=0.5" in data
     assert sorted(p.name for p in tmp_path.iterdir()) == ["l.brdf", "l.brdfc"]
+
+
+def test_user_names_never_collide_with_the_projects_shader_code(tmp_path):
+    """A file may declare any name our render shaders use without the ibl_ prefix
+    (the env sampler's and the random generator's among them): every mode still compiles."""
+    src = tmp_path / "names.brdf"
+    src.write_text("""analytic
+::begin parameters
+float albedo 0 1 0.5
+::end parameters
+::begin shader
+struct EnvSample { float x; };
+uniform int uEnvFaceSize;
+float pcg4d(float x) { return x; }
+float randomBlock(float x) { return x; }
+float unitFloat(float x) { return x; }
+float sampleEnv(float x) { return x; }
+float pdfEnv(float x) { return x; }
+float sqr(float x) { return x * x; }
+vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)
+{
+    EnvSample e; e.x = pcg4d(randomBlock(unitFloat(sampleEnv(pdfEnv(albedo)))));
+    return vec3(sqr(e.x)) / 3.14159265;
+}
+::end shader
+""")
+    out = tmp_path / "names.brdfc"
+    proc = run("brdf-compile", src, "-o", out, "--json")
+    modes = json.loads(proc.stdout)["modes"]
+    assert out.exists()
+    assert {"render/env-is.frag", "render/mis.frag", "render/uniform.frag", "render/brdf-is.frag"} <= set(modes)

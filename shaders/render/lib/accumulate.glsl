@@ -31,7 +31,7 @@ uvec4 ibl_key(uint sampleIndex) {
 }
 
 vec2 ibl_unit2(uvec4 bits) {
-  return vec2(unitFloat(bits.x), unitFloat(bits.y));
+  return vec2(ibl_unitFloat(bits.x), ibl_unitFloat(bits.y));
 }
 
 // c, or zero (counted) when any channel is NaN or infinite.
