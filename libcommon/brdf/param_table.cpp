@@ -3,24 +3,9 @@
 #include <iomanip>
 #include <sstream>
 
-namespace ibl::brdf {
+#include "core/json.hpp"
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (c == '\n')
-      out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else
-      out += c;
-  }
-  return out + "\"";
-}
+namespace ibl::brdf {
 
 namespace {
 std::string values(const Parameter& p, const std::array<float, 3>& v) {

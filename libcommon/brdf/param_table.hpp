@@ -17,6 +17,4 @@ std::string summaryJson(const CompiledBrdf& brdf, const std::string& checkJson);
 // mode files compiled. Needs a current GL context.
 std::vector<std::string> compileAllModes(const CompiledBrdf& brdf);
 
-std::string jsonString(const std::string& s);
-
 }  // namespace ibl::brdf

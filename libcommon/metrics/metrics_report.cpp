@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/json.hpp"
+
 namespace ibl {
 
 namespace {
@@ -14,23 +16,6 @@ constexpr std::array<Metric, 6> kAllMetrics{Metric::Mse,    Metric::Rmse, Metric
 
 std::string jsonNumber(double v) {
   return std::isfinite(v) ? formatNumber(v) : "null";
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char ch : s) {
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += static_cast<char>(ch);
-    } else if (ch < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-      out += buf;
-    } else {
-      out += static_cast<char>(ch);
-    }
-  }
-  return out + "\"";
 }
 
 std::string csvField(const std::string& s) {

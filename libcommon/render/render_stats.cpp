@@ -5,29 +5,11 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/json.hpp"
 
 namespace ibl::render {
 
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string statsJson(const std::vector<RenderStats>& stats) {
   std::string out = "[";
@@ -41,8 +23,8 @@ std::string statsJson(const std::vector<RenderStats>& stats) {
                   "\"nan_count\": %llu",
                   s.spp, s.passes, s.draws, s.renderSeconds, s.totalSeconds, s.objectPixels, s.objectSamples, rate,
                   s.nanCount);
-    out += std::string(k ? ",\n " : "\n ") + "{\"brdf\": " + quoted(s.brdf) + ", \"output\": " + quoted(s.output) +
-           ", \"mode\": " + quoted(s.mode) + ", " + numbers + "}";
+    out += std::string(k ? ",\n " : "\n ") + "{\"brdf\": " + jsonString(s.brdf) +
+           ", \"output\": " + jsonString(s.output) + ", \"mode\": " + jsonString(s.mode) + ", " + numbers + "}";
   }
   return out + "\n]\n";
 }
