@@ -39,7 +39,7 @@ EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceS
     Image image = readImage(path);
     if (!isCubeImage(image)) {
       result.fromLatlong = true;
-      LatlongInput in = readLatlong(path, sanitize);
+      LatlongInput in = checkLatlong(std::move(image), name, sanitize);
       result.sanitizedValues = in.sanitizedValues;
       result.cube = latlongToCube(in.rgb, faceSize > 0 ? faceSize : defaultFaceSize(in.rgb.width), threads);
       return result;

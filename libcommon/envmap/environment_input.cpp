@@ -8,13 +8,16 @@
 namespace ibl {
 
 LatlongInput readLatlong(const std::filesystem::path& path, bool sanitize) {
-  Image image = readImage(path);
-  if (isCubeImage(image)) throw ToolError(path.string(), "is a cube map, not a lat-long map");
+  return checkLatlong(readImage(path), path.string(), sanitize);
+}
+
+LatlongInput checkLatlong(Image image, const std::string& file, bool sanitize) {
+  if (isCubeImage(image)) throw ToolError(file, "is a cube map, not a lat-long map");
   if (image.width != 2 * image.height)
-    throw ToolError(path.string(), "is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                       "; a lat-long map must be exactly twice as wide as it is high");
+    throw ToolError(file, "is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                              "; a lat-long map must be exactly twice as wide as it is high");
   LatlongInput input{toRgb(std::move(image)), 0};
-  input.sanitizedValues = enforceValidRadiance(input.rgb, path.string(), sanitize);
+  input.sanitizedValues = enforceValidRadiance(input.rgb, file, sanitize);
   return input;
 }
 

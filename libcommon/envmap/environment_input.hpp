@@ -3,6 +3,7 @@
 // against the project's rules (2:1 aspect, no NaN/Inf/negative unless sanitised).
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include "image/image.hpp"
 
@@ -16,5 +17,7 @@ struct LatlongInput {
 // Throws ToolError naming the file for a missing/unreadable file, a cube file,
 // a wrong aspect ratio, or invalid values (unless sanitize).
 LatlongInput readLatlong(const std::filesystem::path& path, bool sanitize);
+// The same checks on an image already read from `file` (no second read).
+LatlongInput checkLatlong(Image image, const std::string& file, bool sanitize);
 
 }  // namespace ibl
