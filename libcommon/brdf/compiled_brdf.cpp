@@ -7,9 +7,7 @@
 namespace ibl::brdf {
 
 std::uint64_t hashBytes(const std::string& bytes, std::uint64_t seed) {
-  std::uint64_t h = seed;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
-  return h;
+  return fnv1a64Bytes(bytes.data(), bytes.size(), seed);
 }
 
 std::uint64_t hashShaderFile(const std::string& relative) {

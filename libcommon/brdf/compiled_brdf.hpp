@@ -9,6 +9,7 @@
 
 #include "brdf/assembly.hpp"
 #include "brdf/brdf_file.hpp"
+#include "core/hash.hpp"
 
 namespace ibl::brdf {
 
@@ -24,8 +25,8 @@ struct CompiledBrdf {
   std::vector<std::string> modes;  // render-mode main files it was compiled with
 };
 
-// FNV-1a, 64 bits.
-std::uint64_t hashBytes(const std::string& bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
+// FNV-1a, 64 bits (core/hash.hpp), of a string's bytes.
+std::uint64_t hashBytes(const std::string& bytes, std::uint64_t seed = kFnvOffset64);
 // Hash of a shader file under shaders/ with its includes expanded.
 std::uint64_t hashShaderFile(const std::string& relative);
 

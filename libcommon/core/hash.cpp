@@ -4,6 +4,15 @@
 
 namespace ibl {
 
+std::uint64_t fnv1a64Bytes(const void* bytes, std::size_t n, std::uint64_t h) {
+  const auto* p = static_cast<const unsigned char*>(bytes);
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= p[k];
+    h *= kFnvPrime64;
+  }
+  return h;
+}
+
 std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint64_t h) {
   for (std::size_t k = 0; k < n; ++k) {
     h ^= words[k];

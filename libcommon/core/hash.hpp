@@ -11,6 +11,8 @@ namespace ibl {
 inline constexpr std::uint64_t kFnvOffset64 = 0xcbf29ce484222325ull;
 inline constexpr std::uint64_t kFnvPrime64 = 0x100000001b3ull;
 
+// Plain FNV-1a 64 over bytes (small inputs: source texts, cache payloads).
+std::uint64_t fnv1a64Bytes(const void* bytes, std::size_t n, std::uint64_t h = kFnvOffset64);
 // Continues hash h over n 32-bit words.
 std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint64_t h = kFnvOffset64);
 // The same over floats, by their bit patterns (so -0 and 0 differ, as the files do).
