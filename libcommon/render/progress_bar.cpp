@@ -20,7 +20,7 @@ ProgressBar::~ProgressBar() {
 std::string ProgressBar::line(const std::string& label, int done, int passes, int samplesPerPass, double seconds) {
   constexpr int kWidth = 20;
   const int filled = passes > 0 ? done * kWidth / passes : kWidth;
-  const double eta = done > 0 ? seconds / done * (passes - done) : 0;
+  const double eta = done > 0 && passes > 0 ? seconds / done * (passes - done) : 0;
   char numbers[128];
   std::snprintf(numbers, sizeof numbers, "] pass %d/%d  %lld spp  %.1f s  ETA %.1f s", done, passes,
                 static_cast<long long>(done) * samplesPerPass, seconds, eta);

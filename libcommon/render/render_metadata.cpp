@@ -66,6 +66,32 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
+  if (s.mode == Mode::Convolution) {
+    // Deterministic: spp counts the integrand evaluations per pixel (texels visited x K^2).
+    const ConvolutionFacts& c = f.convolution;
+    const auto k2 = static_cast<unsigned long long>(c.definition) * c.definition;
+    m["brdfibl:spp"] = std::to_string(c.texelsVisited * k2);
+    m.erase("brdfibl:samplesPerPass");
+    m.erase("brdfibl:seed");
+    m["brdfibl:convolutionDefinition"] = std::to_string(c.definition);
+    m["brdfibl:convolutionOrder"] = convolutionOrderName(s.convolutionOrder);
+    m["brdfibl:convolutionLevel"] = std::to_string(c.level);
+    m["brdfibl:convolutionLevelRequest"] = s.level < 0 ? "auto" : std::to_string(s.level);
+    m["brdfibl:convolutionFaceSize"] = std::to_string(c.faceSize);
+    m["brdfibl:convolutionTexels"] = std::to_string(c.texels);
+    m["brdfibl:texelsVisited"] = std::to_string(c.texelsVisited);
+    m["brdfibl:texelsSkippedZero"] = std::to_string(c.skippedZero);
+    m["brdfibl:texelsSkippedHorizon"] = std::to_string(c.skippedHorizon);
+    m["brdfibl:convolutionComplete"] = c.texelsVisited == c.texels ? "1" : "0";
+    m["brdfibl:texelsPerDraw"] = std::to_string(c.texelsPerDraw);
+    m["brdfibl:maxDrawMs"] = number(c.maxDrawMs);
+    m["brdfibl:planSeconds"] = number(c.planSeconds);
+    if (c.lobeWidth > 0) m["brdfibl:lobeWidth"] = number(c.lobeWidth);
+    if (s.level < 0) {
+      m["brdfibl:levelTolerance"] = number(s.levelTolerance);
+      m["brdfibl:levelProbe"] = c.levelProbe;
+    }
+  }
   m["brdfibl:camera"] =
       s.camera == Camera::Ortho ? "ortho halfHeight=1.1" : "persp fov=" + number(s.fovDeg) + " halfHeight=1.1";
   return m;

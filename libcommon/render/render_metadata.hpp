@@ -6,6 +6,7 @@
 
 #include "brdf/compiled_brdf.hpp"
 #include "render/render_settings.hpp"
+#include "render/renderer.hpp"
 
 namespace ibl::render {
 
@@ -18,6 +19,7 @@ struct RunFacts {
   std::uint64_t nanCount = 0;
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
+  ConvolutionFacts convolution;  // convolution mode only
 };
 
 std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,

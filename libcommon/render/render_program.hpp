@@ -12,7 +12,9 @@ namespace ibl::render {
 inline constexpr double kHalfHeight = 1.1;
 
 // ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
-gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings);
+// convolutionK: the convolution's sub-cells per texel side (#define IBL_CONV_K).
+gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                                   int convolutionK = 1);
 
 // The background pass (shaders/render/lib/background.frag).
 gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);

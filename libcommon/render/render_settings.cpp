@@ -38,16 +38,25 @@ const std::vector<std::string>& cameraNames() {
   return names;
 }
 
-bool parsePositive(const std::string& text, int& value) {
+bool parseAtLeast(const std::string& text, int& value, int least) {
   const char* end = text.data() + text.size();
   const auto r = std::from_chars(text.data(), end, value);
-  return r.ec == std::errc() && r.ptr == end && value >= 1;
+  return !text.empty() && r.ec == std::errc() && r.ptr == end && value >= least;
+}
+
+bool parsePositive(const std::string& text, int& value) {
+  return parseAtLeast(text, value, 1);
+}
+
+const std::vector<std::string>& orderNames() {
+  static const std::vector<std::string> names{"linear", "luminance"};
+  return names;
 }
 
 }  // namespace
 
 const std::vector<std::string>& modeNames() {
-  static const std::vector<std::string> names{"uniform", "env-is", "brdf-is", "mis", "directional"};
+  static const std::vector<std::string> names{"uniform", "env-is", "brdf-is", "mis", "convolution", "directional"};
   return names;
 }
 std::string modeName(Mode mode) {
@@ -82,6 +91,36 @@ Camera parseCamera(const std::string& name) {
   return parseNamed<Camera>("camera", name, cameraNames());
 }
 
+std::string convolutionOrderName(ConvolutionOrder o) {
+  return orderNames()[static_cast<int>(o)];
+}
+ConvolutionOrder parseConvolutionOrder(const std::string& name) {
+  return parseNamed<ConvolutionOrder>("convolution order", name, orderNames());
+}
+
+int parseConvolutionDefinition(const std::string& text) {
+  int k = 0;
+  if (text == "auto") return 0;
+  if (!parsePositive(text, k))
+    throw ToolError("", "--convolution-definition '" + text + "': give auto or a positive integer K", kExitUsage);
+  return k;
+}
+
+int parseLevel(const std::string& text) {
+  int n = 0;
+  if (text == "auto") return -1;
+  if (!parseAtLeast(text, n, 0))
+    throw ToolError("", "--level '" + text + "': give auto or a level N >= 0 (0 is the finest)", kExitUsage);
+  return n;
+}
+
+void parsePasses(const std::string& text, RenderSettings& s) {
+  s.passesAuto = text == "auto";
+  if (s.passesAuto) return;
+  if (!parseAtLeast(text, s.passes, -1000000000))
+    throw ToolError("", "--passes '" + text + "': give auto (convolution) or a number of passes", kExitUsage);
+}
+
 void parseResolution(const std::string& text, int& width, int& height) {
   const auto x = text.find_first_of("xX");
   bool ok = false;
@@ -105,6 +144,18 @@ std::string modeShaderFile(Mode mode) {
 void validate(const RenderSettings& s) {
   if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
   if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
+  if (s.passesAuto && s.mode != Mode::Convolution)
+    throw ToolError("", "--passes auto is for the convolution mode; give a number of passes", kExitUsage);
+  if (s.mode == Mode::Convolution) {
+    if (s.convolutionDefinition < 0)
+      throw ToolError("", "--convolution-definition must be auto or at least 1", kExitUsage);
+    if (s.level < -1) throw ToolError("", "--level must be auto or at least 0", kExitUsage);
+    if (!(s.levelTolerance > 0))
+      throw ToolError("", "--level-tolerance must be a positive relMSE, got " + std::to_string(s.levelTolerance),
+                      kExitUsage);
+    if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
+      throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
+  }
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
   if (!(s.fovDeg > 0 && s.fovDeg < 180))
     throw ToolError("", "--fov must be between 0 and 180 degrees, got " + std::to_string(s.fovDeg), kExitUsage);

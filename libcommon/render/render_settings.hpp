@@ -7,7 +7,8 @@
 
 namespace ibl::render {
 
-enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Directional };
+enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Convolution, Directional };
+enum class ConvolutionOrder { Linear, Luminance };
 enum class MisHeuristic { Balance, Power };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
@@ -27,6 +28,13 @@ struct RenderSettings {
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view
+  // Convolution only (docs/brdf-render.md, "Convolution").
+  bool passesAuto = false;        // --passes auto: one timed draw per pass
+  int convolutionDefinition = 0;  // K x K sub-samples per texel; 0 = auto
+  ConvolutionOrder convolutionOrder = ConvolutionOrder::Luminance;
+  int level = 0;                 // cube level (0 = finest); -1 = auto
+  double levelTolerance = 1e-5;  // relMSE bound for --level auto
+  double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
 };
 
 // The names used on command lines, in files and in metadata.
@@ -40,6 +48,14 @@ MisSampling parseMisSampling(const std::string& name);
 std::string backgroundName(Background b);
 Background parseBackground(const std::string& name);
 std::string cameraName(Camera c);
+std::string convolutionOrderName(ConvolutionOrder o);
+ConvolutionOrder parseConvolutionOrder(const std::string& name);
+// "auto" (0) or a positive integer K; ToolError otherwise.
+int parseConvolutionDefinition(const std::string& text);
+// "auto" (-1) or a level N >= 0; ToolError otherwise.
+int parseLevel(const std::string& text);
+// "auto" or N >= 1 into settings.passes / passesAuto; ToolError otherwise.
+void parsePasses(const std::string& text, RenderSettings& settings);
 Camera parseCamera(const std::string& name);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.

@@ -23,8 +23,18 @@ std::string statsJson(const std::vector<RenderStats>& stats) {
                   "\"nan_count\": %llu",
                   s.spp, s.passes, s.draws, s.renderSeconds, s.totalSeconds, s.objectPixels, s.objectSamples, rate,
                   s.nanCount);
+    std::string convolution;
+    if (s.texels >= 0) {
+      char c[256];
+      std::snprintf(c, sizeof c,
+                    ", \"convolution_texels\": %lld, \"texels_visited\": %lld, \"convolution_definition\": %d, "
+                    "\"convolution_level\": %d",
+                    s.texels, s.texelsVisited, s.definition, s.level);
+      convolution = c;
+    }
     out += std::string(k ? ",\n " : "\n ") + "{\"brdf\": " + jsonString(s.brdf) +
-           ", \"output\": " + jsonString(s.output) + ", \"mode\": " + jsonString(s.mode) + ", " + numbers + "}";
+           ", \"output\": " + jsonString(s.output) + ", \"mode\": " + jsonString(s.mode) + ", " + numbers +
+           convolution + "}";
   }
   return out + "\n]\n";
 }

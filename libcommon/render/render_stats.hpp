@@ -15,6 +15,9 @@ struct RenderStats {
   unsigned long long objectPixels = 0;
   double objectSamples = 0;
   unsigned long long nanCount = 0;
+  // Convolution only (texels < 0: another mode, left out of the JSON).
+  long long texels = -1, texelsVisited = 0;
+  int definition = 1, level = 0;
 };
 
 std::string statsJson(const std::vector<RenderStats>& stats);

@@ -9,6 +9,7 @@
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
+#include "render/convolution_renderer.hpp"
 #include "render/render_program.hpp"
 
 namespace ibl::render {
@@ -34,7 +35,7 @@ glm::vec3 directionalLightDirection() {
   return glm::normalize(glm::vec3(1.0f, 1.0f, 1.0f));
 }
 
-Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(uploadRgb(cube)) {
+Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(uploadRgb(cube)), cubeMap_(cube) {
   if (dist) envTable_.emplace(*dist);
 }
 
@@ -43,9 +44,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   validate(settings);
   if (usesEnvDistribution(settings.mode) && !envTable_)
     throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
-  const gl::ShaderProgram program = buildModeProgram(brdf, settings);
   const gl::ShaderProgram backgroundProgram = buildBackgroundProgram(settings);
-  gl::FloatRenderTarget target(settings.width, settings.height, 2);
   gl::FloatRenderTarget background(settings.width, settings.height);
 
   glActiveTexture(GL_TEXTURE0 + kCubeUnit);
@@ -57,6 +56,12 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the background");
   const Image backgroundImage = background.readImage();
+  if (settings.mode == Mode::Convolution) {
+    ConvolutionContext context{cubeMap_, backgroundImage, glRenderer_.find("llvmpipe") != std::string::npos};
+    return renderConvolution(context, brdf, settings, observer);
+  }
+  const gl::ShaderProgram program = buildModeProgram(brdf, settings);
+  gl::FloatRenderTarget target(settings.width, settings.height, 2);
   const int samplesPerUnit = settings.mode == Mode::Directional ? 1 : samplesPerIteration(settings);
   const auto read = [&] {
     Accumulation a;
@@ -98,7 +103,9 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
       glFinish();
       const auto now = std::chrono::steady_clock::now();
       const double seconds = std::chrono::duration<double>(now - start).count() - observerSeconds;
-      const bool more = observer({run.passesDone, seconds, read});
+      const long long spp =
+          static_cast<long long>(settings.mode == Mode::Directional ? 1 : settings.samples) * run.passesDone;
+      const bool more = observer({run.passesDone, spp, seconds, read});
       observerSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
       program.use();  // the observer may have drawn or read
       if (!more) break;

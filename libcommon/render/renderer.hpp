@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "brdf/compiled_brdf.hpp"
 #include "envmap/cube.hpp"
@@ -17,9 +18,26 @@
 
 namespace ibl::render {
 
+// What the convolution mode did (docs/brdf-render.md, "Convolution").
+struct ConvolutionFacts {
+  int level = 0;                     // cube level convolved (0 = the map's own)
+  int faceSize = 0;                  // of that level
+  int definition = 1;                // K: K x K sub-cells per texel
+  double lobeWidth = 0;              // radians, from the lobe probe; 0 when not measured
+  std::uint64_t texels = 0;          // in the list (6 F^2 less the skipped)
+  std::uint64_t skippedZero = 0;     // zero radiance
+  std::uint64_t skippedHorizon = 0;  // below every visible normal's horizon
+  std::uint64_t texelsVisited = 0;   // by the passes done
+  int texelsPerDraw = 0;
+  double maxDrawMs = 0;    // 0: no time target (loop limit only)
+  double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
+  std::string levelProbe;  // "level:relMSE ..." measured by --level auto
+};
+
 struct RenderRun {
   Accumulation accumulation;
-  double renderSeconds = 0;  // first pass to glFinish after the last
+  ConvolutionFacts convolution;  // convolution mode only
+  double renderSeconds = 0;      // first pass to glFinish after the last
   int draws = 0;
   int passesDone = 0;  // fewer than settings.passes when the observer stopped it
 };
@@ -28,6 +46,7 @@ struct RenderRun {
 // and a reader of the accumulation as it stands. Returns false to stop there.
 struct PassProgress {
   int passesDone = 0;
+  long long spp = 0;  // samples per pixel so far (convolution: texels visited x K^2)
   double seconds = 0;
   std::function<Accumulation()> read;
 };
@@ -37,6 +56,8 @@ class Renderer {
  public:
   // dist: needed for env-is and mis, ignored otherwise (may be null then).
   Renderer(const CubeMap& cube, const EnvDistribution* dist);
+  // glRenderer: GL_RENDERER, to tell llvmpipe (no draw-time target by default) from a GPU.
+  void setGlRenderer(std::string name) { glRenderer_ = std::move(name); }
 
   // With an observer, every pass ends with glFinish (so its seconds are real).
   RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
@@ -44,6 +65,8 @@ class Renderer {
 
  private:
   gl::Texture cube_;
+  CubeMap cubeMap_;  // the convolution reads its texels on the CPU
+  std::string glRenderer_;
   std::optional<gl::EnvSamplingTextures> envTable_;
 };
 

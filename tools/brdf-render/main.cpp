@@ -40,12 +40,26 @@ int main(int argc, char** argv) {
   std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
   app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
-  app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis or directional")->capture_default_str();
+  app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
   app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
   app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
   app.add_option("--resolution", resolution, "N or WxH")->capture_default_str();
   app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
-  app.add_option("--passes", s.passes, "passes, each adding --samples samples per pixel")->capture_default_str();
+  std::string passes, definition = "auto", order = "luminance", level = "0";
+  app.add_option("--passes", passes,
+                 "passes, each adding --samples samples per pixel (default 1); convolution: N or auto (the "
+                 "default: one timed draw per pass)");
+  app.add_option("--convolution-definition", definition, "convolution: K x K sub-cells per texel, or auto")
+      ->capture_default_str();
+  app.add_option("--convolution-order", order, "convolution: linear (storage) or luminance (decreasing power)")
+      ->capture_default_str();
+  app.add_option("--level", level, "convolution: cube level N (0 = the map's own, each next halves F) or auto")
+      ->capture_default_str();
+  app.add_option("--level-tolerance", s.levelTolerance, "convolution, --level auto: relMSE allowed vs level 0")
+      ->capture_default_str();
+  app.add_option("--max-draw-ms", s.maxDrawMs,
+                 "convolution: target duration of one draw (default 100 on a GPU; none on llvmpipe, where the "
+                 "loop limit sizes draws)");
   app.add_option("--theta", s.thetaDeg, "environment rotation about world +X, degrees")->capture_default_str();
   app.add_option("--phi", s.phiDeg, "environment rotation about world +Y, degrees")->capture_default_str();
   app.add_option("--export", exportPath,
@@ -80,6 +94,16 @@ int main(int argc, char** argv) {
 
   return ibl::runGuarded(tool, [&] {
     s.mode = r::parseMode(mode);
+    r::parsePasses(passes.empty() ? (s.mode == r::Mode::Convolution ? "auto" : "1") : passes, s);
+    if (s.mode != r::Mode::Convolution) {
+      for (const char* option :
+           {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance", "--max-draw-ms"})
+        if (app.count(option) > 0)
+          throw ibl::ToolError("", std::string(option) + " is for the convolution mode", ibl::kExitUsage);
+    }
+    s.convolutionDefinition = r::parseConvolutionDefinition(definition);
+    s.convolutionOrder = r::parseConvolutionOrder(order);
+    s.level = r::parseLevel(level);
     s.heuristic = r::parseHeuristic(heuristic);
     s.misSampling = r::parseMisSampling(misSampling);
     s.background = r::parseBackground(background);
@@ -114,18 +138,22 @@ int main(int argc, char** argv) {
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
     ibl::gl::Context context;
-    const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    renderer.setGlRenderer(context.info().renderer);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
-      const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
-      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
+      const bool convolution = s.mode == r::Mode::Convolution;
+      const long long sppPerPass = s.mode == r::Mode::Directional || convolution ? 1 : s.samples;
+      // The convolution's pass count is known only once planned (auto): the bar shows passes done.
+      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passesAuto ? 0 : s.passes,
+                         static_cast<int>(sppPerPass));
       const bool observe = log || timeBudget > 0 || bar.enabled();
       const r::PassObserver observer = [&](const r::PassProgress& p) {
         bar.update(p.passesDone, p.seconds);
-        const bool last = p.passesDone == s.passes || (timeBudget > 0 && p.seconds >= timeBudget);
+        const bool last = (!s.passesAuto && p.passesDone == s.passes) || (timeBudget > 0 && p.seconds >= timeBudget);
         const bool due = schedule == "every" || last || (p.passesDone & (p.passesDone - 1)) == 0;
         if (log && due) {
           const r::Resolved now = r::resolve(p.read(), s.background);
-          log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
+          log->record(p.passesDone, p.spp, p.seconds, now.colour, now.nanCount);
         }
         return !(timeBudget > 0 && p.seconds >= timeBudget);
       };
@@ -141,16 +169,28 @@ int main(int argc, char** argv) {
       facts.nanCount = out.nanCount;
       facts.sanitizedTexels = env.input.sanitizedValues;
       facts.glRenderer = context.info().renderer;
+      facts.convolution = run.convolution;
       facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
       if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       if (log) log->write(errorLog);
-      stats.push_back({loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
-                       run.passesDone, run.draws, run.renderSeconds, facts.totalSeconds, out.objectPixels, out.samples,
-                       out.nanCount});
+      r::RenderStats stat{loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
+                          run.passesDone,       run.draws,           run.renderSeconds,   facts.totalSeconds,
+                          out.objectPixels,     out.samples,         out.nanCount};
+      if (convolution) {
+        const auto& c = run.convolution;
+        const long long k2 = static_cast<long long>(c.definition) * c.definition;
+        stat.spp = static_cast<long long>(c.texelsVisited) * k2;
+        stat.objectSamples = static_cast<double>(out.objectPixels) * static_cast<double>(stat.spp);
+        stat.texels = static_cast<long long>(c.texels);
+        stat.texelsVisited = static_cast<long long>(c.texelsVisited);
+        stat.definition = c.definition;
+        stat.level = c.level;
+      }
+      stats.push_back(stat);
       if (!quiet) {
-        const double sps = run.renderSeconds > 0 ? out.samples / run.renderSeconds : 0;
+        const double sps = run.renderSeconds > 0 ? stat.objectSamples / run.renderSeconds : 0;
         std::cerr << tool << ": " << exports[k].string() << ": " << r::modeName(s.mode) << ", "
                   << out.colour.metadata["brdfibl:spp"] << " spp, " << run.renderSeconds << " s render, " << sps / 1e6
                   << " M object samples/s, " << out.nanCount << " NaN\n";

@@ -1,0 +1,283 @@
+#include "render/convolution_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "brdf/assembly.hpp"
+#include "core/error.hpp"
+#include "gl/errors.hpp"
+#include "gl/render_target.hpp"
+#include "gl/split_passes.hpp"
+#include "gl/texture_upload.hpp"
+#include "render/convolution_texels.hpp"
+#include "render/env_rotation.hpp"
+#include "render/lobe_probe.hpp"
+#include "render/render_program.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kCubeUnit = 0;
+constexpr int kTableUnit = 2;
+constexpr int kTexelsPerRow = 2048;  // 3 entries each: 6144 texels wide
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The list as an RGBA32F texture: texel k's entries at (3 (k % perRow) + e, k / perRow).
+gl::Texture uploadTable(const TexelList& list) {
+  const std::size_t n = std::max<std::size_t>(1, list.texels.size());
+  const int rows = static_cast<int>((n + kTexelsPerRow - 1) / kTexelsPerRow);
+  const int width = 3 * kTexelsPerRow;
+  std::vector<float> data(static_cast<std::size_t>(width) * rows * 4, 0.0f);
+  for (std::size_t k = 0; k < list.texels.size(); ++k) {
+    // createFloatTexture2D takes the top row first and GL's row 0 is the bottom: store row r at rows - 1 - r.
+    const std::size_t row = rows - 1 - k / kTexelsPerRow, column = 3 * (k % kTexelsPerRow);
+    const ConvolutionTexel& t = list.texels[k];
+    const float entries[12] = {t.world[0],    t.world[1],     t.world[2], t.solidAngle, t.radiance[0], t.radiance[1],
+                               t.radiance[2], t.sinHalfAngle, t.face,     t.a0,         t.b0,          t.size};
+    std::copy_n(entries, 12, data.begin() + static_cast<std::ptrdiff_t>((row * width + column) * 4));
+  }
+  return gl::createFloatTexture2D(width, rows, 4, data.data());
+}
+
+// Texels one draw may sum: every loop iteration counts against the driver's
+// limit, the K x K sub-cell loop's included.
+int loopTexels(int k) {
+  const long long perTexel = k == 1 ? 1 : 1 + static_cast<long long>(k) * k;
+  if (perTexel > gl::kDefaultIterationBudget)
+    throw ToolError("",
+                    "--convolution-definition " + std::to_string(k) + ": " + std::to_string(k * k) +
+                        " sub-cells per texel exceed the " + std::to_string(gl::kDefaultIterationBudget) +
+                        " loop iterations one draw may run",
+                    kExitUsage);
+  return static_cast<int>(gl::kDefaultIterationBudget / perTexel);
+}
+
+// One convolution of a texel list into a target, in draws; the observer side is the caller's.
+class TexelPasses {
+ public:
+  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k)
+      : list_(list), k_(k), program_(buildModeProgram(brdf, settings, k)), table_(uploadTable(list)) {
+    program_.use();
+    setFrameUniforms(program_, settings, kCubeUnit);
+    brdf::setParameterUniforms(program_, brdf.parameters);
+    glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
+    glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
+    glUniform1i(program_.uniform("ibl_uTexelsPerRow"), kTexelsPerRow);
+    offsetLoc_ = program_.uniform("ibl_uTexelOffset");
+    marksLoc_ = program_.uniform("ibl_uMarks");
+  }
+
+  long long size() const { return static_cast<long long>(list_.texels.size()); }
+  int definition() const { return k_; }
+
+  // Adds texels [begin, end) in one draw; marks: this draw counts the object pixels
+  // (exactly one draw of a run must; end == begin: a draw that does only that).
+  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
+    if (end == begin) begin = size();  // the shader's loop stops at once
+    glActiveTexture(GL_TEXTURE0 + kTableUnit);
+    glBindTexture(GL_TEXTURE_2D, table_.id());
+    gl::SplitOptions options;
+    options.firstUniform = "ibl_uFirst";
+    options.countUniform = "ibl_uCount";
+    options.clear = false;
+    const int count = static_cast<int>(std::max<long long>(1, end - begin));
+    options.budget = count;
+    gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
+      glUniform1i(offsetLoc_, static_cast<int>(begin));
+      glUniform1i(marksLoc_, marks ? 1 : 0);
+    });
+    ++draws_;
+  }
+  int draws() const { return draws_; }
+
+ private:
+  const TexelList& list_;
+  int k_;
+  gl::ShaderProgram program_;
+  gl::Texture table_;
+  GLint offsetLoc_ = -1, marksLoc_ = -1;
+  int draws_ = 0;
+};
+
+// The whole sum at once (for the level probe): the object pixels' rgb.
+Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k) {
+  TexelPasses passes(brdf, settings, list, k);
+  gl::FloatRenderTarget target(settings.width, settings.height, 2);
+  target.clear();
+  const int step = loopTexels(k);
+  long long next = 0;
+  do {
+    const long long end = std::min(passes.size(), next + step);
+    passes.draw(target, next, end, next == 0);
+    next = end;
+  } while (next < passes.size());
+  return target.readImage(0);
+}
+
+// CONVENTIONS' relMSE over the object pixels (count > 0) and RGB.
+double objectRelMse(const Image& x, const Image& ref) {
+  double sum = 0;
+  long long n = 0;
+  for (int y = 0; y < ref.height; ++y)
+    for (int i = 0; i < ref.width; ++i) {
+      if (ref.at(i, y, 3) <= 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = x.at(i, y, c) - ref.at(i, y, c);
+        sum += d * d / (ref.at(i, y, c) * ref.at(i, y, c) + 0.01);
+        ++n;
+      }
+    }
+  return n ? sum / n : 0;
+}
+
+struct Plan {
+  int level = 0;
+  int k = 1;
+  double lobeWidth = 0;
+  std::string levelProbe;
+};
+
+Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                     std::vector<CubeMap>& levels) {
+  Plan plan;
+  const bool autoK = s.convolutionDefinition == 0;
+  LobeWidth lobe;
+  if (autoK) {
+    lobe = measureLobeWidth(brdf);
+    plan.lobeWidth = lobe.width;
+  }
+  const auto definitionAt = [&](int level) {
+    return autoK ? autoDefinition(lobe, context.cube.faceSize >> level) : s.convolutionDefinition;
+  };
+  const auto level = [&](int l) -> const CubeMap& {
+    while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
+    return levels[l];
+  };
+  levels.clear();
+  levels.push_back(context.cube);
+  if (s.level >= 0) {
+    if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
+    plan.level = s.level;
+    level(s.level);
+    plan.k = definitionAt(s.level);
+    return plan;
+  }
+  // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
+  // searched upward; a level where auto K exceeds 1 is never coarser in effect, so the search stops there.
+  RenderSettings probe = s;
+  const double scale = static_cast<double>(kLevelProbeSize) / std::max(s.width, s.height);
+  probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
+  probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
+  const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
+  const NormalCone cone = sphereNormalCone(probe);
+  plan.k = definitionAt(0);
+  const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
+  const Image reference = convolveAll(brdf, probe, finest, plan.k);
+  char text[64];
+  for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
+    const int k = definitionAt(l);
+    if (autoK && k > 1) break;
+    const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
+    const double e = objectRelMse(convolveAll(brdf, probe, list, k), reference);
+    std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
+    plan.levelProbe += text;
+    if (e > s.levelTolerance / 2) break;
+    plan.level = l;
+    plan.k = k;
+  }
+  return plan;
+}
+
+}  // namespace
+
+RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                            const PassObserver& observer) {
+  glFinish();
+  const auto start = Clock::now();
+  std::vector<CubeMap> levels;
+  const Plan plan = planConvolution(context, brdf, s, levels);
+  const TexelList list =
+      convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg), sphereNormalCone(s), s.convolutionOrder);
+  TexelPasses passes(brdf, s, list, plan.k);
+  gl::FloatRenderTarget target(s.width, s.height, 2);
+  target.clear();
+
+  RenderRun run;
+  ConvolutionFacts& facts = run.convolution;
+  facts.level = plan.level;
+  facts.faceSize = list.faceSize;
+  facts.definition = plan.k;
+  facts.lobeWidth = plan.lobeWidth;
+  facts.levelProbe = plan.levelProbe;
+  facts.texels = list.texels.size();
+  facts.skippedZero = list.skippedZero;
+  facts.skippedHorizon = list.skippedHorizon;
+  facts.maxDrawMs = s.maxDrawMs > 0 ? s.maxDrawMs : (context.llvmpipe ? 0.0 : 100.0);
+  const int byLoop = loopTexels(plan.k);
+  int perDraw = byLoop;
+  glFinish();
+  facts.planSeconds = secondsSince(start);
+
+  const long long total = passes.size();
+  const long long subPerTexel = static_cast<long long>(plan.k) * plan.k;
+  const auto read = [&] {
+    Accumulation a;
+    a.sum = target.readImage(0);
+    a.moments = target.readImage(1);
+    a.background = context.background;
+    a.samplesPerUnit = 1;
+    return a;
+  };
+  // With a draw-time target the first draw is a short probe, timed, that sizes the others.
+  bool timing = facts.maxDrawMs > 0;
+  const long long probeTexels = std::max<long long>(1, byLoop / 32);
+  double observerSeconds = 0;
+  long long next = 0;
+  bool marked = false;  // the draw that marks the object pixels has run
+  for (int pass = 0; s.passesAuto ? (next < total || !marked) : pass < s.passes; ++pass) {
+    const long long passEnd =
+        s.passesAuto ? std::min(total, next + (timing ? probeTexels : perDraw)) : total * (pass + 1) / s.passes;
+    while (next < passEnd || !marked) {
+      const long long end = std::min(passEnd, next + (timing ? probeTexels : perDraw));
+      if (timing) {
+        glFinish();
+        const auto t0 = Clock::now();
+        passes.draw(target, next, end, !marked);
+        glFinish();
+        const double ms = std::max(1e-3, secondsSince(t0) * 1e3);
+        perDraw = static_cast<int>(std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, byLoop));
+        timing = false;
+      } else {
+        passes.draw(target, next, end, !marked);
+      }
+      next = end;
+      marked = true;
+    }
+    run.passesDone = pass + 1;
+    facts.texelsVisited = static_cast<std::uint64_t>(next);
+    if (observer) {
+      glFinish();
+      const auto now = Clock::now();
+      const double seconds = std::chrono::duration<double>(now - start).count() - observerSeconds;
+      const bool more = observer({run.passesDone, next * subPerTexel, seconds, read});
+      observerSeconds += secondsSince(now);
+      if (!more) break;
+    }
+  }
+  facts.texelsPerDraw = perDraw;
+  run.draws = passes.draws();
+  glFinish();
+  run.renderSeconds = secondsSince(start) - observerSeconds;
+  run.accumulation = read();
+  return run;
+}
+
+}  // namespace ibl::render

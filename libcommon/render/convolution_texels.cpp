@@ -1,0 +1,149 @@
+#include "render/convolution_texels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "render/render_program.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+}
+
+float channel(const CubeMap& cube, int face, int i, int j, int c) {
+  return cube.texel(face, i, j)[cube.channels >= 3 ? c : 0];
+}
+
+}  // namespace
+
+CubeMap coarserLevel(const CubeMap& finer) {
+  if (finer.faceSize % 2 != 0 || finer.faceSize < 2)
+    throw ToolError("", "a cube of face size " + std::to_string(finer.faceSize) + " has no coarser level");
+  const int f = finer.faceSize / 2;
+  CubeMap out(f, finer.channels);
+  for (int face = 0; face < cube::kFaces; ++face)
+    for (int j = 0; j < f; ++j)
+      for (int i = 0; i < f; ++i) {
+        double total = 0;
+        std::vector<double> sum(finer.channels, 0.0);
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const double w = cube::texelSolidAngle(2 * i + di, 2 * j + dj, finer.faceSize);
+            total += w;
+            const float* t = finer.texel(face, 2 * i + di, 2 * j + dj);
+            for (int c = 0; c < finer.channels; ++c) sum[c] += w * t[c];
+          }
+        float* o = out.texel(face, i, j);
+        for (int c = 0; c < finer.channels; ++c) o[c] = static_cast<float>(sum[c] / total);
+      }
+  return out;
+}
+
+int coarsestLevel(int faceSize) {
+  int level = 0;
+  while (faceSize % 2 == 0 && faceSize > 1) {
+    faceSize /= 2;
+    ++level;
+  }
+  return level;
+}
+
+CubeMap cubeLevel(const CubeMap& cube, int level) {
+  if (level > coarsestLevel(cube.faceSize))
+    throw ToolError("",
+                    "--level " + std::to_string(level) + ": a cube of face size " + std::to_string(cube.faceSize) +
+                        " has levels 0 to " + std::to_string(coarsestLevel(cube.faceSize)),
+                    kExitUsage);
+  CubeMap out = cube;
+  for (int l = 0; l < level; ++l) out = coarserLevel(out);
+  return out;
+}
+
+NormalCone sphereNormalCone(const RenderSettings& s) {
+  NormalCone cone;
+  if (s.camera == Camera::Persp) {
+    // Points the camera at (0, 0, d) sees have N.z > 1/d.
+    cone.halfAngle = std::acos(1.0 / cameraDistance(s));
+    return cone;
+  }
+  // The same pixel centres and test as frame.glsl: r^2 < 1 on the image plane.
+  const double aspect = static_cast<double>(s.width) / s.height;
+  double minZ = 1;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const double px = ((x + 0.5) / s.width * 2 - 1) * kHalfHeight * aspect;
+      const double py = ((y + 0.5) / s.height * 2 - 1) * kHalfHeight;
+      const double r2 = px * px + py * py;
+      if (r2 < 1) minZ = std::min(minZ, std::sqrt(1 - r2));
+    }
+  // A little margin for float rounding in the shader's normal.
+  cone.halfAngle = std::min(M_PI / 2, std::acos(minZ) + 1e-4);
+  return cone;
+}
+
+double texelPower(const ConvolutionTexel& t) {
+  return (0.2126 * t.radiance[0] + 0.7152 * t.radiance[1] + 0.0722 * t.radiance[2]) * t.solidAngle;
+}
+
+TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
+                            ConvolutionOrder order) {
+  TexelList list;
+  const int f = list.faceSize = cube.faceSize;
+  const glm::dvec3 axis = glm::normalize(cone.axis);
+  for (int face = 0; face < cube::kFaces; ++face)
+    for (int j = 0; j < f; ++j)
+      for (int i = 0; i < f; ++i) {
+        ConvolutionTexel t{};
+        bool zero = true;
+        for (int c = 0; c < 3; ++c) {
+          t.radiance[c] = channel(cube, face, i, j, c);
+          zero = zero && t.radiance[c] == 0.0f;
+        }
+        if (zero) {
+          ++list.skippedZero;
+          continue;
+        }
+        const glm::dvec3 centre = cube::texelCenterDirection(face, i, j, f);
+        double half = 0;
+        for (int cj = 0; cj < 2; ++cj)
+          for (int ci = 0; ci < 2; ++ci) {
+            const glm::dvec3 corner =
+                glm::normalize(cube::faceDirection(face, 2.0 * (i + ci) / f - 1.0, 2.0 * (j + cj) / f - 1.0));
+            half = std::max(half, angleBetween(centre, corner));
+          }
+        half += 1e-6;  // float rounding of the shader's directions
+        const glm::dvec3 world = glm::normalize(envToWorld * centre);
+        if (angleBetween(world, axis) >= M_PI / 2 + cone.halfAngle + half) {
+          ++list.skippedHorizon;
+          continue;
+        }
+        for (int c = 0; c < 3; ++c) t.world[c] = static_cast<float>(world[c]);
+        t.solidAngle = static_cast<float>(cube::texelSolidAngle(i, j, f));
+        t.sinHalfAngle = static_cast<float>(std::sin(std::min(half, M_PI / 2)));
+        t.face = static_cast<float>(face);
+        t.a0 = static_cast<float>(2.0 * i / f - 1.0);
+        t.b0 = static_cast<float>(2.0 * j / f - 1.0);
+        t.size = static_cast<float>(2.0 / f);
+        list.texels.push_back(t);
+      }
+  if (order == ConvolutionOrder::Luminance) {
+    // Decreasing power; ties keep storage order, so the order is deterministic.
+    std::vector<double> power(list.texels.size());
+    for (std::size_t k = 0; k < power.size(); ++k) power[k] = texelPower(list.texels[k]);
+    std::vector<std::size_t> index(power.size());
+    std::iota(index.begin(), index.end(), 0);
+    std::stable_sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) { return power[a] > power[b]; });
+    std::vector<ConvolutionTexel> sorted;
+    sorted.reserve(index.size());
+    for (std::size_t k : index) sorted.push_back(list.texels[k]);
+    list.texels = std::move(sorted);
+  }
+  return list;
+}
+
+}  // namespace ibl::render

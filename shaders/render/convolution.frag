@@ -1,0 +1,85 @@
+// Mode convolution: the sum over the cube texels of L_texel f_r max(N.L, 0)
+// x solid angle, no randomness (docs/brdf-render.md, "Convolution").
+// The texels come from libcommon/render/convolution_texels: only those of
+// non-zero radiance above some visible normal's horizon, in visiting order,
+// three RGBA32F entries each (world centre + solid angle; radiance + sine of
+// the bounding-cone half-angle; face, lower corner a0 b0, width in face
+// coordinates). This draw sums texels [ibl_uTexelOffset + ibl_uFirst, + ibl_uCount).
+// IBL_CONV_K (generated #define): K x K sub-cells per texel, each at its centre
+// with its own solid angle; the radiance is the texel's (piecewise constant).
+// Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
+// so the accumulation's mean is the partial sum and its variance is 0.
+#include "render/lib/accumulate.glsl"
+uniform sampler2D ibl_uTexels;
+uniform int ibl_uTexelOffset;
+uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
+uniform int ibl_uTexelsPerRow;  // texels per row of ibl_uTexels (3 entries each)
+uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts the pixel
+
+#ifndef IBL_CONV_K
+#define IBL_CONV_K 1
+#endif
+
+vec4 ibl_texelEntry(int k, int e) {
+  return texelFetch(ibl_uTexels, ivec2(3 * (k % ibl_uTexelsPerRow) + e, k / ibl_uTexelsPerRow), 0);
+}
+
+#if IBL_CONV_K > 1
+// CONVENTIONS' cube table: the (unnormalised) direction of face coordinates (a, b).
+vec3 ibl_faceDirection(int face, float a, float b) {
+  if (face == 0) return vec3(1.0, -b, -a);
+  if (face == 1) return vec3(-1.0, -b, a);
+  if (face == 2) return vec3(a, 1.0, b);
+  if (face == 3) return vec3(a, -1.0, -b);
+  if (face == 4) return vec3(a, -b, 1.0);
+  return vec3(-a, -b, -1.0);
+}
+
+// Solid angle of the face-coordinate square of width h centred at (a, b):
+// the integral of (1 + a^2 + b^2)^(-3/2) by 2x2 Gauss-Legendre. The corner
+// formula's four atan2 terms cancel to nothing in float for small cells; the
+// quadrature's relative error is below 1e-7 for cells under 1/8 of a face.
+float ibl_cellDensity(float x, float y) {
+  float q = inversesqrt(1.0 + x * x + y * y);
+  return q * q * q;
+}
+float ibl_cellSolidAngle(float a, float b, float h) {
+  float o = h * 0.28867513459;  // h / (2 sqrt 3); written out: no loop for the driver's loop limit to count
+  return 0.25 * h * h *
+         (ibl_cellDensity(a - o, b - o) + ibl_cellDensity(a + o, b - o) + ibl_cellDensity(a - o, b + o) +
+          ibl_cellDensity(a + o, b + o));
+}
+#endif
+
+void main() {
+  ibl_Shading s;
+  if (!ibl_shadingPoint(s)) discard;
+  ibl_Accum acc = ibl_accumStart();
+  for (int i = 0; i < ibl_uCount; ++i) {
+    int k = ibl_uTexelOffset + ibl_uFirst + i;
+    if (k >= ibl_uTexelCount) break;
+    vec4 e0 = ibl_texelEntry(k, 0);
+    float c = dot(s.N, e0.xyz);
+#if IBL_CONV_K == 1
+    if (c <= 0.0) continue;  // below this pixel's horizon
+    vec3 L = ibl_texelEntry(k, 1).rgb;
+    acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * L * (c * e0.w), acc);
+#else
+    vec4 e1 = ibl_texelEntry(k, 1);
+    if (c <= -e1.w) continue;  // the whole texel is below this pixel's horizon
+    vec4 e2 = ibl_texelEntry(k, 2);
+    int face = int(e2.x + 0.5);
+    float h = e2.w / float(IBL_CONV_K);
+    for (int v = 0; v < IBL_CONV_K; ++v)
+      for (int u = 0; u < IBL_CONV_K; ++u) {
+        float a = e2.y + (float(u) + 0.5) * h, b = e2.z + (float(v) + 0.5) * h;
+        vec3 L = normalize(ibl_uEnvToWorld * ibl_faceDirection(face, a, b));
+        float cl = dot(s.N, L);
+        if (cl <= 0.0) continue;
+        acc.sum += ibl_finite(BRDF(L, s.V, s.N, s.X, s.Y) * e1.rgb * (cl * ibl_cellSolidAngle(a, b, h)), acc);
+      }
+#endif
+  }
+  acc.samples = ibl_uMarks != 0 ? 1.0 : 0.0;
+  ibl_writeAccum(acc);
+}
