@@ -82,14 +82,16 @@ def z_test_pass_fraction(x, vx, ref, vref, mask, alpha=0.01):
 
 @pytest.mark.parametrize("brdf,params", AGREE_BRDFS, ids=["lambert", "ggx", "ward"])
 @pytest.mark.parametrize("env", ["courtyard", "sky-sun"])
-def test_modes_agree_with_a_reference(tmp_path, maps, env, brdf, params):
+def test_modes_converge_to_the_convolution(tmp_path, maps, env, brdf, params):
+    # The reference is the convolution mode: noise-free (variance 0), so the z-test's
+    # spread is the Monte Carlo image's own.
     if env not in maps:
         pytest.skip("blender-data is not installed")
     cube, cdf = maps[env]
     common = ["--ibl", cube, "--resolution", "24", "--variance", *params]
-    ref, _ = render(tmp_path, "ref", brdf, *common, "--mode", "mis", "--cdf", cdf, "--samples", "65536",
-                    "--seed", "99")
+    ref, attrs = render(tmp_path, "ref", brdf, *common, "--mode", "convolution")
     vref, _ = read_exr(tmp_path / "ref.variance.exr")
+    assert np.all(vref == 0) and attrs["brdfibl:convolutionComplete"] == "1"
     mask = object_mask(ref)
     # Uniform and brdf-is cannot find the sun map's 1e4-bright sun texels at test sample
     # counts (their sample variance would not show it yet), so that map tests env-is and mis.
@@ -109,7 +111,7 @@ def test_modes_agree_with_a_reference(tmp_path, maps, env, brdf, params):
         vx, _ = read_exr(tmp_path / f"{mode}.variance.exr")
         assert attrs["brdfibl:nanCount"] == "0"
         frac = z_test_pass_fraction(x, vx, ref, vref, mask)
-        assert frac >= 0.975, f"{mode}: only {frac:.3f} of object pixels pass the z-test"
+        assert frac >= 0.975, f"{mode}: only {frac:.3f} of object pixels pass the z-test against the convolution"
 
 
 def test_mse_falls_as_one_over_spp(tmp_path, maps):

@@ -28,7 +28,8 @@ TEST(RenderSettings, ParsesResolutions) {
 
 TEST(RenderSettings, ModesRoundTripAndUnknownIsAnError) {
   for (const auto& name : r::modeNames()) EXPECT_EQ(r::modeName(r::parseMode(name)), name);
-  EXPECT_THROW(r::parseMode("convolution"), ibl::ToolError);
+  EXPECT_THROW(r::parseMode("convolve"), ibl::ToolError);
+  EXPECT_EQ(r::parseMode("convolution"), r::Mode::Convolution);
   EXPECT_EQ(r::modeShaderFile(r::Mode::EnvIs), "render/env-is.frag");
 }
 

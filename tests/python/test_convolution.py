@@ -1,0 +1,308 @@
+"""brdf-render --mode convolution: furnace, an independent NumPy oracle under a
+real HDRI, aliasing of near-mirror lobes and definition auto, the luminance
+order, --level auto, pass-count invariance, partial sums, bad input. The
+Monte Carlo modes' z-test against the convolution is in test_render.py.
+Small images and cubes: llvmpipe does ~200 M texel evaluations per second."""
+import math
+
+import numpy as np
+import pytest
+
+from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_directions, cube_solid_angles, face_direction, read_exr,
+                      run, write_exr)
+
+BRDFS = SOURCE_DIR / "brdfs"
+ENVMAPS = SOURCE_DIR / "envmaps"
+CUBE_ATTRS = {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"}
+
+
+def render(tmp_path, name, brdf, *args):
+    out = tmp_path / name
+    run("brdf-render", BRDFS / brdf, "--quiet", "--export", f"{out}.exr", *args)
+    return read_exr(f"{out}.exr")
+
+
+def sphere_normals(w, h):
+    """Object mask and normals of the default ortho camera, from the conventions."""
+    x = ((np.arange(w) + 0.5) / w * 2 - 1) * 1.1 * w / h
+    y = -((np.arange(h) + 0.5) / h * 2 - 1) * 1.1
+    xx, yy = np.meshgrid(x, y)
+    mask = xx * xx + yy * yy < 1
+    n = np.stack([xx, yy, np.sqrt(np.maximum(0, 1 - xx * xx - yy * yy))], axis=-1)
+    return mask, n
+
+
+def rel_mse(x, ref, mask):
+    d = x[mask][:, :3].astype(np.float64) - ref[mask][:, :3]
+    return float(np.mean(d * d / (ref[mask][:, :3].astype(np.float64) ** 2 + 0.01)))
+
+
+def write_cube(path, faces):
+    write_exr(path, np.concatenate(list(faces), axis=1), CUBE_ATTRS)
+
+
+@pytest.fixture(scope="module")
+def hdri_cube(tmp_path_factory):
+    """A real HDRI (Blender's courtyard, or the shipped studio map without blender-data) as a 16-face cube."""
+    tmp = tmp_path_factory.mktemp("hdri")
+    src = BLENDER_WORLDS / "courtyard.exr"
+    cube = tmp / "hdri16.exr"
+    if src.exists():
+        run("latlong2cube", src, "-o", cube, "--face-size", "16", "--sanitize")
+    else:
+        run("latlong2cube", ENVMAPS / "studio.exr", "-o", cube, "--face-size", "16")
+    return cube
+
+
+@pytest.fixture(scope="module")
+def cubes64(tmp_path_factory):
+    """The sun map and a real HDRI as 64-face cubes."""
+    tmp = tmp_path_factory.mktemp("c64")
+    out = {}
+    for name, src, extra in [("sky-sun", ENVMAPS / "sky-sun.exr", []),
+                             ("courtyard", BLENDER_WORLDS / "courtyard.exr", ["--sanitize"])]:
+        if src.exists():
+            run("latlong2cube", src, "-o", tmp / f"{name}.exr", "--face-size", "64", *extra)
+            out[name] = tmp / f"{name}.exr"
+    return out
+
+
+@pytest.fixture(scope="module")
+def small_lights(tmp_path_factory):
+    """A 64-face cube: a dim sky of 0.05 with 40 single-texel lights of 2000 (seeded)."""
+    f = 64
+    rng = np.random.default_rng(11)
+    faces = np.full((6, f, f, 3), 0.05, np.float32)
+    for _ in range(40):
+        faces[rng.integers(6), rng.integers(f), rng.integers(f)] = 2000.0
+    path = tmp_path_factory.mktemp("lights") / "lights.exr"
+    write_cube(path, faces)
+    return path
+
+
+# ---- exactness ----
+
+@pytest.mark.parametrize("definition", ["1", "3"])
+def test_furnace_is_exact_with_lambert(tmp_path, definition):
+    pixels, attrs = render(tmp_path, "f", "lambert.brdf", "--mode", "convolution", "--ibl", ENVMAPS / "furnace.exr",
+                           "--resolution", "12", "--param", "albedo=0.25,0.25,0.25", "--background", "transparent",
+                           "--convolution-definition", definition)
+    mask, _ = sphere_normals(12, 12)
+    assert np.array_equal(pixels[..., 3] > 0, mask)
+    assert np.max(np.abs(pixels[mask][:, :3] - 0.25)) < 1e-5
+    assert attrs["brdfibl:nanCount"] == "0" and attrs["brdfibl:convolutionDefinition"] == definition
+    assert attrs["brdfibl:convolutionComplete"] == "1"
+
+
+def numpy_lambert(faces, k, normals, albedo):
+    """sum over k x k sub-cells of every texel: L (albedo / pi) max(N.w, 0) x exact sub-cell solid angle."""
+    f = faces.shape[1]
+    s = (np.arange(f * k) + 0.5) / (f * k) * 2 - 1
+    a, b = np.meshgrid(s, s)
+    weights = cube_solid_angles(f * k).reshape(-1)
+    out = np.zeros(normals.shape[:-1] + (3,))
+    for face in range(6):
+        d = np.stack(face_direction(face, a, b), axis=-1)
+        d = (d / np.linalg.norm(d, axis=-1, keepdims=True)).reshape(-1, 3)
+        radiance = np.repeat(np.repeat(faces[face].astype(np.float64), k, axis=0), k, axis=1).reshape(-1, 3)
+        cos = np.maximum(normals @ d.T, 0)  # (pixels, cells)
+        out += (cos * weights) @ radiance
+    return out * albedo / np.pi
+
+
+@pytest.mark.parametrize("definition", [1, 3])
+def test_lambert_under_a_real_hdri_matches_a_numpy_oracle(tmp_path, hdri_cube, definition):
+    pixels, _ = render(tmp_path, "o", "lambert.brdf", "--mode", "convolution", "--ibl", hdri_cube, "--resolution", "16",
+                       "--param", "albedo=0.5,0.5,0.5", "--convolution-definition", str(definition))
+    faces = np.stack([read_exr(hdri_cube)[0][:, k * 16:(k + 1) * 16, :3] for k in range(6)])
+    mask, n = sphere_normals(16, 16)
+    expected = numpy_lambert(faces, definition, n[mask], 0.5)
+    got = pixels[mask][:, :3]
+    assert np.max(np.abs(got - expected) / np.maximum(1, expected)) < 1e-5, np.max(np.abs(got - expected))
+    assert expected.max() > 0.05  # a real signal
+
+
+# ---- aliasing and definition auto ----
+
+def test_definition_auto_removes_near_mirror_aliasing(tmp_path, small_lights):
+    common = ["--ibl", small_lights, "--resolution", "32", "--param", "alpha=0.01"]
+    ref, _ = render(tmp_path, "mis", "ggx.brdf", *common, "--mode", "mis", "--samples", "16384")
+    mask, _ = sphere_normals(32, 32)
+    k1, _ = render(tmp_path, "k1", "ggx.brdf", *common, "--mode", "convolution", "--convolution-definition", "1")
+    auto, attrs = render(tmp_path, "auto", "ggx.brdf", *common, "--mode", "convolution")
+    e1, eauto = rel_mse(k1, ref, mask), rel_mse(auto, ref, mask)
+    print(f"relMSE vs mis: K=1 {e1:.3g}, auto (K={attrs['brdfibl:convolutionDefinition']}) {eauto:.3g}")
+    assert int(attrs["brdfibl:convolutionDefinition"]) > 1
+    # Measured here: K=1 4.6e-3, auto (K=5) 4.2e-4, K=9 3.6e-4 (the rest is the edges of the lights' texels).
+    assert eauto < ALIASING_TOLERANCE
+    assert e1 > 2e-3 and e1 > 5 * eauto
+
+
+# docs/brdf-render.md: definition auto's stated error on a near-mirror under single-texel lights.
+ALIASING_TOLERANCE = 1e-3
+
+
+def test_definition_auto_keeps_lambert_at_one(tmp_path, small_lights):
+    _, attrs = render(tmp_path, "l", "lambert.brdf", "--ibl", small_lights, "--resolution", "4", "--mode",
+                      "convolution")
+    assert attrs["brdfibl:convolutionDefinition"] == "1"
+    assert abs(float(attrs["brdfibl:lobeWidth"]) - math.sqrt(1.5 * math.pi)) < 0.01  # lambert: 3 pi / 2 sr
+
+
+# ---- order ----
+
+def texels_to_reach(log, texels_per_row, target):
+    rows = [r.split(",") for r in log.read_text().splitlines()[1:]]
+    for r in rows:
+        if float(r[4]) <= target:
+            return int(r[1])
+    return None
+
+
+def test_luminance_order_converges_in_fewer_texels_than_linear(tmp_path, cubes64):
+    cube = cubes64["sky-sun"]
+    # GGX alpha 0.3 (measured here: luminance 14944 texels, linear 22416 of 24576). Under lambert the
+    # luminance order loses on relMSE (21841 vs 19734): the dim pixels facing the ground weigh most
+    # in relMSE and their texels come last (docs/brdf-render.md).
+    common = ["--ibl", cube, "--resolution", "24", "--mode", "convolution", "--convolution-definition", "1",
+              "--param", "alpha=0.3"]
+    render(tmp_path, "final", "ggx.brdf", *common)
+    reached = {}
+    for order in ["linear", "luminance"]:
+        log = tmp_path / f"{order}.csv"
+        final, attrs = render(tmp_path, order, "ggx.brdf", *common, "--convolution-order", order, "--passes", "64",
+                              "--reference", tmp_path / "final.exr", "--error-log", log)
+        rows = [r.split(",") for r in log.read_text().splitlines()[1:]]
+        relmse = [float(r[4]) for r in rows]
+        # Partial sums of non-negative terms: the error never grows, and ends at float summation error.
+        assert all(b <= a * (1 + 1e-6) + 1e-12 for a, b in zip(relmse, relmse[1:])), relmse
+        assert relmse[-1] < 1e-10 and len(rows) == 64
+        assert int(rows[-1][1]) == int(attrs["brdfibl:texelsVisited"])
+        reached[order] = texels_to_reach(log, None, 1e-3)
+    print("texels to relMSE 1e-3:", reached)
+    assert reached["luminance"] < reached["linear"]
+
+
+# ---- levels ----
+
+def test_level_auto_coarsens_a_rough_brdf_within_tolerance(tmp_path, cubes64):
+    cube = cubes64.get("courtyard", cubes64["sky-sun"])
+    common = ["--ibl", cube, "--resolution", "32", "--mode", "convolution"]
+    for brdf, params, tol in [("lambert.brdf", [], 1e-4), ("ggx.brdf", ["--param", "alpha=0.5"], 1e-4)]:
+        fine, fa = render(tmp_path, "fine", brdf, *common, *params, "--level", "0")
+        coarse, ca = render(tmp_path, "coarse", brdf, *common, *params, "--level", "auto", "--level-tolerance",
+                            str(tol))
+        mask, _ = sphere_normals(32, 32)
+        e = rel_mse(coarse, fine, mask)
+        print(brdf, "level", ca["brdfibl:convolutionLevel"], ca["brdfibl:levelProbe"], "relMSE", e)
+        assert int(ca["brdfibl:convolutionLevel"]) >= 1, ca["brdfibl:levelProbe"]
+        assert e <= tol
+        assert int(ca["brdfibl:texelsVisited"]) < int(fa["brdfibl:texelsVisited"]) / 3
+
+
+def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64):
+    _, attrs = render(tmp_path, "m", "ggx.brdf", "--ibl", cubes64["sky-sun"], "--resolution", "8", "--mode",
+                      "convolution", "--param", "alpha=0.01", "--level", "auto")
+    assert attrs["brdfibl:convolutionLevel"] == "0"
+
+
+def test_explicit_level_preserves_power(tmp_path, hdri_cube):
+    # Lambert's lobe is smooth: level 2 (face 4) changes the image little, and a furnace stays a furnace.
+    fine, _ = render(tmp_path, "l0", "lambert.brdf", "--mode", "convolution", "--ibl", hdri_cube, "--resolution", "8")
+    coarse, attrs = render(tmp_path, "l2", "lambert.brdf", "--mode", "convolution", "--ibl", hdri_cube,
+                           "--resolution", "8", "--level", "2")
+    assert attrs["brdfibl:convolutionFaceSize"] == "4"
+    mask, _ = sphere_normals(8, 8)
+    assert 0 < rel_mse(coarse, fine, mask) < 1e-2
+    f, _ = render(tmp_path, "fz", "lambert.brdf", "--mode", "convolution", "--ibl", ENVMAPS / "furnace.exr",
+                  "--resolution", "8", "--level", "3", "--background", "transparent")
+    # Lambert's default albedo 0.8 at every level; level 3 (face 21) texels are ~0.1 rad wide, and one
+    # centre per texel integrates the cosine to ~1e-4 there.
+    assert attrs["brdfibl:convolutionFaceSize"] == "4"
+    assert np.max(np.abs(f[mask][:, :3] - 0.8)) < 1e-3
+
+
+# ---- passes ----
+
+def test_any_pass_count_gives_the_same_image(tmp_path, hdri_cube):
+    common = ["--mode", "convolution", "--ibl", hdri_cube, "--resolution", "16", "--param", "alpha=0.2"]
+    base, attrs = render(tmp_path, "p1", "ggx.brdf", *common, "--passes", "1")
+    mask, _ = sphere_normals(16, 16)
+    for extra in (["--passes", "7"], ["--passes", "5000"], ["--passes", "auto", "--max-draw-ms", "0.01"],
+                  ["--convolution-order", "linear"]):
+        x, a = render(tmp_path, "px", "ggx.brdf", *common, *extra)
+        # Float summation of n non-negative terms in another grouping: |difference| <= 2 n 2^-24 of the sum.
+        n = int(attrs["brdfibl:texelsVisited"])
+        diff = np.max(np.abs(x[mask][:, :3] - base[mask][:, :3]) / np.maximum(base[mask][:, :3], 1e-6))
+        assert 0 <= diff < 2 * n * 2.0 ** -24, (extra, diff)
+        assert a["brdfibl:texelsVisited"] == attrs["brdfibl:texelsVisited"]
+        if extra[:2] == ["--passes", "5000"]:
+            assert a["brdfibl:passes"] == "5000"  # more passes than texels: some add nothing, all are valid
+
+
+def test_draw_time_target_splits_into_timed_passes(tmp_path):
+    _, attrs = render(tmp_path, "t", "lambert.brdf", "--mode", "convolution", "--resolution", "16",
+                      "--max-draw-ms", "0.5", "--stats", tmp_path / "s.json")
+    import json
+    stats = json.loads((tmp_path / "s.json").read_text())[0]
+    # One timed probe draw, then draws sized to 0.5 ms: many passes, one draw each.
+    assert stats["passes"] == stats["draws"] > 2
+    assert stats["texels_visited"] == stats["convolution_texels"] == int(attrs["brdfibl:texelsVisited"])
+    assert int(attrs["brdfibl:texelsPerDraw"]) < stats["texels_visited"]
+
+
+def test_zero_and_horizon_texels_are_skipped(tmp_path):
+    # Only the -Z face lit: at 8x8 the ortho sphere's pixel-centre normals lean at most 76.5 degrees
+    # from +Z, so the -Z face's texels within ~12 degrees of -Z are below every horizon; black faces are
+    # never visited.
+    f = 32
+    faces = np.zeros((6, f, f, 3), np.float32)
+    faces[5] = 1.0
+    cube = tmp_path / "back.exr"
+    write_cube(cube, faces)
+    x, attrs = render(tmp_path, "b", "lambert.brdf", "--mode", "convolution", "--ibl", cube, "--resolution", "8")
+    assert int(attrs["brdfibl:texelsSkippedZero"]) == 5 * f * f
+    skipped = int(attrs["brdfibl:texelsSkippedHorizon"])
+    assert 0 < skipped < f * f
+    assert int(attrs["brdfibl:texelsVisited"]) == f * f - skipped
+    # The NumPy oracle over every texel of -Z, skipped ones included, agrees: they contributed nothing.
+    mask, n = sphere_normals(8, 8)
+    assert np.max(np.abs(x[mask][:, :3] - numpy_lambert(faces, 1, n[mask], 0.8))) < 1e-6  # default albedo
+
+
+def test_black_map_gives_a_black_object(tmp_path):
+    cube = tmp_path / "black.exr"
+    write_cube(cube, np.zeros((6, 4, 4, 3), np.float32))
+    x, attrs = render(tmp_path, "k", "lambert.brdf", "--mode", "convolution", "--ibl", cube, "--resolution", "8")
+    mask, _ = sphere_normals(8, 8)
+    assert np.array_equal(x[..., 3] > 0, np.ones_like(mask)) and np.all(x[mask][:, :3] == 0)
+    assert attrs["brdfibl:texelsVisited"] == "0" and attrs["brdfibl:texelsSkippedZero"] == "96"
+
+
+# ---- bad input ----
+
+def test_bad_convolution_options_are_one_line_and_no_output(tmp_path):
+    out = tmp_path / "bad"
+    cases = [
+        ["--mode", "convolution", "--convolution-definition", "0"],
+        ["--mode", "convolution", "--convolution-definition", "-2"],
+        ["--mode", "convolution", "--convolution-definition", "fine"],
+        ["--mode", "convolution", "--convolution-definition", "400"],
+        ["--mode", "convolution", "--level", "-1"],
+        ["--mode", "convolution", "--level", "x"],
+        ["--mode", "convolution", "--level", "40"],
+        ["--mode", "convolution", "--level", "auto", "--level-tolerance", "0"],
+        ["--mode", "convolution", "--convolution-order", "random"],
+        ["--mode", "convolution", "--passes", "0"],
+        ["--mode", "convolution", "--max-draw-ms", "0"],
+        ["--mode", "mis", "--passes", "auto"],
+        ["--mode", "mis", "--convolution-definition", "2"],
+        ["--mode", "env-is", "--level", "auto"],
+    ]
+    for case in cases:
+        proc = run("brdf-render", BRDFS / "lambert.brdf", *case, "--resolution", "4", "--export", out, "--quiet",
+                   check=False)
+        assert proc.returncode != 0, case
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("brdf-render: "), (case, proc.stderr)
+        assert not list(tmp_path.glob("bad*")), case
