@@ -10,7 +10,7 @@ packages=(
   libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest
   python3 python3-openimageio python3-numpy python3-matplotlib python3-pytest
-  imagemagick-6.q16hdri imagemagick libmagickcore-6.q16hdri-6-extra
+  imagemagick-6.q16hdri imagemagick libmagickcore-6.q16hdri-6-extra fonts-dejavu-core
   blender-data xvfb xauth
 )
 

@@ -1,0 +1,74 @@
+"""Collects every render of the pipeline into one CSV row each: what was rendered
+(from the EXR's metadata), its cost (brdf-render --stats), its error against the
+scene's reference (imgdiff's JSON), and two diagnostics computed here against the
+reference: the relative variance the renderer itself estimates (what relMSE should
+be if the mode is unbiased) and the median per-pixel luminance ratio (a mode that
+cannot reach a lobe renders most pixels too dark)."""
+import argparse
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from pipeline_data import COLUMNS, load_json, luminance, object_mask, read_exr, split_render_name
+
+
+def reference_of(scene_dir, cache):
+    if scene_dir not in cache:
+        cache[scene_dir] = read_exr(scene_dir / "ref.exr")[0]
+    return cache[scene_dir]
+
+
+def row_for(exr_path, refs):
+    exr_path = Path(exr_path)
+    base = exr_path.with_suffix("")
+    scene_dir = exr_path.parent
+    image, attrs = read_exr(exr_path)
+    variance, _ = read_exr(base.with_name(base.name + ".variance.exr"))
+    diff = load_json(base.with_name(base.name + ".json"))
+    stats = load_json(base.with_name(base.name + ".stats.json"))[0]
+    ref = reference_of(scene_dir, refs)
+    mask = object_mask(ref) & object_mask(image)
+    y = ref[mask][:, :3].astype(np.float64)
+    rel_variance = float(np.mean(variance[mask][:, :3] / (y * y + 0.01))) if mask.any() else math.nan
+    ly, lx = luminance(y), luminance(image[mask][:, :3].astype(np.float64))
+    lit = ly > 1e-6 * max(float(ly.max()) if ly.size else 0.0, 1e-30)
+    median_ratio = float(np.median(lx[lit] / ly[lit])) if lit.any() else math.nan
+    mode, budget = split_render_name(base.name)
+    material, env, view = (scene_dir.name.split("@") + ["", ""])[:3]
+    relmse = diff["overall"]["relmse"]
+    return {
+        "scene": scene_dir.name, "material": material, "brdf": Path(attrs["brdfibl:brdf"]).name,
+        "parameters": attrs.get("brdfibl:parameters", ""), "environment": env, "view": view,
+        "theta": attrs["brdfibl:theta"], "phi": attrs["brdfibl:phi"], "mode": attrs["brdfibl:mode"],
+        "budget": budget, "spp": attrs["brdfibl:spp"], "passes": attrs["brdfibl:passes"],
+        "render_seconds": attrs["brdfibl:renderSeconds"], "total_seconds": attrs["brdfibl:totalSeconds"],
+        "object_samples": stats["object_samples"], "mse": diff["overall"]["mse"],
+        "relmse": "nan" if relmse is None else relmse, "nan_count": attrs["brdfibl:nanCount"],
+        "rel_variance": f"{rel_variance:.9g}", "median_ratio": f"{median_ratio:.9g}",
+        "renderer": attrs["brdfibl:glRenderer"], "file": str(exr_path),
+    } if mode == attrs["brdfibl:mode"] else None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("renders", nargs="+", help="the renders' EXR files")
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--scenes-dir", required=True)
+    args = parser.parse_args()
+    refs = {}
+    rows = []
+    for path in args.renders:
+        row = row_for(path, refs)
+        if row is None:
+            raise SystemExit(f"collect.py: {path}: its metadata names another mode than its file name")
+        rows.append(row)
+    with open(args.out, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,54 @@
+"""Log-log plots of relMSE against render seconds, one PNG per scene with a line
+per mode (the sample-budget ladder) and hollow markers for the equal-time renders."""
+import argparse
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from pipeline_data import budget_kind, by_scene, read_rows  # noqa: E402
+
+COLOURS = {"uniform": "tab:gray", "env-is": "tab:blue", "brdf-is": "tab:orange", "mis": "tab:green"}
+
+
+def plot_scene(scene, rows, out):
+    fig, ax = plt.subplots(figsize=(6, 4.2), dpi=100)
+    for mode in sorted({r["mode"] for r in rows}):
+        colour = COLOURS.get(mode)
+        ladder = sorted((r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "spp"),
+                        key=lambda r: r["render_seconds"])
+        timed = [r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "time"]
+        ok = [r for r in ladder if r["relmse"] > 0 and r["render_seconds"] > 0]
+        if ok:
+            ax.plot([r["render_seconds"] for r in ok], [r["relmse"] for r in ok], "o-", color=colour, label=mode)
+        ok = [r for r in timed if r["relmse"] > 0 and r["render_seconds"] > 0]
+        if ok:
+            ax.plot([r["render_seconds"] for r in ok], [r["relmse"] for r in ok], "s", mfc="none", color=colour)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("render seconds")
+    ax.set_ylabel("relMSE vs reference")
+    ax.set_title(scene, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = out.with_name(out.name + ".tmp.png")
+    fig.savefig(tmp)
+    plt.close(fig)
+    tmp.rename(out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("csv")
+    parser.add_argument("out_dir")
+    args = parser.parse_args()
+    for scene, rows in by_scene(read_rows(args.csv)).items():
+        plot_scene(scene, rows, Path(args.out_dir) / f"{scene}.png")
+
+
+if __name__ == "__main__":
+    main()

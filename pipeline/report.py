@@ -1,0 +1,218 @@
+"""The pipeline's report (report.md and report.html): per scene, the time each
+mode needs to reach relMSE 1e-2 and 1e-3, the efficiency ranking, the cost per
+sample of mis over env-is, the reference's own check, and flags for a mode that
+produces NaN, that is biased, or that cannot reach the BRDF's lobe.
+
+Rules (docs/pipeline.md states them for users):
+- time to a target: log-log interpolation of relMSE against render seconds over
+  all of a mode's renders; beyond the last render, extrapolated along the slope
+  of its last three ladder rungs when that slope is falling (marked ~).
+- efficiency: 1 / (relMSE x render seconds), the median over the mode's
+  equal-time renders (the ladder's when there are none); ranked best first.
+- biased: over the last three rungs of the sample ladder, relMSE falls by less
+  than a factor 1.5 per 4x samples while the renderer's own variance estimate
+  falls by more than 2.5x, and relMSE exceeds twice that estimate.
+- reference check: the reference is flagged when fewer than 97.5% of object
+  pixels of a long mis render lie within 4 standard errors of it.
+- cannot reach the lobe: at the largest rung relMSE > 0.1 and the median
+  per-pixel luminance ratio to the reference is below 0.8 (most pixels miss
+  the lobe's energy; the rare hits are fireflies).
+"""
+import argparse
+import html
+import math
+from pathlib import Path
+
+import numpy as np
+
+from pipeline_data import budget_kind, by_scene, load_json, object_mask, read_exr, read_rows
+
+TARGETS = [1e-2, 1e-3]
+
+
+def ladder(rows):
+    return sorted((r for r in rows if budget_kind(r["budget"]) == "spp"), key=lambda r: r["spp"])
+
+
+def finite_positive(x):
+    return isinstance(x, float) and math.isfinite(x) and x > 0
+
+
+def time_to(rows, target):
+    """(seconds, how) for relMSE to reach target; how is '', '<=', '~' or 'never'."""
+    pts = sorted(((r["render_seconds"], r["relmse"]) for r in rows
+                  if finite_positive(r["render_seconds"]) and finite_positive(r["relmse"])))
+    if not pts:
+        return math.nan, "never"
+    if pts[0][1] <= target:
+        return pts[0][0], "<="
+    for (t0, e0), (t1, e1) in zip(pts, pts[1:]):
+        if e1 <= target < e0:
+            f = math.log(target / e0) / math.log(e1 / e0)
+            return math.exp(math.log(t0) + f * math.log(t1 / t0)), ""
+    rungs = [r for r in ladder(rows) if finite_positive(r["relmse"]) and finite_positive(r["render_seconds"])][-3:]
+    if len(rungs) >= 2:
+        slope = (math.log(rungs[-1]["relmse"] / rungs[0]["relmse"]) /
+                 math.log(rungs[-1]["render_seconds"] / rungs[0]["render_seconds"]))
+        if slope < -0.1:
+            t_end, e_end = pts[-1]
+            return t_end * (target / e_end) ** (1.0 / slope), "~"
+    return math.nan, "never"
+
+
+def efficiency(rows):
+    timed = [r for r in rows if budget_kind(r["budget"]) == "time"] or ladder(rows)
+    values = sorted(1.0 / (r["relmse"] * r["render_seconds"]) for r in timed
+                    if finite_positive(r["relmse"]) and finite_positive(r["render_seconds"]))
+    return values[len(values) // 2] if values else math.nan
+
+
+def cost_per_sample(rows):
+    rungs = ladder(rows)
+    samples = sum(r["object_samples"] for r in rungs)
+    return sum(r["render_seconds"] for r in rungs) / samples if samples > 0 else math.nan
+
+
+def flags(mode, rows):
+    out = []
+    nans = sum(r["nan_count"] for r in rows if math.isfinite(r["nan_count"]))
+    if nans > 0:
+        out.append(f"NaN: {nans:.0f} samples zeroed")
+    rungs = [r for r in ladder(rows) if finite_positive(r["relmse"])]
+    if len(rungs) >= 3:
+        a, b = rungs[-3], rungs[-1]
+        per4 = math.log(4.0) / math.log(b["spp"] / a["spp"])  # per 4x samples
+        err_drop = (a["relmse"] / b["relmse"]) ** per4
+        var_drop = (a["rel_variance"] / b["rel_variance"]) ** per4 if finite_positive(b["rel_variance"]) else math.inf
+        if err_drop < 1.5 and var_drop > 2.5 and b["relmse"] > 2 * b["rel_variance"]:
+            out.append(f"biased: relMSE {b['relmse']:.3g} stops falling (x{err_drop:.2f} per 4x spp) while the "
+                       f"variance estimate {b['rel_variance']:.3g} falls (x{var_drop:.2f})")
+    if rungs:
+        top = rungs[-1]
+        if top["relmse"] > 0.1 and math.isfinite(top["median_ratio"]) and top["median_ratio"] < 0.8:
+            out.append(f"cannot reach the lobe: at {top['spp']:.0f} spp relMSE {top['relmse']:.3g}, median pixel "
+                       f"at {top['median_ratio']:.2f} of the reference")
+    return out
+
+
+Z_LIMIT = 4.0  # standard errors, per pixel and channel (a 4-sigma band: 6e-5 two-sided under a normal law)
+
+
+def reference_agreement(scene_dir):
+    """Fraction of object pixels where the long mis render is within Z_LIMIT of its
+    own standard error (plus 1e-3 relative, for float summation) of the reference."""
+    ref, _ = read_exr(scene_dir / "ref.exr")
+    check, _ = read_exr(scene_dir / "ref-check.exr")
+    var, _ = read_exr(scene_dir / "ref-check.variance.exr")
+    mask = object_mask(ref)
+    if not mask.any():
+        return 1.0
+    d = np.abs(check[mask][:, :3].astype(np.float64) - ref[mask][:, :3])
+    bound = Z_LIMIT * np.sqrt(var[mask][:, :3]) + 1e-3 * np.abs(ref[mask][:, :3])
+    return float(np.mean(np.all(d <= bound, axis=1)))
+
+
+def fmt_time(value):
+    seconds, how = value
+    if how == "never":
+        return "never"
+    return f"{how}{seconds:.3g} s"
+
+
+def scene_section(scene, rows, scenes_dir, plots, sheets):
+    modes = sorted({r["mode"] for r in rows}, key=lambda m: ["uniform", "env-is", "brdf-is", "mis"].index(m)
+                   if m in ["uniform", "env-is", "brdf-is", "mis"] else 9)
+    per_mode = {m: [r for r in rows if r["mode"] == m] for m in modes}
+    eff = {m: efficiency(per_mode[m]) for m in modes}
+    ranked = sorted((m for m in modes if math.isfinite(eff[m])), key=lambda m: -eff[m])
+    table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
+                                                                       "s per M samples", "flags"]]
+    for m in modes:
+        cps = cost_per_sample(per_mode[m])
+        table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
+                     [f"{eff[m]:.3g}", str(ranked.index(m) + 1) if m in ranked else "-", f"{cps * 1e6:.3g}",
+                      "; ".join(flags(m, per_mode[m])) or "-"])
+    notes = []
+    if "mis" in modes and "env-is" in modes:
+        ratio = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
+        notes.append(f"Cost per sample of mis over env-is: {ratio:.2f}x.")
+    if ranked:
+        best = ranked[0]
+        notes.append(f"Most efficient: {best}" + (f"; mis at {eff['mis'] / eff[best]:.2f} of it."
+                                                   if "mis" in eff and best != "mis" and math.isfinite(eff["mis"])
+                                                   else "."))
+    check = Path(scenes_dir) / scene / "ref-check.json"
+    reference_flags = []
+    if check.exists():
+        c = load_json(check)
+        agree = reference_agreement(Path(scenes_dir) / scene)
+        notes.append(f"Reference against a long mis render: relMSE {c['overall']['relmse']:.3g}, "
+                     f"{100 * agree:.1f}% of object pixels within {Z_LIMIT:g} of its standard errors.")
+        if agree < 0.975:
+            reference_flags.append(("reference", f"only {100 * agree:.1f}% of pixels agree with the long mis render"))
+    first = rows[0]
+    what = (f"BRDF `{first['brdf']}` ({first['parameters'] or 'defaults'}), environment `{first['environment']}`, "
+            f"view `{first['view']}`, theta {first['theta']:g}, phi {first['phi']:g}; renderer {first['renderer']}.")
+    return {"scene": scene, "what": what, "table": table, "notes": notes,
+            "plot": f"{plots}/{scene}.png", "sheet": f"{sheets}/{scene}.png",
+            "flags": reference_flags + [(m, f) for m in modes for f in flags(m, per_mode[m])]}
+
+
+def markdown(sections):
+    lines = ["# Pipeline report", ""]
+    flagged = [(s["scene"], m, f) for s in sections for m, f in s["flags"]]
+    lines.append("## Flags")
+    lines += [f"- {scene}: **{m}**: {f}" for scene, m, f in flagged] or ["- none"]
+    for s in sections:
+        lines += ["", f"## {s['scene']}", "", s["what"], ""]
+        lines.append("| " + " | ".join(s["table"][0]) + " |")
+        lines.append("|" + "---|" * len(s["table"][0]))
+        lines += ["| " + " | ".join(row) + " |" for row in s["table"][1:]]
+        lines += [""] + s["notes"] + ["", f"![relMSE against time]({s['plot']})", "",
+                                      f"![equal-time contact sheet]({s['sheet']})"]
+    return "\n".join(lines) + "\n"
+
+
+def html_page(sections):
+    e = html.escape
+    out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Pipeline report</title>",
+           "<style>body{font-family:sans-serif;max-width:70em;margin:auto}table{border-collapse:collapse}"
+           "td,th{border:1px solid #999;padding:2px 6px}.flag{color:#b00}</style></head><body>",
+           "<h1>Pipeline report</h1><h2>Flags</h2><ul>"]
+    flagged = [(s["scene"], m, f) for s in sections for m, f in s["flags"]]
+    out += [f"<li class='flag'>{e(scene)}: <b>{e(m)}</b>: {e(f)}</li>" for scene, m, f in flagged] or ["<li>none</li>"]
+    out.append("</ul>")
+    for s in sections:
+        out.append(f"<h2 id='{e(s['scene'])}'>{e(s['scene'])}</h2><p>{e(s['what'])}</p><table>")
+        out.append("<tr>" + "".join(f"<th>{e(c)}</th>" for c in s["table"][0]) + "</tr>")
+        out += ["<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>" for row in s["table"][1:]]
+        out.append("</table>" + "".join(f"<p>{e(n)}</p>" for n in s["notes"]))
+        out.append(f"<img src='{e(s['plot'])}' alt='relMSE against time'><br>"
+                   f"<img src='{e(s['sheet'])}' alt='equal-time contact sheet'>")
+    out.append("</body></html>")
+    return "\n".join(out) + "\n"
+
+
+def write_atomically(path, text):
+    tmp = Path(str(path) + ".tmp")
+    tmp.write_text(text)
+    tmp.rename(path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv")
+    parser.add_argument("--scenes-dir", required=True)
+    parser.add_argument("--plots", required=True, help="the plots' folder, relative to the report")
+    parser.add_argument("--sheets", required=True, help="the contact sheets' folder, relative to the report")
+    parser.add_argument("--md", required=True)
+    parser.add_argument("--html", required=True)
+    args = parser.parse_args()
+    sections = [scene_section(scene, rows, args.scenes_dir, args.plots, args.sheets)
+                for scene, rows in by_scene(read_rows(args.csv)).items()]
+    write_atomically(args.md, markdown(sections))
+    write_atomically(args.html, html_page(sections))
+
+
+if __name__ == "__main__":
+    main()

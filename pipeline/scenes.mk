@@ -1,0 +1,46 @@
+# The experiment matrix of Makefile.pipeline: materials, environments, views
+# and the scene sets built from them. A scene is MATERIAL@ENV@VIEW.
+
+# material.NAME := BRDF-STEM [param=value ...]   (BRDF-STEM.brdf in BRDF_DIR)
+material.lambert     := lambert
+material.blinn-phong := blinn_phong
+material.ward-aniso  := ward alpha=0.15 anisotropy=0.8
+material.ggx-0.3     := ggx alpha=0.3
+material.ggx-0.05    := ggx alpha=0.05
+material.disney      := disney
+material.ggx-0.1     := ggx alpha=0.1
+# Near-delta lobes (stiff set).
+material.ggx-1e-3    := ggx alpha=0.001
+material.ggx-1e-4    := ggx alpha=0.0001
+material.phong-1e5   := phong n=100000
+material.ward-1e-3   := ward alpha=0.001 anisotropy=0
+
+# env.NAME := shipped | blender | generated (generated: gen.NAME is the envmap-gen command line)
+env.sky-sun     := shipped
+env.studio      := shipped
+env.sunrise     := blender
+env.forest      := blender
+env.sun-1e8     := generated
+env.black       := generated
+env.sky-4096    := generated
+gen.sun-1e8     := sun-1e8
+gen.black       := black
+gen.sky-4096    := sky-sun --width 4096
+
+# view.NAME := brdf-render arguments placing the camera and object.
+view.front     :=
+view.graze85   := --mesh plane --view-elevation 85
+view.graze89   := --mesh plane --view-elevation 89
+
+# Scene sets. The default set: every default material under every default map.
+DEFAULT_MATERIALS := lambert blinn-phong ward-aniso ggx-0.3 ggx-0.05 disney
+DEFAULT_ENVS      := sky-sun studio $(if $(wildcard $(BLENDER_WORLDS)/sunrise.exr),sunrise forest)
+scenes.default    := $(foreach m,$(DEFAULT_MATERIALS),$(foreach e,$(DEFAULT_ENVS),$(m)@$(e)@front))
+# The stiff set: near-delta lobes, grazing views, extreme and degenerate maps.
+scenes.stiff      := ggx-1e-3@sky-sun@front ggx-1e-4@sky-sun@front phong-1e5@sky-sun@front \
+                     ward-1e-3@sky-sun@front ggx-0.1@sky-sun@graze85 ggx-0.1@sky-sun@graze89 \
+                     lambert@sun-1e8@front ggx-0.1@sun-1e8@front lambert@black@front \
+                     ggx-0.3@sky-4096@front
+scenes.all        := $(scenes.default) $(scenes.stiff)
+# A tiny matrix for CI (make -f Makefile.pipeline smoke).
+scenes.smoke      := lambert@studio@front ggx-0.3@studio@front

@@ -1,0 +1,98 @@
+"""Makefile.pipeline: the smoke matrix produces a consistent CSV, plots, contact
+sheets and report; its numbers are imgdiff's; Make's dependencies re-render only
+what changed; and a failed render leaves no result behind."""
+import csv
+import json
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from conftest import BIN_DIR, SOURCE_DIR, run
+
+MAKE = ["make", "--no-print-directory", "-f", str(SOURCE_DIR / "Makefile.pipeline"), "-C", str(SOURCE_DIR)]
+
+
+def make(*args, check=True):
+    proc = subprocess.run(MAKE + [f"BIN={BIN_DIR}", *map(str, args)], capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"make {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    """One smoke run, on a private copy of the BRDF folder (so a test may touch it)."""
+    root = tmp_path_factory.mktemp("pipeline")
+    brdfs = root / "brdfs"
+    shutil.copytree(SOURCE_DIR / "brdfs", brdfs)
+    out = root / "out"
+    make("smoke", f"OUT={out}", f"BRDF_DIR={brdfs}", "-j2")
+    return {"root": root, "brdfs": brdfs, "out": out / "smoke"}
+
+
+def rows_of(smoke):
+    with open(smoke["out"] / "results.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_smoke_outputs_are_complete_and_consistent(smoke):
+    out = smoke["out"]
+    rows = rows_of(smoke)
+    scenes = {r["scene"] for r in rows}
+    assert scenes == {"lambert@studio@front", "ggx-0.3@studio@front"}
+    assert len(rows) == 2 * 4 * 5
+    for scene in scenes:
+        for name in [f"plots/{scene}.png", f"sheets/{scene}.png"]:
+            assert (out / name).stat().st_size > 1000, name
+    html = (out / "report.html").read_text()
+    for src in [s.split("'")[0] for s in html.split("src='")[1:]]:
+        assert (out / src).is_file(), src
+    report = (out / "report.md").read_text()
+    assert "Cost per sample of mis over env-is" in report and "time to relMSE 0.001" in report
+    # Every row's budget and metadata agree, and the reference is the convolution.
+    for r in rows:
+        assert r["renderer"], r
+        assert int(r["nan_count"]) == 0
+    ref_stats = json.loads((out / "scenes" / "lambert@studio@front" / "ref.stats.json").read_text())
+    assert ref_stats[0]["mode"] == "convolution"
+
+
+def test_csv_relmse_is_imgdiffs(smoke):
+    rows = rows_of(smoke)
+    for r in [rows[0], rows[-7]]:
+        ref = Path(r["file"]).parent / "ref.exr"
+        proc = run("imgdiff", r["file"], ref, "--mask", "alpha", "--json", check=False)
+        assert proc.returncode in (0, 1, 2), proc.stderr
+        by_hand = json.loads(proc.stdout)["overall"]["relmse"]
+        assert float(r["relmse"]) == pytest.approx(by_hand, rel=1e-6), r["file"]
+        assert float(r["relmse"]) > 0
+
+
+def test_touching_one_brdf_remakes_only_its_renders(smoke):
+    brdf = smoke["brdfs"] / "ggx.brdf"
+    os.utime(brdf)
+    proc = make("-n", "report", "SCENES=smoke", "RES=32", "FACE=16", "SPP=4 16 64 256", "TIMES=0.2", "CHECK_SPP=1024",
+                f"OUT={smoke['out']}", f"BRDF_DIR={smoke['brdfs']}")
+    renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line]
+    assert any("brdf-compile" in line and "ggx.brdf" in line for line in proc.stdout.splitlines())
+    assert len(renders) == 4 * 5 + 2, proc.stdout  # the ladder, the equal-time renders, the reference and its check
+    assert all("ggx-0.3@studio@front" in line for line in renders)
+    assert not any("latlong2cube" in line or "envcdf build" in line for line in proc.stdout.splitlines())
+
+
+def test_a_failed_render_leaves_no_result(tmp_path):
+    # The runner gives one render a 1 KiB file-size limit: its EXR cannot be written.
+    runner = tmp_path / "runner.sh"
+    runner.write_text("#!/bin/bash\ncase \"$*\" in *mis-spp64*) ulimit -f 1;; esac\nexec \"$@\"\n")
+    runner.chmod(0o755)
+    out = tmp_path / "out"
+    proc = make("report", "SCENES=smoke", "BRDFS=lambert", "MODES=mis", "SPP=4 64", "TIMES=0.1", "RES=32",
+                "FACE=16", "CHECK_SPP=256", f"OUT={out}", f"RUNNER={runner}", "-k", check=False)
+    assert proc.returncode != 0
+    scene = out / "scenes" / "lambert@studio@front"
+    assert (scene / "mis-spp4.exr").is_file() and (scene / "mis-spp4.json").is_file()
+    assert not list(scene.glob("mis-spp64*")), sorted(p.name for p in scene.iterdir())
+    assert not (out / "results.csv").exists() and not (out / "report.md").exists()
