@@ -29,8 +29,8 @@ gen.sky-4096    := sky-sun --width 4096
 
 # view.NAME := brdf-render arguments placing the camera and object.
 view.front     :=
-view.graze85   := --mesh plane --view-elevation 85
-view.graze89   := --mesh plane --view-elevation 89
+view.graze85   := --mesh plane --mesh-tilt 85
+view.graze89   := --mesh plane --mesh-tilt 89
 
 # Scene sets. The default set: every default material under every default map.
 DEFAULT_MATERIALS := lambert blinn-phong ward-aniso ggx-0.3 ggx-0.05 disney
