@@ -30,7 +30,8 @@ def main():
         command += ["-label", label, str(Path(args.scenes_dir) / args.scene / f"{mode}-{args.budget}.png")]
     out = Path(args.output)
     tmp = out.with_name(out.name + ".tmp.png")
-    command += ["-tile", "x1", "-geometry", "+4+4", "-title", f"{args.scene}, equal time ({args.seconds} s)",
+    # Tiles at least 160 pixels wide (nearest-neighbour: small renders stay readable, pixels stay pixels).
+    command += ["-tile", "x1", "-filter", "point", "-geometry", "160x160<+4+4", "-title", f"{args.scene}, equal time ({args.seconds} s)",
                 str(tmp)]
     subprocess.run(command, check=True)
     tmp.rename(out)

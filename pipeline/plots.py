@@ -18,7 +18,7 @@ def plot_scene(scene, rows, out):
     for mode in sorted({r["mode"] for r in rows}):
         colour = COLOURS.get(mode)
         ladder = sorted((r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "spp"),
-                        key=lambda r: r["render_seconds"])
+                        key=lambda r: r["spp"])  # rungs in budget order: tiny renders' times are noisy
         timed = [r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "time"]
         ok = [r for r in ladder if r["relmse"] > 0 and r["render_seconds"] > 0]
         if ok:
