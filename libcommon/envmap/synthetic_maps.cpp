@@ -33,6 +33,14 @@ glm::dvec3 skySun(const glm::dvec3& d) {
   return skyRadiance(d);
 }
 
+// A stiff case: the sky gradient with a 0.5-degree sun 1e8 times the zenith sky
+// (the dynamic range of a real clear sky with its sun), same direction as sky-sun's.
+constexpr double kStiffSunCosRadius = 0.99996192306417131;  // cos(0.5 degree)
+glm::dvec3 skySun1e8(const glm::dvec3& d) {
+  if (glm::dot(d, kSunDirection) >= kStiffSunCosRadius) return glm::dvec3(1.0e8);
+  return skyRadiance(d);
+}
+
 // Studio: three rectangular area lights on black, each a rectangle in (phi, theta) degrees.
 glm::dvec3 studio(const glm::dvec3& d) {
   const glm::dvec2 uv = latlong::uvOf(d);
@@ -93,6 +101,8 @@ const std::vector<SyntheticMapInfo>& syntheticMaps() {
        "each direction coloured by its major axis: +X red, -X cyan, +Y green, -Y magenta, "
        "+Z blue, -Z yellow"},
       {"single-texel", "black, with one texel of radiance 1000 (row H/3, column 5W/8)"},
+      {"sun-1e8", "sky-sun's sky with a 0.5-degree sun 1e8 times the zenith sky (a stiff case)"},
+      {"black", "zero radiance everywhere (a degenerate case)"},
   };
   return maps;
 }
@@ -109,6 +119,10 @@ Image makeSyntheticMap(const std::string& name, int width) {
     image = sample(studio, width);
   } else if (name == "orientation") {
     image = sample(orientation, width);
+  } else if (name == "sun-1e8") {
+    image = sample(skySun1e8, width);
+  } else if (name == "black") {
+    image = Image(width, width / 2, 3);
   } else if (name == "single-texel") {
     image = Image(width, width / 2, 3);
     for (int c = 0; c < 3; ++c) image.at(5 * width / 8, width / 2 / 3, c) = 1000.0f;

@@ -272,3 +272,19 @@ def test_shipped_envmaps_match_their_generator(tmp_path):
     run("envmap-gen", "--all", "-o", tmp_path)
     for src in sorted((SOURCE_DIR / "envmaps").glob("*.exr")):
         np.testing.assert_array_equal(read_exr(tmp_path / src.name)[0], read_exr(src)[0], err_msg=src.name)
+
+
+def test_stiff_synthetic_maps(tmp_path):
+    run("envmap-gen", "sun-1e8", "black", "--width", "512", "-o", tmp_path)
+    black, _ = read_exr(tmp_path / "black.exr")
+    assert black.shape == (256, 512, 3) and not black.any()
+    sun, _ = read_exr(tmp_path / "sun-1e8.exr")
+    h, w = sun.shape[:2]
+    theta = (np.arange(h) + 0.5) / h * np.pi
+    texel = np.broadcast_to((2 * np.pi / w) * (np.pi / h) * np.sin(theta)[:, None], (h, w))  # solid angle
+    hot = sun[..., 0] > 1e3
+    assert 0 < hot.sum() < 20
+    # The sun's power: 1e8 over a 0.5-degree cap (the sky under it is at most 1).
+    power = np.sum(sun[..., 0][hot] * texel[hot])
+    assert power == pytest.approx(1e8 * 2 * np.pi * (1 - np.cos(np.radians(0.5))), rel=0.02)
+    assert sun[..., 0][~hot].max() <= 1.0
