@@ -2,6 +2,17 @@
 
 #include <algorithm>
 
+namespace {
+
+// Unbiased variance of one value from m samples with sum s and sum of squares q (0 below 2 samples).
+double sampleVariance(double s, double q, double m) {
+  if (m < 2) return 0;
+  const double mean = s / m;
+  return std::max(0.0, q / m - mean * mean) * m / (m - 1);
+}
+
+}  // namespace
+
 namespace ibl::render {
 
 Resolved resolve(const Accumulation& a, Background background) {
@@ -18,13 +29,20 @@ Resolved resolve(const Accumulation& a, Background background) {
       if (n > 0) {
         ++r.objectPixels;
         r.samples += n;
-        const double units = n / a.samplesPerUnit;
+        const bool twoKinds = !a.envSum.pixels.empty();
+        const double nEnv = twoKinds ? a.envSum.at(x, y, 3) : n;
         for (int c = 0; c < 3; ++c) {
-          const double mean = a.sum.at(x, y, c) / n;
-          r.colour.at(x, y, c) = static_cast<float>(mean);
-          // Unbiased sample variance of the units, divided by their number.
-          const double second = a.moments.at(x, y, c) / units;
-          const double var = units > 1 ? std::max(0.0, second - mean * mean) / (units - 1) : 0.0;
+          const double sum = a.sum.at(x, y, c);
+          r.colour.at(x, y, c) = static_cast<float>(sum / n);
+          double var = 0;
+          if (twoKinds) {
+            const double envSum = a.envSum.at(x, y, c);
+            var = (nEnv * sampleVariance(envSum, a.moments.at(x, y, c), nEnv) +
+                   (n - nEnv) * sampleVariance(sum - envSum, a.brdfSquares.at(x, y, c), n - nEnv)) /
+                  (n * n);
+          } else {
+            var = sampleVariance(sum, a.moments.at(x, y, c), n) / n;
+          }
           r.variance.at(x, y, c) = static_cast<float>(var);
         }
         r.colour.at(x, y, 3) = 1;

@@ -1,7 +1,10 @@
 #pragma once
 // From the accumulation targets (shaders/render/lib/accumulate.glsl) to images:
 // the mean per object pixel, the background where no sample was taken, the
-// per-pixel variance of the mean, and the NaN/Inf count.
+// per-pixel variance of the mean, and the NaN/Inf count. Every sample is one
+// unit, independent of the others: with i.i.d. samples the variance of the mean
+// is the sample variance over n; two-sample mis has two kinds of samples, and
+// its variance is sum_t n_t Var_t / n^2 from each kind's own moments.
 #include <cstdint>
 
 #include "image/image.hpp"
@@ -13,7 +16,11 @@ struct Accumulation {
   Image sum;         // RGBA: rgb sum of sample values, a = sample count
   Image moments;     // RGBA: rgb sum of squared unit values, a = NaN/Inf count
   Image background;  // RGBA: the environment behind background pixels
-  int samplesPerUnit = 1;
+  // Two-sample mis: each technique's moments apart (moments then holds the env
+  // samples' squares). envSum: rgb sum of env sample values, a = env samples;
+  // brdfSquares: rgb sum of squared BRDF sample values. Both empty otherwise.
+  Image envSum;
+  Image brdfSquares;
 };
 
 struct Resolved {

@@ -56,6 +56,11 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
     m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
   }
+  if (s.mode == Mode::Directional) {
+    const auto& d = s.lightDirection;
+    m["brdfibl:lightDirection"] = number(d[0]) + "," + number(d[1]) + "," + number(d[2]);
+    m["brdfibl:lightIrradiance"] = number(s.lightIrradiance);
+  }
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
   m["brdfibl:seed"] = std::to_string(s.seed);

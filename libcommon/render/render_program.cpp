@@ -46,10 +46,6 @@ gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings) {
       {{GL_VERTEX_SHADER, gl::ShaderSource(gl::kFullscreenVertexShader)}, {GL_FRAGMENT_SHADER, fragment}});
 }
 
-int samplesPerIteration(const RenderSettings& settings) {
-  return settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample ? 2 : 1;
-}
-
 void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& settings, int cubeUnit) {
   glUniform2i(program.uniform("ibl_uResolution"), settings.width, settings.height);
   const double aspect = static_cast<double>(settings.width) / settings.height;

@@ -20,9 +20,6 @@ gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);
 // Persp: the camera's distance from the origin, so the plane through the origin spans the half-height.
 double cameraDistance(const RenderSettings& settings);
 
-// Samples one loop iteration of the mode's shader evaluates (2 for two-sample mis).
-int samplesPerIteration(const RenderSettings& settings);
-
 // Sets ibl_uResolution, ibl_uHalfExtent, ibl_uEnvToWorld and ibl_uEnvCube (= cubeUnit);
 // the program must be in use. Uniforms the mode does not use are skipped.
 void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& settings, int cubeUnit);

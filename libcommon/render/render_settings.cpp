@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "core/error.hpp"
 
@@ -102,17 +104,33 @@ std::string modeShaderFile(Mode mode) {
   return "render/" + modeName(mode) + ".frag";
 }
 
+std::array<double, 3> parseDirection(const std::string& option, const std::string& text) {
+  std::array<double, 3> d{};
+  std::size_t at = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = k < 2 ? text.find(',', at) : text.size();
+    const std::string part = comma == std::string::npos ? "" : text.substr(at, comma - at);
+    char* end = nullptr;
+    d[k] = part.empty() ? NAN : std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(d[k]))
+      throw ToolError("", option + " '" + text + "': give x,y,z (three finite numbers)", kExitUsage);
+    at = comma + 1;
+  }
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0) throw ToolError("", option + " must not be the zero vector", kExitUsage);
+  return d;
+}
+
 void validate(const RenderSettings& s) {
   if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
   if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
   if (!(s.fovDeg > 0 && s.fovDeg < 180))
     throw ToolError("", "--fov must be between 0 and 180 degrees, got " + std::to_string(s.fovDeg), kExitUsage);
-  if (s.mode == Mode::Mis && s.misSampling == MisSampling::TwoSample && s.samples % 2 != 0)
-    throw ToolError("",
-                    "--samples " + std::to_string(s.samples) +
-                        ": two-sample mis draws one sample of each technique per step, so give an even count",
-                    kExitUsage);
+  const auto& d = s.lightDirection;
+  if (!(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])) || (d[0] == 0 && d[1] == 0 && d[2] == 0))
+    throw ToolError("", "--light-dir must be a finite non-zero vector", kExitUsage);
+  if (!(std::isfinite(s.lightIrradiance) && s.lightIrradiance >= 0))
+    throw ToolError("", "--light-irradiance must be finite and not negative", kExitUsage);
 }
 
 }  // namespace ibl::render

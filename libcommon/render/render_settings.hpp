@@ -1,6 +1,7 @@
 #pragma once
 // What one brdf-render run renders: mode, image size, sample counts, the
 // environment's rotation, the seed and the MIS variant (docs/brdf-render.md).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ struct RenderSettings {
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view
+  // directional: toward the light, world frame (normalised when used; not rotated by theta/phi),
+  // and the irradiance it gives a surface facing it (pi: a white lambert shows its cosine).
+  std::array<double, 3> lightDirection{1, 1, 1};
+  double lightIrradiance = 3.14159265358979323846;
 };
 
 // The names used on command lines, in files and in metadata.
@@ -50,7 +55,11 @@ bool usesEnvDistribution(Mode mode);
 // The shader file under shaders/ of a mode: render/<name>.frag.
 std::string modeShaderFile(Mode mode);
 
-// ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180).
+// "x,y,z": three finite numbers, not all zero (ToolError otherwise).
+std::array<double, 3> parseDirection(const std::string& option, const std::string& text);
+
+// ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180),
+// or the directional light has a zero direction or a negative or non-finite irradiance.
 void validate(const RenderSettings& settings);
 
 }  // namespace ibl::render

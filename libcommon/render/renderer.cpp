@@ -30,8 +30,9 @@ gl::Texture uploadRgb(const CubeMap& cube) {
 
 }  // namespace
 
-glm::vec3 directionalLightDirection() {
-  return glm::normalize(glm::vec3(1.0f, 1.0f, 1.0f));
+glm::vec3 directionalLightDirection(const RenderSettings& settings) {
+  const auto& d = settings.lightDirection;
+  return glm::vec3(glm::normalize(glm::dvec3(d[0], d[1], d[2])));
 }
 
 Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(uploadRgb(cube)) {
@@ -45,7 +46,8 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
     throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
   const gl::ShaderProgram program = buildModeProgram(brdf, settings);
   const gl::ShaderProgram backgroundProgram = buildBackgroundProgram(settings);
-  gl::FloatRenderTarget target(settings.width, settings.height, 2);
+  const bool twoSampleMis = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
+  gl::FloatRenderTarget target(settings.width, settings.height, twoSampleMis ? 4 : 2);
   gl::FloatRenderTarget background(settings.width, settings.height);
 
   glActiveTexture(GL_TEXTURE0 + kCubeUnit);
@@ -57,13 +59,15 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the background");
   const Image backgroundImage = background.readImage();
-  const int samplesPerUnit = settings.mode == Mode::Directional ? 1 : samplesPerIteration(settings);
   const auto read = [&] {
     Accumulation a;
     a.sum = target.readImage(0);
     a.moments = target.readImage(1);
     a.background = backgroundImage;
-    a.samplesPerUnit = samplesPerUnit;
+    if (twoSampleMis) {
+      a.envSum = target.readImage(2);
+      a.brdfSquares = target.readImage(3);
+    }
     return a;
   };
   program.use();
@@ -72,15 +76,23 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);
   if (settings.mode == Mode::Directional) {
-    const glm::vec3 d = directionalLightDirection();
+    const glm::vec3 d = directionalLightDirection(settings);
+    const float e = static_cast<float>(settings.lightIrradiance);
     glUniform3f(program.uniform("ibl_uLightDirection"), d.x, d.y, d.z);
-    glUniform3f(program.uniform("ibl_uLightIrradiance"), kDirectionalIrradiance, kDirectionalIrradiance,
-                kDirectionalIrradiance);
+    glUniform3f(program.uniform("ibl_uLightIrradiance"), e, e, e);
+  }
+  // One loop iteration per sample; two-sample mis: ceil(N/2) iterations, each an
+  // environment sample and the first floor(N/2) also a BRDF sample; the
+  // directional mode is deterministic and evaluates once per pass.
+  int iterations = settings.mode == Mode::Directional ? 1 : settings.samples;
+  if (twoSampleMis) {
+    const int brdfSamples = settings.samples / 2, envSamples = settings.samples - brdfSamples;
+    iterations = envSamples;
+    glUniform1i(program.uniform("ibl_uBrdfIterations"), brdfSamples);
+    glUniform1f(program.uniform("ibl_cEnv"), static_cast<float>(envSamples) / settings.samples);
+    glUniform1f(program.uniform("ibl_cBrdf"), static_cast<float>(brdfSamples) / settings.samples);
   }
   const GLint passLoc = program.uniform("ibl_uPass");
-  // One loop iteration per sample (per pair for two-sample mis); the directional
-  // mode is deterministic and evaluates once per pass.
-  const int iterations = settings.mode == Mode::Directional ? 1 : settings.samples / samplesPerIteration(settings);
 
   RenderRun run;
   double observerSeconds = 0;  // left out of the render seconds

@@ -47,8 +47,7 @@ class Renderer {
   std::optional<gl::EnvSamplingTextures> envTable_;
 };
 
-// The directional mode's light: direction toward it (world) and irradiance.
-glm::vec3 directionalLightDirection();
-inline constexpr float kDirectionalIrradiance = 3.14159265358979f;
+// The directional mode's light: the unit direction toward it (world).
+glm::vec3 directionalLightDirection(const RenderSettings& settings);
 
 }  // namespace ibl::render

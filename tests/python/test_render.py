@@ -357,3 +357,61 @@ def test_error_log_geometric_schedule(tmp_path):
         "geometric", "--quiet")
     rows = (tmp_path / "log.csv").read_text().splitlines()[1:]
     assert [int(r.split(",")[0]) for r in rows] == [1, 2, 4, 8, 11]
+
+
+# ---- directional light ----
+
+def test_directional_light_direction_and_irradiance(tmp_path):
+    # Lambert of albedo a under irradiance E from l: a / pi * E * max(N.l, 0), N the sphere point.
+    a, e, l = 0.5, 2.0, np.array([-1.0, 2.0, 0.5])
+    pixels, attrs = render(tmp_path, "d", "lambert.brdf", "--mode", "directional", "--resolution", "32",
+                           "--light-dir", "-1,2,0.5", "--light-irradiance", str(e), "--param",
+                           "albedo=0.5,0.5,0.5", "--background", "black")
+    mask, xx, yy = sphere_mask(32, 32)
+    n = np.stack([xx, yy, np.sqrt(np.clip(1 - xx * xx - yy * yy, 0, None))], axis=-1)
+    expect = a / math.pi * e * np.clip(n @ (l / np.linalg.norm(l)), 0, None)
+    assert np.max(np.abs(pixels[mask][:, 0] - expect[mask])) < 1e-4
+    assert attrs["brdfibl:lightIrradiance"] == "2"
+    assert [float(v) for v in attrs["brdfibl:lightDirection"].split(",")] == [-1, 2, 0.5]
+    for bad in (["--light-dir", "0,0,0"], ["--light-dir", "1,2"], ["--light-irradiance", "-1"]):
+        proc = run("brdf-render", BRDFS / "lambert.brdf", "--mode", "directional", *bad, "--export",
+                   tmp_path / "bad", check=False)
+        assert proc.returncode != 0 and len(proc.stderr.strip().splitlines()) == 1, bad
+        assert not list(tmp_path.glob("bad*"))
+
+
+# ---- two-sample mis with an odd sample count ----
+
+@pytest.fixture(scope="module")
+def studio_cube(tmp_path_factory):
+    cube = tmp_path_factory.mktemp("studio") / "studio.exr"
+    run("latlong2cube", ENVMAPS / "studio.exr", "-o", cube, "--face-size", "32")
+    return cube
+
+
+@pytest.mark.parametrize("spp,heuristic", [(3, "balance"), (3, "power"), (1, "balance")])
+def test_two_sample_mis_with_odd_counts_is_unbiased_with_a_valid_variance(tmp_path, studio_cube, spp, heuristic):
+    # N = 3: n_env = 2, n_brdf = 1 per pass (N = 1: env only), many passes, 6 seeds,
+    # against a high-sample reference. Unbiased: the summed error over all pixels,
+    # channels and seeds is within 4 of its standard deviation from the variance
+    # images (weights from c = 1/2 instead of the actual counts give z ~ 140 here).
+    # Valid variance: the spread of the seeds matches the variance images.
+    # Lambert keeps the sample values bounded, so 6 seeds measure the spread well.
+    common = ["--ibl", studio_cube, "--resolution", "16", "--variance", "--mis-heuristic", heuristic,
+              "--background", "black"]
+    ref, _ = render(tmp_path, "ref", "lambert.brdf", *common, "--samples", "16384", "--seed", "5")
+    vref, _ = read_exr(tmp_path / "ref.variance.exr")
+    mask = object_mask(ref)
+    values, variances = [], []
+    for seed in range(6):
+        x, attrs = render(tmp_path, f"x{seed}", "lambert.brdf", *common, "--samples", str(spp), "--passes",
+                          str(300 // spp), "--seed", str(seed + 11))
+        vx, _ = read_exr(tmp_path / f"x{seed}.variance.exr")
+        assert attrs["brdfibl:spp"] == "300" and attrs["brdfibl:nanCount"] == "0"
+        values.append(x[mask][:, :3])
+        variances.append(vx[mask])
+    values, variances = np.stack(values), np.stack(variances)
+    z = (values - ref[mask][:, :3]).sum() / math.sqrt((variances + vref[mask]).sum())
+    assert abs(z) < 4, z
+    ratio = values.var(axis=0, ddof=1).mean() / variances.mean()
+    assert 0.8 < ratio < 1.25, ratio

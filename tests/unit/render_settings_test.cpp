@@ -32,15 +32,25 @@ TEST(RenderSettings, ModesRoundTripAndUnknownIsAnError) {
   EXPECT_EQ(r::modeShaderFile(r::Mode::EnvIs), "render/env-is.frag");
 }
 
-TEST(RenderSettings, RefusesEmptySampleCountsAndOddTwoSampleMis) {
+TEST(RenderSettings, RefusesEmptySampleCountsAndBadLights) {
   r::RenderSettings s;
   s.samples = 0;
   EXPECT_THROW(r::validate(s), ibl::ToolError);
   s.samples = 3;
   s.mode = r::Mode::Mis;
+  EXPECT_NO_THROW(r::validate(s));  // odd two-sample mis: ceil/floor allocation
+  s.lightIrradiance = -1;
   EXPECT_THROW(r::validate(s), ibl::ToolError);
-  s.misSampling = r::MisSampling::OneSample;
-  EXPECT_NO_THROW(r::validate(s));
+  s.lightIrradiance = 2;
+  s.lightDirection = {0, 0, 0};
+  EXPECT_THROW(r::validate(s), ibl::ToolError);
+  s.lightDirection = {0, 0, 1};
+  const auto d = r::parseDirection("--light-dir", "1,-2.5,3e-1");
+  EXPECT_EQ(d[0], 1);
+  EXPECT_EQ(d[1], -2.5);
+  EXPECT_EQ(d[2], 0.3);
+  for (const char* bad : {"", "1,2", "1,2,3,4", "a,b,c", "0,0,0", "1,nan,0", "1,,2"})
+    EXPECT_THROW(r::parseDirection("--light-dir", bad), ibl::ToolError) << bad;
   s.passes = -1;
   EXPECT_THROW(r::validate(s), ibl::ToolError);
 }
@@ -85,18 +95,17 @@ TEST(Accumulation, MeanVarianceBackgroundAndNanCount) {
   a.sum = ibl::Image(2, 1, 4);
   a.moments = ibl::Image(2, 1, 4);
   a.background = ibl::Image(2, 1, 4);
-  a.samplesPerUnit = 2;
-  // Pixel 0: units 1 and 3 (4 samples): mean 2, unit variance 2, variance of the mean 1.
+  // Pixel 0: samples 1, 1, 3, 3: mean 2, sample variance 4/3, variance of the mean 1/3.
   for (int c = 0; c < 3; ++c) {
     a.sum.at(0, 0, c) = 8;
-    a.moments.at(0, 0, c) = 10;
+    a.moments.at(0, 0, c) = 20;
     a.background.at(1, 0, c) = 0.5f;
   }
   a.sum.at(0, 0, 3) = 4;
   a.moments.at(0, 0, 3) = 3;  // NaN count
   const r::Resolved env = r::resolve(a, r::Background::Env);
   EXPECT_FLOAT_EQ(env.colour.at(0, 0, 0), 2);
-  EXPECT_FLOAT_EQ(env.variance.at(0, 0, 1), 1);
+  EXPECT_FLOAT_EQ(env.variance.at(0, 0, 1), 1.0f / 3);
   EXPECT_FLOAT_EQ(env.colour.at(1, 0, 2), 0.5f);
   EXPECT_FLOAT_EQ(env.colour.at(1, 0, 3), 1);
   EXPECT_EQ(env.nanCount, 3u);
@@ -104,6 +113,26 @@ TEST(Accumulation, MeanVarianceBackgroundAndNanCount) {
   const r::Resolved clear = r::resolve(a, r::Background::Transparent);
   EXPECT_FLOAT_EQ(clear.colour.at(1, 0, 0), 0);
   EXPECT_FLOAT_EQ(clear.colour.at(1, 0, 3), 0);
+}
+
+TEST(Accumulation, TwoKindsOfSamplesAddTheirOwnVariances) {
+  // Three env samples 1, 2, 3 (variance 1) and two BRDF samples 0, 4 (variance 8):
+  // mean 2, variance of the mean (3 * 1 + 2 * 8) / 25.
+  r::Accumulation a;
+  a.sum = ibl::Image(1, 1, 4);
+  a.moments = ibl::Image(1, 1, 4);
+  a.background = ibl::Image(1, 1, 4);
+  a.envSum = ibl::Image(1, 1, 4);
+  a.brdfSquares = ibl::Image(1, 1, 4);
+  a.sum.at(0, 0, 0) = 10;
+  a.sum.at(0, 0, 3) = 5;
+  a.moments.at(0, 0, 0) = 14;
+  a.envSum.at(0, 0, 0) = 6;
+  a.envSum.at(0, 0, 3) = 3;
+  a.brdfSquares.at(0, 0, 0) = 16;
+  const r::Resolved out = r::resolve(a, r::Background::Black);
+  EXPECT_FLOAT_EQ(out.colour.at(0, 0, 0), 2);
+  EXPECT_FLOAT_EQ(out.variance.at(0, 0, 0), 19.0f / 25);
 }
 
 TEST(ProgressBar, LineShowsPassSamplesAndEta) {

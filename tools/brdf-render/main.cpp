@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   std::string camera = "ortho";
   app.add_option("--camera", camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
   app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
+  std::string lightDir;
+  app.add_option("--light-dir", lightDir, "directional: x,y,z toward the light, world frame (default 1,1,1)");
+  app.add_option("--light-irradiance", s.lightIrradiance,
+                 "directional: irradiance on a surface facing the light (default pi)");
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
@@ -85,6 +89,7 @@ int main(int argc, char** argv) {
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
+    if (!lightDir.empty()) s.lightDirection = r::parseDirection("--light-dir", lightDir);
     r::validate(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
