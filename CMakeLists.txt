@@ -45,6 +45,7 @@ find_package(GLEW REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: OBJ meshes for brdf-render
 find_package(GTest REQUIRED)
 
 add_subdirectory(libcommon)

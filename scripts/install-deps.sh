@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
-  libglm-dev libcli11-dev libglew-dev libegl-dev libgl-dev libglfw3-dev
+  libglm-dev libcli11-dev libtinyobjloader-dev libglew-dev libegl-dev libgl-dev libglfw3-dev
   libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest
   python3 python3-openimageio python3-numpy python3-matplotlib python3-pytest

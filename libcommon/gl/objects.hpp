@@ -57,6 +57,14 @@ struct Framebuffer {
   }
   static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
+struct Renderbuffer {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+};
 struct Buffer {
   static GLuint create() {
     GLuint id = 0;
@@ -85,6 +93,7 @@ struct Program {
 
 using Texture = Object<traits::Texture>;
 using Framebuffer = Object<traits::Framebuffer>;
+using Renderbuffer = Object<traits::Renderbuffer>;
 using Buffer = Object<traits::Buffer>;
 using VertexArray = Object<traits::VertexArray>;
 using Shader = Object<traits::Shader>;  // Shader::create(GL_FRAGMENT_SHADER)

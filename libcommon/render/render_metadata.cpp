@@ -61,6 +61,13 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     m["brdfibl:lightDirection"] = number(d[0]) + "," + number(d[1]) + "," + number(d[2]);
     m["brdfibl:lightIrradiance"] = number(s.lightIrradiance);
   }
+  m["brdfibl:mesh"] = s.mesh;
+  if (usesMesh(s)) {
+    m["brdfibl:meshTilt"] = number(s.meshTiltDeg);
+    m["brdfibl:meshTriangles"] = std::to_string(f.meshTriangles);
+    m["brdfibl:meshNormals"] = f.meshNormalsComputed ? "computed (area-weighted)" : "file";
+    m["brdfibl:meshTangents"] = f.meshTangentsFromUvs ? "uv" : "rule cross(+Y, N)";
+  }
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
   m["brdfibl:seed"] = std::to_string(s.seed);

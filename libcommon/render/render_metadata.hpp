@@ -18,6 +18,10 @@ struct RunFacts {
   std::uint64_t nanCount = 0;
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
+  // Meshes only: triangles drawn, where the normals and tangents came from.
+  std::size_t meshTriangles = 0;
+  bool meshNormalsComputed = false;
+  bool meshTangentsFromUvs = false;
 };
 
 std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,

@@ -14,7 +14,8 @@ namespace ibl::render {
 namespace {
 
 std::string cameraDefines(const RenderSettings& settings) {
-  return settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "";
+  return std::string(settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "") +
+         (usesMesh(settings) ? "#define IBL_MESH 1\n" : "");
 }
 
 }  // namespace

@@ -96,6 +96,10 @@ void parseResolution(const std::string& text, int& width, int& height) {
   if (!ok) throw ToolError("", "--resolution '" + text + "': give N or WxH with positive integers", kExitUsage);
 }
 
+bool usesMesh(const RenderSettings& settings) {
+  return settings.mesh != "sphere";
+}
+
 bool usesEnvDistribution(Mode mode) {
   return mode == Mode::EnvIs || mode == Mode::Mis;
 }
@@ -129,6 +133,10 @@ void validate(const RenderSettings& s) {
   const auto& d = s.lightDirection;
   if (!(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])) || (d[0] == 0 && d[1] == 0 && d[2] == 0))
     throw ToolError("", "--light-dir must be a finite non-zero vector", kExitUsage);
+  if (!std::isfinite(s.meshTiltDeg)) throw ToolError("", "--mesh-tilt must be finite", kExitUsage);
+  if (s.meshTiltDeg != 0 && !usesMesh(s))
+    throw ToolError("", "--mesh-tilt turns a mesh: give --mesh plane or an OBJ file (the analytic sphere has none)",
+                    kExitUsage);
   if (!(std::isfinite(s.lightIrradiance) && s.lightIrradiance >= 0))
     throw ToolError("", "--light-irradiance must be finite and not negative", kExitUsage);
 }

@@ -31,6 +31,10 @@ struct RenderSettings {
   // directional: toward the light, world frame (normalised when used; not rotated by theta/phi),
   // and the irradiance it gives a surface facing it (pi: a white lambert shows its cosine).
   std::array<double, 3> lightDirection{1, 1, 1};
+  // The object: "sphere" (analytic), "plane" (built in) or an OBJ file, and the
+  // mesh's rotation Rx(meshTiltDeg) about world +X (meshes only).
+  std::string mesh = "sphere";
+  double meshTiltDeg = 0;
   double lightIrradiance = 3.14159265358979323846;
 };
 
@@ -49,6 +53,9 @@ Camera parseCamera(const std::string& name);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);
+
+// Whether the object is a mesh (drawn through a G-buffer) rather than the analytic sphere.
+bool usesMesh(const RenderSettings& settings);
 
 // Whether the mode samples the environment's distribution (needs a table).
 bool usesEnvDistribution(Mode mode);

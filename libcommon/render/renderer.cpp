@@ -17,6 +17,7 @@ namespace {
 
 constexpr int kCubeUnit = 0;
 constexpr int kEnvTableUnit = 1;
+constexpr int kGBufferUnit = 2;  // 2, 3, 4
 
 // The cube as a texture the shaders can read .rgb from (a grey map replicated).
 gl::Texture uploadRgb(const CubeMap& cube) {
@@ -39,12 +40,18 @@ Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(upl
   if (dist) envTable_.emplace(*dist);
 }
 
+void Renderer::setMesh(const mesh::TriangleMesh& mesh) {
+  mesh_.emplace(mesh);
+}
+
 RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
                            const PassObserver& observer) const {
   validate(settings);
   if (usesEnvDistribution(settings.mode) && !envTable_)
     throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
+  if (usesMesh(settings) && !mesh_) throw ToolError(settings.mesh, "no mesh was loaded for this render");
   const gl::ShaderProgram program = buildModeProgram(brdf, settings);
+  if (usesMesh(settings)) mesh_->rasterise(settings);
   const gl::ShaderProgram backgroundProgram = buildBackgroundProgram(settings);
   const bool twoSampleMis = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
   gl::FloatRenderTarget target(settings.width, settings.height, twoSampleMis ? 4 : 2);
@@ -56,6 +63,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   background.bind();
   backgroundProgram.use();
   setFrameUniforms(backgroundProgram, settings, kCubeUnit);
+  if (usesMesh(settings)) mesh_->bind(backgroundProgram, kGBufferUnit);
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the background");
   const Image backgroundImage = background.readImage();
@@ -72,6 +80,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   };
   program.use();
   setFrameUniforms(program, settings, kCubeUnit);
+  if (usesMesh(settings)) mesh_->bind(program, kGBufferUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);

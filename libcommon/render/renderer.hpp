@@ -12,7 +12,9 @@
 #include "envmap/env_distribution.hpp"
 #include "gl/env_sampling.hpp"
 #include "gl/objects.hpp"
+#include "mesh/triangle_mesh.hpp"
 #include "render/accumulation.hpp"
+#include "render/mesh_gbuffer.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -38,6 +40,10 @@ class Renderer {
   // dist: needed for env-is and mis, ignored otherwise (may be null then).
   Renderer(const CubeMap& cube, const EnvDistribution* dist);
 
+  // The mesh every later render with settings.mesh other than "sphere" draws
+  // (already in the unit sphere's frame).
+  void setMesh(const mesh::TriangleMesh& mesh);
+
   // With an observer, every pass ends with glFinish (so its seconds are real).
   RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
                    const PassObserver& observer = {}) const;
@@ -45,6 +51,7 @@ class Renderer {
  private:
   gl::Texture cube_;
   std::optional<gl::EnvSamplingTextures> envTable_;
+  mutable std::optional<MeshGBuffer> mesh_;  // its G-buffer is redrawn by every render
 };
 
 // The directional mode's light: the unit direction toward it (world).

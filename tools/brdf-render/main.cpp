@@ -11,6 +11,7 @@
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
+#include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
 #include "render/error_log.hpp"
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   app.add_option("--light-dir", lightDir, "directional: x,y,z toward the light, world frame (default 1,1,1)");
   app.add_option("--light-irradiance", s.lightIrradiance,
                  "directional: irradiance on a surface facing the light (default pi)");
+  app.add_option("--mesh", s.mesh, "sphere (analytic), plane (built in) or FILE.obj, fitted into the unit sphere")
+      ->capture_default_str();
+  app.add_option("--mesh-tilt", s.meshTiltDeg,
+                 "rotate the mesh by DEG about world +X (the plane's normal then makes DEG with the view)");
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
@@ -113,13 +118,23 @@ int main(int argc, char** argv) {
       r::exportFiles(e);  // refuses a bad extension before any work
       exports.push_back(e);
     }
+    // The mesh before the environment: a malformed OBJ fails fast.
+    std::optional<ibl::mesh::TriangleMesh> sceneMesh;
+    r::RunFacts meshFacts;
+    if (r::usesMesh(s)) {
+      sceneMesh = ibl::mesh::loadSceneMesh(s.mesh, s.meshTiltDeg);
+      meshFacts.meshTriangles = sceneMesh->triangles();
+      meshFacts.meshNormalsComputed = sceneMesh->normalsComputed;
+      meshFacts.meshTangentsFromUvs = sceneMesh->tangentsFromUvs;
+    }
     const fs::path iblPath = ibl.empty() ? ibl::dataPath("envmaps/sky-sun.exr") : fs::path(ibl);
     const r::RenderEnvironment env = r::loadRenderEnvironment(iblPath, cdf, mode, sanitize);
     if (env.input.sanitizedValues > 0 && !quiet)
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
     ibl::gl::Context context;
-    const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    if (sceneMesh) renderer.setMesh(*sceneMesh);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
       r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
@@ -138,7 +153,7 @@ int main(int argc, char** argv) {
       r::RenderSettings done = s;
       done.passes = run.passesDone;
       r::Resolved out = r::resolve(run.accumulation, s.background);
-      r::RunFacts facts;
+      r::RunFacts facts = meshFacts;
       facts.environment = iblPath.string();
       facts.environmentHash = env.hash;
       facts.cdf = cdf;

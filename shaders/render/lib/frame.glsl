@@ -5,12 +5,19 @@
 // through the origin spans ibl_uHalfExtent); the object is the unit sphere at
 // the origin; the sphere's tangent frame follows
 // CONVENTIONS: X = normalize(cross(+Y, N)), Y = cross(N, X), X = +X near the poles.
+// IBL_MESH: the object is a mesh, rasterised first into a G-buffer
+// (render/lib/gbuffer.frag) that ibl_shadingPoint reads at this pixel.
 uniform ivec2 ibl_uResolution;  // target size in pixels
 uniform vec2 ibl_uHalfExtent;   // half-width, half-height of the view in world units
 uniform samplerCube ibl_uEnvCube;  // GL_NEAREST: piecewise constant per texel
 uniform mat3 ibl_uEnvToWorld;   // R = Rx(theta) Ry(phi): L'(w) = L(R^T w)
 #ifdef IBL_CAMERA_PERSP
 uniform float ibl_uCameraDistance;
+#endif
+#ifdef IBL_MESH
+uniform sampler2D ibl_uGPosition;  // (position, covered)
+uniform sampler2D ibl_uGNormal;    // (normal facing the camera's side, 0)
+uniform sampler2D ibl_uGTangent;   // (UV tangent, valid)
 #endif
 
 struct ibl_Shading {
@@ -32,11 +39,34 @@ vec3 ibl_viewRay() {
 #endif
 }
 
+// CONVENTIONS' sphere rule, also the fallback of meshes without UV tangents.
+vec3 ibl_ruleTangent(vec3 N) {
+  return abs(N.y) > 0.9999 ? vec3(1.0, 0.0, 0.0) : normalize(cross(vec3(0.0, 1.0, 0.0), N));
+}
+
 bool ibl_shadingPoint(out ibl_Shading s) {
   s.V = vec3(0.0, 0.0, 1.0);
   s.N = s.V;
   s.X = vec3(1.0, 0.0, 0.0);
   s.Y = vec3(0.0, 1.0, 0.0);
+#ifdef IBL_MESH
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec4 p = texelFetch(ibl_uGPosition, px, 0);
+  if (p.w == 0.0) return false;
+#ifdef IBL_CAMERA_PERSP
+  s.V = normalize(vec3(0.0, 0.0, ibl_uCameraDistance) - p.xyz);
+#endif
+  s.N = normalize(texelFetch(ibl_uGNormal, px, 0).xyz);
+  // An interpolated normal can face away from the viewer near a silhouette:
+  // bend it toward V until N.V = 1e-3 (docs/brdf-render.md, "Meshes").
+  float nv = dot(s.N, s.V);
+  if (nv < 1e-3) s.N = normalize(s.N + (1e-3 - nv) * s.V);
+  vec4 t = texelFetch(ibl_uGTangent, px, 0);
+  vec3 x = t.xyz - s.N * dot(s.N, t.xyz);
+  s.X = t.w > 0.5 && dot(x, x) > 1e-12 ? normalize(x) : ibl_ruleTangent(s.N);
+  s.Y = cross(s.N, s.X);
+  return true;
+#else
 #ifdef IBL_CAMERA_PERSP
   vec3 o = vec3(0.0, 0.0, ibl_uCameraDistance);
   vec3 d = ibl_viewRay();
@@ -52,9 +82,10 @@ bool ibl_shadingPoint(out ibl_Shading s) {
   if (r2 >= 1.0) return false;
   s.N = vec3(p, sqrt(1.0 - r2));
 #endif
-  s.X = abs(s.N.y) > 0.9999 ? vec3(1.0, 0.0, 0.0) : normalize(cross(vec3(0.0, 1.0, 0.0), s.N));
+  s.X = ibl_ruleTangent(s.N);
   s.Y = cross(s.N, s.X);
   return true;
+#endif
 }
 
 // Radiance of the rotated environment toward world direction w, and the
