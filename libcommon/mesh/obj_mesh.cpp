@@ -1,5 +1,6 @@
 #include "mesh/obj_mesh.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -125,10 +126,15 @@ TriangleMesh parseObj(const std::string& name, std::string_view bytes) {
     }
   } else {
     m.normalsComputed = true;
-    std::vector<glm::vec3> sum(nv, glm::vec3(0));
-    for (std::size_t k = 0; k < corners.size(); ++k) sum[corners[k].position] += faceCross[k / 3];
+    // Summed per position value, not index: exporters split vertices at UV seams and poles.
+    std::map<std::array<float, 3>, glm::vec3> sum;
+    const auto key = [&](std::size_t k) {
+      const glm::vec3 p = m.positions[k];
+      return std::array<float, 3>{p.x, p.y, p.z};
+    };
+    for (std::size_t k = 0; k < corners.size(); ++k) sum[key(k)] += faceCross[k / 3];
     for (std::size_t k = 0; k < corners.size(); ++k) {
-      glm::vec3 n = sum[corners[k].position];
+      glm::vec3 n = sum[key(k)];
       // Faces of opposite orientation around a point can cancel: the face's own normal then.
       if (!(glm::length(n) > 1e-12f * glm::length(faceCross[k / 3]))) n = faceCross[k / 3];
       m.normals.push_back(glm::normalize(n));

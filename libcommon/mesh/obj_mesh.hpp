@@ -3,7 +3,8 @@
 // a syntax error, an index out of range, a non-finite number, no faces, or only
 // degenerate triangles is a ToolError naming the source. Normals are the
 // file's when every face vertex has one, else area-weighted vertex normals
-// (the sum of the cross products of the faces around each position);
+// (the sum of the cross products of the faces around each position, vertices
+// at the same coordinates counted as one position);
 // tangents come from the UVs when every face vertex has one.
 // The front end takes bytes (a fuzzer's input) or a file.
 #include <filesystem>
