@@ -231,11 +231,21 @@ def black_map(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module")
+def sun_1e8_map(tmp_path_factory):
+    """A sky of 1 with a 2x2-texel sun of 1e8 (lat-long 128x64, 30 degrees above the horizon toward -Z)."""
+    path = tmp_path_factory.mktemp("sun1e8") / "sun1e8.exr"
+    sky = np.ones((64, 128, 3), np.float32)
+    sky[20:22, 63:65] = 1e8
+    write_exr(path, sky)
+    return path
+
+
 @pytest.mark.parametrize("brdf,params", [("ggx.brdf", ["alpha=0.001"]), ("phong.brdf", ["n=1000000"]),
                                          ("ward.brdf", ["alpha=0.001"])], ids=["ggx", "phong", "ward"])
-@pytest.mark.parametrize("env", ["sky-sun", "black"])
-def test_stiff_cases_have_no_nan(tmp_path, black_map, brdf, params, env):
-    ibl = ENVMAPS / "sky-sun.exr" if env == "sky-sun" else black_map
+@pytest.mark.parametrize("env", ["sky-sun", "black", "sun-1e8"])
+def test_stiff_cases_have_no_nan(tmp_path, black_map, sun_1e8_map, brdf, params, env):
+    ibl = {"sky-sun": ENVMAPS / "sky-sun.exr", "black": black_map, "sun-1e8": sun_1e8_map}[env]
     for mode in MC_MODES + ["directional"]:
         x, attrs = render(tmp_path, mode, brdf, "--ibl", ibl, "--mode", mode, "--resolution", "48",
                           "--samples", "64", *sum((["--param", p] for p in params), []))
