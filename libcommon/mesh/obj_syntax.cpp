@@ -28,6 +28,11 @@ bool isNumber(std::string_view t) {
   return !s.empty() && end == s.c_str() + s.size();
 }
 
+// tinyobjloader's own number reader takes "nan" and "inf" for 0: they are caught here.
+bool isFinite(std::string_view t) {
+  return std::isfinite(std::strtod(std::string(t).c_str(), nullptr));
+}
+
 bool isIndex(std::string_view t) {
   int v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
@@ -50,7 +55,10 @@ std::string numbersProblem(const std::vector<std::string_view>& tk, std::size_t 
     return "'" + std::string(tk[0]) + "' takes " + std::to_string(least) + ".." + std::to_string(most) +
            " numbers, got " + std::to_string(tk.size() - 1);
   for (std::size_t k = 1; k < tk.size(); ++k)
-    if (!isNumber(tk[k])) return "'" + std::string(tk[k]) + "' is not a number";
+    if (!isNumber(tk[k]))
+      return "'" + std::string(tk[k]) + "' is not a number";
+    else if (!isFinite(tk[k]))
+      return "'" + std::string(tk[k]) + "' is not finite (NaN or infinite)";
   return "";
 }
 

@@ -8,7 +8,7 @@
 namespace ibl::mesh {
 
 // "" when every line is a comment, blank, or a known statement with
-// well-formed numbers; else "line N: what is wrong".
+// well-formed finite numbers; else "line N: what is wrong".
 std::string objSyntaxProblem(std::string_view text);
 
 }  // namespace ibl::mesh

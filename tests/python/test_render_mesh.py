@@ -177,8 +177,9 @@ MALFORMED = {
     "negative-out-of-range": "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n",
     "no-faces": "v 0 0 0\nv 1 0 0\nv 0 1 0\n",
     "empty": "",
-    "nan": "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n",
+    "nan": "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n",  # tinyobjloader alone reads nan as 0
     "inf": "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n",
+    "nan-normal": "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 NaN 1\nf 1//1 2//1 3//1\n",
     "degenerate": "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 0 0 0\nf 1 2 3\nf 1 4 1\n",
     "one-point": "v 1 1 1\nf 1 1 1\n",
     "binary": "\x00\x01\x02garbage\n",
@@ -194,6 +195,8 @@ def test_malformed_obj_is_one_line_naming_the_file_and_no_output(tmp_path, case)
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode != 0 and len(lines) == 1, proc.stderr
     assert lines[0].startswith(f"brdf-render: {obj}: "), lines[0]
+    if case.startswith(("nan", "inf")):
+        assert "finite" in lines[0], lines[0]
     assert not list(tmp_path.glob("result*"))
 
 
