@@ -98,8 +98,8 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
     const int brdfSamples = settings.samples / 2, envSamples = settings.samples - brdfSamples;
     iterations = envSamples;
     glUniform1i(program.uniform("ibl_uBrdfIterations"), brdfSamples);
-    glUniform1f(program.uniform("ibl_cEnv"), static_cast<float>(envSamples) / settings.samples);
-    glUniform1f(program.uniform("ibl_cBrdf"), static_cast<float>(brdfSamples) / settings.samples);
+    glUniform1f(program.uniform("ibl_uEnvShare"), static_cast<float>(envSamples) / settings.samples);
+    glUniform1f(program.uniform("ibl_uBrdfShare"), static_cast<float>(brdfSamples) / settings.samples);
   }
   const GLint passLoc = program.uniform("ibl_uPass");
 

@@ -19,12 +19,12 @@
 #include "env/env_sampling.glsl"
 
 #ifdef IBL_MIS_ONE_SAMPLE
-const float ibl_cEnv = 0.5;
-const float ibl_cBrdf = 0.5;
+const float ibl_uEnvShare = 0.5;  // one-sample: each technique with probability 1/2
+const float ibl_uBrdfShare = 0.5;
 #else
 uniform int ibl_uBrdfIterations;  // floor(N/2): iterations that also draw a BRDF sample
-uniform float ibl_cEnv;           // n_env / N
-uniform float ibl_cBrdf;          // n_brdf / N
+uniform float ibl_uEnvShare;      // c_env = n_env / N
+uniform float ibl_uBrdfShare;     // c_brdf = n_brdf / N
 layout(location = 2) out vec4 ibl_outEnvSum;      // (sum of env sample values rgb, env samples)
 layout(location = 3) out vec4 ibl_outBrdfSquares;  // (sum of squared BRDF sample values rgb, 0)
 #endif
@@ -45,8 +45,8 @@ vec3 ibl_envTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
   vec3 L = ibl_uEnvToWorld * e.direction;
   if (!(e.pdf > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
-  float cpb = ibl_cBrdf > 0.0 ? ibl_cBrdf * pdfBRDF(L, s.V, s.N, s.X, s.Y) : 0.0;
-  return ibl_finite(ibl_integrand(L, e.direction, s) * ibl_misFactor(ibl_cEnv * e.pdf, cpb), acc);
+  float cpb = ibl_uBrdfShare > 0.0 ? ibl_uBrdfShare * pdfBRDF(L, s.V, s.N, s.X, s.Y) : 0.0;
+  return ibl_finite(ibl_integrand(L, e.direction, s) * ibl_misFactor(ibl_uEnvShare * e.pdf, cpb), acc);
 }
 
 vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
@@ -55,7 +55,7 @@ vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   if (!(pb > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
   vec3 m = ibl_worldToMap(L);
   float pe = ibl_pdfEnv(m);
-  return ibl_finite(ibl_integrand(L, m, s) * ibl_misFactor(ibl_cBrdf * pb, ibl_cEnv * pe), acc);
+  return ibl_finite(ibl_integrand(L, m, s) * ibl_misFactor(ibl_uBrdfShare * pb, ibl_uEnvShare * pe), acc);
 }
 
 void main() {
