@@ -24,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kCubeUnit = 0;
 constexpr int kTableUnit = 2;
+constexpr int kGBufferUnit = 3;      // 3, 4, 5
 constexpr int kTexelsPerRow = 2048;  // 3 entries each: 6144 texels wide
 
 double secondsSince(Clock::time_point t) {
@@ -63,10 +64,13 @@ int loopTexels(int k) {
 // One convolution of a texel list into a target, in draws; the observer side is the caller's.
 class TexelPasses {
  public:
-  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k)
+  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k,
+              MeshGBuffer* mesh)
       : list_(list), k_(k), program_(buildModeProgram(brdf, settings, k)), table_(uploadTable(list)) {
+    if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
     program_.use();
     setFrameUniforms(program_, settings, kCubeUnit);
+    if (mesh) mesh->bind(program_, kGBufferUnit);
     brdf::setParameterUniforms(program_, brdf.parameters);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
@@ -107,9 +111,14 @@ class TexelPasses {
   int draws_ = 0;
 };
 
+NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSettings& s) {
+  return context.mesh ? context.meshCone : sphereNormalCone(s);
+}
+
 // The whole sum at once (for the level probe): the object pixels' rgb.
-Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k) {
-  TexelPasses passes(brdf, settings, list, k);
+Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k,
+                  MeshGBuffer* mesh) {
+  TexelPasses passes(brdf, settings, list, k, mesh);
   gl::FloatRenderTarget target(settings.width, settings.height, 2);
   target.clear();
   const int step = loopTexels(k);
@@ -177,16 +186,16 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
-  const NormalCone cone = sphereNormalCone(probe);
+  const NormalCone cone = objectNormalCone(context, probe);
   plan.k = definitionAt(0);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, plan.k);
+  const Image reference = convolveAll(brdf, probe, finest, plan.k, context.mesh);
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const int k = definitionAt(l);
     if (autoK && k > 1) break;
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
-    const double e = objectRelMse(convolveAll(brdf, probe, list, k), reference);
+    const double e = objectRelMse(convolveAll(brdf, probe, list, k, context.mesh), reference);
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;
     if (e > s.levelTolerance / 2) break;
@@ -204,9 +213,9 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   const auto start = Clock::now();
   std::vector<CubeMap> levels;
   const Plan plan = planConvolution(context, brdf, s, levels);
-  const TexelList list =
-      convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg), sphereNormalCone(s), s.convolutionOrder);
-  TexelPasses passes(brdf, s, list, plan.k);
+  const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
+                                           objectNormalCone(context, s), s.convolutionOrder);
+  TexelPasses passes(brdf, s, list, plan.k, context.mesh);
   gl::FloatRenderTarget target(s.width, s.height, 2);
   target.clear();
 
@@ -233,7 +242,6 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     a.sum = target.readImage(0);
     a.moments = target.readImage(1);
     a.background = context.background;
-    a.samplesPerUnit = 1;
     return a;
   };
   // With a draw-time target the first draw is a short probe, timed, that sizes the others.

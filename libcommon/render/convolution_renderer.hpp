@@ -7,14 +7,18 @@
 #include "brdf/compiled_brdf.hpp"
 #include "envmap/cube.hpp"
 #include "image/image.hpp"
+#include "render/convolution_texels.hpp"
+#include "render/mesh_gbuffer.hpp"
 #include "render/renderer.hpp"
 
 namespace ibl::render {
 
 struct ConvolutionContext {
-  const CubeMap& cube;      // the map's own level
-  const Image& background;  // the background pass's image
-  bool llvmpipe = false;    // no draw-time target by default there
+  const CubeMap& cube;          // the map's own level
+  const Image& background;      // the background pass's image
+  bool llvmpipe = false;        // no draw-time target by default there
+  MeshGBuffer* mesh = nullptr;  // the object when it is a mesh (rasterised at each pass set's size)
+  NormalCone meshCone;          // its visible normals (meshNormalCone)
 };
 
 RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf,

@@ -86,6 +86,39 @@ NormalCone sphereNormalCone(const RenderSettings& s) {
   return cone;
 }
 
+NormalCone meshNormalCone(const mesh::TriangleMesh& mesh, const RenderSettings& s) {
+  NormalCone hemisphere;
+  hemisphere.halfAngle = M_PI / 2;
+  if (s.camera == Camera::Persp) {
+    NormalCone all;
+    all.halfAngle = M_PI;
+    return all;
+  }
+  std::vector<glm::dvec3> normals;
+  normals.reserve(mesh.normals.size() + 1);
+  bool nearHorizon = false;
+  for (std::size_t t = 0; t + 2 < mesh.positions.size(); t += 3) {
+    const glm::dvec3 p0(mesh.positions[t]), p1(mesh.positions[t + 1]), p2(mesh.positions[t + 2]);
+    const double facing = glm::cross(p1 - p0, p2 - p0).z >= 0 ? 1.0 : -1.0;  // counter-clockwise seen from +Z
+    for (std::size_t v = t; v < t + 3; ++v) {
+      const glm::dvec3 n = facing * glm::normalize(glm::dvec3(mesh.normals[v]));
+      nearHorizon = nearHorizon || n.z < 1e-3;
+      normals.push_back(n);
+    }
+  }
+  if (nearHorizon) normals.push_back({0, 0, 1});
+  glm::dvec3 sum(0.0);
+  for (const auto& n : normals) sum += n;
+  if (normals.empty() || glm::length(sum) < 1e-9) return hemisphere;
+  NormalCone cone;
+  cone.axis = glm::normalize(sum);
+  double half = 0;
+  for (const auto& n : normals) half = std::max(half, std::acos(std::clamp(glm::dot(n, cone.axis), -1.0, 1.0)));
+  // The cone holds the normalised blends of its members only while it is convex (<= 90 degrees).
+  cone.halfAngle = half + 1e-4;
+  return cone.halfAngle < M_PI / 2 ? cone : hemisphere;
+}
+
 double texelPower(const ConvolutionTexel& t) {
   return (0.2126 * t.radiance[0] + 0.7152 * t.radiance[1] + 0.0722 * t.radiance[2]) * t.solidAngle;
 }

@@ -20,6 +20,10 @@ struct RunFacts {
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
   ConvolutionFacts convolution;  // convolution mode only
+  // Meshes only: triangles drawn, where the normals and tangents came from.
+  std::size_t meshTriangles = 0;
+  bool meshNormalsComputed = false;
+  bool meshTangentsFromUvs = false;
 };
 
 std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,

@@ -13,7 +13,10 @@
 #include "envmap/env_distribution.hpp"
 #include "gl/env_sampling.hpp"
 #include "gl/objects.hpp"
+#include "mesh/triangle_mesh.hpp"
 #include "render/accumulation.hpp"
+#include "render/convolution_texels.hpp"
+#include "render/mesh_gbuffer.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -59,6 +62,11 @@ class Renderer {
   // glRenderer: GL_RENDERER, to tell llvmpipe (no draw-time target by default) from a GPU.
   void setGlRenderer(std::string name) { glRenderer_ = std::move(name); }
 
+  // The mesh every later render with settings.mesh other than "sphere" draws
+  // (already in the unit sphere's frame).
+  // The mesh every render draws, and its visible normals under the settings' camera.
+  void setMesh(const mesh::TriangleMesh& mesh, const RenderSettings& settings);
+
   // With an observer, every pass ends with glFinish (so its seconds are real).
   RenderRun render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
                    const PassObserver& observer = {}) const;
@@ -68,10 +76,11 @@ class Renderer {
   CubeMap cubeMap_;  // the convolution reads its texels on the CPU
   std::string glRenderer_;
   std::optional<gl::EnvSamplingTextures> envTable_;
+  mutable std::optional<MeshGBuffer> mesh_;  // its G-buffer is redrawn by every render
+  NormalCone meshCone_;
 };
 
-// The directional mode's light: direction toward it (world) and irradiance.
-glm::vec3 directionalLightDirection();
-inline constexpr float kDirectionalIrradiance = 3.14159265358979f;
+// The directional mode's light: the unit direction toward it (world).
+glm::vec3 directionalLightDirection(const RenderSettings& settings);
 
 }  // namespace ibl::render
