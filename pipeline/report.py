@@ -146,7 +146,8 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
     if check.exists():
         c = load_json(check)
         agree = reference_agreement(Path(scenes_dir) / scene)
-        notes.append(f"Reference against a long mis render: relMSE {c['overall']['relmse']:.3g}, "
+        relmse = c["overall"]["relmse"]
+        notes.append(f"Reference against a long mis render: relMSE {'n/a' if relmse is None else f'{relmse:.3g}'}, "
                      f"{100 * agree:.1f}% of object pixels within {Z_LIMIT:g} of its standard errors.")
         if agree < 0.975:
             reference_flags.append(("reference", f"only {100 * agree:.1f}% of pixels agree with the long mis render"))
