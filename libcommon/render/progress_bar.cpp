@@ -19,9 +19,14 @@ ProgressBar::~ProgressBar() {
 
 std::string ProgressBar::line(const std::string& label, int done, int passes, int samplesPerPass, double seconds) {
   constexpr int kWidth = 20;
-  const int filled = passes > 0 ? done * kWidth / passes : kWidth;
-  const double eta = done > 0 && passes > 0 ? seconds / done * (passes - done) : 0;
   char numbers[128];
+  if (passes <= 0) {
+    // The pass count is not known ahead (convolution --passes auto): no bar, no ETA.
+    std::snprintf(numbers, sizeof numbers, "pass %d  %.1f s", done, seconds);
+    return label + " " + numbers;
+  }
+  const int filled = done * kWidth / passes;
+  const double eta = done > 0 ? seconds / done * (passes - done) : 0;
   std::snprintf(numbers, sizeof numbers, "] pass %d/%d  %lld spp  %.1f s  ETA %.1f s", done, passes,
                 static_cast<long long>(done) * samplesPerPass, seconds, eta);
   return label + " [" + std::string(filled, '#') + std::string(kWidth - filled, '.') + numbers;

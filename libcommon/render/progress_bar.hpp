@@ -13,7 +13,7 @@ class ProgressBar {
   void update(int passesDone, double seconds);
   bool enabled() const { return enabled_; }
 
-  // The text of one update (no carriage return), for tests.
+  // The text of one update (no carriage return), for tests; passes 0: not known ahead.
   static std::string line(const std::string& label, int passesDone, int passes, int samplesPerPass, double seconds);
 
  private:

@@ -110,4 +110,5 @@ TEST(Accumulation, MeanVarianceBackgroundAndNanCount) {
 TEST(ProgressBar, LineShowsPassSamplesAndEta) {
   EXPECT_EQ(ibl::render::ProgressBar::line("x", 5, 10, 64, 2.0),
             "x [##########..........] pass 5/10  320 spp  2.0 s  ETA 2.0 s");
+  EXPECT_EQ(ibl::render::ProgressBar::line("x", 3, 0, 1, 2.0), "x pass 3  2.0 s");
 }
