@@ -33,10 +33,22 @@ def render(tmp, cube, name, brdf, params, *extra):
     return attrs(out)
 
 
+
+def print_row(f, label, full, fast, reached):
+    s = float(full["brdfibl:renderSeconds"])
+    texels = int(full["brdfibl:texelsVisited"])
+    k = int(full["brdfibl:convolutionDefinition"])
+    rate = full["rate"] / 1e6  # object pixels x texels x K^2 per second
+    rs = f"{reached:9.2f} {reached / s:6.2f}" if reached is not None else f"{'never':>9} {'-':>6}"
+    print(f"{f:>5} {label:<10} {k:>2} {s:8.2f} {texels:>8} {rate:8.0f} | {fast['brdfibl:convolutionLevel']:>8} "
+          f"{int(fast['brdfibl:texelsVisited']):>8} {rs} {float(fast['brdfibl:renderSeconds']):7.2f}", flush=True)
+
+
 with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
-    print(f"brdf-render --mode convolution, {res}x{res}, {hdri.name}; renderer: ", end="")
-    rows = []
+    print(f"brdf-render --mode convolution, {res}x{res}, {hdri.name}", flush=True)
+    print(f"{'faces':>5} {'brdf':<10} {'K':>2} {'full s':>8} {'texels':>8} {'Mevals/s':>8} | "
+          f"{'auto lvl':>8} {'texels':>8} {'to 1e-4 s':>9} {'ratio':>6} {'all s':>7}")
     for f in faces:
         cube = tmp / f"cube{f}.exr"
         subprocess.run([str(build / "bin/latlong2cube"), str(hdri), "-o", str(cube), "--face-size", str(f),
@@ -54,17 +66,6 @@ with tempfile.TemporaryDirectory() as t:
                 if float(v[4]) <= target:
                     reached = float(v[2])
                     break
-            rows.append((f, label, full, fast, reached))
-        if f == faces[0]:
-            print(full["brdfibl:glRenderer"])
-    print(f"{'faces':>5} {'brdf':<10} {'K':>2} {'full s':>8} {'texels':>8} {'Mevals/s':>8} | "
-          f"{'auto lvl':>8} {'texels':>8} {'to 1e-4 s':>9} {'ratio':>6} {'all s':>7}")
-    for f, label, full, fast, reached in rows:
-        s = float(full["brdfibl:renderSeconds"])
-        texels = int(full["brdfibl:texelsVisited"])
-        k = int(full["brdfibl:convolutionDefinition"])
-        rate = full["rate"] / 1e6  # object pixels x texels x K^2 per second
-        rs = f"{reached:9.2f} {reached / s:6.2f}" if reached is not None else f"{'never':>9} {'-':>6}"
-        print(f"{f:>5} {label:<10} {k:>2} {s:8.2f} {texels:>8} {rate:8.0f} | {fast['brdfibl:convolutionLevel']:>8} "
-              f"{int(fast['brdfibl:texelsVisited']):>8} {rs} {float(fast['brdfibl:renderSeconds']):7.2f}")
+            print_row(f, label, full, fast, reached)
+    print(f"renderer: {full['brdfibl:glRenderer']}; ratio = seconds to relMSE {target:g} / full seconds")
     print("seed (BRDF Explorer's convolution, Radeon RX580): 12.9 s for a 128x128x6 cube, 218 s for 512x512x6")
