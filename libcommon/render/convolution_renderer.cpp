@@ -48,9 +48,12 @@ gl::Texture uploadTable(const TexelList& list) {
 }
 
 // Texels one draw may sum: every loop iteration counts against the driver's
-// limit, the K x K sub-cell loop's included.
+// limit, the sub-cell loops' included. Counted per texel as 1 (the texel loop)
+// + (K + 1) (rows, with the exit test) + K (K + 1) (cells): with 1 + K^2,
+// linear-order draws of 6553 texels at K = 2 came out short on llvmpipe
+// (test_sub_cell_draws_stay_under_the_loop_limit).
 int loopTexels(int k) {
-  const long long perTexel = k == 1 ? 1 : 1 + static_cast<long long>(k) * k;
+  const long long perTexel = k == 1 ? 1 : 1 + (k + 1) + static_cast<long long>(k) * (k + 1);
   if (perTexel > gl::kDefaultIterationBudget)
     throw ToolError("",
                     "--convolution-definition " + std::to_string(k) + ": " + std::to_string(k * k) +

@@ -240,6 +240,19 @@ def test_any_pass_count_gives_the_same_image(tmp_path, hdri_cube):
             assert a["brdfibl:passes"] == "5000"  # more passes than texels: some add nothing, all are valid
 
 
+def test_sub_cell_draws_stay_under_the_loop_limit(tmp_path, cubes64):
+    # Linear order keeps a draw's texels together, so most are above a pixel's horizon and run
+    # all K x K sub-cells: draws sized by the loop limit must give the image of tiny draws.
+    common = ["--mode", "convolution", "--ibl", cubes64["sky-sun"], "--resolution", "12", "--param", "alpha=0.2",
+              "--convolution-definition", "2", "--convolution-order", "linear"]
+    big, attrs = render(tmp_path, "big", "ggx.brdf", *common, "--passes", "1")
+    small, _ = render(tmp_path, "small", "ggx.brdf", *common, "--passes", "2000")
+    mask, _ = sphere_normals(12, 12)
+    n = int(attrs["brdfibl:texelsVisited"])
+    diff = np.max(np.abs(big[mask][:, :3] - small[mask][:, :3]) / np.maximum(small[mask][:, :3], 1e-6))
+    assert diff < 2 * n * 2.0 ** -24, diff
+
+
 def test_draw_time_target_splits_into_timed_passes(tmp_path):
     _, attrs = render(tmp_path, "t", "lambert.brdf", "--mode", "convolution", "--resolution", "16",
                       "--max-draw-ms", "0.5", "--stats", tmp_path / "s.json")
