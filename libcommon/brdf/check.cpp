@@ -188,6 +188,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
   const gl::ShaderProgram integrateProgram = buildProgram(brdf.displayName, brdf.library, "brdf/check/integrate.frag");
   const gl::FullscreenTriangle tri;
   glDisable(GL_BLEND);
+  const UploadedBrdfTextures textures = uploadBrdfTextures(brdf.uploadTextures);  // measured tables
 
   const auto sets = parameterSets(brdf.parameters);
   CheckReport report;
@@ -207,6 +208,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     eval.program.use();
     setParameterUniforms(eval.program, set.values);
     setCommon(eval.program, f, o.evalSide, seed);
+    textures.bind(eval.program);
     const auto ev = draw(eval, tri);
     for (std::size_t i = 0; i < ev.size(); i += 4) {
       if (bad(ev[i]) || bad(ev[i + 1]) || bad(ev[i + 2]))
@@ -219,6 +221,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     pilot.program.use();
     setParameterUniforms(pilot.program, set.values);
     setCommon(pilot.program, f, o.pilotSide, seed + 1);
+    textures.bind(pilot.program);
     glUniform1i(pilot.program.uniform("ibl_uStage"), 0);
     const auto pv = draw(pilot, tri);
     std::vector<Angles> pilotAngles;
@@ -301,6 +304,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     integrate.program.use();
     setParameterUniforms(integrate.program, set.values);
     setCommon(integrate.program, f, width, seed);
+    textures.bind(integrate.program);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, directionTexture.id());
     glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
@@ -320,6 +324,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     sample.program.use();
     setParameterUniforms(sample.program, set.values);
     setCommon(sample.program, f, o.sampleWidth, seed + 2);
+    textures.bind(sample.program);
     glUniform1i(sample.program.uniform("ibl_uStage"), 0);
     const auto sv = draw(sample, tri);
     glUniform1i(sample.program.uniform("ibl_uStage"), 1);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "brdf/brdfc_format.hpp"
+#include "measured/measured_brdf.hpp"
 
 namespace ibl::brdf {
 
@@ -36,6 +37,7 @@ CompiledBrdf compileBrdfFile(const std::string& path, const std::vector<std::str
 
 CompiledBrdf loadBrdf(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".brdfc") return readBrdfc(path);
+  if (measured::isMeasuredPath(path)) return measured::loadMeasuredBrdf(path);
   return compileBrdfFile(path, {});
 }
 

@@ -9,6 +9,7 @@
 
 #include "brdf/assembly.hpp"
 #include "brdf/brdf_file.hpp"
+#include "brdf/brdf_textures.hpp"
 #include "core/hash.hpp"
 
 namespace ibl::brdf {
@@ -23,6 +24,8 @@ struct CompiledBrdf {
   Provided provided;
   std::vector<gl::SourceChunk> library;
   std::vector<std::string> modes;  // render-mode main files it was compiled with
+  TextureUploader uploadTextures;  // the BRDF's own textures (measured data); empty for analytic files
+  bool measured = false;           // a table (docs/measured-brdfs.md): no .brdfc, no parameters
 };
 
 // FNV-1a, 64 bits (core/hash.hpp), of a string's bytes.
@@ -33,7 +36,8 @@ std::uint64_t hashShaderFile(const std::string& relative);
 // Parses, applies overrides, analyses and assembles; no GL needed.
 CompiledBrdf compileBrdfFile(const std::string& path, const std::vector<std::string>& overrides);
 
-// A .brdfc (read and checked) or a .brdf (compiled now), chosen by extension.
+// A .brdfc (read and checked), a .brdf (compiled now) or measured data
+// (.binary, with cosine sampling), chosen by extension.
 CompiledBrdf loadBrdf(const std::string& path);
 
 }  // namespace ibl::brdf

@@ -1,10 +1,17 @@
 #include "render/brdf_loading.hpp"
 
 #include "brdf/brdf_file.hpp"
+#include "core/error.hpp"
 
 namespace ibl::render {
 
-brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std::string>& overrides) {
+brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std::string>& overrides,
+                                  const measured::MeasuredOptions& measuredOptions, bool quiet) {
+  if (measured::isMeasuredPath(path)) {
+    if (!overrides.empty())
+      throw ToolError(path, "--param " + overrides.front() + ": measured data have no parameters");
+    return measured::loadMeasuredBrdf(path, measuredOptions, quiet);
+  }
   brdf::CompiledBrdf b = brdf::loadBrdf(path);
   if (overrides.empty()) return b;
   brdf::BrdfFile file;

@@ -5,9 +5,12 @@
 #include <vector>
 
 #include "brdf/compiled_brdf.hpp"
+#include "measured/measured_brdf.hpp"
 
 namespace ibl::render {
 
-brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std::string>& overrides);
+// Measured data (.binary) take `measured` and no overrides (they have no parameters).
+brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std::string>& overrides,
+                                  const measured::MeasuredOptions& measured = {}, bool quiet = true);
 
 }  // namespace ibl::render

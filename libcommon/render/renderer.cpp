@@ -69,6 +69,8 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   program.use();
   setFrameUniforms(program, settings, kCubeUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
+  const brdf::UploadedBrdfTextures brdfTextures = brdf::uploadBrdfTextures(brdf.uploadTextures);
+  brdfTextures.bind(program);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);
   if (settings.mode == Mode::Directional) {

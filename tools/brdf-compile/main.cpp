@@ -11,6 +11,7 @@
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
+#include "measured/measured_brdf.hpp"
 
 int main(int argc, char** argv) {
   const std::string tool = "brdf-compile";
@@ -28,12 +29,25 @@ int main(int argc, char** argv) {
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");
   app.add_flag("--check", check, "validate the BRDF numerically on the GPU; no output is written if it fails");
   app.add_flag("--json", json, "print a JSON summary on stdout instead of text");
+  std::string measuredSampling = "cosine";
+  app.add_option("--measured-sampling", measuredSampling,
+                 "measured data (.binary): cosine, or tabulated (built from the data, cached as FILE.sampling)")
+      ->capture_default_str();
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {
     if (output.empty() && !listParams && !check)
       throw ibl::ToolError("", "give -o FILE.brdfc (or --list-params, or --check)", ibl::kExitUsage);
-    ibl::brdf::CompiledBrdf brdf = ibl::brdf::compileBrdfFile(input, params);
+    namespace m = ibl::measured;
+    const bool measured = m::isMeasuredPath(input);
+    if (measured && !output.empty())
+      throw ibl::ToolError(output, "measured data have no .brdfc: brdf-render reads " + input + " itself",
+                           ibl::kExitUsage);
+    if (measured && !params.empty())
+      throw ibl::ToolError(input, "--param " + params.front() + ": measured data have no parameters", ibl::kExitUsage);
+    ibl::brdf::CompiledBrdf brdf =
+        measured ? m::loadMeasuredBrdf(input, {m::parseMeasuredSampling(measuredSampling), ""}, json)
+                 : ibl::brdf::compileBrdfFile(input, params);
     if (listParams) {
       std::cout << (json ? ibl::brdf::parametersJson(brdf.parameters) + "\n"
                          : ibl::brdf::parametersTable(brdf.parameters));

@@ -72,6 +72,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+  std::string measuredSampling = "cosine", measuredCache;
+  app.add_option("--measured-sampling", measuredSampling,
+                 "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
+      ->capture_default_str();
+  app.add_option("--measured-sampling-cache", measuredCache,
+                 "tabulated: the cache file (default FILE.binary.sampling)");
 
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
@@ -98,7 +104,9 @@ int main(int argc, char** argv) {
     }
     std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
-    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
+    const ibl::measured::MeasuredOptions measured{ibl::measured::parseMeasuredSampling(measuredSampling),
+                                                  measuredCache};
+    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params, measured, quiet));
     std::vector<fs::path> exports;
     for (const auto& b : loaded) {
       const std::string stem = fs::path(b.displayName).stem().string();
@@ -143,6 +151,7 @@ int main(int argc, char** argv) {
       facts.glRenderer = context.info().renderer;
       facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+      if (loaded[k].measured) out.colour.metadata["brdfibl:measuredSampling"] = measuredSampling;
       if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       if (log) log->write(errorLog);

@@ -1,0 +1,104 @@
+#include "measured/merl_table.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_output.hpp"
+#include "core/error.hpp"
+#include "core/hash.hpp"
+
+namespace ibl::measured {
+
+namespace {
+
+// The format is little-endian; so is every machine this project builds on.
+static_assert(sizeof(double) == 8 && sizeof(std::int32_t) == 4);
+
+std::int32_t int32At(const std::string& b, std::size_t offset) {
+  std::int32_t v;
+  std::memcpy(&v, b.data() + offset, 4);
+  return v;
+}
+
+}  // namespace
+
+MerlTable parseMerlBytes(const std::string& name, const std::string& bytes) {
+  if (bytes.size() < 12)
+    throw ToolError(
+        name, "not a MERL .binary file: " + std::to_string(bytes.size()) + " bytes, shorter than its 12-byte header");
+  const std::int64_t d0 = int32At(bytes, 0), d1 = int32At(bytes, 4), d2 = int32At(bytes, 8);
+  if (d0 <= 0 || d1 <= 0 || d2 <= 0 || d0 * d1 * d2 != static_cast<std::int64_t>(kMerlCells))
+    throw ToolError(name, "not a MERL .binary file: header dimensions " + std::to_string(d0) + " x " +
+                              std::to_string(d1) + " x " + std::to_string(d2) +
+                              ", expected a product of 90 x 90 x 180 = " + std::to_string(kMerlCells));
+  if (bytes.size() < kMerlFileBytes)
+    throw ToolError(name, "truncated MERL file: " + std::to_string(bytes.size()) + " bytes, expected " +
+                              std::to_string(kMerlFileBytes));
+  if (bytes.size() > kMerlFileBytes)
+    throw ToolError(name, "wrong size for a MERL file: " + std::to_string(bytes.size() - kMerlFileBytes) +
+                              " bytes after the table (expected " + std::to_string(kMerlFileBytes) + " in all)");
+  MerlTable t;
+  t.rgb.resize(kMerlCells * 3);
+  const char* data = bytes.data() + 12;
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < kMerlCells; ++k) {
+      double v;
+      std::memcpy(&v, data + (c * kMerlCells + k) * 8, 8);
+      if (!std::isfinite(v))
+        throw ToolError(name, std::string(std::isnan(v) ? "NaN" : "infinite") + " entry in the " +
+                                  (c == 0   ? "red"
+                                   : c == 1 ? "green"
+                                            : "blue") +
+                                  " plane at cell " + std::to_string(k) + " (theta_h " +
+                                  std::to_string(k / (kMerlThetaD * kMerlPhiD)) + ", theta_d " +
+                                  std::to_string(k / kMerlPhiD % kMerlThetaD) + ", phi_d " +
+                                  std::to_string(k % kMerlPhiD) + ")");
+      if (v < 0) {
+        ++t.missing;
+        v = 0;
+      }
+      t.rgb[k * 3 + c] = static_cast<float>(v * kMerlScale[c]);
+    }
+  }
+  t.hash = fnv1a64Bytes(bytes.data(), bytes.size());
+  return t;
+}
+
+MerlTable readMerlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ToolError(path, "cannot open the MERL file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw ToolError(path, "cannot read the MERL file");
+  return parseMerlBytes(path, s.str());
+}
+
+std::string merlBytes(const std::vector<float>& rgb) {
+  if (rgb.size() != kMerlCells * 3) throw ToolError("", "merlBytes: the table must have 90 x 90 x 180 x 3 values");
+  std::string b(kMerlFileBytes, '\0');
+  const std::int32_t dims[3] = {kMerlThetaH, kMerlThetaD, kMerlPhiD};
+  std::memcpy(b.data(), dims, 12);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < kMerlCells; ++k) {
+      const float f = rgb[k * 3 + c];
+      const double v = f < 0 ? -1.0 : f / kMerlScale[c];
+      std::memcpy(b.data() + 12 + (c * kMerlCells + k) * 8, &v, 8);
+    }
+  return b;
+}
+
+void writeMerlFile(const std::string& path, const std::vector<float>& rgb) {
+  const std::string b = merlBytes(rgb);
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
+    f.write(b.data(), static_cast<std::streamsize>(b.size()));
+    f.close();
+    if (!f) throw ToolError(path, "cannot write the MERL file");
+  }
+  out.commit();
+}
+
+}  // namespace ibl::measured
