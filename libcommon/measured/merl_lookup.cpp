@@ -22,9 +22,12 @@ std::optional<MerlCellIndex> merlCellOf(const std::array<float, 3>& l, const std
   const float thetaH = std::acos(std::clamp(h[2], -1.0f, 1.0f));
   const float phiH = std::atan2(h[1], h[0]);
   const float ct = std::cos(thetaH), st = std::sin(thetaH), cp = std::cos(phiH), sp = std::sin(phiH);
-  const float dx = l[0] * (ct * cp) + l[1] * (ct * sp) - l[2] * st;
-  const float dy = -l[0] * sp + l[1] * cp;
-  const float dz = l[0] * h[0] + l[1] * h[1] + l[2] * h[2];
+  // D from L and from V (-D in x, y): halves of the differences, so that (V, L) finds the cell of (L, V).
+  const float t[3] = {ct * cp, ct * sp, -st}, b[3] = {-sp, cp, 0.0f};
+  const auto dot = [](const float* a, const std::array<float, 3>& w) { return a[0] * w[0] + a[1] * w[1] + a[2] * w[2]; };
+  const float dx = 0.5f * (dot(t, l) - dot(t, v));
+  const float dy = 0.5f * (dot(b, l) - dot(b, v));
+  const float dz = 0.5f * (dot(h, l) + dot(h, v));
   const float thetaD = std::acos(std::clamp(dz, -1.0f, 1.0f));
   float phiD = std::atan2(dy, dx);
   if (phiD < 0.0f) phiD += kPiF;

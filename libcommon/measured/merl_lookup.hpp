@@ -2,7 +2,8 @@
 // The CPU reference of shaders/measured/merl.glsl: the same steps in float, so
 // CPU and GPU find the same cell (tests/unit/measured_gpu_lookup_test.cpp).
 //   H = normalize(L + V); theta_h = acos(H.z), phi_h = atan2(H.y, H.x);
-//   D = L rotated by -phi_h about N, then by -theta_h about the bitangent:
+//   D = L rotated by -phi_h about N, then by -theta_h about the bitangent
+//   (computed as the half-difference of L's and V's rotations, symmetric in L and V):
 //   theta_d = acos(D.z), phi_d = atan2(D.y, D.x), + pi when negative
 //   (reciprocity of an isotropic table: phi_d and phi_d + pi are the same).
 //   Cells: theta_h index = floor(90 sqrt(theta_h / (pi/2))) (finer near the

@@ -18,7 +18,7 @@ namespace ibl::measured {
 namespace {
 
 constexpr char kMagic[8] = {'I', 'B', 'L', 'M', 'S', 'A', 'M', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: bilinear node densities
 constexpr std::size_t kHeader = 8 + 4 * 5 + 4 + 8;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -44,21 +44,26 @@ T get(const std::string& b, std::size_t at) {
   return v;
 }
 
+double cellSolidAngle(int i) {
+  const double t0 = i * kPi / 2 / kThetaBins, t1 = (i + 1) * kPi / 2 / kThetaBins;
+  return (std::cos(t0) - std::cos(t1)) * 2 * kPi / kPhiBins;
+}
+
 }  // namespace
 
 std::uint64_t TabulatedSampling::hash() const {
-  return fnv1a64Floats(cdf.data(), cdf.size(), fnv1a64Floats(probability.data(), probability.size()));
+  return fnv1a64Floats(cdf.data(), cdf.size(), fnv1a64Floats(density.data(), density.size()));
 }
 
 void TabulatedSampling::appendTextures(brdf::UploadedBrdfTextures& out) const {
-  out.textures.push_back({"ibl_uTabProbability", GL_TEXTURE_2D, rowsTexture(probability, kCellsPerView, kViewBins)});
+  out.textures.push_back({"ibl_uTabDensity", GL_TEXTURE_2D, rowsTexture(density, kNodesPerView, kViewBins)});
   out.textures.push_back({"ibl_uTabCdf", GL_TEXTURE_2D, rowsTexture(cdf, kCellsPerView + 1, kViewBins)});
 }
 
 TabulatedSampling buildTabulatedSampling(const MerlTable& table) {
   TabulatedSampling s;
   s.sourceHash = table.hash;
-  s.probability.assign(static_cast<std::size_t>(kViewBins) * kCellsPerView, 0.0f);
+  s.density.assign(static_cast<std::size_t>(kViewBins) * kNodesPerView, 0.0f);
   s.cdf.assign(static_cast<std::size_t>(kViewBins) * (kCellsPerView + 1), 0.0f);
   parallelFor(kViewBins, 0, [&](std::size_t begin, std::size_t end) {
     std::vector<double> w(kCellsPerView);
@@ -68,7 +73,7 @@ TabulatedSampling buildTabulatedSampling(const MerlTable& table) {
       double total = 0;
       for (int i = 0; i < kThetaBins; ++i) {
         const double t0 = i * kPi / 2 / kThetaBins, t1 = (i + 1) * kPi / 2 / kThetaBins;
-        const double omega = (std::cos(t0) - std::cos(t1)) * 2 * kPi / kPhiBins;
+        const double omega = cellSolidAngle(i);
         for (int j = 0; j < kPhiBins; ++j) {
           double sum = 0;
           for (int a = 0; a < kSub; ++a)
@@ -87,20 +92,45 @@ TabulatedSampling buildTabulatedSampling(const MerlTable& table) {
         }
       }
       if (!(total > 0)) {  // a black row: the cosine distribution over the cells
-        total = 0;
         for (int i = 0; i < kThetaBins; ++i) {
           const double t0 = i * kPi / 2 / kThetaBins, t1 = (i + 1) * kPi / 2 / kThetaBins;
-          for (int j = 0; j < kPhiBins; ++j)
-            total += w[i * kPhiBins + j] = std::cos(t0) * std::cos(t0) - std::cos(t1) * std::cos(t1);
+          for (int j = 0; j < kPhiBins; ++j) w[i * kPhiBins + j] = std::cos(t0) * std::cos(t0) - std::cos(t1) * std::cos(t1);
         }
       }
-      float* p = &s.probability[k * kCellsPerView];
+      // Node densities: the mean density of the cells around each node.
+      std::vector<double> node(kNodesPerView, 0.0);
+      for (int i = 0; i <= kThetaBins; ++i)
+        for (int j = 0; j < kPhiBins; ++j) {
+          double sum = 0;
+          int n = 0;
+          for (int ci : {i - 1, i})
+            for (int cj : {j - 1, j}) {
+              if (ci < 0 || ci >= kThetaBins) continue;
+              const int c = ci * kPhiBins + (cj + kPhiBins) % kPhiBins;
+              sum += w[c] / cellSolidAngle(ci);
+              ++n;
+            }
+          node[i * kPhiBins + j] = sum / n;
+        }
+      // Cell masses: solid angle times the mean of the corners (exact for a
+      // density bilinear in cos theta and phi); normalised to 1 with the nodes.
+      std::vector<double> mass(kCellsPerView);
+      double norm = 0;
+      for (int i = 0; i < kThetaBins; ++i)
+        for (int j = 0; j < kPhiBins; ++j) {
+          const int j1 = (j + 1) % kPhiBins;
+          mass[i * kPhiBins + j] = cellSolidAngle(i) * 0.25 *
+                                   (node[i * kPhiBins + j] + node[i * kPhiBins + j1] + node[(i + 1) * kPhiBins + j] +
+                                    node[(i + 1) * kPhiBins + j1]);
+          norm += mass[i * kPhiBins + j];
+        }
+      float* d = &s.density[k * kNodesPerView];
+      for (int n = 0; n < kNodesPerView; ++n) d[n] = static_cast<float>(node[n] / norm);
       float* c = &s.cdf[k * (kCellsPerView + 1)];
       double run = 0;
       for (int n = 0; n < kCellsPerView; ++n) {
-        p[n] = static_cast<float>(w[n] / total);
         c[n] = static_cast<float>(run);
-        run += w[n] / total;
+        run += mass[n] / norm;
       }
       c[kCellsPerView] = 1.0f;
     }
@@ -109,7 +139,7 @@ TabulatedSampling buildTabulatedSampling(const MerlTable& table) {
 }
 
 void writeTabulatedSampling(const std::string& path, const TabulatedSampling& s) {
-  std::string b(kHeader + (s.probability.size() + s.cdf.size()) * 4, '\0');
+  std::string b(kHeader + (s.density.size() + s.cdf.size()) * 4, '\0');
   std::memcpy(b.data(), kMagic, 8);
   put<std::uint32_t>(b, 8, kVersion);
   put<std::uint32_t>(b, 12, kViewBins);
@@ -118,8 +148,8 @@ void writeTabulatedSampling(const std::string& path, const TabulatedSampling& s)
   put<std::uint32_t>(b, 24, kSub);
   put<float>(b, 28, kCosineShare);
   put<std::uint64_t>(b, 32, s.sourceHash);
-  std::memcpy(b.data() + kHeader, s.probability.data(), s.probability.size() * 4);
-  std::memcpy(b.data() + kHeader + s.probability.size() * 4, s.cdf.data(), s.cdf.size() * 4);
+  std::memcpy(b.data() + kHeader, s.density.data(), s.density.size() * 4);
+  std::memcpy(b.data() + kHeader + s.density.size() * 4, s.cdf.data(), s.cdf.size() * 4);
   AtomicOutput out(path);
   {
     std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
@@ -152,15 +182,15 @@ TabulatedSampling readTabulatedSampling(const std::string& path, std::uint64_t e
     throw ToolError(path, "tabulated sampling cache built from another table than " + sourceName + hint);
   TabulatedSampling s;
   s.sourceHash = expectedSourceHash;
-  s.probability.resize(static_cast<std::size_t>(kViewBins) * kCellsPerView);
+  s.density.resize(static_cast<std::size_t>(kViewBins) * kNodesPerView);
   s.cdf.resize(static_cast<std::size_t>(kViewBins) * (kCellsPerView + 1));
-  if (b.size() != kHeader + (s.probability.size() + s.cdf.size()) * 4)
+  if (b.size() != kHeader + (s.density.size() + s.cdf.size()) * 4)
     throw ToolError(path,
                     "tabulated sampling cache has the wrong size (" + std::to_string(b.size()) + " bytes)" + hint);
-  std::memcpy(s.probability.data(), b.data() + kHeader, s.probability.size() * 4);
-  std::memcpy(s.cdf.data(), b.data() + kHeader + s.probability.size() * 4, s.cdf.size() * 4);
-  for (float v : s.probability)
-    if (!std::isfinite(v) || v < 0) throw ToolError(path, "tabulated sampling cache holds a bad probability" + hint);
+  std::memcpy(s.density.data(), b.data() + kHeader, s.density.size() * 4);
+  std::memcpy(s.cdf.data(), b.data() + kHeader + s.density.size() * 4, s.cdf.size() * 4);
+  for (float v : s.density)
+    if (!std::isfinite(v) || v < 0) throw ToolError(path, "tabulated sampling cache holds a bad density" + hint);
   return s;
 }
 

@@ -11,9 +11,11 @@ ivec3 ibl_merlCell(vec3 l, vec3 v) {
   float thetaH = acos(clamp(h.z, -1.0, 1.0));
   float phiH = atan(h.y, h.x);
   float ct = cos(thetaH), st = sin(thetaH), cp = cos(phiH), sp = sin(phiH);
-  float dx = l.x * (ct * cp) + l.y * (ct * sp) - l.z * st;
-  float dy = -l.x * sp + l.y * cp;
-  float dz = l.x * h.x + l.y * h.y + l.z * h.z;
+  // D from L and from V (-D in x, y): halves of the differences, so that (V, L) finds the cell of (L, V).
+  vec3 t = vec3(ct * cp, ct * sp, -st), b = vec3(-sp, cp, 0.0);
+  float dx = 0.5 * (dot(l, t) - dot(v, t));
+  float dy = 0.5 * (dot(l, b) - dot(v, b));
+  float dz = 0.5 * (dot(l, h) + dot(v, h));
   float thetaD = acos(clamp(dz, -1.0, 1.0));
   float phiD = atan(dy, dx);
   if (phiD < 0.0) phiD += ibl_PI;
