@@ -24,7 +24,9 @@ std::optional<MerlCellIndex> merlCellOf(const std::array<float, 3>& l, const std
   const float ct = std::cos(thetaH), st = std::sin(thetaH), cp = std::cos(phiH), sp = std::sin(phiH);
   // D from L and from V (-D in x, y): halves of the differences, so that (V, L) finds the cell of (L, V).
   const float t[3] = {ct * cp, ct * sp, -st}, b[3] = {-sp, cp, 0.0f};
-  const auto dot = [](const float* a, const std::array<float, 3>& w) { return a[0] * w[0] + a[1] * w[1] + a[2] * w[2]; };
+  const auto dot = [](const float* a, const std::array<float, 3>& w) {
+    return a[0] * w[0] + a[1] * w[1] + a[2] * w[2];
+  };
   const float dx = 0.5f * (dot(t, l) - dot(t, v));
   const float dy = 0.5f * (dot(b, l) - dot(b, v));
   const float dz = 0.5f * (dot(h, l) + dot(h, v));

@@ -94,7 +94,8 @@ TabulatedSampling buildTabulatedSampling(const MerlTable& table) {
       if (!(total > 0)) {  // a black row: the cosine distribution over the cells
         for (int i = 0; i < kThetaBins; ++i) {
           const double t0 = i * kPi / 2 / kThetaBins, t1 = (i + 1) * kPi / 2 / kThetaBins;
-          for (int j = 0; j < kPhiBins; ++j) w[i * kPhiBins + j] = std::cos(t0) * std::cos(t0) - std::cos(t1) * std::cos(t1);
+          for (int j = 0; j < kPhiBins; ++j)
+            w[i * kPhiBins + j] = std::cos(t0) * std::cos(t0) - std::cos(t1) * std::cos(t1);
         }
       }
       // Node densities: the mean density of the cells around each node.

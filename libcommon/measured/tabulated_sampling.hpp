@@ -8,8 +8,8 @@
 // (midpoint rule, kSub x kSub sub-cells). The density is bilinear in
 // (cos theta_l, phi) inside each cell between node values (the mean density of
 // the cells around a node), so it is continuous; a cell is picked by its mass,
-// then L by inverting the bilinear density (pbrt-v4's SampleBilinear). A defensive share kCosineShare of cosine sampling keeps the pdf
-// positive wherever the BRDF is (cells the quadrature saw as black):
+// then L by inverting the bilinear density (pbrt-v4's SampleBilinear). A defensive share kCosineShare of cosine
+// sampling keeps the pdf positive wherever the BRDF is (cells the quadrature saw as black):
 //   pdf(L) = (1 - m) bilinear(nodes)(L) + m cos theta_l / pi.
 // shaders/measured/tabulated_sampling.glsl samples and evaluates it.
 #include <cstdint>
@@ -28,9 +28,9 @@ inline constexpr int kNodesPerView = (kThetaBins + 1) * kPhiBins;  // phi wraps
 
 class TabulatedSampling {
  public:
-  std::uint64_t sourceHash = 0;    // of the MERL file it was built from
-  std::vector<float> density;  // kViewBins rows of kNodesPerView (theta-major), normalised pdf values
-  std::vector<float> cdf;      // kViewBins rows of kCellsPerView + 1 cell-mass sums (0 first, 1 last)
+  std::uint64_t sourceHash = 0;  // of the MERL file it was built from
+  std::vector<float> density;    // kViewBins rows of kNodesPerView (theta-major), normalised pdf values
+  std::vector<float> cdf;        // kViewBins rows of kCellsPerView + 1 cell-mass sums (0 first, 1 last)
 
   std::uint64_t hash() const;
   // Adds ibl_uTabDensity and ibl_uTabCdf (R32F 2D textures, one row per view bin).
