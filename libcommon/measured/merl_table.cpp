@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -67,12 +66,14 @@ MerlTable parseMerlBytes(const std::string& name, const std::string& bytes) {
 }
 
 MerlTable readMerlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ToolError(path, "cannot open the MERL file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw ToolError(path, "cannot read the MERL file");
-  return parseMerlBytes(path, s.str());
+  // One read into a buffer of the file's size: 35 MB through a stringstream cost page faults and copies.
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw ToolError(path, "cannot read the MERL file");
+  return parseMerlBytes(path, bytes);
 }
 
 std::string merlBytes(const std::vector<float>& rgb) {
