@@ -1,8 +1,10 @@
 #include "measured/merl_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -15,7 +17,7 @@ namespace {
 // The format is little-endian; so is every machine this project builds on.
 static_assert(sizeof(double) == 8 && sizeof(std::int32_t) == 4);
 
-std::int32_t int32At(const std::string& b, std::size_t offset) {
+std::int32_t int32At(std::string_view b, std::size_t offset) {
   std::int32_t v;
   std::memcpy(&v, b.data() + offset, 4);
   return v;
@@ -23,7 +25,7 @@ std::int32_t int32At(const std::string& b, std::size_t offset) {
 
 }  // namespace
 
-MerlTable parseMerlBytes(const std::string& name, const std::string& bytes) {
+MerlTable parseMerlBytes(const std::string& name, std::string_view bytes) {
   if (bytes.size() < 12)
     throw ToolError(
         name, "not a MERL .binary file: " + std::to_string(bytes.size()) + " bytes, shorter than its 12-byte header");
@@ -61,19 +63,29 @@ MerlTable parseMerlBytes(const std::string& name, const std::string& bytes) {
       t.rgb[k * 3 + c] = static_cast<float>(v * kMerlScale[c]);
     }
   }
-  t.hash = fnv1a64Bytes(bytes.data(), bytes.size());
+  // FNV-1a over 32-bit words (the size is a multiple of 4): a quarter of the serial multiplies.
+  std::uint64_t h = kFnvOffset64;
+  std::uint32_t block[4096];
+  for (std::size_t at = 0; at < bytes.size(); at += sizeof block) {
+    const std::size_t n = std::min(sizeof block, bytes.size() - at);
+    std::memcpy(block, bytes.data() + at, n);
+    h = fnv1a64Words(block, n / 4, h);
+  }
+  t.hash = h;
   return t;
 }
 
 MerlTable readMerlFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ToolError(path, "cannot open the MERL file");
-  // One read into a buffer of the file's size: 35 MB through a stringstream cost page faults and copies.
-  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  // One read into an uninitialised buffer of the file's size: zero-filling or
+  // growing a 35 MB string cost more than parsing it.
+  const auto size = static_cast<std::size_t>(in.tellg());
+  const auto buffer = std::make_unique_for_overwrite<char[]>(size);
   in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  in.read(buffer.get(), static_cast<std::streamsize>(size));
   if (!in) throw ToolError(path, "cannot read the MERL file");
-  return parseMerlBytes(path, bytes);
+  return parseMerlBytes(path, std::string_view(buffer.get(), size));
 }
 
 std::string merlBytes(const std::vector<float>& rgb) {

@@ -9,6 +9,7 @@
 // NaN or infinite entries, a wrong header, size or a truncated file are errors.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ibl::measured {
@@ -30,7 +31,7 @@ inline std::size_t merlCell(int thetaH, int thetaD, int phiD) {
 }
 
 // Parses a whole file's bytes; `name` is what errors call it. ToolError(name, ...) on bad input.
-MerlTable parseMerlBytes(const std::string& name, const std::string& bytes);
+MerlTable parseMerlBytes(const std::string& name, std::string_view bytes);
 MerlTable readMerlFile(const std::string& path);
 
 // The file's bytes for a table of f_r values (rgb interleaved, kMerlCells * 3);
