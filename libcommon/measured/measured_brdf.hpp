@@ -16,7 +16,7 @@ struct MeasuredOptions {
   std::string samplingCache;  // tabulated: the cache file ("" = next to the data, <file>.sampling)
 };
 
-// .binary (MERL)
+// .binary (MERL) or .dat (MIT CSAIL anisotropic)
 bool isMeasuredPath(const std::string& path);
 
 // Reads and checks the file; reports missing entries on stderr unless quiet.

@@ -49,6 +49,16 @@ def render_all(tmp_path, files, *args, variance=True):
     return result
 
 
+def render(tmp_path, name, brdf, *args, variance=False):
+    """One file: (rgb, variance or None, attrs)."""
+    out = tmp_path / name
+    run("brdf-render", brdf, "--quiet", "--resolution", RES, "--export", out,
+        *(["--variance"] if variance else []), *args)
+    pixels, attrs = read_exr(f"{out}.exr")
+    var = read_exr(f"{out}.variance.exr")[0][..., :3] if variance else None
+    return pixels[..., :3], var, attrs
+
+
 def analytic_and_twins(twins):
     return [BRDFS / f"{n}.brdf" for n in TWINS] + [twins[n] for n in TWINS]
 
@@ -170,3 +180,69 @@ def test_tabulate_refuses_measured_input_and_bad_output_names(tmp_path, twins):
     assert proc.returncode != 0 and "measured data already" in proc.stderr
     proc = run("brdf-tabulate", BRDFS / "lambert.brdf", "-o", tmp_path / "x.exr", check=False)
     assert proc.returncode != 0 and ".binary" in proc.stderr
+
+
+# ---- MIT CSAIL anisotropic .dat ----
+
+MIT_DIMS = "24,24,96,48"  # coarser than the dataset's 45,45,180,90: 32 MB, seconds to tabulate
+WARD = ["--param", "alpha=0.3", "--param", "anisotropy=0.8"]
+
+
+@pytest.fixture(scope="module")
+def ward_twin(tmp_path_factory):
+    out = tmp_path_factory.mktemp("mit") / "ward-twin.dat"
+    run("brdf-tabulate", BRDFS / "ward.brdf", *WARD, "--mit-dims", MIT_DIMS, "-o", out)
+    assert out.stat().st_size == 64 + 24 * 24 * 96 * 48 * 12
+    return out
+
+
+def test_mit_twin_of_anisotropic_ward_round_trips(tmp_path, ward_twin):
+    """Directional: the twin holds the anisotropic lobe where the analytic has it
+    (median error under 1%, 90% of lit pixels under 15%, the mean within 1%),
+    while the isotropic ward (anisotropy 0) is far off (90th percentile over 40%):
+    the table's azimuths are the tangent frame's. mis: agrees within noise."""
+    mask = sphere_mask(RES)
+    a, _, _ = render(tmp_path, "a", BRDFS / "ward.brdf", "--mode", "directional", *WARD)
+    t, _, _ = render(tmp_path, "t", ward_twin, "--mode", "directional")
+    iso, _, _ = render(tmp_path, "i", BRDFS / "ward.brdf", "--mode", "directional", "--param", "alpha=0.3",
+                       "--param", "anisotropy=0")
+    y = a[mask]
+    lit = y[:, 1] > 1e-3
+    rel = np.abs(t[mask] - y)[lit] / y[lit]
+    assert np.median(rel) < 0.01 and np.percentile(rel, 90) < 0.15, (np.median(rel), np.percentile(rel, 90))
+    assert abs(t[mask].mean() / y.mean() - 1) < 0.01
+    rel_iso = np.abs(iso[mask] - y)[lit] / y[lit]
+    assert np.percentile(rel_iso, 90) > 0.4
+    common = ["--ibl", STUDIO, "--mode", "mis", "--samples", "1024"]
+    a, va, _ = render(tmp_path, "am", BRDFS / "ward.brdf", *common, *WARD, variance=True)
+    t, vt, _ = render(tmp_path, "tm", ward_twin, *common, variance=True)
+    assert_agree(t, vt, a, va, "ward mit mis")
+    proc = run("brdf-render", ward_twin, "--measured-sampling", "tabulated", "--export", tmp_path / "x", check=False)
+    assert proc.returncode != 0 and "MERL" in proc.stderr
+
+
+@pytest.mark.parametrize("kind,message", [("dims", "bin count 0 in header field 1"), ("half", "half_data 1"),
+                                          ("truncated", "truncated MIT .dat"), ("nan", "NaN entry in the red plane")])
+def test_bad_mit_files_are_one_line_errors(tmp_path, kind, message):
+    dims = (2, 2, 4, 4)
+    header = list(dims) + [0, 0, 1, 0, 0, 0, 3, 0, 0, 0, 0, 0]
+    data = np.full(2 * 2 * 4 * 4 * 3, 0.1, np.float32)
+    if kind == "dims":
+        header[1] = 0
+    elif kind == "half":
+        header[9] = 1
+    elif kind == "nan":
+        data[5] = np.nan
+    b = struct.pack("<16i", *header) + data.tobytes()
+    if kind == "truncated":
+        b = b[:-4]
+    bad = tmp_path / f"{kind}.dat"
+    bad.write_bytes(b)
+    proc = run("brdf-render", bad, "--export", tmp_path / "o", "--resolution", "8", check=False)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 1 and len(lines) == 1 and message in lines[0], proc.stderr
+    assert not list(tmp_path.glob("o*"))
+    good = tmp_path / "good.dat"
+    good.write_bytes(struct.pack("<16i", *dims, 0, 0, 1, 0, 0, 0, 3, 0, 0, 0, 0, 0) +
+                     np.full(2 * 2 * 4 * 4 * 3, 0.1, np.float32).tobytes())
+    run("brdf-render", good, "--export", tmp_path / "g", "--resolution", "8", "--samples", "4", "--quiet")

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "measured/merl_lookup.hpp"
 #include "measured/merl_table.hpp"
+#include "measured/mit_table.hpp"
 #include "measured/tabulated_sampling.hpp"
 
 using namespace ibl;
@@ -218,4 +219,68 @@ TEST(TabulatedSamplingCache, RoundTripsAndRefusesWhatDoesNotFit) {
   std::ofstream(p, std::ios::binary).write(bytes.data(), 20);
   EXPECT_NE(refusal(42).find("wrong magic"), std::string::npos);
   fs::remove(p);
+}
+
+// ---- MIT CSAIL anisotropic .dat ----
+
+namespace {
+std::string mitErrorOf(const std::string& bytes) {
+  try {
+    parseMitBytes("x.dat", bytes);
+  } catch (const ToolError& e) {
+    EXPECT_EQ(e.file(), "x.dat");
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(MitReader, ValidatesTheHeaderAndTheSize) {
+  const MitDims d{2, 3, 4, 5};
+  std::vector<float> rgb(d.cells() * 3);
+  for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = 0.01f * float(i);
+  rgb[7] = -1;
+  const std::string good = mitBytes(d, rgb);
+  EXPECT_EQ(good.size(), kMitHeaderBytes + d.cells() * 12);
+  const MitTable t = parseMitBytes("x.dat", good);
+  EXPECT_EQ(t.dims.phiIn, 5);
+  EXPECT_EQ(t.missing, 1u);
+  for (std::size_t i = 0; i < rgb.size(); ++i) EXPECT_FLOAT_EQ(t.rgb[i], i == 7 ? 0.0f : rgb[i]);
+  auto withField = [&](int field, std::int32_t v) {
+    std::string b = good;
+    std::memcpy(b.data() + 4 * field, &v, 4);
+    return mitErrorOf(b);
+  };
+  EXPECT_NE(withField(2, 0).find("bin count 0 in header field 2"), std::string::npos);
+  EXPECT_NE(withField(6, 0).find("parametrisation 0"), std::string::npos);
+  EXPECT_NE(withField(7, 1).find("binning 1"), std::string::npos);
+  EXPECT_NE(withField(9, 1).find("half_data 1"), std::string::npos);
+  EXPECT_NE(withField(10, 1).find("1 channels"), std::string::npos);
+  EXPECT_NE(withField(3, 6).find("truncated"), std::string::npos);
+  EXPECT_NE(mitErrorOf(good + "abcd").find("4 bytes after the table"), std::string::npos);
+  EXPECT_NE(mitErrorOf(good.substr(0, 10)).find("64-byte header"), std::string::npos);
+  std::string nan = good;
+  const float q = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nan.data() + kMitHeaderBytes + (d.cells() + 3) * 4, &q, 4);
+  EXPECT_NE(mitErrorOf(nan).find("NaN entry in the green plane at cell 3"), std::string::npos);
+}
+
+TEST(MitLookup, AzimuthsFollowTheTangentFrame) {
+  const MitDims d{9, 9, 36, 36};  // 10 degree bins
+  // L at theta 45, azimuth from -X: phi_in = 0 means L toward -X.
+  const float s = std::sqrt(0.5f);
+  auto c = mitCellOf(d, {-s, 0, s}, {0, 0, 1});
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->thetaIn, 4);
+  EXPECT_EQ(c->phiIn, 0);
+  // L toward -Y: phi_in = 90 degrees (bin 9); V toward +X: phi_out = 180, phi_diff = 90 (bin 9).
+  c = mitCellOf(d, {0, -s, s}, {s, 0, s});
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->phiIn, 9);
+  EXPECT_EQ(c->phiDiff, 9);
+  EXPECT_EQ(c->thetaOut, 4);
+  EXPECT_FALSE(mitCellOf(d, {0, 0.6f, -0.8f}, {0, 0, 1}));
+  EXPECT_EQ(parseMitDims("45,45,180,90").phiDiff, 180);
+  EXPECT_THROW(parseMitDims("45,45,180"), ToolError);
+  EXPECT_THROW(parseMitDims("45,45,180,0"), ToolError);
 }
