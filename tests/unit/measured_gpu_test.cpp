@@ -179,3 +179,52 @@ TEST(MeasuredGpu, TabulatedSamplingPassesTheSamplerChecks) {
   fs::remove(p);
   fs::remove(cache);
 }
+
+TEST(MeasuredGpu, MitLookupFindsTheCpuCellAtRandomDirections) {
+  test::glContext();
+  const MitDims d{9, 7, 36, 24};
+  std::vector<float> rgb(d.cells() * 3);
+  for (int ti = 0; ti < d.thetaIn; ++ti)
+    for (int to = 0; to < d.thetaOut; ++to)
+      for (int pd = 0; pd < d.phiDiff; ++pd)
+        for (int pi = 0; pi < d.phiIn; ++pi) {
+          const std::size_t c = mitCell(d, ti, to, pd, pi) * 3;
+          rgb[c] = float(ti * d.thetaOut + to), rgb[c + 1] = float(pd), rgb[c + 2] = float(pi);
+        }
+  const fs::path p = tempPath("indices.dat");
+  writeMitFile(p.string(), d, rgb);
+  const brdf::CompiledBrdf b = loadMeasuredBrdf(p.string());
+  fs::remove(p);
+  const Vec n = {0.0f, 0.6f, 0.8f}, x = {1.0f, 0.0f, 0.0f}, y = {0.0f, 0.8f, -0.6f};
+  const int side = 128;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<float> l(side * side * 4, 0.0f), v(side * side * 4, 0.0f);
+  for (std::size_t i = 0; i < std::size_t(side) * side; ++i)
+    for (auto* w : {&l, &v}) {
+      Vec q;
+      float len;
+      do {
+        q = {u(rng), u(rng), u(rng)};
+        len = std::sqrt(dot(q, q));
+      } while (len > 1 || len < 1e-3f);
+      for (int c = 0; c < 3; ++c) (*w)[4 * i + c] = q[c] / len;
+    }
+  const std::vector<float> g = gpuValues(b, l, v, side, n, x, y);
+  int exact = 0, near = 0, lit = 0;
+  for (std::size_t i = 0; i < std::size_t(side) * side; ++i) {
+    const Vec L = {l[4 * i], l[4 * i + 1], l[4 * i + 2]}, V = {v[4 * i], v[4 * i + 1], v[4 * i + 2]};
+    const auto c = mitCellOf(d, {dot(L, x), dot(L, y), dot(L, n)}, {dot(V, x), dot(V, y), dot(V, n)});
+    const float cpu[3] = {c ? float(c->thetaIn * d.thetaOut + c->thetaOut) : 0.0f, c ? float(c->phiDiff) : 0.0f,
+                          c ? float(c->phiIn) : 0.0f};
+    lit += c.has_value();
+    int off = 0;
+    for (int k = 0; k < 3; ++k) off += g[4 * i + k] != cpu[k];
+    if (off == 0)
+      ++exact;
+    else
+      ++near;  // a direction on a bin edge (theta: adjacent values; phi: may wrap)
+  }
+  EXPECT_GT(lit, side * side / 8);
+  EXPECT_GE(exact, side * side - side * side / 200) << near;
+}

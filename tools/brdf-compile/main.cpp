@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   std::string input, output;
   std::vector<std::string> params;
   bool listParams = false, check = false, json = false;
-  app.add_option("input", input, "the .brdf file")->required();
+  app.add_option("input", input, "the .brdf file (or measured .binary/.dat, for --check)")->required();
   app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)");
   app.add_option("--param", params, "override a parameter's value: name=value (float, 0/1, or r,g,b)")->take_all();
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");

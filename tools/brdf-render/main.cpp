@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
   double exposure = 0, timeBudget = 0;
   std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
-  app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
+  app.add_option("brdf", brdfs, "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
+      ->required();
   app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis or directional")->capture_default_str();
   app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
   app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
