@@ -84,6 +84,28 @@ def test_directional_twins_match_within_the_table_resolution(tmp_path, twins):
         assert abs(x.mean() / y.mean() - 1) < 0.01
 
 
+def test_convolution_twins_match_within_the_table_resolution(tmp_path, twins):
+    """The convolution mode (deterministic, studio map): lambert's twin is exact
+    but for the silhouette's missing cells (median under 1e-5, max under 1%);
+    ggx alpha 0.3: median under 1%, 90% of lit pixels under 2%, none over 5%,
+    the sphere's mean within 1% (measured: 0.10%, 0.16%, 0.27%, 0.09%)."""
+    mask = sphere_mask(RES)
+    r = render_all(tmp_path, analytic_and_twins(twins), "--mode", "convolution", "--ibl", STUDIO, variance=False)
+    for name in TWINS:
+        (a, _, _), (t, _, attrs) = r[name], r[f"{name}-twin"]
+        assert attrs["brdfibl:nanCount"] == "0"
+        x, y = t[mask], a[mask]
+        lit = y[:, 1] > 1e-3 * y[:, 1].max()
+        assert lit.sum() > 0.5 * mask.sum()
+        rel = np.abs(x - y)[lit] / y[lit]
+        if name == "lambert":
+            assert np.median(rel) < 1e-5 and rel.max() < 0.01, (np.median(rel), rel.max())
+        else:
+            assert np.median(rel) < 0.01 and np.percentile(rel, 90) < 0.02 and rel.max() < 0.05, (
+                np.median(rel), np.percentile(rel, 90), rel.max())
+        assert abs(x.mean() / y.mean() - 1) < 0.01
+
+
 def assert_agree(t, vt, a, va, what):
     """The twin and the analytic render agree: the sphere's mean radiance within
     1% plus 4 standard errors, and pixels within their noise (rms z under 1.3)."""
