@@ -12,8 +12,9 @@
 
 namespace ibl::brdf {
 
-// Units below this are the render modes' and the checks' own (cube, env table, directions).
-inline constexpr int kBrdfTextureUnit = 4;
+// Units below this are the render modes' and the checks' own (cube, env table,
+// convolution texels, mesh G-buffer up to unit 5, directions); GL 4.1 gives at least 16.
+inline constexpr int kBrdfTextureUnit = 8;
 
 struct BrdfTexture {
   std::string sampler;  // the GLSL uniform, e.g. ibl_uMerlTable

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "envmap/cube.hpp"
+#include "mesh/triangle_mesh.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -34,6 +35,12 @@ struct NormalCone {
 // normals at the object pixels' centres (their largest tilt from +Z); persp,
 // the cap the camera sees (N.z > 1/d). A mesh supplies its own cone.
 NormalCone sphereNormalCone(const RenderSettings& settings);
+// A mesh's (already tilted) visible shading normals: ortho, each triangle's vertex
+// normals oriented to the side the camera sees (two-sided faces flip a back face's),
+// and +Z when one of them is within 1e-3 of the horizon (frame.glsl bends such a
+// normal toward V); the hemisphere N.z >= 0 when that cone is wider. Persp: every
+// direction (V varies per pixel, so nothing is skipped).
+NormalCone meshNormalCone(const mesh::TriangleMesh& mesh, const RenderSettings& settings);
 
 // A texel as the shader reads it: three RGBA32F entries.
 struct ConvolutionTexel {

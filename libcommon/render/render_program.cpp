@@ -14,7 +14,8 @@ namespace ibl::render {
 namespace {
 
 std::string cameraDefines(const RenderSettings& settings) {
-  return settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "";
+  return std::string(settings.camera == Camera::Persp ? "#define IBL_CAMERA_PERSP 1\n" : "") +
+         (usesMesh(settings) ? "#define IBL_MESH 1\n" : "");
 }
 
 }  // namespace
@@ -45,10 +46,6 @@ gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings) {
   return gl::ShaderProgram(
       "render/lib/background.frag",
       {{GL_VERTEX_SHADER, gl::ShaderSource(gl::kFullscreenVertexShader)}, {GL_FRAGMENT_SHADER, fragment}});
-}
-
-int samplesPerIteration(const RenderSettings& settings) {
-  return settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample ? 2 : 1;
 }
 
 void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& settings, int cubeUnit) {

@@ -11,6 +11,7 @@
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
+#include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
 #include "render/error_log.hpp"
@@ -70,6 +71,14 @@ int main(int argc, char** argv) {
   std::string camera = "ortho";
   app.add_option("--camera", camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
   app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
+  std::string lightDir;
+  app.add_option("--light-dir", lightDir, "directional: x,y,z toward the light, world frame (default 1,1,1)");
+  app.add_option("--light-irradiance", s.lightIrradiance,
+                 "directional: irradiance on a surface facing the light (default pi)");
+  app.add_option("--mesh", s.mesh, "sphere (analytic), plane (built in) or FILE.obj, fitted into the unit sphere")
+      ->capture_default_str();
+  app.add_option("--mesh-tilt", s.meshTiltDeg,
+                 "rotate the mesh by DEG about world +X (the plane's normal then makes DEG with the view)");
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
@@ -116,6 +125,7 @@ int main(int argc, char** argv) {
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
+    if (!lightDir.empty()) s.lightDirection = r::parseDirection("--light-dir", lightDir);
     r::validate(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
@@ -141,6 +151,15 @@ int main(int argc, char** argv) {
       r::exportFiles(e);  // refuses a bad extension before any work
       exports.push_back(e);
     }
+    // The mesh before the environment: a malformed OBJ fails fast.
+    std::optional<ibl::mesh::TriangleMesh> sceneMesh;
+    r::RunFacts meshFacts;
+    if (r::usesMesh(s)) {
+      sceneMesh = ibl::mesh::loadSceneMesh(s.mesh, s.meshTiltDeg);
+      meshFacts.meshTriangles = sceneMesh->triangles();
+      meshFacts.meshNormalsComputed = sceneMesh->normalsComputed;
+      meshFacts.meshTangentsFromUvs = sceneMesh->tangentsFromUvs;
+    }
     const fs::path iblPath = ibl.empty() ? ibl::dataPath("envmaps/sky-sun.exr") : fs::path(ibl);
     const r::RenderEnvironment env = r::loadRenderEnvironment(iblPath, cdf, mode, sanitize);
     if (env.input.sanitizedValues > 0 && !quiet)
@@ -149,6 +168,7 @@ int main(int argc, char** argv) {
     ibl::gl::Context context;
     r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
     renderer.setGlRenderer(context.info().renderer);
+    if (sceneMesh) renderer.setMesh(*sceneMesh, s);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       const bool convolution = s.mode == r::Mode::Convolution;
       const long long sppPerPass = s.mode == r::Mode::Directional || convolution ? 1 : s.samples;
@@ -170,7 +190,7 @@ int main(int argc, char** argv) {
       r::RenderSettings done = s;
       done.passes = run.passesDone;
       r::Resolved out = r::resolve(run.accumulation, s.background);
-      r::RunFacts facts;
+      r::RunFacts facts = meshFacts;
       facts.environment = iblPath.string();
       facts.environmentHash = env.hash;
       facts.cdf = cdf;
