@@ -69,12 +69,17 @@ class TexelPasses {
  public:
   TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k,
               MeshGBuffer* mesh)
-      : list_(list), k_(k), program_(buildModeProgram(brdf, settings, k)), table_(uploadTable(list)) {
+      : list_(list),
+        k_(k),
+        program_(buildModeProgram(brdf, settings, k)),
+        table_(uploadTable(list)),
+        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
     program_.use();
     setFrameUniforms(program_, settings, kCubeUnit);
     if (mesh) mesh->bind(program_, kGBufferUnit);
     brdf::setParameterUniforms(program_, brdf.parameters);
+    brdfTextures_.bind(program_);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
     glUniform1i(program_.uniform("ibl_uTexelsPerRow"), kTexelsPerRow);
@@ -89,6 +94,8 @@ class TexelPasses {
   // (exactly one draw of a run must; end == begin: a draw that does only that).
   void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
     if (end == begin) begin = size();  // the shader's loop stops at once
+    program_.use();
+    brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
     glActiveTexture(GL_TEXTURE0 + kTableUnit);
     glBindTexture(GL_TEXTURE_2D, table_.id());
     gl::SplitOptions options;
@@ -110,6 +117,7 @@ class TexelPasses {
   int k_;
   gl::ShaderProgram program_;
   gl::Texture table_;
+  brdf::UploadedBrdfTextures brdfTextures_;
   GLint offsetLoc_ = -1, marksLoc_ = -1;
   int draws_ = 0;
 };

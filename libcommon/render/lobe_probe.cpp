@@ -22,6 +22,8 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
   gl::FloatRenderTarget target(kGrid, kGrid);
   program.use();
   brdf::setParameterUniforms(program, brdf.parameters);
+  const brdf::UploadedBrdfTextures textures = brdf::uploadBrdfTextures(brdf.uploadTextures);
+  textures.bind(program);
   glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
   LobeWidth lobe;
   lobe.effectiveSolidAngle = 4 * M_PI;

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   double exposure = 0, timeBudget = 0;
   std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
-  app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
+  app.add_option("brdf", brdfs, "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
+      ->required();
   app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
   app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
   app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
@@ -95,6 +96,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+  std::string measuredSampling = "cosine", measuredCache;
+  app.add_option("--measured-sampling", measuredSampling,
+                 "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
+      ->capture_default_str();
+  app.add_option("--measured-sampling-cache", measuredCache,
+                 "tabulated: the cache file (default FILE.binary.sampling)");
 
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
@@ -132,7 +139,9 @@ int main(int argc, char** argv) {
     }
     std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
-    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
+    const ibl::measured::MeasuredOptions measured{ibl::measured::parseMeasuredSampling(measuredSampling),
+                                                  measuredCache};
+    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params, measured, quiet));
     std::vector<fs::path> exports;
     for (const auto& b : loaded) {
       const std::string stem = fs::path(b.displayName).stem().string();
@@ -192,6 +201,7 @@ int main(int argc, char** argv) {
       facts.convolution = run.convolution;
       facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+      if (loaded[k].measured) out.colour.metadata["brdfibl:measuredSampling"] = measuredSampling;
       if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       if (log) log->write(errorLog);
