@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "core/limits.hpp"
 #include "core/parallel.hpp"
 #include "envmap/fast_atan2.hpp"
 #include "envmap/latlong.hpp"
@@ -355,6 +357,7 @@ struct Conversion {
 
 CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
   const int F = faceSize;
+  limits::check(limits::kFaceSize, static_cast<std::uint64_t>(std::max(F, 0)), "face size " + std::to_string(F));
   CubeMap cube(F, rgb.channels);
   const Conversion conversion{rgb, cube, MeridianIntegrator(rgb), 2.0 * kPi / rgb.width};
   // Tasks: column i of the side faces, or row j of the polar faces (each a few

@@ -10,11 +10,19 @@ namespace ibl::gl {
 
 FloatRenderTarget::FloatRenderTarget(int width, int height, int attachments)
     : width_(width), height_(height), fbo_(Framebuffer::create()) {
-  GLint maxSize = 0;
+  // The driver's limits, asked before allocating: a texture side, and the
+  // viewport (a draw outside it would silently leave pixels unrendered).
+  GLint maxSize = 0, viewport[2] = {0, 0};
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width < 1 || height < 1 || width > maxSize || height > maxSize)
-    throw ToolError("", "render target " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1.." +
-                            std::to_string(maxSize));
+    throw ToolError("", "render target " + size + " is outside 1.." + std::to_string(maxSize) +
+                            " (the driver's GL_MAX_TEXTURE_SIZE)");
+  if (width > viewport[0] || height > viewport[1])
+    throw ToolError("", "render target " + size + " is larger than the driver's GL_MAX_VIEWPORT_DIMS " +
+                            std::to_string(viewport[0]) + "x" + std::to_string(viewport[1]));
+  checkGlError("before creating a render target");
   GLint maxAttachments = 0;
   glGetIntegerv(GL_MAX_DRAW_BUFFERS, &maxAttachments);
   if (attachments < 1 || attachments > maxAttachments)
@@ -27,6 +35,15 @@ FloatRenderTarget::FloatRenderTarget(int width, int height, int attachments)
     const GLuint texture = textures_.back().id();
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      const double mb = 16.0 * width * height / (1024.0 * 1024.0);
+      throw ToolError("", glErrorName(e) + (e == GL_OUT_OF_MEMORY ? ": the GPU has no room for " : " creating ") +
+                              "an RGBA32F render target " + size + " (attachment " + std::to_string(k + 1) + " of " +
+                              std::to_string(attachments) + ", " + std::to_string(static_cast<long long>(mb)) +
+                              " MB each); use a smaller image");
+    }
     // Nearest and one level: the target is read texel for texel, never filtered.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -39,7 +56,7 @@ FloatRenderTarget::FloatRenderTarget(int width, int height, int attachments)
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw ToolError("", "RGBA32F framebuffer incomplete (status 0x" + hex(status) + ")");
+    throw ToolError("", "RGBA32F framebuffer " + size + " incomplete (status 0x" + hex(status) + ")");
   checkGlError("creating a render target");
 }
 

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
@@ -17,6 +18,7 @@
 #include "render/legacy_arguments.hpp"
 #include "render/progress_bar.hpp"
 #include "render/render_environment.hpp"
+#include "render/render_limits.hpp"
 #include "render/render_metadata.hpp"
 #include "render/render_output.hpp"
 #include "render/render_stats.hpp"
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
 
+  ibl::addAllowHugeFlag(app);
+
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
   for (auto& a : rewritten) args.push_back(a.data());
@@ -86,6 +90,7 @@ int main(int argc, char** argv) {
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
     r::validate(s);
+    r::checkRenderLimits(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
     if (timeBudget < 0) throw ibl::ToolError("", "--time-budget must not be negative", ibl::kExitUsage);

@@ -1,8 +1,10 @@
 // cube2latlong: a cube map of any layout back to a lat-long map.
 #include <CLI/CLI.hpp>
 
+#include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "envmap/cube_layout.hpp"
 #include "envmap/cube_to_latlong.hpp"
 #include "image/image_io.hpp"
@@ -20,17 +22,19 @@ int main(int argc, char** argv) {
   bool half = false;
   app.add_option("input", input, "cube file written by latlong2cube (a '%' in the name for faces)")->required();
   app.add_option("-o,--output", output, "lat-long file to write")->required();
-  app.add_option("--width", width, "output width, even (default 4 x face size)")->check(CLI::Range(2, 65536));
+  app.add_option("--width", width, "output width, even (default 4 x face size)")->check(CLI::Range(2, 1 << 30));
   app.add_flag("--half", half, "write half floats instead of float32");
   app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
       ->check(CLI::IsMember(ibl::losslessExrCompressions()));
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
+  ibl::addAllowHugeFlag(app);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {
     if (width % 2 != 0) throw ibl::ToolError("", "--width must be even (the height is width / 2)", ibl::kExitUsage);
     const ibl::CubeMap cube = ibl::readCube(input);
     const int W = width > 0 ? width : 4 * cube.faceSize;
+    ibl::limits::check(ibl::limits::kLatlongWidth, W, "--width " + std::to_string(W));
     ibl::Image latlong = ibl::cubeToLatlong(cube, W, threads);
     latlong.metadata["brdfibl:projection"] = "latlong";
     ibl::WriteOptions options;

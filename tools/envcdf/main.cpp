@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/allow_huge.hpp"
 #include "cli/step_timer.hpp"
 #include "cli/tool_main.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "envmap/env_distribution.hpp"
 #include "envmap/env_distribution_file.hpp"
 #include "envmap/env_distribution_report.hpp"
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
   build->add_flag("--mis-compensation", compensation,
                   "subtract the mean and clamp at zero (Karlik et al. 2019); for the mis mode only");
   build->add_option("--face-size", faceSize, "face size for a lat-long input (default as latlong2cube)")
-      ->check(CLI::Range(1, 16384));
+      ->check(CLI::PositiveNumber);
   build->add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   build->add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   build->add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
@@ -75,15 +77,17 @@ int main(int argc, char** argv) {
 
   CLI::App* sample = app.add_subcommand("sample", "draw samples on the GL driver, as the renderer does");
   sample->add_option("file", input, "distribution file")->required();
-  sample->add_option("--count", count, "number of samples")->required()->check(CLI::Range(1u, 1u << 26));
+  sample->add_option("--count", count, "number of samples")->required()->check(CLI::PositiveNumber);
   sample->add_option("--seed", seed, "random seed (sample s uses key (0, 0, s, seed))");
   sample->add_option("-o,--output", output, "CSV to write: sample,face,i,j,x,y,z,pdf")->required();
 
   CLI::App* pdf = app.add_subcommand("pdf-image", "write the pdf (1/sr) as a lat-long image");
   pdf->add_option("file", input, "distribution file")->required();
   pdf->add_option("-o,--output", output, "image to write (EXR)")->required();
-  pdf->add_option("--width", width, "image width (default 4 x face size, at most 8192)")->check(CLI::Range(2, 16384));
+  pdf->add_option("--width", width, "image width (default 4 x face size, but at most 8192)")
+      ->check(CLI::Range(2, 1 << 30));
 
+  for (CLI::App* sub : {build, sample, pdf}) ibl::addAllowHugeFlag(*sub);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(kTool, [&] {
@@ -114,12 +118,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (sample->parsed()) {
+      ibl::limits::check(ibl::limits::kSampleCount, count, "--count " + std::to_string(count));
       const ibl::gl::Context context;
       writeSamplesCsv(output, ibl::gl::drawEnvSamples(dist, count, seed));
       return 0;
     }
     if (width % 2 != 0) throw ibl::ToolError(output, "--width must be even (a lat-long map is 2:1)", ibl::kExitUsage);
     const int w = width > 0 ? width : std::min(8192, 4 * dist.info.faceSize);
+    ibl::limits::check(ibl::limits::kLatlongWidth, w, "--width " + std::to_string(w));
     ibl::writeImage(output, ibl::envPdfLatlong(dist, std::max(w, 2), 0));
     return 0;
   });

@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "envmap/synthetic_maps.hpp"
 #include "image/image_io.hpp"
 
@@ -24,10 +26,12 @@ int main(int argc, char** argv) {
   app.add_flag("--all", all, "write every map");
   app.add_option("-o,--output", output, "output: a file for one map, a folder (NAME.exr inside) for several")
       ->required();
-  app.add_option("--width", width, "width in texels (height is half)")->check(CLI::Range(2, 65536));
+  app.add_option("--width", width, "width in texels (height is half)")->check(CLI::Range(2, 1 << 30));
+  ibl::addAllowHugeFlag(app);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {
+    ibl::limits::check(ibl::limits::kLatlongWidth, width, "--width " + std::to_string(width));
     if (all)
       for (const auto& m : ibl::syntheticMaps()) names.push_back(m.name);
     if (names.empty()) throw ibl::ToolError("", "name at least one map, or pass --all", ibl::kExitUsage);

@@ -1,6 +1,7 @@
 // latlong2cube: a lat-long EXR/HDR/PFM map to a filtered cube map.
 #include <CLI/CLI.hpp>
 
+#include "cli/allow_huge.hpp"
 #include "cli/step_timer.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required();
   app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")->required();
   app.add_option("--face-size", faceSize, "face size in texels (default from the input width)")
-      ->check(CLI::Range(1, 16384));
+      ->check(CLI::PositiveNumber);
   app.add_option("--layout", layoutName, "strip (6F x F), hcross (4F x 3F), vcross (3F x 4F) or faces")
       ->check(CLI::IsMember({"strip", "hcross", "vcross", "faces"}));
   app.add_flag("--half", half, "write half floats instead of float32");
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   app.add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
+  ibl::addAllowHugeFlag(app);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {
