@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl/context.hpp"
+
 namespace ibl::gl::detail {
 
 class BackendError : public std::runtime_error {
@@ -19,10 +21,13 @@ class Backend {
   virtual void makeCurrent() = 0;
   // Platform facts for metadata (EGL vendor and version, device extensions...).
   virtual std::string details() const = 0;
+  // The visible window, for a backend made with a WindowRequest.
+  virtual Window* window() { return nullptr; }
 };
 
 std::unique_ptr<Backend> createSurfacelessBackend();
 std::unique_ptr<Backend> createDeviceBackend();
-std::unique_ptr<Backend> createGlfwBackend();
+// window: null for the usual hidden 16x16 window.
+std::unique_ptr<Backend> createGlfwBackend(const WindowRequest* window);
 
 }  // namespace ibl::gl::detail

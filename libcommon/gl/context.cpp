@@ -46,14 +46,14 @@ void loadAndCheckGl(ContextInfo& info) {
   if (!(profile & GL_CONTEXT_CORE_PROFILE_BIT)) throw detail::BackendError("context is not a core profile");
 }
 
-std::function<std::unique_ptr<detail::Backend>()> factoryFor(Platform p) {
+std::function<std::unique_ptr<detail::Backend>()> factoryFor(Platform p, const std::optional<WindowRequest>& window) {
   switch (p) {
     case Platform::Surfaceless:
       return detail::createSurfacelessBackend;
     case Platform::Device:
       return detail::createDeviceBackend;
     case Platform::Glfw:
-      return detail::createGlfwBackend;
+      return [window] { return detail::createGlfwBackend(window ? &*window : nullptr); };
   }
   return nullptr;
 }
@@ -79,9 +79,19 @@ std::optional<Platform> parsePlatform(const std::string& name) {
 }
 
 Context::Context(const ContextOptions& options) {
+  create(options, std::nullopt);
+}
+
+Context::Context(const WindowRequest& window) {
+  create({}, window);
+}
+
+void Context::create(const ContextOptions& options, const std::optional<WindowRequest>& window) {
   std::vector<Platform> order;
   std::string skipped;
-  if (options.platform) {
+  if (window) {
+    order = {Platform::Glfw};
+  } else if (options.platform) {
     order = {*options.platform};
   } else if (const char* env = std::getenv("BRDFIBL_GL_PLATFORM"); env && *env) {
     const auto forced = parsePlatform(env);
@@ -102,7 +112,7 @@ Context::Context(const ContextOptions& options) {
   std::string reasons;
   for (Platform p : order) {
     try {
-      auto backend = factoryFor(p)();
+      auto backend = factoryFor(p, window)();
       ContextInfo info;
       info.platform = p;
       loadAndCheckGl(info);
@@ -123,6 +133,10 @@ Context::~Context() = default;
 
 void Context::makeCurrent() {
   backend_->makeCurrent();
+}
+
+Window* Context::window() {
+  return backend_->window();
 }
 
 }  // namespace ibl::gl

@@ -29,6 +29,25 @@ struct ContextInfo {
   int major = 0, minor = 0;
 };
 
+// A visible window whose context does the rendering (brdf-render --preview):
+// only the GLFW platform offers one, so asking for it skips the others.
+struct WindowRequest {
+  int width = 0, height = 0;  // client area, screen pixels
+  std::string title;
+};
+
+// The window of a context made with a WindowRequest: its default framebuffer
+// is what the screen shows; the rendering itself stays in FBOs.
+class Window {
+ public:
+  virtual ~Window() = default;
+  virtual void framebufferSize(int& width, int& height) const = 0;
+  virtual void swapBuffers() = 0;
+  // Handles pending window-system events, waiting at most timeoutSeconds for one (0: none).
+  virtual void processEvents(double timeoutSeconds) = 0;
+  virtual bool closeRequested() const = 0;
+};
+
 struct ContextOptions {
   // Force one platform; when empty, $BRDFIBL_GL_PLATFORM or else the default order.
   std::optional<Platform> platform;
@@ -42,6 +61,8 @@ class Context {
  public:
   // Throws ToolError naming every platform tried and why it failed.
   explicit Context(const ContextOptions& options = {});
+  // A visible GLFW window's context (needs a display); $BRDFIBL_GL_PLATFORM is ignored.
+  explicit Context(const WindowRequest& window);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -49,8 +70,12 @@ class Context {
   const ContextInfo& info() const { return info_; }
   // Makes the context current again on this thread (after another library changed it).
   void makeCurrent();
+  // The visible window of Context(WindowRequest); null otherwise.
+  Window* window();
 
  private:
+  void create(const ContextOptions& options, const std::optional<WindowRequest>& window);
+
   std::unique_ptr<detail::Backend> backend_;
   ContextInfo info_;
 };

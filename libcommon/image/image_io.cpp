@@ -43,14 +43,19 @@ Image readImage(const fs::path& path) {
   return image;
 }
 
-void writeImage(const fs::path& path, const Image& image, const WriteOptions& options) {
-  AtomicOutput out(path);
+void writeImageUncommitted(const AtomicOutput& out, const Image& image, const WriteOptions& options) {
+  const fs::path& path = out.target();
   if (lowerExtension(path) == ".exr") {
     writeExr(out.tempPath(), image, options, path.string());
   } else {
     std::string error;
     if (!oiioPlugin(path).write(out.tempPath(), image, error)) throw ToolError(path.string(), error);
   }
+}
+
+void writeImage(const fs::path& path, const Image& image, const WriteOptions& options) {
+  AtomicOutput out(path);
+  writeImageUncommitted(out, image, options);
   out.commit();
 }
 

@@ -31,4 +31,9 @@ Image readImage(const std::filesystem::path& path);
 // extension; 8-bit formats (PNG) take values already in [0,1] and quantise them.
 void writeImage(const std::filesystem::path& path, const Image& image, const WriteOptions& options = {});
 
+class AtomicOutput;
+// Writes the image to out's temporary (format from the target's extension) without
+// committing it, so several files can be written first and then committed together.
+void writeImageUncommitted(const AtomicOutput& out, const Image& image, const WriteOptions& options = {});
+
 }  // namespace ibl

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "image/image_io.hpp"
@@ -41,24 +43,31 @@ Image toneMapped(const Image& linear, double exposureEv) {
 
 void writeRenderOutputs(const std::filesystem::path& exportPath, const Image& colour, const Image* variance,
                         double exposureEv) {
-  const auto files = exportFiles(exportPath);
-  for (const auto& file : files) {
+  // Every file is written to its temporary first and all are renamed at the
+  // end, so a failure (a full disk) leaves none of them, not an EXR without its PNG.
+  std::vector<std::unique_ptr<AtomicOutput>> outputs;
+  const auto write = [&](const std::filesystem::path& file, const Image& image) {
+    outputs.push_back(std::make_unique<AtomicOutput>(file));
+    writeImageUncommitted(*outputs.back(), image);
+  };
+  for (const auto& file : exportFiles(exportPath)) {
     if (lowerExtension(file.string()) == ".exr") {
-      writeImage(file, colour);
+      write(file, colour);
       if (variance) {
         std::filesystem::path v = file;
         v.replace_extension(".variance.exr");
         Image copy = *variance;
         copy.metadata = colour.metadata;
         copy.metadata["brdfibl:content"] = "variance of each pixel's mean";
-        writeImage(v, copy);
+        write(v, copy);
       }
     } else {
       Image png = toneMapped(colour, exposureEv);
       png.metadata.clear();
-      writeImage(file, png);
+      write(file, png);
     }
   }
+  for (auto& out : outputs) out->commit();
 }
 
 }  // namespace ibl::render

@@ -11,11 +11,14 @@
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "gl/context.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
+#include "render/convergence.hpp"
 #include "render/error_log.hpp"
 #include "render/legacy_arguments.hpp"
+#include "render/preview_window.hpp"
 #include "render/progress_bar.hpp"
 #include "render/render_environment.hpp"
 #include "render/render_limits.hpp"
@@ -74,6 +77,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+  r::ConvergenceOptions converge;
+  app.add_option("--checkpoint-every", converge.checkpointEvery,
+                 "write the image so far to PATH.checkpoint.exr every N passes (marked incomplete)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--preview", converge.preview, "show the image after each pass in a window (needs a display)");
+  app.add_flag("--preview-hold", converge.previewHold, "keep the preview window open until it is closed")
+      ->needs(app.get_option("--preview"));
 
   ibl::addAllowHugeFlag(app);
 
@@ -101,6 +111,8 @@ int main(int argc, char** argv) {
       if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
       log.emplace(reference);
     }
+    if (converge.preview) r::requirePreviewDisplay();
+    const ibl::InterruptGuard interrupts;  // Ctrl-C and SIGTERM stop after the pass in flight
     std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
     for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
@@ -118,12 +130,44 @@ int main(int argc, char** argv) {
     if (env.input.sanitizedValues > 0 && !quiet)
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
-    ibl::gl::Context context;
+    int windowWidth = 0, windowHeight = 0;
+    r::previewWindowSize(s.width, s.height, windowWidth, windowHeight);
+    ibl::gl::Context context = converge.preview
+                                   ? ibl::gl::Context(ibl::gl::WindowRequest{windowWidth, windowHeight, tool})
+                                   : ibl::gl::Context();
+    std::optional<r::PreviewWindow> preview;
+    if (converge.preview) preview.emplace(*context.window());
     const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
       r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
-      const bool observe = log || timeBudget > 0 || bar.enabled();
+      // The output image of the accumulation after some passes: the final one, a checkpoint's, an interrupted one's.
+      double totalSeconds = 0;
+      const auto resolveRun = [&](const r::Accumulation& a, int passesDone, double renderSeconds) {
+        r::RenderSettings done = s;
+        done.passes = passesDone;
+        r::Resolved out = r::resolve(a, s.background);
+        r::RunFacts facts;
+        facts.environment = iblPath.string();
+        facts.environmentHash = env.hash;
+        facts.cdf = cdf;
+        facts.renderSeconds = renderSeconds;
+        facts.nanCount = out.nanCount;
+        facts.sanitizedTexels = env.input.sanitizedValues;
+        facts.glRenderer = context.info().renderer;
+        facts.totalSeconds = totalSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+        if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
+        return out;
+      };
+      r::ConvergenceWatch watch(
+          converge, exports[k], s.passes, s.background, exposure,
+          [&](const r::Accumulation& a, int passesDone, double seconds) {
+            return resolveRun(a, passesDone, seconds).colour;
+          },
+          preview ? &*preview : nullptr);
+      // Always observed: SIGINT/SIGTERM are polled after each pass.
       const r::PassObserver observer = [&](const r::PassProgress& p) {
         bar.update(p.passesDone, p.seconds);
         const bool last = p.passesDone == s.passes || (timeBudget > 0 && p.seconds >= timeBudget);
@@ -132,27 +176,25 @@ int main(int argc, char** argv) {
           const r::Resolved now = r::resolve(p.read(), s.background);
           log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
         }
-        return !(timeBudget > 0 && p.seconds >= timeBudget);
+        const bool go = watch.afterPass(p);
+        return go && !(timeBudget > 0 && p.seconds >= timeBudget);
       };
-      const r::RenderRun run = renderer.render(loaded[k], s, observe ? observer : r::PassObserver{});
-      r::RenderSettings done = s;
-      done.passes = run.passesDone;
-      r::Resolved out = r::resolve(run.accumulation, s.background);
-      r::RunFacts facts;
-      facts.environment = iblPath.string();
-      facts.environmentHash = env.hash;
-      facts.cdf = cdf;
-      facts.renderSeconds = run.renderSeconds;
-      facts.nanCount = out.nanCount;
-      facts.sanitizedTexels = env.input.sanitizedValues;
-      facts.glRenderer = context.info().renderer;
-      facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
-      if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
+      const r::RenderRun run = renderer.render(loaded[k], s, observer);
+      r::Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds);
+      if (const int signal = ibl::pendingInterrupt()) {
+        watch.writeInterrupted(out.colour, signal);
+        ibl::reportError(tool, watch.checkpoint().string(),
+                         std::string("interrupted by ") + ibl::interruptName(signal) + " after pass " +
+                             std::to_string(run.passesDone) + " of " + std::to_string(s.passes) +
+                             ": the image so far is written here, marked incomplete; no final output");
+        return ibl::interruptExitCode(signal);
+      }
+      r::markComplete(out.colour.metadata, s.passes);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
+      watch.finished();
       if (log) log->write(errorLog);
       stats.push_back({loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
-                       run.passesDone, run.draws, run.renderSeconds, facts.totalSeconds, out.objectPixels, out.samples,
+                       run.passesDone, run.draws, run.renderSeconds, totalSeconds, out.objectPixels, out.samples,
                        out.nanCount});
       if (!quiet) {
         const double sps = run.renderSeconds > 0 ? out.samples / run.renderSeconds : 0;
@@ -162,6 +204,10 @@ int main(int argc, char** argv) {
       }
     }
     if (!statsPath.empty()) r::writeStats(statsPath, stats);
+    if (preview && converge.previewHold) {
+      ibl::reportNote(tool, "preview: close the window (or press Ctrl-C) to exit");
+      preview->hold();
+    }
     return 0;
   });
 }
