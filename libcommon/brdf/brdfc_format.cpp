@@ -154,14 +154,7 @@ void writeBrdfc(const std::string& path, const CompiledBrdf& brdf) {
   w.pod<std::uint64_t>(body.size());
   w.out += body;
   w.pod(hashBytes(body));
-  AtomicOutput output(path);
-  {
-    std::ofstream out(output.tempPath(), std::ios::binary);
-    out.write(w.out.data(), static_cast<std::streamsize>(w.out.size()));
-    out.close();
-    if (!out) throw ToolError(path, "cannot write the compiled BRDF");
-  }
-  output.commit();
+  writeFileAtomically(path, {w.out}, "the compiled BRDF");
 }
 
 CompiledBrdf readBrdfc(const std::string& path) {

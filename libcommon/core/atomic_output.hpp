@@ -4,7 +4,9 @@
 // truncated file as up to date. The temporary keeps the extension, because
 // image writers choose the format from it.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 namespace ibl {
 
@@ -24,5 +26,11 @@ class AtomicOutput {
   std::filesystem::path temp_;
   bool committed_ = false;
 };
+
+// Writes the parts, in order, as one file through an AtomicOutput. A failed
+// write or close (a full disk: ENOSPC, a file-size limit: EFBIG) is a ToolError
+// "cannot write <what>: <reason>" and leaves nothing behind.
+void writeFileAtomically(const std::filesystem::path& target, std::initializer_list<std::string_view> parts,
+                         const std::string& what);
 
 }  // namespace ibl

@@ -61,16 +61,11 @@ void writeEnvDistribution(const std::filesystem::path& path, const EnvDistributi
   std::memcpy(head.data() + kFixedHeader, info.source.data(), info.source.size());
   std::memcpy(head.data() + kFixedHeader + info.source.size(), info.buildOptions.data(), info.buildOptions.size());
 
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
-    f.write(head.data(), static_cast<std::streamsize>(head.size()));
-    f.write(reinterpret_cast<const char*>(dist.table.data()),
-            static_cast<std::streamsize>(dist.table.size() * sizeof(AliasCell)));
-    f.close();
-    if (!f) throw ToolError(path.string(), "cannot write the distribution file");
-  }
-  out.commit();
+  writeFileAtomically(path,
+                      {std::string_view(head.data(), head.size()),
+                       std::string_view(reinterpret_cast<const char*>(dist.table.data()),
+                                        dist.table.size() * sizeof(AliasCell))},
+                      "the distribution file");
 }
 
 EnvDistribution readEnvDistribution(const std::filesystem::path& path) {

@@ -27,13 +27,7 @@ void ErrorLog::record(int pass, long long spp, double seconds, const Image& colo
 }
 
 void ErrorLog::write(const std::filesystem::path& path) const {
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary);
-    f << csv_;
-    if (!f) throw ToolError(path.string(), "cannot write the error log");
-  }
-  out.commit();
+  writeFileAtomically(path, {csv_}, "the error log");
 }
 
 }  // namespace ibl::render

@@ -32,7 +32,7 @@ void requirePreviewDisplay() {
 
 PreviewWindow::PreviewWindow(gl::Window& window)
     : window_(window),
-      program_(gl::loadProgram(gl::kFullscreenVertexShader, "render/preview.frag")),
+      program_(gl::loadProgram(gl::kFullscreenVertexShader, "render/lib/preview.frag")),
       texture_(gl::Texture::create()) {
   glBindTexture(GL_TEXTURE_2D, texture_.id());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

@@ -30,13 +30,7 @@ std::string statsJson(const std::vector<RenderStats>& stats) {
 }
 
 void writeStats(const std::filesystem::path& path, const std::vector<RenderStats>& stats) {
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary);
-    f << statsJson(stats);
-    if (!f) throw ToolError(path.string(), "cannot write the stats");
-  }
-  out.commit();
+  writeFileAtomically(path, {statsJson(stats)}, "the stats");
 }
 
 }  // namespace ibl::render

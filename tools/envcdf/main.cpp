@@ -26,20 +26,15 @@ namespace {
 const std::string kTool = "envcdf";
 
 void writeSamplesCsv(const std::string& path, const std::vector<ibl::gl::GpuEnvSample>& samples) {
-  ibl::AtomicOutput out(path);
-  {
-    std::FILE* f = std::fopen(out.tempPath().c_str(), "w");
-    if (!f) throw ibl::ToolError(path, "cannot write the samples file");
-    std::fprintf(f, "sample,face,i,j,x,y,z,pdf\n");
-    for (std::size_t s = 0; s < samples.size(); ++s) {
-      const ibl::EnvSample& e = samples[s].sample;
-      std::fprintf(f, "%zu,%d,%d,%d,%.9g,%.9g,%.9g,%.9g\n", s, e.face, e.i, e.j, e.direction.x, e.direction.y,
-                   e.direction.z, e.pdf);
-    }
-    const bool ok = std::ferror(f) == 0;
-    if (std::fclose(f) != 0 || !ok) throw ibl::ToolError(path, "cannot write the samples file");
+  std::string csv = "sample,face,i,j,x,y,z,pdf\n";
+  char line[256];
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const ibl::EnvSample& e = samples[s].sample;
+    const int n = std::snprintf(line, sizeof line, "%zu,%d,%d,%d,%.9g,%.9g,%.9g,%.9g\n", s, e.face, e.i, e.j,
+                                e.direction.x, e.direction.y, e.direction.z, e.pdf);
+    csv.append(line, static_cast<std::size_t>(n));
   }
-  out.commit();
+  ibl::writeFileAtomically(path, {csv}, "the samples file");
 }
 
 }  // namespace
