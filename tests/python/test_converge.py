@@ -191,3 +191,20 @@ def test_preview_window_closes_by_itself_and_changes_nothing(tmp_path, xvfb):
     assert proc.returncode == 0, proc.stderr
     run("brdf-render", LAMBERT, "--quiet", "--export", tmp_path / "q", *args)
     assert np.array_equal(read_exr(tmp_path / "p.exr")[0], read_exr(tmp_path / "q.exr")[0])
+
+
+def test_second_signal_ends_the_process_at_once(tmp_path):
+    out = tmp_path / "r"
+    # One pass of 2^20 samples on 32x32 pixels takes tens of seconds on llvmpipe: both signals land inside it.
+    proc = subprocess.Popen(render_cmd(out, "--resolution", "32", "--mode", "brdf-is", "--samples", 1 << 20,
+                                       "--passes", 2), stderr=subprocess.PIPE, text=True)
+    time.sleep(1.5)
+    assert proc.poll() is None
+    proc.send_signal(signal.SIGINT)
+    time.sleep(0.3)
+    assert proc.poll() is None  # the first one waits for the pass
+    start = time.time()
+    proc.send_signal(signal.SIGINT)
+    proc.communicate(timeout=60)
+    assert proc.returncode == -signal.SIGINT and time.time() - start < 5
+    assert list(tmp_path.iterdir()) == []
