@@ -28,7 +28,8 @@ inline constexpr Limit kSamplesPerPixel{"samples per pixel (samples x passes)", 
                                         "the per-pixel sample count is a float32 sum, exact up to 2^24"};
 inline constexpr Limit kSamplesPerPass{"samples per pixel and pass", 1ull << 20,
                                        "a pass runs to its end before a checkpoint or Ctrl-C can stop it"};
-inline constexpr Limit kPasses{"passes", 1ull << 16, "each pass may read the image back (observers, checkpoints)"};
+// As many as samples per pixel allow: "--passes 1000000 --time-budget S" is how one renders for S seconds.
+inline constexpr Limit kPasses{"passes", 1ull << 24, "each pass adds at least one sample per pixel"};
 // A cube face (latlong2cube, envcdf, brdf-render's lat-long input).
 inline constexpr Limit kFaceSize{"cube face size", 8192, "six 8192^2 float RGB faces are 4.8 GB"};
 // Sample directions drawn by envcdf sample.
