@@ -30,6 +30,17 @@ void requirePreviewDisplay() {
                     kExitUsage);
 }
 
+gl::Context openPreviewContext(int imageWidth, int imageHeight, const std::string& title) {
+  requirePreviewDisplay();
+  int w = 0, h = 0;
+  previewWindowSize(imageWidth, imageHeight, w, h);
+  try {
+    return gl::Context(gl::WindowRequest{w, h, title});
+  } catch (const ToolError& e) {
+    throw ToolError("", std::string("--preview: no window on DISPLAY=") + std::getenv("DISPLAY") + ": " + e.what());
+  }
+}
+
 PreviewWindow::PreviewWindow(gl::Window& window)
     : window_(window),
       program_(gl::loadProgram(gl::kFullscreenVertexShader, "render/lib/preview.frag")),

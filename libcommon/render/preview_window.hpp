@@ -4,6 +4,8 @@
 // image uploads it, already tone-mapped on the CPU by the PNG's function
 // (render_output's toneMapped), and draws it into the default framebuffer,
 // so the window shows exactly what the PNG would hold at that pass.
+#include <string>
+
 #include "gl/context.hpp"
 #include "gl/fullscreen.hpp"
 #include "gl/objects.hpp"
@@ -38,5 +40,8 @@ class PreviewWindow {
 
 // What --preview needs before any work: a display. ToolError (one line) without one.
 void requirePreviewDisplay();
+// The context of the preview window (the image's size, previewWindowSize), or a
+// ToolError naming --preview and DISPLAY when the window system refuses one.
+gl::Context openPreviewContext(int imageWidth, int imageHeight, const std::string& title);
 
 }  // namespace ibl::render

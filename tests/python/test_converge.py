@@ -117,6 +117,12 @@ def test_preview_without_a_display_is_one_clear_line(tmp_path):
     assert proc.returncode == 64
     assert len(proc.stderr.strip().splitlines()) == 1 and "--preview" in proc.stderr and "DISPLAY" in proc.stderr
     assert list(tmp_path.iterdir()) == []
+    # DISPLAY naming no X server: also one line, naming --preview.
+    proc = subprocess.run(render_cmd(tmp_path / "r", "--resolution", "8", "--preview"),
+                          env={**env, "DISPLAY": ":987"}, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 1
+    assert len(proc.stderr.strip().splitlines()) == 1 and "--preview: no window on DISPLAY=:987" in proc.stderr
+    assert list(tmp_path.iterdir()) == []
 
 
 @pytest.fixture
@@ -137,6 +143,7 @@ def xvfb():
 
 
 def screen_pixels(env, tmp_path):
+    assert shutil.which("import"), "ImageMagick's import is missing (scripts/install-deps.sh installs imagemagick)"
     shot = tmp_path / "screen.png"
     subprocess.run(["import", "-window", "root", str(shot)], env=env, check=True, timeout=60)
     return np.asarray(oiio.ImageBuf(str(shot)).get_pixels(oiio.UINT8))[:, :, :3].astype(int)

@@ -130,11 +130,7 @@ int main(int argc, char** argv) {
     if (env.input.sanitizedValues > 0 && !quiet)
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
-    int windowWidth = 0, windowHeight = 0;
-    r::previewWindowSize(s.width, s.height, windowWidth, windowHeight);
-    ibl::gl::Context context = converge.preview
-                                   ? ibl::gl::Context(ibl::gl::WindowRequest{windowWidth, windowHeight, tool})
-                                   : ibl::gl::Context();
+    ibl::gl::Context context = converge.preview ? r::openPreviewContext(s.width, s.height, tool) : ibl::gl::Context();
     std::optional<r::PreviewWindow> preview;
     if (converge.preview) preview.emplace(*context.window());
     const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);

@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
     if (width % 2 != 0) throw ibl::ToolError("", "--width must be even (the height is width / 2)", ibl::kExitUsage);
     const ibl::CubeMap cube = ibl::readCube(input);
     const int W = width > 0 ? width : 4 * cube.faceSize;
-    ibl::limits::check(ibl::limits::kLatlongWidth, W, "--width " + std::to_string(W));
+    ibl::limits::check(ibl::limits::kLatlongWidth, W,
+                       width > 0 ? "--width " + std::to_string(W)
+                                 : "the default width 4 x face size = " + std::to_string(W) + " (give --width)");
     ibl::Image latlong = ibl::cubeToLatlong(cube, W, threads);
     latlong.metadata["brdfibl:projection"] = "latlong";
     ibl::WriteOptions options;
