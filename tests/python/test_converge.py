@@ -146,7 +146,7 @@ def screen_pixels(env, tmp_path):
     assert shutil.which("import"), "ImageMagick's import is missing (scripts/install-deps.sh installs imagemagick)"
     shot = tmp_path / "screen.png"
     subprocess.run(["import", "-window", "root", str(shot)], env=env, check=True, timeout=60)
-    return np.asarray(oiio.ImageBuf(str(shot)).get_pixels(oiio.UINT8))[:, :, :3].astype(int)
+    return rgb(shot)
 
 
 def find(screen, image):
@@ -154,15 +154,22 @@ def find(screen, image):
     h, w = image.shape[:2]
     best = None
     for y in range(screen.shape[0] - h + 1):
-        for x in range(screen.shape[1] - w + 1):
-            d = np.abs(screen[y:y + h, x:x + w] - image).max()
-            if best is None or d < best[0]:
-                best = (d, y, x)
+        windows = np.lib.stride_tricks.sliding_window_view(screen[y:y + h], (h, w, 3))[0, :, 0]  # (x, h, w, 3)
+        d = np.abs(windows - image).max(axis=(1, 2, 3))
+        x = int(np.argmin(d))
+        if best is None or d[x] < best[0]:
+            best = (int(d[x]), y, x)
     return best
 
 
+def rgb(path):
+    """8-bit RGB of an image file; ImageMagick writes a screen with only grey pixels as a one-channel PNG."""
+    pixels = np.asarray(oiio.ImageBuf(str(path)).get_pixels(oiio.UINT8)).astype(int)
+    return np.repeat(pixels, 3, axis=2) if pixels.shape[2] == 1 else pixels[:, :, :3]
+
+
 def png_pixels(path):
-    return np.asarray(oiio.ImageBuf(str(path)).get_pixels(oiio.UINT8))[:, :, :3].astype(int)
+    return rgb(path)
 
 
 @pytest.mark.parametrize("mode", ["mis", "directional"])
@@ -215,3 +222,34 @@ def test_second_signal_ends_the_process_at_once(tmp_path):
     proc.communicate(timeout=60)
     assert proc.returncode == -signal.SIGINT and time.time() - start < 5
     assert list(tmp_path.iterdir()) == []
+
+
+def test_preview_shows_each_pass_as_it_comes(tmp_path, xvfb):
+    """Screens captured during a 3-pass render each show the PNG of some pass count, a middle one among them."""
+    args = ["--resolution", "40x30", "--samples", "16384", "--passes", "3"]  # ~0.5 s per pass on llvmpipe
+    pngs = {}
+    for p in (1, 2):
+        run("brdf-render", LAMBERT, "--quiet", "--export", tmp_path / f"p{p}", *args[:4], "--passes", p)
+        pngs[p] = png_pixels(tmp_path / f"p{p}.png")
+    proc = subprocess.Popen(render_cmd(tmp_path / "p3", *args, "--preview"), env=xvfb, stderr=subprocess.PIPE,
+                            text=True)
+    before = screen_pixels(xvfb, tmp_path)
+    screens = []
+    while proc.poll() is None:
+        screen = screen_pixels(xvfb, tmp_path)
+        if not np.array_equal(screen, before):
+            screens.append(screen)
+        time.sleep(0.05)  # leave the render most of the CPU
+    assert proc.returncode == 0, proc.stderr.read()
+    pngs[3] = png_pixels(tmp_path / "p3.png")
+    assert not np.array_equal(pngs[1], pngs[2]) and not np.array_equal(pngs[2], pngs[3])
+    seen, offset = set(), None
+    for screen in screens:
+        for p, png in pngs.items():
+            h, w = png.shape[:2]
+            if offset is None and find(screen, png)[0] <= 1:
+                offset = find(screen, png)[1:]
+            if offset and np.abs(screen[offset[0]:offset[0] + h, offset[1]:offset[1] + w] - png).max() <= 1:
+                seen.add(p)
+                break
+    assert seen & {1, 2}, f"no middle pass seen in {len(screens)} captures (seen: {sorted(seen)})"
