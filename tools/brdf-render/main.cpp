@@ -7,17 +7,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "gl/context.hpp"
 #include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
+#include "render/convergence.hpp"
 #include "render/error_log.hpp"
 #include "render/legacy_arguments.hpp"
+#include "render/preview_window.hpp"
 #include "render/progress_bar.hpp"
 #include "render/render_environment.hpp"
+#include "render/render_limits.hpp"
 #include "render/render_metadata.hpp"
 #include "render/render_output.hpp"
 #include "render/render_stats.hpp"
@@ -102,6 +107,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--measured-sampling-cache", measuredCache,
                  "tabulated: the cache file (default FILE.binary.sampling)");
+  r::ConvergenceOptions converge;
+  app.add_option("--checkpoint-every", converge.checkpointEvery,
+                 "write the image so far to PATH.checkpoint.exr every N passes (marked incomplete)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--preview", converge.preview, "show the image after each pass in a window (needs a display)");
+  app.add_flag("--preview-hold", converge.previewHold, "keep the preview window open until it is closed")
+      ->needs(app.get_option("--preview"));
+
+  ibl::addAllowHugeFlag(app);
 
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
@@ -127,6 +141,7 @@ int main(int argc, char** argv) {
     r::parseResolution(resolution, s.width, s.height);
     if (!lightDir.empty()) s.lightDirection = r::parseDirection("--light-dir", lightDir);
     r::validate(s);
+    r::checkRenderLimits(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
     if (timeBudget < 0) throw ibl::ToolError("", "--time-budget must not be negative", ibl::kExitUsage);
@@ -137,6 +152,8 @@ int main(int argc, char** argv) {
       if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
       log.emplace(reference);
     }
+    if (converge.preview) r::requirePreviewDisplay();
+    const ibl::InterruptGuard interrupts;  // Ctrl-C and SIGTERM stop after the pass in flight
     std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
     const ibl::measured::MeasuredOptions measured{ibl::measured::parseMeasuredSampling(measuredSampling),
@@ -165,17 +182,48 @@ int main(int argc, char** argv) {
     if (env.input.sanitizedValues > 0 && !quiet)
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
-    ibl::gl::Context context;
+    ibl::gl::Context context = converge.preview ? r::openPreviewContext(s.width, s.height, tool) : ibl::gl::Context();
+    std::optional<r::PreviewWindow> preview;
+    if (converge.preview) preview.emplace(*context.window());
     r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
     renderer.setGlRenderer(context.info().renderer);
     if (sceneMesh) renderer.setMesh(*sceneMesh, s);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       const bool convolution = s.mode == r::Mode::Convolution;
       const long long sppPerPass = s.mode == r::Mode::Directional || convolution ? 1 : s.samples;
-      // The convolution's pass count is known only once planned (auto): the bar shows passes done.
-      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passesAuto ? 0 : s.passes,
-                         static_cast<int>(sppPerPass));
-      const bool observe = log || timeBudget > 0 || bar.enabled();
+      // The convolution's pass count is known only once planned (auto): 0, the bar shows passes done.
+      const int passesPlanned = s.passesAuto ? 0 : s.passes;
+      r::ProgressBar bar(!quiet, exports[k].filename().string(), passesPlanned, static_cast<int>(sppPerPass));
+      // The output image of the accumulation after some passes: the final one, a checkpoint's, an interrupted one's.
+      double totalSeconds = 0;
+      const auto resolveRun = [&](const r::Accumulation& a, int passesDone, double renderSeconds,
+                                  const r::ConvolutionFacts* convolutionFacts) {
+        r::RenderSettings done = s;
+        done.passes = passesDone;
+        r::Resolved out = r::resolve(a, s.background);
+        r::RunFacts facts = meshFacts;
+        facts.environment = iblPath.string();
+        facts.environmentHash = env.hash;
+        facts.cdf = cdf;
+        facts.renderSeconds = renderSeconds;
+        facts.nanCount = out.nanCount;
+        facts.sanitizedTexels = env.input.sanitizedValues;
+        facts.glRenderer = context.info().renderer;
+        if (convolutionFacts) facts.convolution = *convolutionFacts;
+        facts.totalSeconds = totalSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+        if (loaded[k].measured) out.colour.metadata["brdfibl:measuredSampling"] = measuredSampling;
+        if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
+        return out;
+      };
+      r::ConvergenceWatch watch(
+          converge, exports[k], passesPlanned, s.background, exposure,
+          [&](const r::Accumulation& a, int passesDone, double seconds) {
+            return resolveRun(a, passesDone, seconds, nullptr).colour;
+          },
+          preview ? &*preview : nullptr);
+      // Always observed: SIGINT/SIGTERM are polled after each pass.
       const r::PassObserver observer = [&](const r::PassProgress& p) {
         bar.update(p.passesDone, p.seconds);
         const bool last = (!s.passesAuto && p.passesDone == s.passes) || (timeBudget > 0 && p.seconds >= timeBudget);
@@ -184,29 +232,26 @@ int main(int argc, char** argv) {
           const r::Resolved now = r::resolve(p.read(), s.background);
           log->record(p.passesDone, p.spp, p.seconds, now.colour, now.nanCount);
         }
-        return !(timeBudget > 0 && p.seconds >= timeBudget);
+        const bool go = watch.afterPass(p);
+        return go && !(timeBudget > 0 && p.seconds >= timeBudget);
       };
-      const r::RenderRun run = renderer.render(loaded[k], s, observe ? observer : r::PassObserver{});
-      r::RenderSettings done = s;
-      done.passes = run.passesDone;
-      r::Resolved out = r::resolve(run.accumulation, s.background);
-      r::RunFacts facts = meshFacts;
-      facts.environment = iblPath.string();
-      facts.environmentHash = env.hash;
-      facts.cdf = cdf;
-      facts.renderSeconds = run.renderSeconds;
-      facts.nanCount = out.nanCount;
-      facts.sanitizedTexels = env.input.sanitizedValues;
-      facts.glRenderer = context.info().renderer;
-      facts.convolution = run.convolution;
-      facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
-      if (loaded[k].measured) out.colour.metadata["brdfibl:measuredSampling"] = measuredSampling;
-      if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
+      const r::RenderRun run = renderer.render(loaded[k], s, observer);
+      r::Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run.convolution);
+      if (const int signal = ibl::pendingInterrupt()) {
+        watch.writeInterrupted(out.colour, signal);
+        ibl::reportError(tool, watch.checkpoint().string(),
+                         std::string("interrupted by ") + ibl::interruptName(signal) + " after pass " +
+                             std::to_string(run.passesDone) + " of " +
+                             (passesPlanned > 0 ? std::to_string(passesPlanned) : std::string("auto")) +
+                             ": the image so far is written here, marked incomplete; no final output");
+        return ibl::interruptExitCode(signal);
+      }
+      r::markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
+      watch.finished();
       if (log) log->write(errorLog);
       r::RenderStats stat{loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
-                          run.passesDone,       run.draws,           run.renderSeconds,   facts.totalSeconds,
+                          run.passesDone,       run.draws,           run.renderSeconds,   totalSeconds,
                           out.objectPixels,     out.samples,         out.nanCount};
       if (convolution) {
         const auto& c = run.convolution;
@@ -227,6 +272,10 @@ int main(int argc, char** argv) {
       }
     }
     if (!statsPath.empty()) r::writeStats(statsPath, stats);
+    if (preview && converge.previewHold) {
+      ibl::reportNote(tool, "preview: close the window (or press Ctrl-C) to exit");
+      preview->hold();
+    }
     return 0;
   });
 }
