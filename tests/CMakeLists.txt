@@ -8,12 +8,13 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "BRDFIBL_DATA_DIR=${BRDFIBL_SHARE_DIR}")
 
 # The Python validation tests run under Debian's own python3 (its OpenImageIO
-# bindings do not load under other interpreters), from ctest like the rest.
-# The pipeline's smoke run is its own test so that ctest -j runs it beside the rest.
+# bindings do not load under other interpreters), from ctest like the rest:
+# one ctest test per file (python_<name>), so that ctest -j runs them side by side.
 set(python_env "BRDFIBL_BIN_DIR=${CMAKE_BINARY_DIR}/bin;BRDFIBL_DATA_DIR=${BRDFIBL_SHARE_DIR};BRDFIBL_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-add_test(NAME python_validation
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
-          --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_pipeline.py)
-add_test(NAME pipeline_smoke
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pipeline.py)
-set_tests_properties(python_validation pipeline_smoke PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(test_file ${python_tests})
+  get_filename_component(name ${test_file} NAME_WE)
+  string(REGEX REPLACE "^test_" "python_" name ${name})
+  add_test(NAME ${name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900)
+endforeach()
