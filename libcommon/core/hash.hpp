@@ -15,6 +15,9 @@ inline constexpr std::uint64_t kFnvPrime64 = 0x100000001b3ull;
 std::uint64_t fnv1a64Bytes(const void* bytes, std::size_t n, std::uint64_t h = kFnvOffset64);
 // Continues hash h over n 32-bit words.
 std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint64_t h = kFnvOffset64);
+// fnv1a64Words over a byte buffer read as 32-bit words (its size must be a multiple of 4;
+// the buffer need not be aligned): measured tables hash their files this way.
+std::uint64_t fnv1a64WordBytes(const void* bytes, std::size_t n, std::uint64_t h = kFnvOffset64);
 // The same over floats, by their bit patterns (so -0 and 0 differ, as the files do).
 std::uint64_t fnv1a64Floats(const float* values, std::size_t n, std::uint64_t h = kFnvOffset64);
 

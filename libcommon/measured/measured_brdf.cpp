@@ -54,22 +54,29 @@ gl::Texture mitTexture(const MitTable& table) {
   return t;
 }
 
-brdf::CompiledBrdf loadMit(const std::string& path, const MeasuredOptions& options, bool quiet) {
-  if (options.sampling == MeasuredSampling::Tabulated)
-    throw ToolError(path, "--measured-sampling tabulated is for isotropic MERL tables; MIT .dat files use cosine",
-                    kExitUsage);
-  auto table = std::make_shared<const MitTable>(readMitFile(path));
-  if (table->missing > 0 && !quiet)
-    std::cerr << "note: " << path << ": " << table->missing
+// What every measured table's BRDF starts with: its identity, the note on missing
+// entries, and the prelude (ibl_PI only: the measured shaders use no PI).
+brdf::CompiledBrdf measuredBase(const std::string& path, std::uint64_t hash, std::size_t missing, bool quiet) {
+  if (missing > 0 && !quiet)
+    std::cerr << "note: " << path << ": " << missing
               << " negative (missing) entries read as 0 (docs/measured-brdfs.md)\n";
   brdf::CompiledBrdf b;
   b.measured = true;
   b.sourcePath = std::filesystem::absolute(path).lexically_normal().string();
   b.displayName = path;
-  b.sourceHash = table->hash;
+  b.sourceHash = hash;
   b.provided.brdfLine = 1;
   b.provided.piLine = 1;
   addFile(b, "brdf/prelude.glsl");
+  return b;
+}
+
+brdf::CompiledBrdf loadMit(const std::string& path, const MeasuredOptions& options, bool quiet) {
+  if (options.sampling == MeasuredSampling::Tabulated)
+    throw ToolError(path, "--measured-sampling tabulated is for isotropic MERL tables; MIT .dat files use cosine",
+                    kExitUsage);
+  auto table = std::make_shared<const MitTable>(readMitFile(path));
+  brdf::CompiledBrdf b = measuredBase(path, table->hash, table->missing, quiet);
   const MitDims& d = table->dims;
   b.library.push_back({"measured (generated)", 1,
                        "#define IBL_MIT_DIMS ivec4(" + std::to_string(d.thetaIn) + ", " + std::to_string(d.thetaOut) +
@@ -101,17 +108,7 @@ bool isMeasuredPath(const std::string& path) {
 brdf::CompiledBrdf loadMeasuredBrdf(const std::string& path, const MeasuredOptions& options, bool quiet) {
   if (std::filesystem::path(path).extension() == ".dat") return loadMit(path, options, quiet);
   auto table = std::make_shared<const MerlTable>(readMerlFile(path));
-  if (table->missing > 0 && !quiet)
-    std::cerr << "note: " << path << ": " << table->missing
-              << " negative (missing) entries read as 0 (docs/measured-brdfs.md)\n";
-  brdf::CompiledBrdf b;
-  b.measured = true;
-  b.sourcePath = std::filesystem::absolute(path).lexically_normal().string();
-  b.displayName = path;
-  b.sourceHash = table->hash;
-  b.provided.brdfLine = 1;
-  b.provided.piLine = 1;  // ibl_PI only: the measured shaders use no PI
-  addFile(b, "brdf/prelude.glsl");
+  brdf::CompiledBrdf b = measuredBase(path, table->hash, table->missing, quiet);
   addFile(b, "measured/merl.glsl");
   std::shared_ptr<const TabulatedSampling> sampling;
   if (options.sampling == MeasuredSampling::Tabulated) {

@@ -8,6 +8,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 #include "core/hash.hpp"
 
 namespace ibl::measured {
@@ -63,29 +64,13 @@ MerlTable parseMerlBytes(const std::string& name, std::string_view bytes) {
       t.rgb[k * 3 + c] = static_cast<float>(v * kMerlScale[c]);
     }
   }
-  // FNV-1a over 32-bit words (the size is a multiple of 4): a quarter of the serial multiplies.
-  std::uint64_t h = kFnvOffset64;
-  std::uint32_t block[4096];
-  for (std::size_t at = 0; at < bytes.size(); at += sizeof block) {
-    const std::size_t n = std::min(sizeof block, bytes.size() - at);
-    std::memcpy(block, bytes.data() + at, n);
-    h = fnv1a64Words(block, n / 4, h);
-  }
-  t.hash = h;
+  t.hash = fnv1a64WordBytes(bytes.data(), bytes.size());  // the size is a multiple of 4 (checked)
   return t;
 }
 
 MerlTable readMerlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw ToolError(path, "cannot open the MERL file");
-  // One read into an uninitialised buffer of the file's size: zero-filling or
-  // growing a 35 MB string cost more than parsing it.
-  const auto size = static_cast<std::size_t>(in.tellg());
-  const auto buffer = std::make_unique_for_overwrite<char[]>(size);
-  in.seekg(0);
-  in.read(buffer.get(), static_cast<std::streamsize>(size));
-  if (!in) throw ToolError(path, "cannot read the MERL file");
-  return parseMerlBytes(path, std::string_view(buffer.get(), size));
+  const FileBytes bytes(path, "MERL file");
+  return parseMerlBytes(path, bytes.view());
 }
 
 std::string merlBytes(const std::vector<float>& rgb) {

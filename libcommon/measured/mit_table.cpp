@@ -8,6 +8,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 #include "core/hash.hpp"
 
 namespace ibl::measured {
@@ -85,26 +86,13 @@ MitTable parseMitBytes(const std::string& name, std::string_view bytes) {
       if (v < 0) ++t.missing, v = 0;
       t.rgb[k * 3 + c] = v;
     }
-  std::uint64_t hash = kFnvOffset64;
-  std::uint32_t block[4096];
-  for (std::size_t at = 0; at < bytes.size(); at += sizeof block) {
-    const std::size_t n = std::min(sizeof block, bytes.size() - at);
-    std::memcpy(block, bytes.data() + at, n);
-    hash = fnv1a64Words(block, n / 4, hash);
-  }
-  t.hash = hash;
+  t.hash = fnv1a64WordBytes(bytes.data(), bytes.size());  // the size is a multiple of 4 (checked)
   return t;
 }
 
 MitTable readMitFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw ToolError(path, "cannot open the MIT .dat file");
-  const auto size = static_cast<std::size_t>(in.tellg());
-  const auto buffer = std::make_unique_for_overwrite<char[]>(size);
-  in.seekg(0);
-  in.read(buffer.get(), static_cast<std::streamsize>(size));
-  if (!in) throw ToolError(path, "cannot read the MIT .dat file");
-  return parseMitBytes(path, std::string_view(buffer.get(), size));
+  const FileBytes bytes(path, "MIT .dat file");
+  return parseMitBytes(path, bytes.view());
 }
 
 std::string mitBytes(const MitDims& d, const std::vector<float>& rgb) {
