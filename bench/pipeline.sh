@@ -3,6 +3,7 @@
 # matrix (each into a fresh temporary OUT, with make -jJOBS), and how many renders
 # each made. The renders' own times are in each run's results.csv.
 # Usage: bench/pipeline.sh [BUILD_DIR] [JOBS] [TARGETS]   (defaults: build, nproc, "smoke all")
+# With KEEP=DIR in the environment each target's results are kept in DIR/TARGET.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
@@ -19,5 +20,6 @@ for target in $targets; do
     >"$scratch/$target.log" 2>&1 || { echo "bench: make $target failed:" >&2; tail -20 "$scratch/$target.log" >&2; exit 1; }
   end=$(date +%s.%N)
   renders=$(find "$out" -name '*.stats.json' | wc -l)
+  if [ -n "${KEEP:-}" ]; then mkdir -p "$KEEP" && rm -rf "${KEEP:?}/$target" && mv "$out" "$KEEP/$target"; fi
   printf '%-8s %10.1f %8d\n' "$target" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$renders"
 done
