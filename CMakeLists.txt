@@ -35,6 +35,18 @@ if(BRDFIBL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer harnesses (tests/fuzz, bench/fuzz.sh): clang only, everything built with
+# coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
+option(BRDFIBL_FUZZ "Build the libFuzzer harnesses (clang) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(BRDFIBL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BRDFIBL_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ -DBRDFIBL_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake package points at a missing OpenCV folder: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

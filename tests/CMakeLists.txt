@@ -14,3 +14,4 @@ add_test(NAME python_validation
 set_tests_properties(python_validation PROPERTIES
   ENVIRONMENT "BRDFIBL_BIN_DIR=${CMAKE_BINARY_DIR}/bin;BRDFIBL_DATA_DIR=${BRDFIBL_SHARE_DIR};BRDFIBL_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 900)
+add_subdirectory(fuzz)

@@ -103,7 +103,8 @@ CompiledBrdf parsePayload(const std::string& data, const std::string& file) {
     b.shaderHashes.emplace_back(std::move(f), r.pod<std::uint64_t>());
   }
   for (auto n = r.count(4); n-- > 0;) b.overrides.push_back(r.str());
-  for (auto n = r.count(49); n-- > 0;) {
+  // The smallest parameter: u8 type, an empty name (u32), i32 line, f32 min, max, default[3], value[3].
+  for (auto n = r.count(41); n-- > 0;) {
     Parameter p;
     const auto type = r.pod<std::uint8_t>();
     if (type > 2) r.corrupt();
@@ -146,7 +147,7 @@ std::string rebuildCommand(const std::string& cachePath, const CompiledBrdf& brd
   return cmd;
 }
 
-void writeBrdfc(const std::string& path, const CompiledBrdf& brdf) {
+std::string brdfcBytes(const CompiledBrdf& brdf) {
   const std::string body = payload(brdf);
   Writer w;
   w.out.append(kBrdfcMagic, sizeof(kBrdfcMagic));
@@ -154,22 +155,22 @@ void writeBrdfc(const std::string& path, const CompiledBrdf& brdf) {
   w.pod<std::uint64_t>(body.size());
   w.out += body;
   w.pod(hashBytes(body));
+  return w.out;
+}
+
+void writeBrdfc(const std::string& path, const CompiledBrdf& brdf) {
+  const std::string bytes = brdfcBytes(brdf);
   AtomicOutput output(path);
   {
     std::ofstream out(output.tempPath(), std::ios::binary);
-    out.write(w.out.data(), static_cast<std::streamsize>(w.out.size()));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) throw ToolError(path, "cannot write the compiled BRDF");
   }
   output.commit();
 }
 
-CompiledBrdf readBrdfc(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path, "cannot open the compiled BRDF");
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string data = s.str();
+CompiledBrdf parseBrdfc(const std::string& data, const std::string& path) {
   const std::string rebuild = "rebuild it with brdf-compile FILE.brdf -o " + path;
   if (data.size() < 12 || std::memcmp(data.data(), kBrdfcMagic, sizeof(kBrdfcMagic)) != 0)
     throw ToolError(path, "not a compiled BRDF (wrong magic); " + rebuild);
@@ -186,7 +187,10 @@ CompiledBrdf readBrdfc(const std::string& path) {
   const std::string body = data.substr(20, size);
   std::memcpy(&sum, data.data() + 20 + size, 8);
   if (sum != hashBytes(body)) throw ToolError(path, "corrupt compiled BRDF (checksum mismatch); " + rebuild);
-  CompiledBrdf b = parsePayload(body, path);
+  return parsePayload(body, path);
+}
+
+void checkBrdfcFresh(const CompiledBrdf& b, const std::string& path) {
   const std::string again = "; rebuild it with " + rebuildCommand(path, b);
   std::string bytes;
   try {
@@ -205,6 +209,15 @@ CompiledBrdf readBrdfc(const std::string& path) {
     }
     if (now != hash) throw ToolError(path, "stale: shader file " + file + " changed since it was compiled" + again);
   }
+}
+
+CompiledBrdf readBrdfc(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ToolError(path, "cannot open the compiled BRDF");
+  std::ostringstream s;
+  s << in.rdbuf();
+  CompiledBrdf b = parseBrdfc(s.str(), path);
+  checkBrdfcFresh(b, path);
   return b;
 }
 

@@ -18,7 +18,16 @@ inline constexpr std::uint32_t kBrdfcVersion = 1;
 // Writes atomically (temporary name, then rename).
 void writeBrdfc(const std::string& path, const CompiledBrdf& brdf);
 
-// Reads and checks: wrong magic, another version, truncation or corruption, and a
+// The file's bytes (what writeBrdfc writes).
+std::string brdfcBytes(const CompiledBrdf& brdf);
+
+// Parses a .brdfc's bytes (path names it in messages): wrong magic, another version,
+// truncation or corruption are ToolErrors saying how to rebuild. Reads no other file.
+CompiledBrdf parseBrdfc(const std::string& bytes, const std::string& path);
+// Refuses a compiled BRDF whose source or shader files changed since (they are read).
+void checkBrdfcFresh(const CompiledBrdf& brdf, const std::string& path);
+
+// parseBrdfc, then checkBrdfcFresh: wrong magic, another version, truncation or corruption, and a
 // source or shader file that changed since are ToolErrors saying how to rebuild.
 CompiledBrdf readBrdfc(const std::string& path);
 

@@ -150,21 +150,24 @@ CubeMap unpackCube(const Image& image, const fs::path& path) {
   return cube;
 }
 
+void readFaceInto(CubeMap& cube, const Image& image, int face, const fs::path& file) {
+  checkMetadata(image, file, CubeLayout::Faces);
+  auto name = image.metadata.find(cubemeta::kFace);
+  if (name == image.metadata.end() || name->second != cube::faceNames()[face])
+    throw ToolError(file.string(), "face metadata does not say " + cube::faceNames()[face]);
+  if (image.width != image.height) throw ToolError(file.string(), "cube face is not square");
+  if (face == 0) cube = CubeMap(image.width, image.channels);
+  if (image.width != cube.faceSize || image.channels != cube.channels)
+    throw ToolError(file.string(), "face size or channels differ from the +X face");
+  readFace(image, {0, 0, false}, cube, face);
+}
+
 CubeMap readCube(const fs::path& path) {
   if (path.string().find('%') == std::string::npos) return unpackCube(readImage(path), path);
   CubeMap cube;
   for (int f = 0; f < cube::kFaces; ++f) {
     const fs::path facefile = facePath(path, f);
-    const Image image = readImage(facefile);
-    checkMetadata(image, facefile, CubeLayout::Faces);
-    auto face = image.metadata.find(cubemeta::kFace);
-    if (face == image.metadata.end() || face->second != cube::faceNames()[f])
-      throw ToolError(facefile.string(), "face metadata does not say " + cube::faceNames()[f]);
-    if (image.width != image.height) throw ToolError(facefile.string(), "cube face is not square");
-    if (f == 0) cube = CubeMap(image.width, image.channels);
-    if (image.width != cube.faceSize || image.channels != cube.channels)
-      throw ToolError(facefile.string(), "face size or channels differ from the +X face");
-    readFace(image, {0, 0, false}, cube, f);
+    readFaceInto(cube, readImage(facefile), f, facefile);
   }
   return cube;
 }

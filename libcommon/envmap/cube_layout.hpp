@@ -53,5 +53,8 @@ bool isCubeImage(const Image& image);
 CubeMap readCube(const std::filesystem::path& path);
 // Unpacks an image already read (strip, hcross, vcross); path is for messages.
 CubeMap unpackCube(const Image& image, const std::filesystem::path& path);
+// Checks one image of the faces layout, read from `file`, and copies it into face `face`
+// of `cube`; face 0 (+X) sets the cube's size and channels, the others must match it.
+void readFaceInto(CubeMap& cube, const Image& image, int face, const std::filesystem::path& file);
 
 }  // namespace ibl

@@ -1,8 +1,10 @@
 #include "envmap/env_distribution_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <vector>
 
@@ -23,7 +25,7 @@ void put(std::vector<char>& out, std::size_t offset, T value) {
   std::memcpy(out.data() + offset, &value, sizeof value);
 }
 template <class T>
-T get(const std::vector<char>& in, std::size_t offset) {
+T get(std::span<const char> in, std::size_t offset) {
   T value;
   std::memcpy(&value, in.data() + offset, sizeof value);
   return value;
@@ -73,18 +75,26 @@ void writeEnvDistribution(const std::filesystem::path& path, const EnvDistributi
   out.commit();
 }
 
-EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ToolError(name, "cannot open the distribution file");
-  f.seekg(0, std::ios::end);
-  const auto fileBytes = static_cast<std::size_t>(f.tellg());
-  f.seekg(0);
-  const std::string rebuildHint = "; rebuild it with `envcdf build MAP -o " + name + "`";
+namespace {
 
-  std::vector<char> head(std::min(fileBytes, kFixedHeader));
-  f.read(head.data(), static_cast<std::streamsize>(head.size()));
-  if (std::memcmp(head.data(), kEnvCdfMagic, std::min<std::size_t>(head.size(), 8)) != 0)
+// What the fixed header says, checked against itself and the file's size.
+struct EnvCdfHeader {
+  EnvDistributionInfo info;
+  std::uint32_t headerBytes = 0;  // where the table starts
+  std::uint64_t cells = 0;
+  std::uint32_t sourceBytes = 0, optionBytes = 0;
+};
+
+std::string rebuildHintFor(const std::string& name) {
+  return "; rebuild it with `envcdf build MAP -o " + name + "`";
+}
+
+// head: the file's first min(fileBytes, kFixedHeader) bytes.
+EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileBytes, const std::string& name) {
+  const std::string rebuildHint = rebuildHintFor(name);
+  // A file shorter than the magic that starts like it is only truncated (std::equal: no memcmp on an empty buffer).
+  const std::span<const char> magic = head.first(std::min<std::size_t>(head.size(), 8));
+  if (!std::equal(magic.begin(), magic.end(), kEnvCdfMagic))
     throw ToolError(name, "is not an envcdf distribution (wrong magic)" + rebuildHint);
   if (head.size() < kFixedHeader)
     throw ToolError(name,
@@ -95,9 +105,9 @@ EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
                               std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
   if (version == 0) throw ToolError(name, "has format version 0, which does not exist" + rebuildHint);
 
-  EnvDistribution dist;
-  EnvDistributionInfo& info = dist.info;
-  const auto hb = get<std::uint32_t>(head, 12);
+  EnvCdfHeader h;
+  EnvDistributionInfo& info = h.info;
+  h.headerBytes = get<std::uint32_t>(head, 12);
   info.sourceHash = get<std::uint64_t>(head, 16);
   info.faceSize = static_cast<int>(get<std::uint32_t>(head, 24));
   info.channels = static_cast<int>(get<std::uint32_t>(head, 28));
@@ -106,31 +116,66 @@ EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
   info.totalPower = get<double>(head, 40);
   info.sampledPower = get<double>(head, 48);
   info.compensationMean = get<double>(head, 56);
-  const auto cells = get<std::uint64_t>(head, 64);
-  const auto sourceBytes = get<std::uint32_t>(head, 72), optionBytes = get<std::uint32_t>(head, 76);
+  h.cells = get<std::uint64_t>(head, 64);
+  h.sourceBytes = get<std::uint32_t>(head, 72), h.optionBytes = get<std::uint32_t>(head, 76);
   info.weighting = static_cast<EnvWeighting>(weighting);
   info.misCompensated = (flags & 1u) != 0;
 
   const std::string corrupt = "is corrupt: ";
   if (weighting > 2 || flags > 1 || info.faceSize < 1 || info.faceSize > 16384 ||
-      hb != headerBytes(sourceBytes, optionBytes) || cells != info.cellCount())
+      h.headerBytes != headerBytes(h.sourceBytes, h.optionBytes) || h.cells != info.cellCount())
     throw ToolError(name, corrupt + "inconsistent header" + rebuildHint);
-  const std::uint64_t expected = hb + cells * sizeof(AliasCell);
+  const std::uint64_t expected = h.headerBytes + h.cells * sizeof(AliasCell);
   if (fileBytes < expected)
     throw ToolError(name, "is truncated (" + std::to_string(fileBytes) + " bytes of " + std::to_string(expected) + ")" +
                               rebuildHint);
   if (fileBytes > expected)
     throw ToolError(name, corrupt + std::to_string(fileBytes - expected) + " bytes after the table" + rebuildHint);
+  return h;
+}
 
-  std::vector<char> names(hb - kFixedHeader);
+// names: the headerBytes - kFixedHeader bytes after the fixed header.
+void setNames(EnvCdfHeader& h, std::span<const char> names) {
+  h.info.source.assign(names.data(), h.sourceBytes);
+  h.info.buildOptions.assign(names.data() + h.sourceBytes, h.optionBytes);
+}
+
+void checkCells(std::span<const AliasCell> table, const std::string& name) {
+  for (const AliasCell& c : table)
+    if (c.alias >= table.size())
+      throw ToolError(name, "is corrupt: an alias points outside the table" + rebuildHintFor(name));
+}
+
+}  // namespace
+
+EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ToolError(name, "cannot open the distribution file");
+  f.seekg(0, std::ios::end);
+  const auto fileBytes = static_cast<std::size_t>(f.tellg());
+  f.seekg(0);
+
+  std::vector<char> head(std::min(fileBytes, kFixedHeader));
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  EnvCdfHeader h = parseFixedHeader(head, fileBytes, name);
+  std::vector<char> names(h.headerBytes - kFixedHeader);
   f.read(names.data(), static_cast<std::streamsize>(names.size()));
-  info.source.assign(names.data(), sourceBytes);
-  info.buildOptions.assign(names.data() + sourceBytes, optionBytes);
   if (!f) throw ToolError(name, "cannot read the distribution file");
+  setNames(h, names);
   f.close();
-  dist.table = AliasCells::mapFile(path, hb, cells);
-  for (const AliasCell& c : dist.table)
-    if (c.alias >= cells) throw ToolError(name, corrupt + "an alias points outside the table" + rebuildHint);
+  EnvDistribution dist{h.info, AliasCells::mapFile(path, h.headerBytes, h.cells)};
+  checkCells(dist.table, name);
+  return dist;
+}
+
+EnvDistribution parseEnvDistribution(std::span<const char> bytes, const std::string& name) {
+  EnvCdfHeader h = parseFixedHeader(bytes.first(std::min(bytes.size(), kFixedHeader)), bytes.size(), name);
+  setNames(h, bytes.subspan(kFixedHeader, h.headerBytes - kFixedHeader));
+  PopulatedArray<AliasCell> cells(h.cells);
+  if (h.cells) std::memcpy(cells.data(), bytes.data() + h.headerBytes, h.cells * sizeof(AliasCell));
+  EnvDistribution dist{h.info, AliasCells(cells)};
+  checkCells(dist.table, name);
   return dist;
 }
 

@@ -13,6 +13,7 @@
 //  (the RGBA32UI texel the shader reads). The file is exactly header + 16 * cells bytes.
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "envmap/cube.hpp"
@@ -29,6 +30,8 @@ void writeEnvDistribution(const std::filesystem::path& path, const EnvDistributi
 // Throws ToolError naming the file for a wrong magic, a newer version, a
 // truncated or overlong file, or inconsistent contents; each message says how to rebuild.
 EnvDistribution readEnvDistribution(const std::filesystem::path& path);
+// The same checks on a whole file's bytes already in memory (name is for messages); the table is copied.
+EnvDistribution parseEnvDistribution(std::span<const char> bytes, const std::string& name);
 
 // Refuses a distribution built from another map than `cube` (its hash and face size).
 void checkDistributionMatches(const EnvDistributionInfo& info, const std::filesystem::path& path, const CubeMap& cube,

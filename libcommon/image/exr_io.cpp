@@ -1,20 +1,26 @@
 #include "image/exr_io.hpp"
 
+#include <OpenEXR/IexBaseExc.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <mutex>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/text.hpp"
+#include "image/exr_header_check.hpp"
 #include "image/image_io.hpp"
 
 namespace ibl {
@@ -54,34 +60,77 @@ Imf::FrameBuffer frameBufferFor(const Image& image, const Imath::Box2i& window) 
   return fb;
 }
 
+// An EXR file already in memory, for Imf::InputFile.
+class MemoryStream final : public Imf::IStream {
+ public:
+  MemoryStream(std::span<const char> bytes, const std::string& name) : Imf::IStream(name.c_str()), bytes_(bytes) {}
+  bool read(char c[], int n) override {
+    if (n < 0 || pos_ > bytes_.size() || static_cast<std::size_t>(n) > bytes_.size() - pos_)
+      throw IEX_NAMESPACE::InputExc("unexpected end of file");
+    if (n > 0) std::memcpy(c, bytes_.data() + pos_, static_cast<std::size_t>(n));
+    pos_ += static_cast<std::size_t>(n);
+    return pos_ < bytes_.size();
+  }
+  std::uint64_t tellg() override { return pos_; }
+  void seekg(std::uint64_t pos) override { pos_ = pos; }  // read() refuses a position past the end
+
+ private:
+  std::span<const char> bytes_;
+  std::uint64_t pos_ = 0;
+};
+
+Image readOpened(Imf::InputFile& file, const std::string& name) {
+  const Imf::Header& header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  // In 64 bits: a window from INT_MIN to INT_MAX is representable in the header, not its width in an int.
+  const std::int64_t w64 = std::int64_t(window.max.x) - window.min.x + 1,
+                     h64 = std::int64_t(window.max.y) - window.min.y + 1;
+  std::vector<std::string> names;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) names.push_back(it.name());
+  if (w64 <= 0 || h64 <= 0 || names.empty()) throw ToolError(name, "image has no pixels");
+  if (w64 > std::numeric_limits<int>::max() || h64 > std::numeric_limits<int>::max())
+    throw ToolError(name, "image is " + std::to_string(w64) + "x" + std::to_string(h64) + ", too large");
+  const int w = static_cast<int>(w64), h = static_cast<int>(h64);
+  std::stable_sort(names.begin(), names.end(),
+                   [](const std::string& a, const std::string& b) { return channelRank(a) < channelRank(b); });
+  Image image;
+  image.width = w, image.height = h, image.channels = static_cast<int>(names.size());
+  image.channelNames = names;
+  image.pixels.resize(static_cast<std::size_t>(w) * h * image.channels);
+  for (auto it = header.begin(); it != header.end(); ++it)
+    if (std::strcmp(it.attribute().typeName(), "string") == 0)
+      image.metadata[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
+  file.setFrameBuffer(frameBufferFor(image, window));
+  file.readPixels(window.min.y, window.max.y);
+  return image;
+}
+
 }  // namespace
 
 Image readExr(const std::filesystem::path& path) {
   useEveryCore();
   try {
-    Imf::InputFile file(path.c_str());
-    const Imf::Header& header = file.header();
-    const Imath::Box2i window = header.dataWindow();
-    const int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;
-    std::vector<std::string> names;
-    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) names.push_back(it.name());
-    if (w <= 0 || h <= 0 || names.empty()) throw ToolError(path.string(), "image has no pixels");
-    std::stable_sort(names.begin(), names.end(),
-                     [](const std::string& a, const std::string& b) { return channelRank(a) < channelRank(b); });
-    Image image;
-    image.width = w, image.height = h, image.channels = static_cast<int>(names.size());
-    image.channelNames = names;
-    image.pixels.resize(static_cast<std::size_t>(w) * h * image.channels);
-    for (auto it = header.begin(); it != header.end(); ++it)
-      if (std::strcmp(it.attribute().typeName(), "string") == 0)
-        image.metadata[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
-    file.setFrameBuffer(frameBufferFor(image, window));
-    file.readPixels(window.min.y, window.max.y);
-    return image;
+    Imf::StdIFStream stream(path.c_str());
+    checkExrAttributeSizes(stream, std::filesystem::file_size(path), path.string());
+    Imf::InputFile file(stream);
+    return readOpened(file, path.string());
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
     throw ToolError(path.string(), "cannot read EXR: " + firstLine(e.what()));
+  }
+}
+
+Image readExrBytes(std::span<const char> bytes, const std::string& name) {
+  try {
+    MemoryStream stream(bytes, name);
+    checkExrAttributeSizes(stream, bytes.size(), name);
+    Imf::InputFile file(stream, 0);  // 0: no worker threads
+    return readOpened(file, name);
+  } catch (const ToolError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
   }
 }
 

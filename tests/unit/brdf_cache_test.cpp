@@ -104,3 +104,22 @@ TEST(BrdfCache, RefusesWrongTruncatedCorruptAndStale) {
   fs::remove(src);
   EXPECT_NE(refusal(cache).find("cannot be read"), std::string::npos);
 }
+
+// The count check before reading a list must use each item's true minimum size:
+// many parameters with one-letter names and an empty library are a valid cache.
+TEST(BrdfCache, ParsesManySmallParametersFromBytes) {
+  CompiledBrdf b;
+  b.sourcePath = "/x.brdf";
+  for (int k = 0; k < 8; ++k) {
+    Parameter p;
+    p.name = std::string(1, static_cast<char>('a' + k));
+    p.line = k + 3;
+    b.parameters.push_back(p);
+  }
+  const std::string bytes = brdfcBytes(b);
+  const CompiledBrdf c = parseBrdfc(bytes, "small.brdfc");
+  ASSERT_EQ(c.parameters.size(), 8u);
+  EXPECT_EQ(c.parameters[7].name, "h");
+  EXPECT_EQ(c.parameters[7].line, 10);
+  EXPECT_EQ(brdfcBytes(c), bytes);
+}
