@@ -9,7 +9,12 @@
 #include <iterator>
 #include <vector>
 
+#include "brdf/assembly.hpp"
+#include "brdf/brdf_file.hpp"
+#include "brdf/brdfc_format.hpp"
+#include "envmap/env_distribution_file.hpp"
 #include "fuzz_target.hpp"
+#include "image/exr_io.hpp"
 
 namespace fs = std::filesystem;
 
@@ -71,6 +76,23 @@ TEST(FuzzReplayFolders, EveryFolderHasAHarness) {
     for (const auto& entry : fs::directory_iterator(kFuzzDir / kind))
       EXPECT_TRUE(ibl::fuzz::registry().count(entry.path().filename().string())) << entry.path() << " has no harness";
   }
+}
+
+// The seeds are real, valid files (so mutations start from inputs that go all the
+// way through a reader); when a format changes, regenerate them with the tools.
+TEST(FuzzSeeds, ReadersAcceptEveryFileSeed) {
+  const auto text = [](const fs::path& f) {
+    const auto b = bytesOf(f);
+    return std::string(b.begin(), b.end());
+  };
+  for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "brdf_file"))
+    EXPECT_NO_THROW(ibl::brdf::analyse(ibl::brdf::parseBrdfText(f.string(), text(f)))) << f;
+  for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "brdfc"))
+    EXPECT_NO_THROW(ibl::brdf::parseBrdfc(text(f), f.string())) << f;
+  for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "envcdf"))
+    EXPECT_NO_THROW(ibl::parseEnvDistribution(text(f), f.string())) << f;
+  for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "exr_image"))
+    EXPECT_NO_THROW(ibl::readExrBytes(text(f), f.string())) << f;
 }
 
 }  // namespace

@@ -33,12 +33,20 @@ class EnvCacheFile : public ::testing::Test {
     std::ofstream f(p, std::ios::binary | std::ios::trunc);
     f.write(b.data(), std::streamsize(b.size()));
   }
-  // The message of the ToolError reading p throws (and that it names p).
+  // The message of the ToolError reading p throws (and that it names p); the
+  // in-memory reader (parseEnvDistribution, what the fuzzer drives) must say the same.
   std::string readError(const fs::path& p) {
+    std::string fromMemory;
+    try {
+      parseEnvDistribution(bytes(p), p.string());
+    } catch (const ToolError& e) {
+      fromMemory = e.what();
+    }
     try {
       readEnvDistribution(p);
     } catch (const ToolError& e) {
       EXPECT_EQ(e.file(), p.string());
+      EXPECT_EQ(fromMemory, e.what());
       return e.what();
     }
     ADD_FAILURE() << p << " was accepted";
@@ -159,4 +167,21 @@ TEST_F(EnvCacheFile, RefusesAnAliasOutsideTheTable) {
   std::memcpy(b.data() + (b.size() - 16), &bad, 4);  // the last cell's alias
   write(path("c.envcdf"), b);
   EXPECT_TRUE(contains(readError(path("c.envcdf")), "corrupt"));
+}
+
+// An empty file is only truncated (and its empty buffer is never handed to memcmp).
+TEST_F(EnvCacheFile, RefusesAnEmptyFile) {
+  write(path("empty.envcdf"), {});
+  EXPECT_TRUE(contains(readError(path("empty.envcdf")), "is truncated (0 bytes")) << readError(path("empty.envcdf"));
+}
+
+TEST_F(EnvCacheFile, InMemoryReaderGivesTheSameDistribution) {
+  const EnvDistribution d = buildEnvDistribution(test::hashedCube(3, 0.0f, 1.0f, 2), "m.exr", {});
+  writeEnvDistribution(path("a.envcdf"), d);
+  const EnvDistribution r = parseEnvDistribution(bytes(path("a.envcdf")), "a.envcdf");
+  EXPECT_EQ(r.info.source, "m.exr");
+  EXPECT_EQ(r.info.sourceHash, d.info.sourceHash);
+  EXPECT_EQ(r.info.sampledPower, d.info.sampledPower);
+  ASSERT_EQ(r.table.size(), d.table.size());
+  EXPECT_EQ(std::memcmp(r.table.data(), d.table.data(), d.table.size() * sizeof(AliasCell)), 0);
 }
