@@ -85,25 +85,23 @@ GlobalScan scanGlobals(const BrdfFile& file) {
   GlobalScan scan;
   for (const CodeBlock* block : file.compiledBlocks()) {
     const std::vector<Token> toks = tokenize(*block, scan);
+    // The '(' each ')' closes (npos when none), found in one pass: searching backwards
+    // from every body's ')' instead made `)) {}` repeated quadratic (30 s for 1 MB).
+    std::vector<std::size_t> opening(toks.size(), std::string::npos), open;
+    for (std::size_t i = 0; i < toks.size(); ++i) {
+      if (toks[i].text == "(") open.push_back(i);
+      if (toks[i].text == ")" && !open.empty()) opening[i] = open.back(), open.pop_back();
+    }
     int braces = 0, parens = 0;
     bool inDeclaration = false;  // after a type at global scope, until ';' or a function body
     for (std::size_t i = 0; i < toks.size(); ++i) {
       const std::string& t = toks[i].text;
       if (t == "{") {
         if (braces == 0 && parens == 0 && i > 0 && toks[i - 1].text == ")") {
-          // A function body: find `name (` before the matching parenthesis.
-          int depth = 0;
-          for (std::size_t j = i - 1; j-- > 0;) {
-            if (toks[j].text == ")") ++depth;
-            if (toks[j].text == "(") {
-              if (depth == 0) {
-                if (j > 0 && identStart(toks[j - 1].text[0]))
-                  scan.functions.emplace(toks[j - 1].text, toks[j - 1].line);
-                break;
-              }
-              --depth;
-            }
-          }
+          // A function body: `name (` before the matching parenthesis.
+          const std::size_t j = opening[i - 1];
+          if (j != std::string::npos && j > 0 && identStart(toks[j - 1].text[0]))
+            scan.functions.emplace(toks[j - 1].text, toks[j - 1].line);
         }
         ++braces, inDeclaration = false;
       } else if (t == "}") {
