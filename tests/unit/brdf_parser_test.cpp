@@ -6,6 +6,7 @@
 
 #include "brdf/assembly.hpp"
 #include "brdf/brdf_file.hpp"
+#include "brdf/glsl_scan.hpp"
 #include "core/error.hpp"
 
 using namespace ibl;
@@ -136,6 +137,21 @@ TEST(BrdfParser, ScansGlobalPiButNotLocals) {
   EXPECT_EQ(piLine("float TWO = 2.0, PI = 3.14;"), 3);
   EXPECT_EQ(piLine("/* const float PI = 3.0; */\n// #define PI 3"), 0);  // comments do not count
   EXPECT_EQ(piLine("float halfPI() { return 1.57; }"), 0);               // the local PI in BRDF does not count
+}
+
+// A body's name is the identifier before the '(' its ')' closes, nested or after stray
+// parentheses (found in one pass since a backward search per body was quadratic).
+TEST(BrdfParser, FindsFunctionsByMatchingParentheses) {
+  auto functions = [](const std::string& code) {
+    const BrdfFile f = parseBrdfText("t.brdf", "analytic\n::begin shader\n" + code + "\n::end shader\n");
+    std::string names;
+    for (const auto& [name, line] : scanGlobals(f).functions) names += name + "@" + std::to_string(line) + " ";
+    return names;
+  };
+  EXPECT_EQ(functions("vec3 g(vec3 a, float b[(2)]) { return a; }"), "g@3 ");
+  EXPECT_EQ(functions("void a() {}\nvoid b() ) {}\nvoid c(int x) {}"), "a@3 c@5 ");  // b's ')' closes nothing
+  EXPECT_EQ(functions("void f( ( ) {}"), "");  // the ')' closes the inner '(', which follows no name
+  EXPECT_EQ(functions(") )\nvec3 h() {}"), "h@4 ");
 }
 
 TEST(BrdfParser, OverridesCheckNameTypeAndRange) {
