@@ -12,16 +12,15 @@ namespace ibl::render {
 inline constexpr double kHalfHeight = 1.1;
 
 // ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
-gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings);
+// convolutionK: the convolution's sub-cells per texel side (#define IBL_CONV_K).
+gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                                   int convolutionK = 1);
 
 // The background pass (shaders/render/lib/background.frag).
 gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);
 
 // Persp: the camera's distance from the origin, so the plane through the origin spans the half-height.
 double cameraDistance(const RenderSettings& settings);
-
-// Samples one loop iteration of the mode's shader evaluates (2 for two-sample mis).
-int samplesPerIteration(const RenderSettings& settings);
 
 // Sets ibl_uResolution, ibl_uHalfExtent, ibl_uEnvToWorld and ibl_uEnvCube (= cubeUnit);
 // the program must be in use. Uniforms the mode does not use are skipped.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "core/error.hpp"
 
@@ -38,16 +40,25 @@ const std::vector<std::string>& cameraNames() {
   return names;
 }
 
-bool parsePositive(const std::string& text, int& value) {
+bool parseAtLeast(const std::string& text, int& value, int least) {
   const char* end = text.data() + text.size();
   const auto r = std::from_chars(text.data(), end, value);
-  return r.ec == std::errc() && r.ptr == end && value >= 1;
+  return !text.empty() && r.ec == std::errc() && r.ptr == end && value >= least;
+}
+
+bool parsePositive(const std::string& text, int& value) {
+  return parseAtLeast(text, value, 1);
+}
+
+const std::vector<std::string>& orderNames() {
+  static const std::vector<std::string> names{"linear", "luminance"};
+  return names;
 }
 
 }  // namespace
 
 const std::vector<std::string>& modeNames() {
-  static const std::vector<std::string> names{"uniform", "env-is", "brdf-is", "mis", "directional"};
+  static const std::vector<std::string> names{"uniform", "env-is", "brdf-is", "mis", "convolution", "directional"};
   return names;
 }
 std::string modeName(Mode mode) {
@@ -82,6 +93,36 @@ Camera parseCamera(const std::string& name) {
   return parseNamed<Camera>("camera", name, cameraNames());
 }
 
+std::string convolutionOrderName(ConvolutionOrder o) {
+  return orderNames()[static_cast<int>(o)];
+}
+ConvolutionOrder parseConvolutionOrder(const std::string& name) {
+  return parseNamed<ConvolutionOrder>("convolution order", name, orderNames());
+}
+
+int parseConvolutionDefinition(const std::string& text) {
+  int k = 0;
+  if (text == "auto") return 0;
+  if (!parsePositive(text, k))
+    throw ToolError("", "--convolution-definition '" + text + "': give auto or a positive integer K", kExitUsage);
+  return k;
+}
+
+int parseLevel(const std::string& text) {
+  int n = 0;
+  if (text == "auto") return -1;
+  if (!parseAtLeast(text, n, 0))
+    throw ToolError("", "--level '" + text + "': give auto or a level N >= 0 (0 is the finest)", kExitUsage);
+  return n;
+}
+
+void parsePasses(const std::string& text, RenderSettings& s) {
+  s.passesAuto = text == "auto";
+  if (s.passesAuto) return;
+  if (!parseAtLeast(text, s.passes, -1000000000))
+    throw ToolError("", "--passes '" + text + "': give auto (convolution) or a number of passes", kExitUsage);
+}
+
 void parseResolution(const std::string& text, int& width, int& height) {
   const auto x = text.find_first_of("xX");
   bool ok = false;
@@ -94,6 +135,10 @@ void parseResolution(const std::string& text, int& width, int& height) {
   if (!ok) throw ToolError("", "--resolution '" + text + "': give N or WxH with positive integers", kExitUsage);
 }
 
+bool usesMesh(const RenderSettings& settings) {
+  return settings.mesh != "sphere";
+}
+
 bool usesEnvDistribution(Mode mode) {
   return mode == Mode::EnvIs || mode == Mode::Mis;
 }
@@ -102,17 +147,49 @@ std::string modeShaderFile(Mode mode) {
   return "render/" + modeName(mode) + ".frag";
 }
 
+std::array<double, 3> parseDirection(const std::string& option, const std::string& text) {
+  std::array<double, 3> d{};
+  std::size_t at = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = k < 2 ? text.find(',', at) : text.size();
+    const std::string part = comma == std::string::npos ? "" : text.substr(at, comma - at);
+    char* end = nullptr;
+    d[k] = part.empty() ? NAN : std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(d[k]))
+      throw ToolError("", option + " '" + text + "': give x,y,z (three finite numbers)", kExitUsage);
+    at = comma + 1;
+  }
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0) throw ToolError("", option + " must not be the zero vector", kExitUsage);
+  return d;
+}
+
 void validate(const RenderSettings& s) {
   if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
   if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
+  if (s.passesAuto && s.mode != Mode::Convolution)
+    throw ToolError("", "--passes auto is for the convolution mode; give a number of passes", kExitUsage);
+  if (s.mode == Mode::Convolution) {
+    if (s.convolutionDefinition < 0)
+      throw ToolError("", "--convolution-definition must be auto or at least 1", kExitUsage);
+    if (s.level < -1) throw ToolError("", "--level must be auto or at least 0", kExitUsage);
+    if (!(s.levelTolerance > 0))
+      throw ToolError("", "--level-tolerance must be a positive relMSE, got " + std::to_string(s.levelTolerance),
+                      kExitUsage);
+    if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
+      throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
+  }
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
   if (!(s.fovDeg > 0 && s.fovDeg < 180))
     throw ToolError("", "--fov must be between 0 and 180 degrees, got " + std::to_string(s.fovDeg), kExitUsage);
-  if (s.mode == Mode::Mis && s.misSampling == MisSampling::TwoSample && s.samples % 2 != 0)
-    throw ToolError("",
-                    "--samples " + std::to_string(s.samples) +
-                        ": two-sample mis draws one sample of each technique per step, so give an even count",
+  const auto& d = s.lightDirection;
+  if (!(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])) || (d[0] == 0 && d[1] == 0 && d[2] == 0))
+    throw ToolError("", "--light-dir must be a finite non-zero vector", kExitUsage);
+  if (!std::isfinite(s.meshTiltDeg)) throw ToolError("", "--mesh-tilt must be finite", kExitUsage);
+  if (s.meshTiltDeg != 0 && !usesMesh(s))
+    throw ToolError("", "--mesh-tilt turns a mesh: give --mesh plane or an OBJ file (the analytic sphere has none)",
                     kExitUsage);
+  if (!(std::isfinite(s.lightIrradiance) && s.lightIrradiance >= 0))
+    throw ToolError("", "--light-irradiance must be finite and not negative", kExitUsage);
 }
 
 }  // namespace ibl::render

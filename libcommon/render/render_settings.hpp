@@ -1,13 +1,15 @@
 #pragma once
 // What one brdf-render run renders: mode, image size, sample counts, the
 // environment's rotation, the seed and the MIS variant (docs/brdf-render.md).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace ibl::render {
 
-enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Directional };
+enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Convolution, Directional };
+enum class ConvolutionOrder { Linear, Luminance };
 enum class MisHeuristic { Balance, Power };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
@@ -27,6 +29,21 @@ struct RenderSettings {
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view
+  // Convolution only (docs/brdf-render.md, "Convolution").
+  bool passesAuto = false;        // --passes auto: one timed draw per pass
+  int convolutionDefinition = 0;  // K x K sub-samples per texel; 0 = auto
+  ConvolutionOrder convolutionOrder = ConvolutionOrder::Luminance;
+  int level = 0;                 // cube level (0 = finest); -1 = auto
+  double levelTolerance = 1e-5;  // relMSE bound for --level auto
+  double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
+  // directional: toward the light, world frame (normalised when used; not rotated by theta/phi),
+  // and the irradiance it gives a surface facing it (pi: a white lambert shows its cosine).
+  std::array<double, 3> lightDirection{1, 1, 1};
+  // The object: "sphere" (analytic), "plane" (built in) or an OBJ file, and the
+  // mesh's rotation Rx(meshTiltDeg) about world +X (meshes only).
+  std::string mesh = "sphere";
+  double meshTiltDeg = 0;
+  double lightIrradiance = 3.14159265358979323846;
 };
 
 // The names used on command lines, in files and in metadata.
@@ -40,17 +57,32 @@ MisSampling parseMisSampling(const std::string& name);
 std::string backgroundName(Background b);
 Background parseBackground(const std::string& name);
 std::string cameraName(Camera c);
+std::string convolutionOrderName(ConvolutionOrder o);
+ConvolutionOrder parseConvolutionOrder(const std::string& name);
+// "auto" (0) or a positive integer K; ToolError otherwise.
+int parseConvolutionDefinition(const std::string& text);
+// "auto" (-1) or a level N >= 0; ToolError otherwise.
+int parseLevel(const std::string& text);
+// "auto" or N >= 1 into settings.passes / passesAuto; ToolError otherwise.
+void parsePasses(const std::string& text, RenderSettings& settings);
 Camera parseCamera(const std::string& name);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);
+
+// Whether the object is a mesh (drawn through a G-buffer) rather than the analytic sphere.
+bool usesMesh(const RenderSettings& settings);
 
 // Whether the mode samples the environment's distribution (needs a table).
 bool usesEnvDistribution(Mode mode);
 // The shader file under shaders/ of a mode: render/<name>.frag.
 std::string modeShaderFile(Mode mode);
 
-// ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180).
+// "x,y,z": three finite numbers, not all zero (ToolError otherwise).
+std::array<double, 3> parseDirection(const std::string& option, const std::string& text);
+
+// ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180),
+// or the directional light has a zero direction or a negative or non-finite irradiance.
 void validate(const RenderSettings& settings);
 
 }  // namespace ibl::render

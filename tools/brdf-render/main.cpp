@@ -11,6 +11,7 @@
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
+#include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
 #include "render/error_log.hpp"
@@ -39,13 +40,28 @@ int main(int argc, char** argv) {
   double exposure = 0, timeBudget = 0;
   std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
-  app.add_option("brdf", brdfs, "the BRDF files (.brdf or .brdfc), rendered one after another")->required();
-  app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis or directional")->capture_default_str();
+  app.add_option("brdf", brdfs, "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
+      ->required();
+  app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
   app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
   app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
   app.add_option("--resolution", resolution, "N or WxH")->capture_default_str();
   app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
-  app.add_option("--passes", s.passes, "passes, each adding --samples samples per pixel")->capture_default_str();
+  std::string passes, definition = "auto", order = "luminance", level = "0";
+  app.add_option("--passes", passes,
+                 "passes, each adding --samples samples per pixel (default 1); convolution: N or auto (the "
+                 "default: one timed draw per pass)");
+  app.add_option("--convolution-definition", definition, "convolution: K x K sub-cells per texel, or auto")
+      ->capture_default_str();
+  app.add_option("--convolution-order", order, "convolution: linear (storage) or luminance (decreasing power)")
+      ->capture_default_str();
+  app.add_option("--level", level, "convolution: cube level N (0 = the map's own, each next halves F) or auto")
+      ->capture_default_str();
+  app.add_option("--level-tolerance", s.levelTolerance, "convolution, --level auto: relMSE allowed vs level 0")
+      ->capture_default_str();
+  app.add_option("--max-draw-ms", s.maxDrawMs,
+                 "convolution: target duration of one draw (default 100 on a GPU; none on llvmpipe, where the "
+                 "loop limit sizes draws)");
   app.add_option("--theta", s.thetaDeg, "environment rotation about world +X, degrees")->capture_default_str();
   app.add_option("--phi", s.phiDeg, "environment rotation about world +Y, degrees")->capture_default_str();
   app.add_option("--export", exportPath,
@@ -55,6 +71,14 @@ int main(int argc, char** argv) {
   std::string camera = "ortho";
   app.add_option("--camera", camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
   app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
+  std::string lightDir;
+  app.add_option("--light-dir", lightDir, "directional: x,y,z toward the light, world frame (default 1,1,1)");
+  app.add_option("--light-irradiance", s.lightIrradiance,
+                 "directional: irradiance on a surface facing the light (default pi)");
+  app.add_option("--mesh", s.mesh, "sphere (analytic), plane (built in) or FILE.obj, fitted into the unit sphere")
+      ->capture_default_str();
+  app.add_option("--mesh-tilt", s.meshTiltDeg,
+                 "rotate the mesh by DEG about world +X (the plane's normal then makes DEG with the view)");
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
@@ -72,6 +96,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+  std::string measuredSampling = "cosine", measuredCache;
+  app.add_option("--measured-sampling", measuredSampling,
+                 "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
+      ->capture_default_str();
+  app.add_option("--measured-sampling-cache", measuredCache,
+                 "tabulated: the cache file (default FILE.binary.sampling)");
 
   std::vector<std::string> rewritten = r::rewriteLegacyArguments(argc, argv);
   std::vector<char*> args;
@@ -80,11 +110,22 @@ int main(int argc, char** argv) {
 
   return ibl::runGuarded(tool, [&] {
     s.mode = r::parseMode(mode);
+    r::parsePasses(passes.empty() ? (s.mode == r::Mode::Convolution ? "auto" : "1") : passes, s);
+    if (s.mode != r::Mode::Convolution) {
+      for (const char* option :
+           {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance", "--max-draw-ms"})
+        if (app.count(option) > 0)
+          throw ibl::ToolError("", std::string(option) + " is for the convolution mode", ibl::kExitUsage);
+    }
+    s.convolutionDefinition = r::parseConvolutionDefinition(definition);
+    s.convolutionOrder = r::parseConvolutionOrder(order);
+    s.level = r::parseLevel(level);
     s.heuristic = r::parseHeuristic(heuristic);
     s.misSampling = r::parseMisSampling(misSampling);
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
+    if (!lightDir.empty()) s.lightDirection = r::parseDirection("--light-dir", lightDir);
     r::validate(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
@@ -98,7 +139,9 @@ int main(int argc, char** argv) {
     }
     std::vector<r::RenderStats> stats;
     std::vector<ibl::brdf::CompiledBrdf> loaded;
-    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params));
+    const ibl::measured::MeasuredOptions measured{ibl::measured::parseMeasuredSampling(measuredSampling),
+                                                  measuredCache};
+    for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params, measured, quiet));
     std::vector<fs::path> exports;
     for (const auto& b : loaded) {
       const std::string stem = fs::path(b.displayName).stem().string();
@@ -108,24 +151,38 @@ int main(int argc, char** argv) {
       r::exportFiles(e);  // refuses a bad extension before any work
       exports.push_back(e);
     }
+    // The mesh before the environment: a malformed OBJ fails fast.
+    std::optional<ibl::mesh::TriangleMesh> sceneMesh;
+    r::RunFacts meshFacts;
+    if (r::usesMesh(s)) {
+      sceneMesh = ibl::mesh::loadSceneMesh(s.mesh, s.meshTiltDeg);
+      meshFacts.meshTriangles = sceneMesh->triangles();
+      meshFacts.meshNormalsComputed = sceneMesh->normalsComputed;
+      meshFacts.meshTangentsFromUvs = sceneMesh->tangentsFromUvs;
+    }
     const fs::path iblPath = ibl.empty() ? ibl::dataPath("envmaps/sky-sun.exr") : fs::path(ibl);
     const r::RenderEnvironment env = r::loadRenderEnvironment(iblPath, cdf, mode, sanitize);
     if (env.input.sanitizedValues > 0 && !quiet)
       ibl::reportNote(tool, iblPath.string() + ": " + std::to_string(env.input.sanitizedValues) +
                                 " NaN, Inf or negative values set to 0 (--sanitize)");
     ibl::gl::Context context;
-    const r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    r::Renderer renderer(env.input.cube, env.distribution ? &*env.distribution : nullptr);
+    renderer.setGlRenderer(context.info().renderer);
+    if (sceneMesh) renderer.setMesh(*sceneMesh, s);
     for (std::size_t k = 0; k < loaded.size(); ++k) {
-      const long long sppPerPass = s.mode == r::Mode::Directional ? 1 : s.samples;
-      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passes, static_cast<int>(sppPerPass));
+      const bool convolution = s.mode == r::Mode::Convolution;
+      const long long sppPerPass = s.mode == r::Mode::Directional || convolution ? 1 : s.samples;
+      // The convolution's pass count is known only once planned (auto): the bar shows passes done.
+      r::ProgressBar bar(!quiet, exports[k].filename().string(), s.passesAuto ? 0 : s.passes,
+                         static_cast<int>(sppPerPass));
       const bool observe = log || timeBudget > 0 || bar.enabled();
       const r::PassObserver observer = [&](const r::PassProgress& p) {
         bar.update(p.passesDone, p.seconds);
-        const bool last = p.passesDone == s.passes || (timeBudget > 0 && p.seconds >= timeBudget);
+        const bool last = (!s.passesAuto && p.passesDone == s.passes) || (timeBudget > 0 && p.seconds >= timeBudget);
         const bool due = schedule == "every" || last || (p.passesDone & (p.passesDone - 1)) == 0;
         if (log && due) {
           const r::Resolved now = r::resolve(p.read(), s.background);
-          log->record(p.passesDone, sppPerPass * p.passesDone, p.seconds, now.colour, now.nanCount);
+          log->record(p.passesDone, p.spp, p.seconds, now.colour, now.nanCount);
         }
         return !(timeBudget > 0 && p.seconds >= timeBudget);
       };
@@ -133,7 +190,7 @@ int main(int argc, char** argv) {
       r::RenderSettings done = s;
       done.passes = run.passesDone;
       r::Resolved out = r::resolve(run.accumulation, s.background);
-      r::RunFacts facts;
+      r::RunFacts facts = meshFacts;
       facts.environment = iblPath.string();
       facts.environmentHash = env.hash;
       facts.cdf = cdf;
@@ -141,16 +198,29 @@ int main(int argc, char** argv) {
       facts.nanCount = out.nanCount;
       facts.sanitizedTexels = env.input.sanitizedValues;
       facts.glRenderer = context.info().renderer;
+      facts.convolution = run.convolution;
       facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
+      if (loaded[k].measured) out.colour.metadata["brdfibl:measuredSampling"] = measuredSampling;
       if (timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(timeBudget);
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       if (log) log->write(errorLog);
-      stats.push_back({loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
-                       run.passesDone, run.draws, run.renderSeconds, facts.totalSeconds, out.objectPixels, out.samples,
-                       out.nanCount});
+      r::RenderStats stat{loaded[k].sourcePath, exports[k].string(), r::modeName(s.mode), sppPerPass * run.passesDone,
+                          run.passesDone,       run.draws,           run.renderSeconds,   facts.totalSeconds,
+                          out.objectPixels,     out.samples,         out.nanCount};
+      if (convolution) {
+        const auto& c = run.convolution;
+        const long long k2 = static_cast<long long>(c.definition) * c.definition;
+        stat.spp = static_cast<long long>(c.texelsVisited) * k2;
+        stat.objectSamples = static_cast<double>(out.objectPixels) * static_cast<double>(stat.spp);
+        stat.texels = static_cast<long long>(c.texels);
+        stat.texelsVisited = static_cast<long long>(c.texelsVisited);
+        stat.definition = c.definition;
+        stat.level = c.level;
+      }
+      stats.push_back(stat);
       if (!quiet) {
-        const double sps = run.renderSeconds > 0 ? out.samples / run.renderSeconds : 0;
+        const double sps = run.renderSeconds > 0 ? stat.objectSamples / run.renderSeconds : 0;
         std::cerr << tool << ": " << exports[k].string() << ": " << r::modeName(s.mode) << ", "
                   << out.colour.metadata["brdfibl:spp"] << " spp, " << run.renderSeconds << " s render, " << sps / 1e6
                   << " M object samples/s, " << out.nanCount << " NaN\n";
