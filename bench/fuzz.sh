@@ -19,10 +19,13 @@ if [ ${#harnesses[@]} -eq 0 ]; then
   for f in "$here"/tests/fuzz/*_fuzz.cpp; do harnesses+=("$(basename "$f" _fuzz.cpp)"); done
 fi
 
+# Warnings are not errors here: clang warns where g++ (the project's compiler) does not,
+# e.g. -Wunused-private-field; the normal build keeps -Werror.
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DBRDFIBL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" > /dev/null
 fi
+cmake "$build" -DBRDFIBL_WERROR=OFF > /dev/null
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" > /dev/null
