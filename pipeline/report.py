@@ -14,9 +14,10 @@ Rules (docs/pipeline.md states them for users):
   falls by more than 2.5x, and relMSE exceeds twice that estimate.
 - reference check: the reference is flagged when fewer than 97.5% of object
   pixels of a long mis render lie within 4 standard errors of it.
-- cannot reach the lobe: at the largest rung relMSE > 0.1 and the median
-  per-pixel luminance ratio to the reference is below 0.8 (most pixels miss
-  the lobe's energy; the rare hits are fireflies).
+- cannot reach the integrand's peak: at the largest rung relMSE > 0.1 and the
+  median per-pixel luminance ratio to the reference is below 0.8 (most pixels
+  miss the peak's energy, the rare hits are fireflies: uniform and env-is on a
+  near-delta lobe, brdf-is on small bright lights).
 """
 import argparse
 import html
@@ -90,7 +91,8 @@ def flags(mode, rows):
     if rungs:
         top = rungs[-1]
         if top["relmse"] > 0.1 and math.isfinite(top["median_ratio"]) and top["median_ratio"] < 0.8:
-            out.append(f"cannot reach the lobe: at {top['spp']:.0f} spp relMSE {top['relmse']:.3g}, median pixel "
+            out.append(f"cannot reach the integrand's peak (the lobe, or a small light): at {top['spp']:.0f} spp "
+                       f"relMSE {top['relmse']:.3g}, median pixel "
                        f"at {top['median_ratio']:.2f} of the reference")
     return out
 
