@@ -1,5 +1,6 @@
 #include "image/exr_io.hpp"
 
+#include <Imath/half.h>
 #include <OpenEXR/IexBaseExc.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -12,10 +13,12 @@
 #include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -144,13 +147,28 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Write
                                              : defaultChannelNames(image.channels);
   for (const auto& name : names) header.channels().insert(name, Imf::Channel(options.half ? Imf::HALF : Imf::FLOAT));
   for (const auto& [key, value] : image.metadata) header.insert(key, Imf::StringAttribute(value));
+  // OpenEXR's writer does not convert: half channels take a half frame buffer. A
+  // finite value beyond half's range would become Inf, so it is refused instead.
+  std::vector<half> halves;
+  if (options.half) {
+    halves.resize(image.pixels.size());
+    for (std::size_t k = 0; k < image.pixels.size(); ++k) {
+      const float v = image.pixels[k];
+      if (std::isfinite(v) && std::abs(v) > static_cast<float>(HALF_MAX))
+        throw ToolError(displayName, "--half: value " + std::to_string(v) + " exceeds half's range (" +
+                                         std::to_string(static_cast<float>(HALF_MAX)) + "); write float32");
+      halves[k] = half(v);
+    }
+  }
   try {
     Imf::OutputFile file(path.c_str(), header);
     Imf::FrameBuffer fb;
-    const std::size_t xStride = sizeof(float) * image.channels, yStride = xStride * image.width;
+    const std::size_t elem = options.half ? sizeof(half) : sizeof(float);
+    const std::size_t xStride = elem * image.channels, yStride = xStride * image.width;
+    char* base = options.half ? reinterpret_cast<char*>(halves.data())
+                              : reinterpret_cast<char*>(const_cast<float*>(image.pixels.data()));
     for (int c = 0; c < image.channels; ++c)
-      fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.pixels.data()) + c),
-                                     xStride, yStride));
+      fb.insert(names[c], Imf::Slice(options.half ? Imf::HALF : Imf::FLOAT, base + c * elem, xStride, yStride));
     file.setFrameBuffer(fb);
     file.writePixels(image.height);
   } catch (const std::exception& e) {

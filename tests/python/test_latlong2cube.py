@@ -288,3 +288,21 @@ def test_stiff_synthetic_maps(tmp_path):
     power = np.sum(sun[..., 0][hot] * texel[hot])
     assert power == pytest.approx(1e8 * 2 * np.pi * (1 - np.cos(np.radians(0.5))), rel=0.02)
     assert sun[..., 0][~hot].max() <= 1.0
+
+
+def test_half_output_is_half_and_refuses_values_beyond_its_range(tmp_path):
+    import OpenImageIO as oiio
+    run("latlong2cube", SOURCE_DIR / "envmaps" / "studio.exr", "--half", "-o", tmp_path / "h.exr")
+    run("latlong2cube", SOURCE_DIR / "envmaps" / "studio.exr", "-o", tmp_path / "f.exr")
+    spec = oiio.ImageInput.open(str(tmp_path / "h.exr")).spec()
+    assert spec.format == oiio.HALF
+    h, _ = read_exr(tmp_path / "h.exr")
+    f, _ = read_exr(tmp_path / "f.exr")
+    np.testing.assert_array_equal(h, f.astype(np.float16).astype(np.float32))
+    run("cube2latlong", tmp_path / "h.exr", "--half", "-o", tmp_path / "back.exr")
+    assert oiio.ImageInput.open(str(tmp_path / "back.exr")).spec().format == oiio.HALF
+    # A sun of 1e8 would become Inf in half: refused, one line, no file.
+    run("envmap-gen", "sun-1e8", "--width", "64", "-o", tmp_path / "sun.exr")
+    proc = run("latlong2cube", tmp_path / "sun.exr", "--half", "-o", tmp_path / "sunh.exr", check=False)
+    assert proc.returncode != 0 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert "half" in proc.stderr and not (tmp_path / "sunh.exr").exists()
