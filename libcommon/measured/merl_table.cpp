@@ -31,7 +31,9 @@ MerlTable parseMerlBytes(const std::string& name, std::string_view bytes) {
     throw ToolError(
         name, "not a MERL .binary file: " + std::to_string(bytes.size()) + " bytes, shorter than its 12-byte header");
   const std::int64_t d0 = int32At(bytes, 0), d1 = int32At(bytes, 4), d2 = int32At(bytes, 8);
-  if (d0 <= 0 || d1 <= 0 || d2 <= 0 || d0 * d1 * d2 != static_cast<std::int64_t>(kMerlCells))
+  // Each factor at most the cell count, so the product fits in 64 bits.
+  const auto cells = static_cast<std::int64_t>(kMerlCells);
+  if (d0 <= 0 || d1 <= 0 || d2 <= 0 || d0 > cells || d1 > cells || d2 > cells || d0 * d1 * d2 != cells)
     throw ToolError(name, "not a MERL .binary file: header dimensions " + std::to_string(d0) + " x " +
                               std::to_string(d1) + " x " + std::to_string(d2) +
                               ", expected a product of 90 x 90 x 180 = " + std::to_string(kMerlCells));

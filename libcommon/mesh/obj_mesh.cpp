@@ -1,5 +1,7 @@
 #include "mesh/obj_mesh.hpp"
 
+#include <algorithm>
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -25,6 +27,16 @@ bool finite(const std::vector<tinyobj::real_t>& values) {
 struct Corner {
   int position, normal, texcoord;
 };
+
+// v / |v| computed in double after dividing by the largest component, so that
+// components near float's limits (1e-30 or 1e30) neither underflow nor overflow
+// in the squares; the zero vector when v is zero or not finite.
+glm::vec3 unitOrZero(const glm::vec3& v) {
+  const double m = std::max({std::abs(double(v.x)), std::abs(double(v.y)), std::abs(double(v.z))});
+  if (!(m > 0) || !std::isfinite(m)) return glm::vec3(0.0f);
+  const glm::dvec3 d = glm::dvec3(v) / m;
+  return glm::vec3(d / glm::length(d));
+}
 
 // Area-weighted: the tangent dP/du of each triangle, scaled by its area, summed per (position, uv) pair.
 std::vector<glm::vec4> uvTangents(const std::vector<Corner>& corners, const std::vector<glm::vec3>& p,
@@ -105,8 +117,7 @@ TriangleMesh parseObj(const std::string& name, std::string_view bytes) {
   std::vector<glm::vec3> faceCross;
   for (std::size_t k = 0; k < corners.size(); k += 3) {
     const glm::vec3 cr = glm::cross(m.positions[k + 1] - m.positions[k], m.positions[k + 2] - m.positions[k]);
-    const float area = glm::length(cr);
-    if (!(area > 0) || !std::isfinite(area)) continue;
+    if (unitOrZero(cr) == glm::vec3(0.0f)) continue;
     for (int c = 0; c < 3; ++c) {
       kept.push_back(corners[k + c]);
       keptPositions.push_back(m.positions[k + c]);
@@ -120,9 +131,9 @@ TriangleMesh parseObj(const std::string& name, std::string_view bytes) {
   if (allNormals) {
     for (const auto& c : corners) {
       const glm::vec3 n(a.normals[3 * c.normal], a.normals[3 * c.normal + 1], a.normals[3 * c.normal + 2]);
-      const float len = glm::length(n);
-      if (!(len > 0)) throw ToolError(name, "normal " + std::to_string(c.normal + 1) + " has zero length");
-      m.normals.push_back(n / len);
+      const glm::vec3 u = unitOrZero(n);
+      if (u == glm::vec3(0.0f)) throw ToolError(name, "normal " + std::to_string(c.normal + 1) + " has zero length");
+      m.normals.push_back(u);
     }
   } else {
     m.normalsComputed = true;
@@ -134,10 +145,12 @@ TriangleMesh parseObj(const std::string& name, std::string_view bytes) {
     };
     for (std::size_t k = 0; k < corners.size(); ++k) sum[key(k)] += faceCross[k / 3];
     for (std::size_t k = 0; k < corners.size(); ++k) {
-      glm::vec3 n = sum[key(k)];
-      // Faces of opposite orientation around a point can cancel: the face's own normal then.
-      if (!(glm::length(n) > 1e-12f * glm::length(faceCross[k / 3]))) n = faceCross[k / 3];
-      m.normals.push_back(glm::normalize(n));
+      // Faces of opposite orientation around a point can cancel (or the sum overflow):
+      // the face's own normal then.
+      const glm::vec3 n = sum[key(k)], face = faceCross[k / 3];
+      const bool cancelled = !std::isfinite(glm::length(glm::dvec3(n))) ||
+                             !(glm::length(glm::dvec3(n)) > 1e-6 * glm::length(glm::dvec3(face)));
+      m.normals.push_back(unitOrZero(cancelled ? face : n));
     }
   }
   if (allUvs) {
