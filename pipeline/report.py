@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline_data import budget_kind, by_scene, load_json, object_mask, read_exr, read_rows
+from pipeline_data import MONTE_CARLO_MODES, budget_kind, by_scene, load_json, object_mask, read_exr, read_rows
 
 TARGETS = [1e-2, 1e-3]
 
@@ -122,9 +122,10 @@ def fmt_time(value):
 
 
 def scene_section(scene, rows, scenes_dir, plots, sheets):
-    modes = sorted({r["mode"] for r in rows}, key=lambda m: ["uniform", "env-is", "brdf-is", "mis"].index(m)
-                   if m in ["uniform", "env-is", "brdf-is", "mis"] else 9)
+    order = MONTE_CARLO_MODES
+    modes = sorted({r["mode"] for r in rows}, key=lambda m: order.index(m) if m in order else len(order))
     per_mode = {m: [r for r in rows if r["mode"] == m] for m in modes}
+    mode_flags = {m: flags(m, per_mode[m]) for m in modes}
     eff = {m: efficiency(per_mode[m]) for m in modes}
     ranked = sorted((m for m in modes if math.isfinite(eff[m])), key=lambda m: -eff[m])
     table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
@@ -133,7 +134,7 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
         cps = cost_per_sample(per_mode[m])
         table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
                      [f"{eff[m]:.3g}", str(ranked.index(m) + 1) if m in ranked else "-", f"{cps * 1e6:.3g}",
-                      "; ".join(flags(m, per_mode[m])) or "-"])
+                      "; ".join(mode_flags[m]) or "-"])
     notes = []
     if "mis" in modes and "env-is" in modes:
         ratio = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
@@ -158,7 +159,7 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
             f"view `{first['view']}`, theta {first['theta']:g}, phi {first['phi']:g}; renderer {first['renderer']}.")
     return {"scene": scene, "what": what, "table": table, "notes": notes,
             "plot": f"{plots}/{scene}.png", "sheet": f"{sheets}/{scene}.png",
-            "flags": reference_flags + [(m, f) for m in modes for f in flags(m, per_mode[m])]}
+            "flags": reference_flags + [(m, f) for m in modes for f in mode_flags[m]]}
 
 
 def markdown(sections):

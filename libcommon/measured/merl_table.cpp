@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <memory>
 
 #include "core/atomic_output.hpp"
@@ -91,14 +90,7 @@ std::string merlBytes(const std::vector<float>& rgb) {
 
 void writeMerlFile(const std::string& path, const std::vector<float>& rgb) {
   const std::string b = merlBytes(rgb);
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
-    f.write(b.data(), static_cast<std::streamsize>(b.size()));
-    f.close();
-    if (!f) throw ToolError(path, "cannot write the MERL file");
-  }
-  out.commit();
+  writeFileAtomically(path, {b}, "the MERL file");
 }
 
 }  // namespace ibl::measured

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <memory>
 
 #include "core/atomic_output.hpp"
@@ -111,14 +110,7 @@ std::string mitBytes(const MitDims& d, const std::vector<float>& rgb) {
 
 void writeMitFile(const std::string& path, const MitDims& dims, const std::vector<float>& rgb) {
   const std::string b = mitBytes(dims, rgb);
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
-    f.write(b.data(), static_cast<std::streamsize>(b.size()));
-    f.close();
-    if (!f) throw ToolError(path, "cannot write the MIT .dat file");
-  }
-  out.commit();
+  writeFileAtomically(path, {b}, "the MIT .dat file");
 }
 
 std::optional<MitCellIndex> mitCellOf(const MitDims& d, const std::array<float, 3>& l, const std::array<float, 3>& v) {

@@ -3,12 +3,11 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
 #include "measured/merl_lookup.hpp"
@@ -38,7 +37,7 @@ void put(std::string& b, std::size_t at, T v) {
   std::memcpy(b.data() + at, &v, sizeof v);
 }
 template <class T>
-T get(const std::string& b, std::size_t at) {
+T get(std::string_view b, std::size_t at) {
   T v;
   std::memcpy(&v, b.data() + at, sizeof v);
   return v;
@@ -151,23 +150,13 @@ void writeTabulatedSampling(const std::string& path, const TabulatedSampling& s)
   put<std::uint64_t>(b, 32, s.sourceHash);
   std::memcpy(b.data() + kHeader, s.density.data(), s.density.size() * 4);
   std::memcpy(b.data() + kHeader + s.density.size() * 4, s.cdf.data(), s.cdf.size() * 4);
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.tempPath(), std::ios::binary | std::ios::trunc);
-    f.write(b.data(), static_cast<std::streamsize>(b.size()));
-    f.close();
-    if (!f) throw ToolError(path, "cannot write the tabulated sampling cache");
-  }
-  out.commit();
+  writeFileAtomically(path, {b}, "the tabulated sampling cache");
 }
 
 TabulatedSampling readTabulatedSampling(const std::string& path, std::uint64_t expectedSourceHash,
                                         const std::string& sourceName) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path, "cannot open the tabulated sampling cache");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string b = ss.str();
+  const FileBytes file(path, "tabulated sampling cache");
+  const std::string_view b = file.view();
   const std::string hint = "; delete it and brdf-render --measured-sampling tabulated rebuilds it from " + sourceName;
   if (b.size() < 8 || std::memcmp(b.data(), kMagic, 8) != 0)
     throw ToolError(path, "is not a tabulated sampling cache (wrong magic)" + hint);
