@@ -32,6 +32,27 @@ std::uint64_t fnv1a64Floats(const float* values, std::size_t n, std::uint64_t h)
   return h;
 }
 
+std::uint64_t fnv1a64Lanes(const float* values, std::size_t n) {
+  std::uint64_t lane[4] = {kFnvOffset64, kFnvOffset64, kFnvOffset64, kFnvOffset64};
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    std::uint32_t w[4];
+    std::memcpy(w, values + k, sizeof w);
+    for (int l = 0; l < 4; ++l) lane[l] = (lane[l] ^ w[l]) * kFnvPrime64;
+  }
+  for (int l = 0; k < n; ++k, ++l) {
+    std::uint32_t w;
+    std::memcpy(&w, values + k, sizeof w);
+    lane[l] = (lane[l] ^ w) * kFnvPrime64;
+  }
+  std::uint32_t halves[8];
+  for (int l = 0; l < 4; ++l) {
+    halves[2 * l] = static_cast<std::uint32_t>(lane[l]);
+    halves[2 * l + 1] = static_cast<std::uint32_t>(lane[l] >> 32);
+  }
+  return fnv1a64Words(halves, 8);
+}
+
 std::uint64_t fnv1a64WordBytes(const void* bytes, std::size_t n, std::uint64_t h) {
   const auto* p = static_cast<const unsigned char*>(bytes);
   std::uint32_t block[4096];  // copied: the words of an arbitrary buffer may be unaligned

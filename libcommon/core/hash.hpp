@@ -20,5 +20,10 @@ std::uint64_t fnv1a64Words(const std::uint32_t* words, std::size_t n, std::uint6
 std::uint64_t fnv1a64WordBytes(const void* bytes, std::size_t n, std::uint64_t h = kFnvOffset64);
 // The same over floats, by their bit patterns (so -0 and 0 differ, as the files do).
 std::uint64_t fnv1a64Floats(const float* values, std::size_t n, std::uint64_t h = kFnvOffset64);
+// Four interleaved FNV-1a 64 lanes over the floats' bit patterns (word k goes to lane k % 4),
+// combined by fnv1a64Words over the lanes' halves: four independent multiply chains run
+// in parallel in the core, so a block hashes ~4x faster than one chain. A change of any
+// single word changes its lane, and so the result (each FNV step is a bijection).
+std::uint64_t fnv1a64Lanes(const float* values, std::size_t n);
 
 }  // namespace ibl

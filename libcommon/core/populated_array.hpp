@@ -1,8 +1,9 @@
 #pragma once
-// A fixed-size array of trivially copyable values in anonymous memory mapped
-// with MAP_POPULATE, zero-filled. For arrays of hundreds of MB: on this
-// project's VMs faulting fresh memory in page by page costs ~1.5 s per 400 MB,
-// populating the mapping in one call ~0.1 s.
+// A fixed-size array of trivially copyable values in populated anonymous memory,
+// zero-filled; from 8 MB up on transparent huge pages. For arrays of hundreds of
+// MB: on this project's VMs faulting fresh memory in page by page costs ~1.5 s
+// per 400 MB, and even populated 4 KB pages ~0.5 s more at their first write;
+// 2 MB pages take ~0.1-0.3 s for the same 400 MB.
 #include <cstddef>
 #include <memory>
 #include <span>

@@ -26,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "core/populated_array.hpp"
 #include "envmap/alias_cells.hpp"
 
 namespace ibl {
@@ -33,6 +34,11 @@ namespace ibl {
 // weights: non-negative and finite with a positive sum, at most 2^32 - 3 of them
 // (std::invalid_argument otherwise: callers check their input first).
 AliasCells buildAliasTable(std::span<const float> weights);
+// The same in place, without a separate weight array (for 25M cells that is 100 MB of fresh
+// memory): on entry each cell's probability field holds its weight, the rest is zero. Parallel
+// passes over fixed blocks, then the serial sweep; the result does not depend on `threads`
+// (<= 0: every core).
+void buildAliasTableInPlace(PopulatedArray<AliasCell>& cells, int threads);
 
 // The probability of every cell under the stored table, from its integers alone.
 std::vector<double> aliasProbabilities(std::span<const AliasCell> table);

@@ -15,24 +15,35 @@ double areaElement(double x, double y) {
   return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));
 }
 
-// Texel solid angles of one face (all faces alike), from corner rows computed once each:
-// (F+1)^2 atan2 calls instead of 4 per texel, and no corner grid in memory.
-PopulatedArray<double> faceSolidAngles(int F) {
-  const std::size_t n1 = std::size_t(F) + 1;
-  std::vector<double> above(n1), below(n1);
-  auto cornerRow = [&](std::vector<double>& row, std::size_t y) {
-    for (std::size_t x = 0; x < n1; ++x) row[x] = areaElement(2.0 * double(x) / F - 1.0, 2.0 * double(y) / F - 1.0);
-  };
-  PopulatedArray<double> omega(std::size_t(F) * F);
-  cornerRow(above, 0);
-  for (std::size_t j = 0; j < std::size_t(F); ++j) {
-    cornerRow(below, j + 1);
-    for (std::size_t i = 0; i < std::size_t(F); ++i)
-      omega[j * F + i] = above[i] - below[i] - above[i + 1] + below[i + 1];
-    std::swap(above, below);
+// Texel solid angles of one face (all faces alike), from the corner formula. A face is
+// symmetric under i -> F-1-i and j -> F-1-j, so only the top-left quadrant is stored
+// (8 MB for F = 2048) and computed, in parallel: (F/2 + 1)^2 atan2 calls instead of 4 per texel.
+class FaceSolidAngles {
+ public:
+  FaceSolidAngles(int F, int threads) : F_(F), h_((std::size_t(F) + 1) / 2), omega_(h_ * h_) {
+    const std::size_t n1 = h_ + 1;
+    PopulatedArray<double> corner(n1 * n1);  // corners (x, y) = 2 (u, v) / F - 1, u, v <= h
+    parallelFor(n1, threads, [&](std::size_t v0, std::size_t v1) {
+      for (std::size_t v = v0; v < v1; ++v)
+        for (std::size_t u = 0; u < n1; ++u)
+          corner[v * n1 + u] = areaElement(2.0 * double(u) / F - 1.0, 2.0 * double(v) / F - 1.0);
+    });
+    parallelFor(h_, threads, [&](std::size_t j0, std::size_t j1) {
+      for (std::size_t j = j0; j < j1; ++j) {
+        const double* above = &corner[j * n1];
+        const double* below = above + n1;
+        for (std::size_t i = 0; i < h_; ++i) omega_[j * h_ + i] = above[i] - below[i] - above[i + 1] + below[i + 1];
+      }
+    });
   }
-  return omega;
-}
+  // The quadrant row of texel row j: texel i's solid angle is row[column(i)].
+  const double* row(std::size_t j) const { return &omega_[std::min(j, F_ - 1 - j) * h_]; }
+  std::size_t column(std::size_t i) const { return std::min(i, F_ - 1 - i); }
+
+ private:
+  std::size_t F_, h_;
+  PopulatedArray<double> omega_;
+};
 
 glm::vec3 faceDirectionF(int face, float a, float b) {
   switch (face) {
@@ -78,57 +89,80 @@ constexpr float kInvFourPi = 0.0795774715459476678f;
 
 }  // namespace
 
+// Each face row hashed on its own (in parallel, fnv1a64Lanes), the row hashes combined in order.
 std::uint64_t cubeHash(const CubeMap& cube) {
+  const std::size_t F = static_cast<std::size_t>(cube.faceSize), rowFloats = F * cube.channels;
+  std::vector<std::uint64_t> rowHash(cube::kFaces * F);
+  parallelFor(rowHash.size(), 0, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t r = begin; r < end; ++r)
+      rowHash[r] = fnv1a64Lanes(&cube.faces[r / F][(r % F) * rowFloats], rowFloats);
+  });
   const std::uint32_t head[2] = {static_cast<std::uint32_t>(cube.faceSize), static_cast<std::uint32_t>(cube.channels)};
   std::uint64_t h = fnv1a64Words(head, 2);
-  for (const auto& face : cube.faces) h = fnv1a64Floats(face.data(), face.size(), h);
+  for (std::uint64_t r : rowHash) {
+    const std::uint32_t halves[2] = {static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(r >> 32)};
+    h = fnv1a64Words(halves, 2, h);
+  }
   return h;
 }
 
-PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
-                                   double* totalOut) {
-  const int F = cube.faceSize;
-  const std::size_t perFace = std::size_t(F) * F;
-  const PopulatedArray<double> omega = faceSolidAngles(F);
+namespace {
+
+struct WeightSums {
+  double total = 0;    // sum of m * Omega (uncompensated), in double
+  double mean = 0;     // the mean subtracted (0 without compensation)
+  double sampled = 0;  // sum of the float weights written
+};
+
+// The target weight of every texel k, rounded to float, handed to put(k, w) (from several
+// threads, each k once). Row sums are added in row order, so the sums do not depend on threads.
+template <class Put>
+WeightSums computeWeights(const CubeMap& cube, const EnvBuildOptions& options, Put put) {
+  const std::size_t F = static_cast<std::size_t>(cube.faceSize);
   const int threads = resolveThreadCount(options.threads);
+  const FaceSolidAngles omega(cube.faceSize, threads);
   const std::size_t rows = static_cast<std::size_t>(cube::kFaces) * F;
-  PopulatedArray<float> w(cube::kFaces * perFace);
-  std::vector<double> partial(rows, 0.0);  // the power of each face row
+  const int ch = cube.channels;
+  std::vector<double> power(rows, 0.0), sampled(rows, 0.0);
   // One pass: m * Omega per texel and the power per row; compensation needs the mean
   // first, so it makes a second pass over the measures.
-  parallelFor(rows, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t row = begin; row < end; ++row) {
-      const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
-      const double* o = &omega[(row % F) * F];
-      float* out = &w[row * F];
-      double sum = 0;
-      for (int i = 0; i < F; ++i) {
-        const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
-        sum += m * o[i];
-        out[i] = static_cast<float>(m * o[i]);
-      }
-      partial[row] = sum;
-    }
-  });
-  double total = 0;
-  for (double v : partial) total += v;
-  // Karlik et al. 2019: subtract the mean, clamp at zero (texels at or under the mean get nothing).
-  const double mean = options.misCompensation ? total / (4.0 * M_PI) : 0.0;
-  if (options.misCompensation) {
+  auto pass = [&](double mean, bool compensate) {
     parallelFor(rows, threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t row = begin; row < end; ++row) {
-        const float* t = &cube.faces[row / F][(row % F) * F * cube.channels];
-        const double* o = &omega[(row % F) * F];
-        float* out = &w[row * F];
-        for (int i = 0; i < F; ++i) {
-          const double m = texelMeasure(t + i * cube.channels, cube.channels, options.weighting);
-          out[i] = static_cast<float>(std::max(m - mean, 0.0) * o[i]);
+        const float* t = &cube.faces[row / F][(row % F) * F * ch];
+        const double* o = omega.row(row % F);
+        double sum = 0, sumF = 0;
+        for (std::size_t i = 0; i < F; ++i) {
+          const double m = texelMeasure(t + i * ch, ch, options.weighting), om = o[omega.column(i)];
+          sum += m * om;
+          const float w = static_cast<float>((compensate ? std::max(m - mean, 0.0) : m) * om);
+          sumF += w;
+          put(row * F + i, w);
         }
+        power[row] = sum, sampled[row] = sumF;
       }
     });
+  };
+  pass(0.0, false);
+  WeightSums sums;
+  for (double v : power) sums.total += v;
+  // Karlik et al. 2019: subtract the mean, clamp at zero (texels at or under the mean get nothing).
+  if (options.misCompensation) {
+    sums.mean = sums.total / (4.0 * M_PI);
+    pass(sums.mean, true);
   }
-  if (meanOut) *meanOut = mean;
-  if (totalOut) *totalOut = total;
+  for (double v : sampled) sums.sampled += v;
+  return sums;
+}
+
+}  // namespace
+
+PopulatedArray<float> texelWeights(const CubeMap& cube, const EnvBuildOptions& options, double* meanOut,
+                                   double* totalOut) {
+  PopulatedArray<float> w(std::size_t(cube::kFaces) * cube.faceSize * cube.faceSize);
+  const WeightSums sums = computeWeights(cube, options, [&](std::size_t k, float v) { w[k] = v; });
+  if (meanOut) *meanOut = sums.mean;
+  if (totalOut) *totalOut = sums.total;
   return w;
 }
 
@@ -143,11 +177,17 @@ EnvDistribution buildEnvDistribution(const CubeMap& cube, const std::string& sou
   info.misCompensated = options.misCompensation;
   info.buildOptions =
       "--weight " + weightingName(options.weighting) + (options.misCompensation ? " --mis-compensation" : "");
-  const PopulatedArray<float> w = texelWeights(cube, options, &info.compensationMean, &info.totalPower);
-  double sum = 0;
-  for (float v : w) sum += v;
-  info.sampledPower = sum;
-  if (!info.uniformFallback()) dist.table = buildAliasTable(w);
+  // The weights go straight into the cells' probability fields, where the in-place
+  // builder expects them: no separate 100 MB weight array for a 2048-face cube.
+  PopulatedArray<AliasCell> cells(std::size_t(cube::kFaces) * cube.faceSize * cube.faceSize);
+  const WeightSums sums = computeWeights(cube, options, [&](std::size_t k, float v) { cells[k].probability = v; });
+  info.compensationMean = sums.mean;
+  info.totalPower = sums.total;
+  info.sampledPower = sums.sampled;
+  if (!info.uniformFallback()) {
+    buildAliasTableInPlace(cells, options.threads);
+    dist.table = AliasCells(cells);
+  }
   return dist;
 }
 

@@ -58,7 +58,8 @@ struct EnvBuildOptions {
   int threads = 0;
 };
 
-// The hash a distribution records: FNV-1a 64 over face size, channel count and every face's floats.
+// The hash a distribution records: each face row's floats hashed by fnv1a64Lanes (rows in
+// parallel), then FNV-1a 64 over face size, channel count and the row hashes in order.
 std::uint64_t cubeHash(const CubeMap& cube);
 
 // The target weights m_k * Omega_k (compensated if asked), in texel order, rounded to float

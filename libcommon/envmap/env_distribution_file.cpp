@@ -63,11 +63,11 @@ void writeEnvDistribution(const std::filesystem::path& path, const EnvDistributi
   std::memcpy(head.data() + kFixedHeader, info.source.data(), info.source.size());
   std::memcpy(head.data() + kFixedHeader + info.source.size(), info.buildOptions.data(), info.buildOptions.size());
 
-  writeFileAtomically(path,
-                      {std::string_view(head.data(), head.size()),
-                       std::string_view(reinterpret_cast<const char*>(dist.table.data()),
-                                        dist.table.size() * sizeof(AliasCell))},
-                      "the distribution file");
+  writeFileAtomically(
+      path,
+      {std::string_view(head.data(), head.size()),
+       std::string_view(reinterpret_cast<const char*>(dist.table.data()), dist.table.size() * sizeof(AliasCell))},
+      "the distribution file");
 }
 
 namespace {
@@ -99,6 +99,10 @@ EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileByte
     throw ToolError(name, "has format version " + std::to_string(version) + ", newer than this build reads (" +
                               std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
   if (version == 0) throw ToolError(name, "has format version 0, which does not exist" + rebuildHint);
+  // Version 1 hashed the source differently: its hash can never match, so say why instead.
+  if (version < kEnvCdfVersion)
+    throw ToolError(name, "has format version " + std::to_string(version) + ", older than this build reads (" +
+                              std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
 
   EnvCdfHeader h;
   EnvDistributionInfo& info = h.info;

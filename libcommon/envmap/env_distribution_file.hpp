@@ -2,7 +2,7 @@
 // The .envcdf cache file (docs/envcdf.md), little-endian:
 //
 //   0  char[8] magic "IBLENVCD"      40 f64 totalPower
-//   8  u32 format version (1)        48 f64 sampledPower
+//   8  u32 format version (2)        48 f64 sampledPower
 //  12  u32 header bytes (table start) 56 f64 compensationMean
 //  16  u64 source hash (cubeHash)    64 u64 cell count (6 F^2, or 0 for the uniform fallback)
 //  24  u32 face size                 72 u32 source name bytes, 76 u32 build option bytes
@@ -22,7 +22,7 @@
 namespace ibl {
 
 inline constexpr char kEnvCdfMagic[8] = {'I', 'B', 'L', 'E', 'N', 'V', 'C', 'D'};
-inline constexpr std::uint32_t kEnvCdfVersion = 1;
+inline constexpr std::uint32_t kEnvCdfVersion = 2;  // 2: the source hash is per face row (cubeHash)
 
 // Atomic (temporary name, then rename).
 void writeEnvDistribution(const std::filesystem::path& path, const EnvDistribution& dist);

@@ -1,6 +1,8 @@
 // The .envcdf cache: round trip, and each way a reader must refuse a file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -140,8 +142,44 @@ TEST_F(EnvCacheFile, RefusesNewerVersion) {
   std::memcpy(b.data() + 8, &v, 4);
   write(path("new.envcdf"), b);
   const std::string msg = readError(path("new.envcdf"));
-  EXPECT_TRUE(contains(msg, "format version 2, newer")) << msg;
+  EXPECT_TRUE(contains(msg, "format version " + std::to_string(v) + ", newer")) << msg;
   EXPECT_TRUE(contains(msg, "rebuild")) << msg;
+}
+
+// Version 1 files hashed the source in one chain: refused as older, not as "another map".
+TEST_F(EnvCacheFile, RefusesOlderVersion) {
+  writeEnvDistribution(path("a.envcdf"), buildEnvDistribution(test::hashedCube(2, 0.0f, 1.0f, 1), "m", {}));
+  std::vector<char> b = bytes(path("a.envcdf"));
+  const std::uint32_t v = kEnvCdfVersion - 1;
+  std::memcpy(b.data() + 8, &v, 4);
+  write(path("old.envcdf"), b);
+  const std::string msg = readError(path("old.envcdf"));
+  EXPECT_TRUE(contains(msg, "format version " + std::to_string(v) + ", older")) << msg;
+  EXPECT_TRUE(contains(msg, "rebuild")) << msg;
+}
+
+// The source hash notices a change of any single float, wherever it is (first and last
+// words, every lane of a row, row and face boundaries), and two floats trading places.
+TEST_F(EnvCacheFile, HashNoticesEveryChangedValue) {
+  const int F = 5;
+  const CubeMap cube = test::hashedCube(F, 0.0f, 1.0f, 3);
+  const std::uint64_t h = cubeHash(cube);
+  std::size_t unnoticed = 0, checked = 0;
+  for (int face = 0; face < 6; ++face)
+    for (std::size_t k = 0; k < cube.faces[face].size(); ++k) {
+      CubeMap other = cube;
+      other.faces[face][k] = std::nextafter(other.faces[face][k], 2.0f);  // the smallest change a float allows
+      unnoticed += cubeHash(other) == h;
+      ++checked;
+    }
+  EXPECT_EQ(checked, 6u * F * F * 3);
+  EXPECT_EQ(unnoticed, 0u);
+  CubeMap swapped = cube;
+  std::swap(swapped.faces[2][0], swapped.faces[2][1]);
+  EXPECT_NE(cubeHash(swapped), h);
+  CubeMap rows = cube;  // two whole rows trading places
+  std::swap_ranges(rows.faces[3].begin(), rows.faces[3].begin() + 3 * F, rows.faces[3].begin() + 3 * F);
+  EXPECT_NE(cubeHash(rows), h);
 }
 
 TEST_F(EnvCacheFile, RefusesTruncatedAndOverlongFiles) {
