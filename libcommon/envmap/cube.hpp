@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/large_page_allocator.hpp"
+
 namespace ibl {
 
 namespace cube {
@@ -47,7 +49,7 @@ double texelSolidAngle(int i, int j, int faceSize);
 struct CubeMap {
   int faceSize = 0;
   int channels = 3;
-  std::array<std::vector<float>, cube::kFaces> faces;
+  std::array<PixelBuffer, cube::kFaces> faces;  // large ones on huge pages
 
   CubeMap() = default;
   CubeMap(int size, int channelCount);

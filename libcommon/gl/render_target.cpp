@@ -89,7 +89,8 @@ std::vector<float> FloatRenderTarget::readRgba(int attachment) const {
 
 Image FloatRenderTarget::readImage(int attachment) const {
   Image image(width_, height_, 4);
-  image.pixels = readRgba(attachment);
+  const std::vector<float> rgba = readRgba(attachment);
+  std::copy(rgba.begin(), rgba.end(), image.pixels.begin());
   return image;
 }
 

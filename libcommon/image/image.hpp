@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "core/large_page_allocator.hpp"
+
 namespace ibl {
 
 struct Image {
   int width = 0;
   int height = 0;
   int channels = 0;
-  std::vector<float> pixels;                    // width * height * channels
+  PixelBuffer pixels;                           // width * height * channels (large: huge pages)
   std::vector<std::string> channelNames;        // e.g. R G B A
   std::map<std::string, std::string> metadata;  // string attributes (ibl:* and others)
 

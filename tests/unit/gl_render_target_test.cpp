@@ -39,7 +39,7 @@ TEST(GlRenderTarget, UploadedImageComesBackUnchanged) {
   glBindTexture(GL_TEXTURE_2D, texture.id());
   glUniform1i(program.requireUniform("uImage"), 0);
   gl::FullscreenTriangle().draw();
-  EXPECT_EQ(target.readRgba(), in.pixels);
+  EXPECT_EQ(target.readRgba(), std::vector<float>(in.pixels.begin(), in.pixels.end()));
 }
 
 TEST(GlObjects, MoveTransfersOwnership) {

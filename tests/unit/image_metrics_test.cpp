@@ -16,7 +16,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 Image makeImage(int w, int h, int c, std::vector<float> values) {
   Image image(w, h, c);
-  image.pixels = std::move(values);
+  image.pixels.assign(values.begin(), values.end());
   return image;
 }
 
