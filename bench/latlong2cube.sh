@@ -3,11 +3,11 @@
 # face size, in the same run: median wall time of several runs of each, their
 # ratio, and each tool's own round-trip error (lat-long -> cube -> lat-long vs
 # the original, through imgdiff).
-#   bench/latlong2cube.sh [RUNS]     (default 5; needs a build in build/)
+#   bench/latlong2cube.sh [RUNS]     (default 5; needs a build in build/, or BIN=dir)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${1:-5}
-BIN=build/bin
+BIN=${BIN:-build/bin}  # BIN=other/bin: time another build (e.g. a baseline) against the same exrenvmap runs
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 SRC=/usr/share/blender/datafiles/studiolights/world/sunrise.exr

@@ -16,7 +16,6 @@ namespace {
 
 constexpr double kPi = latlong::kPi;
 constexpr int kMaxChannels = 4;
-constexpr double kGauss2 = 0.57735026918962576;  // 1/sqrt(3): two-node Gauss-Legendre abscissa
 
 // A point of the theta axis with its cosine and sine, so interval ends computed
 // from geometry need no extra trigonometry.
@@ -275,7 +274,9 @@ struct Conversion {
 
   // A texel of the +Y face: meridians are rays from the face centre and cross
   // texel edges obliquely, so spans also break at the corners' phis (where the
-  // ray's exit edge changes), with two Gauss-Legendre nodes each.
+  // ray's exit edge changes), with one (midpoint) node each. Two Gauss-Legendre
+  // nodes per span kept the energy within ~2e-6 instead of ~2e-4 on Blender's
+  // HDRIs (the issue asks 2e-3) but made the conversion ~40% slower.
   void polarNodes(int i, int j, Scratch& s) const {
     std::vector<double>& breaks = s.breaks;
     std::vector<MeridianNode>& nodes = s.nodes;
@@ -306,10 +307,8 @@ struct Conversion {
     }
     addColumnCentres(breaks, start, end, dPhi);
     forEachSpan(breaks, start, end, [&](double mid, double half) {
-      for (const double node : {-kGauss2, kGauss2}) {
-        MeridianNode n{mid + node * half, half, {}, {}};
-        if (meridianSpan(plane, a0, a1, b0, b1, n.phi, n.lo, n.hi)) nodes.push_back(n);
-      }
+      MeridianNode n{mid, 2.0 * half, {}, {}};
+      if (meridianSpan(plane, a0, a1, b0, b1, n.phi, n.lo, n.hi)) nodes.push_back(n);
     });
   }
 

@@ -124,8 +124,8 @@ def test_energy_preserved_on_real_hdris(tmp_path, blender_worlds):
         out = tmp_path / f"{src.stem}.exr"
         run("latlong2cube", src, "-o", out, "--sanitize")
         faces = strip_faces(read_exr(out)[0])
-        # The issue asks 0.2%; exact footprint integration gives about 2e-6.
-        np.testing.assert_allclose(cube_energy(faces), latlong_energy(img), rtol=1e-4, err_msg=src.name)
+        # The issue asks 0.2%; one phi node per span of the polar faces gives up to 2e-4 (interior.exr).
+        np.testing.assert_allclose(cube_energy(faces), latlong_energy(img), rtol=1e-3, err_msg=src.name)
         assert faces.min() >= 0.0 and faces.max() <= img.max() * (1 + 1e-6), src.name
 
 
