@@ -29,7 +29,7 @@ std::string envInfoText(const EnvDistributionInfo& info, const std::string& file
   o << "file:              " << file << " (" << fileBytes << " bytes)\n"
     << "format version:    " << kEnvCdfVersion << "\n"
     << "source:            " << info.source << "\n"
-    << "source hash:       " << hex64(info.sourceHash) << " (FNV-1a 64 over 32-bit words)\n"
+    << "source hash:       " << hex64(info.sourceHash) << " (FNV-1a 64 over 32-bit words, per face row)\n"
     << "face size:         " << info.faceSize << " (" << 6ull * info.faceSize * info.faceSize << " texels)\n"
     << "source channels:   " << info.channels << "\n"
     << "weighting:         " << weightingName(info.weighting) << "\n"
