@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "env_test_maps.hpp"
@@ -132,4 +133,18 @@ TEST(EnvDistribution, WeightingsMeasureTheRightChannels) {
   EXPECT_DOUBLE_EQ(texelMeasure(t, 3, EnvWeighting::Average), 7.0 / 3.0);
   EXPECT_DOUBLE_EQ(texelMeasure(t, 3, EnvWeighting::Max), 4.0);
   EXPECT_DOUBLE_EQ(texelMeasure(t, 1, EnvWeighting::Max), 1.0);
+}
+
+// The parallel passes sum over fixed blocks (65536 cells), so the table is the same
+// bit for bit whatever the thread count; F = 120 gives 86400 cells, two blocks.
+TEST(EnvDistribution, TableDoesNotDependOnThreadCount) {
+  const CubeMap cube = test::sunCube(120, 3, 0.5f, 1e6f, 2, 7, 90);
+  const EnvDistribution one = buildEnvDistribution(cube, "m", {EnvWeighting::Luminance, false, 1});
+  for (int threads : {2, 3, 7}) {
+    const EnvDistribution many = buildEnvDistribution(cube, "m", {EnvWeighting::Luminance, false, threads});
+    ASSERT_EQ(many.table.size(), one.table.size());
+    EXPECT_EQ(std::memcmp(many.table.data(), one.table.data(), one.table.size() * sizeof(AliasCell)), 0) << threads;
+    EXPECT_EQ(many.info.sampledPower, one.info.sampledPower) << threads;
+    EXPECT_EQ(many.info.sourceHash, one.info.sourceHash) << threads;
+  }
 }
