@@ -60,6 +60,34 @@ float ibl_envTexelDensity(float probability, vec2 ab) {
   return probability * (F * F * 0.25) * (r2 * sqrt(r2));
 }
 
+// k = q d + r, exactly, without an integer division: llvmpipe has no vector
+// divide and runs / and % lane by lane (bench/render_ceiling.sh measures it).
+// For k < 2^31 (n = 6 F^2 with F <= 16384) and q <= 6 F the float quotient has
+// an error far below 1, so one correction step makes it exact.
+uint ibl_envDivide(uint k, uint d, float invD, out uint r) {
+  uint q = uint(float(k) * invD);
+  int rem = int(k - q * d);
+  if (rem < 0) {
+    q -= 1u;
+    rem += int(d);
+  } else if (rem >= int(d)) {
+    q += 1u;
+    rem -= int(d);
+  }
+  r = uint(rem);
+  return q;
+}
+
+// Texel k of the table (face-major, then row j, then column i): (i, j, face).
+ivec3 ibl_envTexelOfIndex(uint k) {
+  uint F = uint(ibl_uEnvFaceSize);
+  float invF = 1.0 / float(ibl_uEnvFaceSize);
+  uint i, j;
+  uint row = ibl_envDivide(k, F, invF, i);
+  uint face = ibl_envDivide(row, F, invF, j);
+  return ivec3(int(i), int(j), int(face));
+}
+
 ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
   ibl_EnvSample s;
   if (ibl_uEnvUniform) {
@@ -82,14 +110,15 @@ ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
   umulExtended(bits.y, n, bhi, blo);
   uaddCarry(alo, bhi, carry);
   uint k = ahi + carry;
-  uvec4 cell = texelFetch(ibl_uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
+  ivec3 t = ibl_envTexelOfIndex(k);
+  uvec4 cell = texelFetch(ibl_uEnvTable, t, 0);
   bool keep = bits.z < cell.y || (bits.z == cell.y && bits.w < cell.z);
   if (!keep) {
-    k = cell.x;
-    cell = texelFetch(ibl_uEnvTable, ivec3(int(k % F), int((k % perFace) / F), int(k / perFace)), 0);
+    t = ibl_envTexelOfIndex(cell.x);
+    cell = texelFetch(ibl_uEnvTable, t, 0);
   }
-  s.face = int(k / perFace);
-  s.texel = ivec2(int(k % F), int((k % perFace) / F));
+  s.face = t.z;
+  s.texel = t.xy;
   vec2 ab = -1.0 + 2.0 * (vec2(s.texel) + u) / float(F);
   s.direction = normalize(ibl_envFaceDirection(s.face, ab.x, ab.y));
   s.pdf = ibl_envTexelDensity(uintBitsToFloat(cell.w), ab);
