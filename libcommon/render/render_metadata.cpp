@@ -74,6 +74,18 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   if (s.mode == Mode::Mis) {
     m["brdfibl:misHeuristic"] = heuristicName(s.heuristic);
     m["brdfibl:misSampling"] = misSamplingName(s.misSampling);
+    m["brdfibl:misAllocation"] = s.misEnvFractionAuto ? "auto" : "fixed";
+    // Fixed: the settings say F. Auto: the probe's choice, known to the finished run only.
+    const bool fractionKnown = !s.misEnvFractionAuto || f.misKnown;
+    RenderSettings used = s;
+    if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
+    m["brdfibl:misEnvFraction"] = fractionKnown ? number(used.misEnvFraction) : "auto";
+    if (s.misSampling == MisSampling::TwoSample && fractionKnown)
+      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
+    if (f.misKnown && !f.mis.probe.empty()) {
+      m["brdfibl:misProbe"] = f.mis.probe;
+      m["brdfibl:misProbeSeconds"] = number(f.mis.probeSeconds);
+    }
   }
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
   m["brdfibl:background"] = backgroundName(s.background);

@@ -20,6 +20,8 @@ struct RunFacts {
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
   ConvolutionFacts convolution;  // convolution mode only
+  MisFacts mis;                  // mis mode only
+  bool misKnown = false;         // mis holds the run's facts (a checkpoint's image does not know them yet)
   // Meshes only: triangles drawn, where the normals and tangents came from.
   std::size_t meshTriangles = 0;
   bool meshNormalsComputed = false;

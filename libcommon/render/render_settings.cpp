@@ -123,6 +123,26 @@ void parsePasses(const std::string& text, RenderSettings& s) {
     throw ToolError("", "--passes '" + text + "': give auto (convolution) or a number of passes", kExitUsage);
 }
 
+void parseMisEnvFraction(const std::string& text, RenderSettings& s) {
+  if (text == "auto") {
+    s.misEnvFractionAuto = true;
+    return;
+  }
+  double f = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, f);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || !(f >= 0 && f <= 1))
+    throw ToolError("", "--mis-env-fraction must be auto or a number in [0, 1], got '" + text + "'", kExitUsage);
+  s.misEnvFraction = f;
+  s.misEnvFractionAuto = false;
+}
+
+int misEnvSamples(const RenderSettings& s) {
+  // The small slack keeps F N that is an integer in floating point (0.25 x 4) from rounding up.
+  const double n = std::ceil(s.misEnvFraction * s.samples - 1e-9);
+  return static_cast<int>(std::clamp(n, 0.0, static_cast<double>(s.samples)));
+}
+
 void parseResolution(const std::string& text, int& width, int& height) {
   const auto x = text.find_first_of("xX");
   bool ok = false;

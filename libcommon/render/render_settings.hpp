@@ -26,6 +26,10 @@ struct RenderSettings {
   std::uint32_t seed = 0;
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
+  // mis: the share of the samples drawn from the environment (the rest from the
+  // BRDF); misEnvFractionAuto: chosen per BRDF by a short probe (render/mis_allocation).
+  double misEnvFraction = 0.5;
+  bool misEnvFractionAuto = false;
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view
@@ -66,6 +70,11 @@ int parseLevel(const std::string& text);
 // "auto" or N >= 1 into settings.passes / passesAuto; ToolError otherwise.
 void parsePasses(const std::string& text, RenderSettings& settings);
 Camera parseCamera(const std::string& name);
+
+// "auto" or a fraction in [0, 1] into settings.misEnvFraction / misEnvFractionAuto; ToolError otherwise.
+void parseMisEnvFraction(const std::string& text, RenderSettings& settings);
+// Two-sample mis: environment samples of a pass of N, ceil(F N) (F = 1/2: ceil(N/2)).
+int misEnvSamples(const RenderSettings& settings);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);

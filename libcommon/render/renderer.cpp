@@ -10,6 +10,7 @@
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
 #include "render/convolution_renderer.hpp"
+#include "render/mis_allocation.hpp"
 #include "render/render_program.hpp"
 
 namespace ibl::render {
@@ -46,18 +47,93 @@ void Renderer::setMesh(const mesh::TriangleMesh& mesh, const RenderSettings& set
   meshCone_ = meshNormalCone(mesh, settings);
 }
 
-RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+void Renderer::bindModeInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                              const RenderSettings& settings) const {
+  program.use();
+  setFrameUniforms(program, settings, kCubeUnit);
+  if (usesMesh(settings)) mesh_->bind(program, kGBufferUnit);
+  brdf::setParameterUniforms(program, brdf.parameters);
+  glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
+  if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);
+  if (settings.mode == Mode::Directional) {
+    const glm::vec3 d = directionalLightDirection(settings);
+    const float e = static_cast<float>(settings.lightIrradiance);
+    glUniform3f(program.uniform("ibl_uLightDirection"), d.x, d.y, d.z);
+    glUniform3f(program.uniform("ibl_uLightIrradiance"), e, e, e);
+  }
+  if (settings.mode == Mode::Mis) {
+    // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample).
+    double envShare = settings.misEnvFraction;
+    if (settings.misSampling == MisSampling::TwoSample) {
+      const int envSamples = misEnvSamples(settings);
+      glUniform1i(program.uniform("ibl_uEnvSamples"), envSamples);
+      envShare = static_cast<double>(envSamples) / settings.samples;
+    }
+    glUniform1f(program.uniform("ibl_uEnvShare"), static_cast<float>(envShare));
+    glUniform1f(program.uniform("ibl_uBrdfShare"), static_cast<float>(1.0 - envShare));
+  }
+}
+
+MisChoice Renderer::probeMisEnvFraction(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                        const RenderSettings& settings) const {
+  RenderSettings p = misProbeSettings(settings);
+  if (usesMesh(p)) mesh_->rasterise(p);
+  gl::FloatRenderTarget target(p.width, p.height, 4);
+  std::vector<double> relativeVariance;
+  for (const double fraction : misProbeFractions()) {
+    p.misEnvFraction = fraction;
+    bindModeInputs(program, brdf, p);
+    glUniform1ui(program.uniform("ibl_uPass"), 0u);
+    gl::SplitOptions options;
+    options.firstUniform = "ibl_uFirst";
+    options.countUniform = "ibl_uCount";
+    gl::drawSplit(target, program, p.samples, options);
+    Accumulation a;
+    a.sum = target.readImage(0);
+    a.moments = target.readImage(1);
+    a.envSum = target.readImage(2);
+    a.brdfSquares = target.readImage(3);
+    a.background = Image(p.width, p.height, 4);
+    relativeVariance.push_back(misProbeRelativeVariance(a));
+  }
+  return chooseMisEnvFraction(relativeVariance);
+}
+
+RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
                            const PassObserver& observer) const {
-  validate(settings);
-  if (usesEnvDistribution(settings.mode) && !envTable_)
-    throw ToolError("", "the " + modeName(settings.mode) + " mode needs an environment distribution");
-  if (usesMesh(settings) && !mesh_) throw ToolError(settings.mesh, "no mesh was loaded for this render");
+  validate(requested);
+  if (usesEnvDistribution(requested.mode) && !envTable_)
+    throw ToolError("", "the " + modeName(requested.mode) + " mode needs an environment distribution");
+  if (usesMesh(requested) && !mesh_) throw ToolError(requested.mesh, "no mesh was loaded for this render");
+  RenderRun run;
+  RenderSettings settings = requested;
+  glActiveTexture(GL_TEXTURE0 + kCubeUnit);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
+  // The mode's program and the BRDF's own textures, from here to the last pass (the probe uses them too);
+  // the convolution builds its own.
+  std::optional<gl::ShaderProgram> program;
+  std::optional<brdf::UploadedBrdfTextures> brdfTextures;
+  if (settings.mode != Mode::Convolution) {
+    program.emplace(buildModeProgram(brdf, settings));
+    brdfTextures.emplace(brdf::uploadBrdfTextures(brdf.uploadTextures));
+    program->use();
+    brdfTextures->bind(*program);
+  }
+  if (settings.mode == Mode::Mis && settings.misEnvFractionAuto) {
+    // Inside the render seconds: the probe is part of what this render costs.
+    glFinish();
+    const auto probeStart = std::chrono::steady_clock::now();
+    const MisChoice choice = probeMisEnvFraction(*program, brdf, settings);
+    glFinish();
+    run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - probeStart).count();
+    run.mis.probe = choice.report();
+    settings.misEnvFraction = choice.fraction;
+  }
+  run.mis.envFraction = settings.misEnvFraction;
   if (usesMesh(settings)) mesh_->rasterise(settings);
   const gl::ShaderProgram backgroundProgram = buildBackgroundProgram(settings);
   gl::FloatRenderTarget background(settings.width, settings.height);
 
-  glActiveTexture(GL_TEXTURE0 + kCubeUnit);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
   background.clear();
   background.bind();
   backgroundProgram.use();
@@ -71,7 +147,6 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
                                usesMesh(settings) ? &*mesh_ : nullptr, meshCone_};
     return renderConvolution(context, brdf, settings, observer);
   }
-  const gl::ShaderProgram program = buildModeProgram(brdf, settings);
   const bool twoSampleMis = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
   gl::FloatRenderTarget target(settings.width, settings.height, twoSampleMis ? 4 : 2);
   const auto read = [&] {
@@ -85,34 +160,12 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
     }
     return a;
   };
-  program.use();
-  setFrameUniforms(program, settings, kCubeUnit);
-  if (usesMesh(settings)) mesh_->bind(program, kGBufferUnit);
-  brdf::setParameterUniforms(program, brdf.parameters);
-  const brdf::UploadedBrdfTextures brdfTextures = brdf::uploadBrdfTextures(brdf.uploadTextures);
-  brdfTextures.bind(program);
-  glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
-  if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);
-  if (settings.mode == Mode::Directional) {
-    const glm::vec3 d = directionalLightDirection(settings);
-    const float e = static_cast<float>(settings.lightIrradiance);
-    glUniform3f(program.uniform("ibl_uLightDirection"), d.x, d.y, d.z);
-    glUniform3f(program.uniform("ibl_uLightIrradiance"), e, e, e);
-  }
-  // One loop iteration per sample; two-sample mis: ceil(N/2) iterations, each an
-  // environment sample and the first floor(N/2) also a BRDF sample; the
-  // directional mode is deterministic and evaluates once per pass.
-  int iterations = settings.mode == Mode::Directional ? 1 : settings.samples;
-  if (twoSampleMis) {
-    const int brdfSamples = settings.samples / 2, envSamples = settings.samples - brdfSamples;
-    iterations = envSamples;
-    glUniform1i(program.uniform("ibl_uBrdfIterations"), brdfSamples);
-    glUniform1f(program.uniform("ibl_uEnvShare"), static_cast<float>(envSamples) / settings.samples);
-    glUniform1f(program.uniform("ibl_uBrdfShare"), static_cast<float>(brdfSamples) / settings.samples);
-  }
-  const GLint passLoc = program.uniform("ibl_uPass");
+  bindModeInputs(*program, brdf, settings);
+  // One loop iteration per sample (two-sample mis: the n_env environment samples,
+  // then the BRDF samples); the directional mode is deterministic and evaluates once per pass.
+  const int iterations = settings.mode == Mode::Directional ? 1 : settings.samples;
+  const GLint passLoc = program->uniform("ibl_uPass");
 
-  RenderRun run;
   double observerSeconds = 0;  // left out of the render seconds
   glFinish();
   const auto start = std::chrono::steady_clock::now();
@@ -121,7 +174,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
     options.firstUniform = "ibl_uFirst";
     options.countUniform = "ibl_uCount";
     options.clear = pass == 0;
-    run.draws += gl::drawSplit(target, program, iterations, options,
+    run.draws += gl::drawSplit(target, *program, iterations, options,
                                [&](const gl::IterationRange&) { glUniform1ui(passLoc, static_cast<GLuint>(pass)); });
     run.passesDone = pass + 1;
     if (observer) {
@@ -130,14 +183,15 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
       const double seconds = std::chrono::duration<double>(now - start).count() - observerSeconds;
       const long long spp =
           static_cast<long long>(settings.mode == Mode::Directional ? 1 : settings.samples) * run.passesDone;
-      const bool more = observer({run.passesDone, spp, seconds, read});
+      const bool more = observer({run.passesDone, spp, seconds + run.mis.probeSeconds, read});
       observerSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
-      program.use();  // the observer may have drawn or read
+      program->use();  // the observer may have drawn or read
       if (!more) break;
     }
   }
   glFinish();
-  run.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - observerSeconds;
+  run.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+                      observerSeconds + run.mis.probeSeconds;
   run.accumulation = read();
   return run;
 }

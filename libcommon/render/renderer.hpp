@@ -17,6 +17,7 @@
 #include "render/accumulation.hpp"
 #include "render/convolution_texels.hpp"
 #include "render/mesh_gbuffer.hpp"
+#include "render/mis_allocation.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -37,9 +38,17 @@ struct ConvolutionFacts {
   std::string levelProbe;  // "level:relMSE ..." measured by --level auto
 };
 
+// What the mis mode did about its allocation (docs/brdf-render.md, "MIS allocation").
+struct MisFacts {
+  double envFraction = 0.5;  // F used: n_env = ceil(F N) of a pass's N samples
+  std::string probe;         // --mis-env-fraction auto: "F:relVar ..." of each candidate; "" when fixed
+  double probeSeconds = 0;   // inside renderSeconds
+};
+
 struct RenderRun {
   Accumulation accumulation;
   ConvolutionFacts convolution;  // convolution mode only
+  MisFacts mis;                  // mis mode only
   double renderSeconds = 0;      // first pass to glFinish after the last
   int draws = 0;
   int passesDone = 0;  // fewer than settings.passes when the observer stopped it
@@ -72,6 +81,14 @@ class Renderer {
                    const PassObserver& observer = {}) const;
 
  private:
+  // Everything a mode's program reads but the pass number: frame, mesh, BRDF parameters,
+  // seed, environment table, light, MIS shares. Leaves the program in use.
+  void bindModeInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                      const RenderSettings& settings) const;
+  // --mis-env-fraction auto: the probe images at each candidate fraction.
+  MisChoice probeMisEnvFraction(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                const RenderSettings& settings) const;
+
   gl::Texture cube_;
   CubeMap cubeMap_;  // the convolution reads its texels on the CPU
   std::string glRenderer_;

@@ -1,11 +1,12 @@
 // Mode mis: environment and BRDF sampling combined (Veach 1997, ch. 9).
 // Two-sample (default), Veach's multi-sample MIS: of a pass's N samples, n_env =
-// ceil(N/2) come from the environment and n_brdf = floor(N/2) from the BRDF
-// (loop iteration i draws an environment sample, and a BRDF sample while
-// i < ibl_uBrdfIterations). With c_t = n_t / N, a sample's value is
-// w_t f / (c_t p_t) and the pixel is the mean over all N values.
-// IBL_MIS_ONE_SAMPLE: each iteration picks a technique with probability 1/2
-// (c_t = 1/2) and its value is w_t f / (p_t / 2).
+// ceil(F N) come from the environment and n_brdf = N - n_env from the BRDF
+// (F = --mis-env-fraction, 1/2 by default): samples [0, n_env) are environment
+// samples, [n_env, N) BRDF samples, each technique in its own loop (llvmpipe
+// runs both sides of a branch; a loop it leaves). With c_t = n_t / N, a sample's
+// value is w_t f / (c_t p_t) and the pixel is the mean over all N values.
+// IBL_MIS_ONE_SAMPLE: each iteration picks the environment with probability
+// c_env = F (the BRDF with c_brdf = 1 - F) and its value is w_t f / (c_t p_t).
 // Weights: balance w_t = c_t p_t / (c_env p_env + c_brdf p_brdf); IBL_MIS_POWER:
 // power (beta = 2), w_t = (c_t p_t)^2 / sum (c_k p_k)^2, written as 1 / (1 + q^2),
 // q = c_o p_o / (c_t p_t).
@@ -18,13 +19,10 @@
 #include "render/lib/accumulate.glsl"
 #include "env/env_sampling.glsl"
 
-#ifdef IBL_MIS_ONE_SAMPLE
-const float ibl_uEnvShare = 0.5;  // one-sample: each technique with probability 1/2
-const float ibl_uBrdfShare = 0.5;
-#else
-uniform int ibl_uBrdfIterations;  // floor(N/2): iterations that also draw a BRDF sample
-uniform float ibl_uEnvShare;      // c_env = n_env / N
-uniform float ibl_uBrdfShare;     // c_brdf = n_brdf / N
+uniform float ibl_uEnvShare;   // c_env: n_env / N, one-sample: the probability of an environment sample
+uniform float ibl_uBrdfShare;  // c_brdf = 1 - c_env
+#ifndef IBL_MIS_ONE_SAMPLE
+uniform int ibl_uEnvSamples;  // n_env: samples [0, n_env) of a pass are environment samples
 layout(location = 2) out vec4 ibl_outEnvSum;      // (sum of env sample values rgb, env samples)
 layout(location = 3) out vec4 ibl_outBrdfSquares;  // (sum of squared BRDF sample values rgb, 0)
 #endif
@@ -54,38 +52,37 @@ vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   vec3 L = sampleBRDF(ibl_unit2(ibl_randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
   if (!(pb > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
   vec3 m = ibl_worldToMap(L);
-  float pe = ibl_pdfEnv(m);
-  return ibl_finite(ibl_integrand(L, m, s) * ibl_misFactor(ibl_uBrdfShare * pb, ibl_uEnvShare * pe), acc);
+  return ibl_finite(ibl_integrand(L, m, s) * ibl_misFactor(ibl_uBrdfShare * pb, ibl_uEnvShare * ibl_pdfEnv(m)), acc);
 }
 
 void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
-#ifndef IBL_MIS_ONE_SAMPLE
-  vec4 envSum = vec4(0.0);
-  vec3 brdfSquares = vec3(0.0);
-#endif
-  for (int i = 0; i < ibl_uCount; ++i) {
-    int iteration = ibl_uFirst + i;
-    uvec4 key = ibl_key(uint(iteration));
 #ifdef IBL_MIS_ONE_SAMPLE
-    bool env = ibl_unitFloat(ibl_randomBlock(key, 3u).x) < 0.5;
+  for (int i = 0; i < ibl_uCount; ++i) {
+    uvec4 key = ibl_key(uint(ibl_uFirst + i));
+    bool env = ibl_unitFloat(ibl_randomBlock(key, 3u).x) < ibl_uEnvShare;
     ibl_addUnit(acc, env ? ibl_envTechnique(key, s, acc) : ibl_brdfTechnique(key, s, acc), 1.0);
-#else
-    vec3 ce = ibl_envTechnique(key, s, acc);
-    ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the env samples' squares
-    envSum += vec4(ce, 1.0);
-    if (iteration < ibl_uBrdfIterations) {
-      vec3 cb = ibl_brdfTechnique(key, s, acc);
-      acc.sum += cb;
-      acc.samples += 1.0;
-      brdfSquares += cb * cb;
-    }
-#endif
   }
   ibl_writeAccum(acc);
-#ifndef IBL_MIS_ONE_SAMPLE
+#else
+  // This draw's samples [ibl_uFirst, end): first the environment ones, then the BRDF ones.
+  int end = ibl_uFirst + ibl_uCount;
+  vec4 envSum = vec4(0.0);
+  for (int i = ibl_uFirst; i < min(end, ibl_uEnvSamples); ++i) {
+    vec3 ce = ibl_envTechnique(ibl_key(uint(i)), s, acc);
+    ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the environment samples' squares
+    envSum += vec4(ce, 1.0);
+  }
+  vec3 brdfSquares = vec3(0.0);
+  for (int i = max(ibl_uFirst, ibl_uEnvSamples); i < end; ++i) {
+    vec3 cb = ibl_brdfTechnique(ibl_key(uint(i)), s, acc);
+    acc.sum += cb;
+    acc.samples += 1.0;
+    brdfSquares += cb * cb;
+  }
+  ibl_writeAccum(acc);
   ibl_outEnvSum = envSum;
   ibl_outBrdfSquares = vec4(brdfSquares, 0.0);
 #endif

@@ -96,12 +96,14 @@ def test_modes_converge_to_the_convolution(tmp_path, maps, env, brdf, params):
     # Uniform and brdf-is cannot find the sun map's 1e4-bright sun texels at test sample
     # counts (their sample variance would not show it yet), so that map tests env-is and mis.
     modes = MC_MODES if env == "courtyard" else ["env-is", "mis"]
-    for mode in modes + ["mis-power", "mis-one-sample"]:
+    for mode in modes + ["mis-power", "mis-one-sample", "mis-auto"]:
         args = ["--mode", mode.split("-")[0] if mode.startswith("mis") else mode]
         if mode == "mis-power":
             args += ["--mis-heuristic", "power"]
         if mode == "mis-one-sample":
             args += ["--mis-sampling", "one-sample"]
+        if mode == "mis-auto":
+            args += ["--mis-env-fraction", "auto"]
         if mode.startswith("mis") or mode == "env-is":
             args += ["--cdf", cdf]
         # Enough samples that the glossy lobes' rare large values show in the sample
@@ -280,6 +282,10 @@ def test_bad_input_is_one_line_and_no_output(tmp_path, maps):
         ["lambert.brdf", "--passes", "0"],
         ["lambert.brdf", "--resolution", "100000"],
         ["lambert.brdf", "--resolution", "0x5"],
+        ["lambert.brdf", "--mis-env-fraction", "1.5"],
+        ["lambert.brdf", "--mis-env-fraction", "-0.25"],
+        ["lambert.brdf", "--mis-env-fraction", "half"],
+        ["lambert.brdf", "--mode", "env-is", "--mis-env-fraction", "0.25"],
         ["lambert.brdf", "--ibl", BLENDER_WORLDS / "courtyard.exr"] if BLENDER_WORLDS.exists() else None,
     ]
     for case in filter(None, cases):
@@ -401,10 +407,15 @@ def studio_cube(tmp_path_factory):
     return cube
 
 
-@pytest.mark.parametrize("spp,heuristic", [(3, "balance"), (3, "power"), (1, "balance")])
-def test_two_sample_mis_with_odd_counts_is_unbiased_with_a_valid_variance(tmp_path, studio_cube, spp, heuristic):
-    # N = 3: n_env = 2, n_brdf = 1 per pass (N = 1: env only), many passes, 6 seeds,
-    # against a high-sample reference. Unbiased: the summed error over all pixels,
+@pytest.mark.parametrize("spp,heuristic,fraction,sampling", [
+    (3, "balance", "0.5", "two-sample"), (3, "power", "0.5", "two-sample"), (1, "balance", "0.5", "two-sample"),
+    (4, "balance", "0.25", "two-sample"), (8, "power", "0.875", "two-sample"), (4, "balance", "0.125", "one-sample")])
+def test_mis_with_any_allocation_is_unbiased_with_a_valid_variance(tmp_path, studio_cube, spp, heuristic, fraction,
+                                                                   sampling):
+    # Two-sample: n_env = ceil(F N), n_brdf = N - n_env per pass (N = 3, F = 1/2: 2 and 1;
+    # N = 1: env only; N = 4, F = 1/4: 1 and 3; N = 8, F = 7/8: 7 and 1); one-sample picks
+    # the environment with probability F. Many passes, 6 seeds, against a high-sample
+    # reference. Unbiased: the summed error over all pixels,
     # channels and seeds is within 4 of its standard deviation from the variance
     # images (weights from c = 1/2 instead of the actual counts give z ~ 140 here).
     # Valid variance: the spread of the seeds matches the variance images.
@@ -412,6 +423,7 @@ def test_two_sample_mis_with_odd_counts_is_unbiased_with_a_valid_variance(tmp_pa
     common = ["--ibl", studio_cube, "--resolution", "16", "--variance", "--mis-heuristic", heuristic,
               "--background", "black"]
     ref, _ = render(tmp_path, "ref", "lambert.brdf", *common, "--samples", "16384", "--seed", "5")
+    common += ["--mis-env-fraction", fraction, "--mis-sampling", sampling]
     vref, _ = read_exr(tmp_path / "ref.variance.exr")
     mask = object_mask(ref)
     values, variances = [], []
@@ -419,7 +431,10 @@ def test_two_sample_mis_with_odd_counts_is_unbiased_with_a_valid_variance(tmp_pa
         x, attrs = render(tmp_path, f"x{seed}", "lambert.brdf", *common, "--samples", str(spp), "--passes",
                           str(300 // spp), "--seed", str(seed + 11))
         vx, _ = read_exr(tmp_path / f"x{seed}.variance.exr")
-        assert attrs["brdfibl:spp"] == "300" and attrs["brdfibl:nanCount"] == "0"
+        assert attrs["brdfibl:spp"] == str(spp * (300 // spp)) and attrs["brdfibl:nanCount"] == "0"
+        assert float(attrs["brdfibl:misEnvFraction"]) == float(fraction)
+        if sampling == "two-sample":
+            assert int(attrs["brdfibl:misEnvSamplesPerPass"]) == math.ceil(float(fraction) * spp)
         values.append(x[mask][:, :3])
         variances.append(vx[mask])
     values, variances = np.stack(values), np.stack(variances)
@@ -427,3 +442,29 @@ def test_two_sample_mis_with_odd_counts_is_unbiased_with_a_valid_variance(tmp_pa
     assert abs(z) < 4, z
     ratio = values.var(axis=0, ddof=1).mean() / variances.mean()
     assert 0.8 < ratio < 1.25, ratio
+
+
+# ---- mis allocation: --mis-env-fraction auto ----
+
+def test_auto_env_fraction_follows_the_scene_and_keeps_the_seed(tmp_path, sun_1e8_map):
+    # Nearly all the power in a 2x2-texel sun under a diffuse BRDF: environment samples
+    # find it, BRDF samples almost never do, so the probe must give the environment the
+    # larger share. A smooth studio map under a glossy lobe: the BRDF's samples are the
+    # better ones. (Under sky-sun, lambert's best is 1/4: its sky is lit by BRDF samples.)
+    fractions = {}
+    for name, brdf, args in [("sun", "lambert.brdf", ["--ibl", sun_1e8_map]),
+                             ("glossy", "ggx.brdf", ["--ibl", ENVMAPS / "studio.exr", "--param", "alpha=0.05"])]:
+        x, attrs = render(tmp_path, name, brdf, *args, "--resolution", "24", "--samples", "64",
+                          "--mis-env-fraction", "auto")
+        assert attrs["brdfibl:misAllocation"] == "auto"
+        probe = [tuple(map(float, e.split(":"))) for e in attrs["brdfibl:misProbe"].split()]
+        assert [f for f, _ in probe] == [1 / 16, 1 / 8, 1 / 4, 1 / 2, 3 / 4, 7 / 8, 15 / 16]
+        chosen = float(attrs["brdfibl:misEnvFraction"])
+        assert chosen == min(probe, key=lambda e: e[1])[0], (chosen, probe)  # the least relative variance
+        assert int(attrs["brdfibl:misEnvSamplesPerPass"]) == math.ceil(chosen * 64)
+        assert 0 < float(attrs["brdfibl:misProbeSeconds"]) <= float(attrs["brdfibl:renderSeconds"])
+        fractions[name] = chosen
+        again, _ = render(tmp_path, name + "2", brdf, *args, "--resolution", "24", "--samples", "64",
+                          "--mis-env-fraction", "auto")
+        assert np.array_equal(x, again)  # the probe depends on the seed, not on timing
+    assert fractions["sun"] >= 0.75 and fractions["glossy"] <= 0.25, fractions

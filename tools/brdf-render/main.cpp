@@ -89,6 +89,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
   app.add_option("--mis-heuristic", heuristic, "balance or power")->capture_default_str();
   app.add_option("--mis-sampling", misSampling, "two-sample or one-sample")->capture_default_str();
+  std::string misEnvFraction = "0.5";
+  app.add_option("--mis-env-fraction", misEnvFraction,
+                 "mis: share of the samples drawn from the environment, F in [0, 1], or auto (a short probe "
+                 "picks F per BRDF)")
+      ->capture_default_str();
   app.add_flag("--variance", variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
@@ -136,6 +141,9 @@ int main(int argc, char** argv) {
     s.level = r::parseLevel(level);
     s.heuristic = r::parseHeuristic(heuristic);
     s.misSampling = r::parseMisSampling(misSampling);
+    r::parseMisEnvFraction(misEnvFraction, s);
+    if (s.mode != r::Mode::Mis && app.count("--mis-env-fraction") > 0)
+      throw ibl::ToolError("", "--mis-env-fraction is for the mis mode", ibl::kExitUsage);
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);
@@ -197,7 +205,7 @@ int main(int argc, char** argv) {
       // The output image of the accumulation after some passes: the final one, a checkpoint's, an interrupted one's.
       double totalSeconds = 0;
       const auto resolveRun = [&](const r::Accumulation& a, int passesDone, double renderSeconds,
-                                  const r::ConvolutionFacts* convolutionFacts) {
+                                  const r::RenderRun* finished) {
         r::RenderSettings done = s;
         done.passes = passesDone;
         r::Resolved out = r::resolve(a, s.background);
@@ -209,7 +217,11 @@ int main(int argc, char** argv) {
         facts.nanCount = out.nanCount;
         facts.sanitizedTexels = env.input.sanitizedValues;
         facts.glRenderer = context.info().renderer;
-        if (convolutionFacts) facts.convolution = *convolutionFacts;
+        if (finished) {
+          facts.convolution = finished->convolution;
+          facts.mis = finished->mis;
+          facts.misKnown = true;
+        }
         facts.totalSeconds = totalSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         out.colour.metadata = r::renderMetadata(loaded[k], done, facts);
@@ -236,7 +248,7 @@ int main(int argc, char** argv) {
         return go && !(timeBudget > 0 && p.seconds >= timeBudget);
       };
       const r::RenderRun run = renderer.render(loaded[k], s, observer);
-      r::Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run.convolution);
+      r::Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run);
       if (const int signal = ibl::pendingInterrupt()) {
         watch.writeInterrupted(out.colour, signal);
         ibl::reportError(tool, watch.checkpoint().string(),
