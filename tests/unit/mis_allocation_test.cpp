@@ -1,0 +1,97 @@
+// --mis-env-fraction: parsing, the per-pass counts, the probe's settings and its
+// choice (libcommon/render/mis_allocation), on the CPU.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "render/mis_allocation.hpp"
+#include "render/render_settings.hpp"
+
+namespace r = ibl::render;
+
+TEST(MisAllocation, ParsesFractionsAndAuto) {
+  r::RenderSettings s;
+  r::parseMisEnvFraction("0.25", s);
+  EXPECT_EQ(s.misEnvFraction, 0.25);
+  EXPECT_FALSE(s.misEnvFractionAuto);
+  r::parseMisEnvFraction("auto", s);
+  EXPECT_TRUE(s.misEnvFractionAuto);
+  r::parseMisEnvFraction("1", s);
+  EXPECT_FALSE(s.misEnvFractionAuto);
+  for (const char* bad : {"", "1.5", "-0.1", "nan", "half", "0.5x", "inf"})
+    EXPECT_THROW(r::parseMisEnvFraction(bad, s), ibl::ToolError) << bad;
+}
+
+TEST(MisAllocation, EnvSamplesAreTheCeilingOfFTimesN) {
+  r::RenderSettings s;
+  const struct {
+    double f;
+    int n, env;
+  } cases[] = {{0.5, 3, 2},  {0.5, 1, 1}, {0.5, 64, 32}, {0.25, 4, 1},      {0.25, 5, 2},       {0.875, 8, 7},
+               {0.1, 10, 1}, {0.0, 7, 0}, {1.0, 7, 7},   {1.0 / 16, 32, 2}, {15.0 / 16, 32, 30}};
+  for (const auto& c : cases) {
+    s.misEnvFraction = c.f;
+    s.samples = c.n;
+    EXPECT_EQ(r::misEnvSamples(s), c.env) << c.f << " of " << c.n;
+  }
+}
+
+TEST(MisAllocation, ProbeIsSmallTwoSampleAndOnItsOwnSeed) {
+  r::RenderSettings s;
+  s.width = 1024;
+  s.height = 256;
+  s.samples = 7;
+  s.passes = 9;
+  s.misSampling = r::MisSampling::OneSample;
+  s.misEnvFractionAuto = true;
+  const r::RenderSettings p = r::misProbeSettings(s);
+  EXPECT_EQ(p.width, 64);
+  EXPECT_EQ(p.height, 16);
+  EXPECT_EQ(p.passes, 1);
+  EXPECT_EQ(p.misSampling, r::MisSampling::TwoSample);
+  EXPECT_FALSE(p.misEnvFractionAuto);
+  EXPECT_NE(p.seed, s.seed);
+  // Two samples of each technique per pixel at the extreme fractions: both variances are estimated.
+  for (double f : r::misProbeFractions()) {
+    r::RenderSettings q = p;
+    q.misEnvFraction = f;
+    EXPECT_GE(r::misEnvSamples(q), 2) << f;
+    EXPECT_GE(q.samples - r::misEnvSamples(q), 2) << f;
+  }
+  s.width = s.height = 16;  // small images stay as they are
+  EXPECT_EQ(r::misProbeSettings(s).width, 16);
+}
+
+TEST(MisAllocation, ChoosesTheLeastVarianceTiesTowardOneHalfAndSkipsNan) {
+  const auto& f = r::misProbeFractions();
+  ASSERT_EQ(f.size(), 7u);
+  EXPECT_EQ(r::chooseMisEnvFraction({5, 4, 3, 2, 1, 0.5, 0.7}).fraction, f[5]);
+  EXPECT_EQ(r::chooseMisEnvFraction({0.1, 4, 3, 2, 1, 0.5, 0.7}).fraction, f[0]);
+  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 1, 1, 1, 1, 1}).fraction, 0.5);
+  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 2, 3, 2, 1, 1}).fraction, 0.125);  // 1/8 and 7/8 tie: 1/8 first
+  EXPECT_EQ(r::chooseMisEnvFraction({NAN, 3, 3, 3, 3, 3, INFINITY}).fraction, 0.5);
+  const r::MisChoice c = r::chooseMisEnvFraction({1, 2, 3, 4, 5, 6, 7});
+  EXPECT_EQ(c.report(), "0.0625:1 0.125:2 0.25:3 0.5:4 0.75:5 0.875:6 0.9375:7");
+  EXPECT_THROW(r::chooseMisEnvFraction({1, 2}), ibl::ToolError);
+}
+
+TEST(MisAllocation, RelativeVarianceOfTheProbeImage) {
+  // One object pixel with 4 env samples (values 1, 3, 1, 3) and 4 BRDF samples (all 2),
+  // and one background pixel: mean 2, variance of the mean 4 * (4/3) / 64 per channel.
+  r::Accumulation a;
+  a.sum = ibl::Image(2, 1, 4);
+  a.moments = ibl::Image(2, 1, 4);
+  a.envSum = ibl::Image(2, 1, 4);
+  a.brdfSquares = ibl::Image(2, 1, 4);
+  a.background = ibl::Image(2, 1, 4);
+  for (int c = 0; c < 3; ++c) {
+    a.sum.at(0, 0, c) = 16;
+    a.moments.at(0, 0, c) = 20;
+    a.envSum.at(0, 0, c) = 8;
+    a.brdfSquares.at(0, 0, c) = 16;
+  }
+  a.sum.at(0, 0, 3) = 8;
+  a.envSum.at(0, 0, 3) = 4;
+  EXPECT_NEAR(r::misProbeRelativeVariance(a), (4.0 * 4.0 / 3.0 / 64.0) / (4.0 + 0.01), 1e-9);
+}
