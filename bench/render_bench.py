@@ -1,4 +1,5 @@
-"""The body of bench/render.sh (see there). Prints one table."""
+"""The body of bench/render.sh (see there). Prints one table per scene."""
+import os
 import statistics
 import subprocess
 import sys
@@ -9,10 +10,19 @@ import numpy as np
 import OpenImageIO as oiio
 
 build, runs, budget, ref_spp = Path(sys.argv[1]).resolve(), int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+base = Path(sys.argv[5]).resolve() if len(sys.argv) > 5 and sys.argv[5] else None
 here = Path(__file__).resolve().parents[1]
-hdri = Path("/usr/share/blender/datafiles/studiolights/world/courtyard.exr")
 res = 256
-modes = ["uniform", "env-is", "brdf-is", "mis", "mis-compensated"]
+worlds = Path("/usr/share/blender/datafiles/studiolights/world")
+scenes = {"courtyard": (worlds / "courtyard.exr", ["--sanitize"]), "sky-sun": (here / "envmaps/sky-sun.exr", [])}
+chosen = os.environ.get("SCENES", "courtyard sky-sun").split()
+# mode label -> brdf-render options; "base ..." rows run BASE_BUILD's brdf-render
+modes = {"uniform": ["--mode", "uniform"], "env-is": ["--mode", "env-is"], "brdf-is": ["--mode", "brdf-is"],
+         "mis": ["--mode", "mis"], "mis-auto": ["--mode", "mis", "--mis-env-fraction", "auto"],
+         "mis-compensated": ["--mode", "mis"]}
+singles = ["uniform", "env-is", "brdf-is"]
+if base:
+    modes.update({f"base {m}": modes[m] for m in ("uniform", "env-is", "brdf-is", "mis")})
 
 
 def read(path):
@@ -24,14 +34,16 @@ def read(path):
     return px, attrs
 
 
-def render(tmp, name, mode, spp, seed=0):
+def render(tmp, name, label, spp, seed, extra=()):
     out = Path(tmp) / name
-    subprocess.run([str(build / "bin/brdf-render"), str(here / "brdfs/ggx.brdf"), "--param", "alpha=0.1",
-                    "--ibl", str(tmp / "cube.exr"), "--mode", mode.split("-compensated")[0],
-                    "--resolution", str(res), "--samples", str(spp), "--seed", str(seed), "--export", str(out),
-                    "--quiet"] + (["--cdf", str(tmp / "cube.envcdf")] if mode in ("env-is", "mis") else [])
-                   + (["--cdf", str(tmp / "comp.envcdf")] if mode == "mis-compensated" else []),
-                   check=True)
+    b = base if label.startswith("base ") else build
+    env = dict(os.environ, BRDFIBL_DATA_DIR=str(b / "share/brdf-ibl"))
+    opts = modes[label]
+    cdf = (["--cdf", str(tmp / ("comp.envcdf" if label == "mis-compensated" else "cube.envcdf"))]
+           if opts[1] in ("env-is", "mis") else [])
+    subprocess.run([str(b / "bin/brdf-render"), str(here / "brdfs/ggx.brdf"), "--param", "alpha=0.1",
+                    "--ibl", str(tmp / "cube.exr"), *opts, *cdf, "--resolution", str(res), "--samples", str(spp),
+                    "--seed", str(seed), "--export", str(out), "--quiet", *extra], check=True, env=env)
     return read(f"{out}.exr")
 
 
@@ -39,38 +51,59 @@ x = ((np.arange(res) + 0.5) / res * 2 - 1) * 1.1
 xx, yy = np.meshgrid(x, x)
 mask = xx * xx + yy * yy < 1
 objects = int(mask.sum())
+med = statistics.median
 
-with tempfile.TemporaryDirectory() as t:
-    tmp = Path(t)
-    subprocess.run([str(build / "bin/latlong2cube"), str(hdri), "-o", str(tmp / "cube.exr"), "--sanitize"],
-                   check=True, capture_output=True)
-    subprocess.run([str(build / "bin/envcdf"), "build", str(tmp / "cube.exr"), "-o", str(tmp / "cube.envcdf")],
-                   check=True, capture_output=True)
-    subprocess.run([str(build / "bin/envcdf"), "build", str(tmp / "cube.exr"), "-o", str(tmp / "comp.envcdf"),
-                    "--mis-compensation"], check=True, capture_output=True)
-    ref, ref_attrs = render(tmp, "ref", "mis", ref_spp, seed=12345)
-    renderer = ref_attrs.get("brdfibl:glRenderer", "?")
-    y = ref[mask][:, :3]
-    rate = {}
-    for mode in modes:
-        sps = []
-        for r in range(runs):
-            _, a = render(tmp, f"{mode}-rate", mode, 512, seed=r + 1)
-            sps.append(objects * 512 / float(a["brdfibl:renderSeconds"]))
-        rate[mode] = statistics.median(sps)
-    print(f"GGX alpha 0.1, sphere {res}x{res}, {hdri.name}; {renderer}; reference mis {ref_spp} spp;"
-          f" fixed time {budget} s; median of {runs} runs")
-    print(f"{'mode':16s} {'M samples/s':>12s} {'spp in T':>9s} {'seconds':>8s} {'relMSE':>10s} {'efficiency':>11s}")
-    eff = {}
-    for mode in modes:
-        spp = max(2, int(budget * rate[mode] / objects) // 2 * 2)
-        img, a = render(tmp, f"{mode}-fixed", mode, spp, seed=777)
-        secs = float(a["brdfibl:renderSeconds"])
-        xm = img[mask][:, :3]
-        rel = float(np.mean((xm - y) ** 2 / (y * y + 0.01)))
-        eff[mode] = 1 / (rel * secs)
-        print(f"{mode:16s} {rate[mode] / 1e6:12.2f} {spp:9d} {secs:8.3f} {rel:10.3e} {eff[mode]:11.1f}")
-    print(f"mis cost per sample over env-is: {rate['env-is'] / rate['mis']:.2f}x")
-    best_single = max(eff[m] for m in modes if not m.startswith("mis"))
-    print(f"mis efficiency / best single technique: {eff['mis'] / best_single:.2f}"
-          f" (compensated: {eff['mis-compensated'] / best_single:.2f})")
+for scene in chosen:
+    hdri, conv = scenes[scene]
+    if not hdri.exists():
+        print(f"{scene}: {hdri} missing, skipped")
+        continue
+    with tempfile.TemporaryDirectory() as t:
+        tmp = Path(t)
+        subprocess.run([str(build / "bin/latlong2cube"), str(hdri), "-o", str(tmp / "cube.exr"), *conv],
+                       check=True, capture_output=True)
+        for name, extra in (("cube", []), ("comp", ["--mis-compensation"])):
+            subprocess.run([str(build / "bin/envcdf"), "build", str(tmp / "cube.exr"), "-o",
+                            str(tmp / f"{name}.envcdf"), *extra], check=True, capture_output=True)
+        ref, ref_attrs = render(tmp, "ref", "mis", ref_spp, 12345, ["--variance"])
+        ref_var, _ = read(tmp / "ref.variance.exr")
+        y = ref[mask][:, :3]
+        # The reference's own noise adds its variance to every mode's MSE: taken out.
+        ref_rel = float(np.mean(ref_var[mask][:, :3] / (y * y + 0.01)))
+        # spp per mode for the fixed time: from a 256-spp calibration render
+        spp = {}
+        for label in modes:
+            _, a = render(tmp, "cal", label, 256, 1)
+            spp[label] = max(16, int(budget * objects * 256 / float(a["brdfibl:renderSeconds"]) / objects) // 16 * 16)
+        rate, rel, secs, eff, frac = ({m: [] for m in modes} for _ in range(5))
+        for r in range(runs):  # interleaved: a change of load hits every mode alike
+            for label in modes:
+                img, a = render(tmp, "fixed", label, spp[label], 777 + r)
+                s = float(a["brdfibl:renderSeconds"])
+                xm = img[mask][:, :3]
+                e = max(float(np.mean((xm - y) ** 2 / (y * y + 0.01))) - ref_rel, 1e-30)
+                rate[label].append(objects * spp[label] / s)
+                rel[label].append(e)
+                secs[label].append(s)
+                eff[label].append(1 / (e * s))
+                frac[label].append(float(a.get("brdfibl:misEnvFraction", "nan")))
+        print(f"\n{scene}: GGX alpha 0.1, sphere {res}x{res}, {hdri.name}; {ref_attrs.get('brdfibl:glRenderer', '?')};"
+              f" reference mis {ref_spp} spp (its relMSE {ref_rel:.2e} subtracted); fixed time {budget} s;"
+              f" medians of {runs} interleaved runs")
+        print(f"{'mode':16s} {'M samples/s':>11s} {'spp':>6s} {'seconds':>8s} {'relMSE':>10s} {'efficiency':>10s}"
+              f" {'env F':>6s}")
+        for label in modes:
+            print(f"{label:16s} {med(rate[label]) / 1e6:11.2f} {spp[label]:6d} {med(secs[label]):8.3f}"
+                  f" {med(rel[label]):10.3e} {med(eff[label]):10.1f} {med(frac[label]):6.3g}")
+        cost = med([e / m for e, m in zip(rate["env-is"], rate["mis"])])
+        print(f"mis cost per sample / env-is's: {cost:.2f}x (goal < 1.3; median of per-run ratios)"
+              f"; mis-auto: {med([e / m for e, m in zip(rate['env-is'], rate['mis-auto'])]):.2f}x")
+        best = max(singles, key=lambda m: med(eff[m]))
+        for label in ("mis", "mis-auto", "mis-compensated"):
+            print(f"{label} efficiency / best single technique ({best}): {med(eff[label]) / med(eff[best]):.2f}"
+                  f" (goal >= 0.9)")
+        print(f"env-is: {med(rate['env-is']) / 1e6:.1f} M samples/s (goal >= 150)")
+        if base:
+            for m in ("uniform", "env-is", "brdf-is", "mis"):
+                print(f"{m}: {med(rate[m]) / med(rate['base ' + m]):.2f}x the samples/s of the base build,"
+                      f" {med(eff[m]) / med(eff['base ' + m]):.2f}x its efficiency")

@@ -21,14 +21,26 @@ constexpr int kCubeUnit = 0;
 constexpr int kEnvTableUnit = 1;
 constexpr int kGBufferUnit = 2;  // 2, 3, 4
 
-// The cube as a texture the shaders can read .rgb from (a grey map replicated).
-gl::Texture uploadRgb(const CubeMap& cube) {
-  if (cube.channels >= 3) return gl::createFloatCubeTexture(cube);
-  CubeMap rgb(cube.faceSize, 3);
+// The cube as a texture the shaders can read .rgb from (a grey map replicated). With an
+// environment table, alpha holds each texel's table probability, so env-is and mis get
+// a texel's radiance and pdfEnv from one fetch (shaders/env/env_sampling.glsl, ibl_pdfEnvOfTexel).
+gl::Texture uploadRadiance(const CubeMap& cube, const EnvDistribution* dist) {
+  const bool withPdf = dist && !dist->info.uniformFallback();
+  if (cube.channels == 3 && !withPdf) return gl::createFloatCubeTexture(cube);
+  if (withPdf &&
+      (dist->info.faceSize != cube.faceSize || dist->table.size() != std::size_t(6) * cube.faceSize * cube.faceSize))
+    throw ToolError("", "the environment distribution's face size " + std::to_string(dist->info.faceSize) +
+                            " is not the map's " + std::to_string(cube.faceSize));
+  const int channels = withPdf ? 4 : 3;
+  CubeMap out(cube.faceSize, channels);
+  const std::size_t perFace = static_cast<std::size_t>(cube.faceSize) * cube.faceSize;
   for (int f = 0; f < cube::kFaces; ++f)
-    for (std::size_t k = 0; k < static_cast<std::size_t>(cube.faceSize) * cube.faceSize; ++k)
-      for (int c = 0; c < 3; ++c) rgb.faces[f][k * 3 + c] = cube.faces[f][k * cube.channels];
-  return gl::createFloatCubeTexture(rgb);
+    for (std::size_t k = 0; k < perFace; ++k) {
+      for (int c = 0; c < 3; ++c)
+        out.faces[f][k * channels + c] = cube.faces[f][k * cube.channels + (cube.channels >= 3 ? c : 0)];
+      if (withPdf) out.faces[f][k * channels + 3] = dist->table[f * perFace + k].probability;
+    }
+  return gl::createFloatCubeTexture(out);
 }
 
 }  // namespace
@@ -38,7 +50,8 @@ glm::vec3 directionalLightDirection(const RenderSettings& settings) {
   return glm::vec3(glm::normalize(glm::dvec3(d[0], d[1], d[2])));
 }
 
-Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist) : cube_(uploadRgb(cube)), cubeMap_(cube) {
+Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist)
+    : cube_(uploadRadiance(cube, dist)), cubeMap_(cube) {
   if (dist) envTable_.emplace(*dist);
 }
 

@@ -1,7 +1,8 @@
 // Environment importance sampling from an envcdf table (docs/envcdf.md), the
 // GPU twin of libcommon/envmap/env_distribution.cpp: same integers, same floats.
 //
-// Needs (set by ibl::gl::EnvSamplingTextures::bind):
+// Needs (set by ibl::gl::EnvSamplingTextures::bind; ibl_pdfEnvOfTexel also brdf-render's
+// cube with the probabilities in alpha, libcommon/render/renderer.cpp):
 //   ibl_uEnvTable    usampler2DArray, RGBA32UI, F x F x 6 (layer = face, row j, column i):
 //                (alias, threshold hi, threshold lo, floatBits(texel probability))
 //   ibl_uEnvFaceSize int F
@@ -88,41 +89,75 @@ ivec3 ibl_envTexelOfIndex(uint k) {
   return ivec3(int(i), int(j), int(face));
 }
 
-ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
-  ibl_EnvSample s;
-  if (ibl_uEnvUniform) {
-    float z = 1.0 - 2.0 * u.x;
-    float r = sqrt(max(0.0, 1.0 - z * z));
-    float phi = 6.28318530717958648 * u.y;
-    s.direction = vec3(r * cos(phi), r * sin(phi), z);
-    s.pdf = ibl_kEnvInvFourPi;
-    vec2 ab;
-    s.face = ibl_envFaceCoord(s.direction, ab);
-    s.texel = ibl_envTexelOfCoord(ab);
-    return s;
-  }
-  uint F = uint(ibl_uEnvFaceSize);
-  uint perFace = F * F;
-  uint n = 6u * perFace;
-  // index = floor((hi * 2^32 + lo) * n / 2^64), exactly: every texel reachable, bias <= n / 2^64.
+// The table's texel for 4 random uints: k uniform over the 6 F^2 cells (64-bit, exact:
+// floor((hi * 2^32 + lo) * n / 2^64), every texel reachable, bias <= n / 2^64), kept when the
+// 64-bit coin is under its threshold, else its alias. cell: the cell fetched at k.
+ivec3 ibl_envPickTexel(uvec4 bits, out uvec4 cell, out bool kept) {
+  uint n = 6u * uint(ibl_uEnvFaceSize) * uint(ibl_uEnvFaceSize);
   uint ahi, alo, bhi, blo, carry;
   umulExtended(bits.x, n, ahi, alo);
   umulExtended(bits.y, n, bhi, blo);
   uaddCarry(alo, bhi, carry);
-  uint k = ahi + carry;
-  ivec3 t = ibl_envTexelOfIndex(k);
-  uvec4 cell = texelFetch(ibl_uEnvTable, t, 0);
-  bool keep = bits.z < cell.y || (bits.z == cell.y && bits.w < cell.z);
-  if (!keep) {
-    t = ibl_envTexelOfIndex(cell.x);
-    cell = texelFetch(ibl_uEnvTable, t, 0);
+  ivec3 t = ibl_envTexelOfIndex(ahi + carry);
+  cell = texelFetch(ibl_uEnvTable, t, 0);
+  kept = bits.z < cell.y || (bits.z == cell.y && bits.w < cell.z);
+  return kept ? t : ibl_envTexelOfIndex(cell.x);
+}
+
+// The point u of texel t's square on its face plane, as a unit direction; ab its face coordinates.
+vec3 ibl_envTexelDirection(ivec3 t, vec2 u, out vec2 ab) {
+  ab = -1.0 + 2.0 * (vec2(t.xy) + u) / float(ibl_uEnvFaceSize);
+  return normalize(ibl_envFaceDirection(t.z, ab.x, ab.y));
+}
+
+vec3 ibl_envUniformDirection(vec2 u) {
+  float z = 1.0 - 2.0 * u.x;
+  float r = sqrt(max(0.0, 1.0 - z * z));
+  float phi = 6.28318530717958648 * u.y;
+  return vec3(r * cos(phi), r * sin(phi), z);
+}
+
+ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
+  ibl_EnvSample s;
+  vec2 ab;
+  if (ibl_uEnvUniform) {
+    s.direction = ibl_envUniformDirection(u);
+    s.pdf = ibl_kEnvInvFourPi;
+    s.face = ibl_envFaceCoord(s.direction, ab);
+    s.texel = ibl_envTexelOfCoord(ab);
+    return s;
   }
+  uvec4 cell;
+  bool kept;
+  ivec3 t = ibl_envPickTexel(bits, cell, kept);
+  if (!kept) cell = texelFetch(ibl_uEnvTable, t, 0);
   s.face = t.z;
   s.texel = t.xy;
-  vec2 ab = -1.0 + 2.0 * (vec2(s.texel) + u) / float(F);
-  s.direction = normalize(ibl_envFaceDirection(s.face, ab.x, ab.y));
+  s.direction = ibl_envTexelDirection(t, u, ab);
   s.pdf = ibl_envTexelDensity(uintBitsToFloat(cell.w), ab);
   return s;
+}
+
+// The renderer's fast path: the direction of ibl_sampleEnv without its pdf, so without the
+// alias cell's fetch; the pdf then comes with the radiance (ibl_pdfEnvOfTexel).
+vec3 ibl_sampleEnvDirection(uvec4 bits, vec2 u) {
+  if (ibl_uEnvUniform) return ibl_envUniformDirection(u);
+  uvec4 cell;
+  bool kept;
+  vec2 ab;
+  return ibl_envTexelDirection(ibl_envPickTexel(bits, cell, kept), u, ab);
+}
+
+// ibl_pdfEnv(d) for unit d, given the probability of the texel the cube lookup picks for d:
+// brdf-render uploads each texel's table probability as the radiance cube's alpha, so one
+// cube fetch gives the radiance and the pdf. The lookup follows the major-axis rule of
+// ibl_envFaceCoord, and for unit d, 1 + a^2 + b^2 = 1 / max|d_i|^2.
+float ibl_pdfEnvOfTexel(float probability, vec3 d) {
+  if (ibl_uEnvUniform) return ibl_kEnvInvFourPi;
+  vec3 m = abs(d);
+  float c = max(m.x, max(m.y, m.z));
+  float F = float(ibl_uEnvFaceSize);
+  return probability * (F * F * 0.25) / (c * c * c);
 }
 
 float ibl_pdfEnv(vec3 d) {

@@ -38,21 +38,29 @@ float ibl_misFactor(float cpThis, float cpOther) {
 #endif
 }
 
-// Value w f / (c p) of an environment sample (0 when it cannot contribute).
+// Value w f / (c p) of an environment sample (0 when it cannot contribute). The
+// radiance cube's alpha is the texel's probability: one fetch gives radiance and pdfEnv.
 vec3 ibl_envTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
-  ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
-  vec3 L = ibl_uEnvToWorld * e.direction;
-  if (!(e.pdf > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
+  vec3 L = ibl_uEnvToWorld * d;
+  float cosine = dot(s.N, L);
+  if (cosine <= 0.0) return vec3(0.0);
+  vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
+  float pe = ibl_pdfEnvOfTexel(t.a, d);
+  if (!(pe > 0.0)) return vec3(0.0);
   float cpb = ibl_uBrdfShare > 0.0 ? ibl_uBrdfShare * pdfBRDF(L, s.V, s.N, s.X, s.Y) : 0.0;
-  return ibl_finite(ibl_integrand(L, e.direction, s) * ibl_misFactor(ibl_uEnvShare * e.pdf, cpb), acc);
+  return ibl_finite(BRDF(L, s.V, s.N, s.X, s.Y) * t.rgb * (cosine * ibl_misFactor(ibl_uEnvShare * pe, cpb)), acc);
 }
 
 vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   float pb = 0.0;
   vec3 L = sampleBRDF(ibl_unit2(ibl_randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
-  if (!(pb > 0.0) || dot(s.N, L) <= 0.0) return vec3(0.0);
+  float cosine = dot(s.N, L);
+  if (!(pb > 0.0) || cosine <= 0.0) return vec3(0.0);
   vec3 m = ibl_worldToMap(L);
-  return ibl_finite(ibl_integrand(L, m, s) * ibl_misFactor(ibl_uBrdfShare * pb, ibl_uEnvShare * ibl_pdfEnv(m)), acc);
+  vec4 t = textureLod(ibl_uEnvCube, m, 0.0);
+  float cpe = ibl_uEnvShare * ibl_pdfEnvOfTexel(t.a, m);
+  return ibl_finite(BRDF(L, s.V, s.N, s.X, s.Y) * t.rgb * (cosine * ibl_misFactor(ibl_uBrdfShare * pb, cpe)), acc);
 }
 
 void main() {

@@ -1,0 +1,15 @@
+// Ceiling step 5: + the direction inside the texel (a second random block) and radiance / pdf.
+#include "render/lib/accumulate.glsl"
+#include "env/env_sampling.glsl"
+void main() {
+  ibl_Shading s;
+  if (!ibl_shadingPoint(s)) discard;
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < ibl_uCount; ++i) {
+    uvec4 key = ibl_key(uint(ibl_uFirst + i));
+    ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
+    sum += ibl_mapRadiance(e.direction) / e.pdf;
+  }
+  ibl_outSum = vec4(sum, float(ibl_uCount));
+  ibl_outMoments = vec4(0.0);
+}
