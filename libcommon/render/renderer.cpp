@@ -11,6 +11,7 @@
 #include "gl/texture_upload.hpp"
 #include "render/convolution_renderer.hpp"
 #include "render/mis_allocation.hpp"
+#include "render/radiance_cube.hpp"
 #include "render/render_program.hpp"
 
 namespace ibl::render {
@@ -21,28 +22,6 @@ constexpr int kCubeUnit = 0;
 constexpr int kEnvTableUnit = 1;
 constexpr int kGBufferUnit = 2;  // 2, 3, 4
 
-// The cube as a texture the shaders can read .rgb from (a grey map replicated). With an
-// environment table, alpha holds each texel's table probability, so env-is and mis get
-// a texel's radiance and pdfEnv from one fetch (shaders/env/env_sampling.glsl, ibl_pdfEnvOfTexel).
-gl::Texture uploadRadiance(const CubeMap& cube, const EnvDistribution* dist) {
-  const bool withPdf = dist && !dist->info.uniformFallback();
-  if (cube.channels == 3 && !withPdf) return gl::createFloatCubeTexture(cube);
-  if (withPdf &&
-      (dist->info.faceSize != cube.faceSize || dist->table.size() != std::size_t(6) * cube.faceSize * cube.faceSize))
-    throw ToolError("", "the environment distribution's face size " + std::to_string(dist->info.faceSize) +
-                            " is not the map's " + std::to_string(cube.faceSize));
-  const int channels = withPdf ? 4 : 3;
-  CubeMap out(cube.faceSize, channels);
-  const std::size_t perFace = static_cast<std::size_t>(cube.faceSize) * cube.faceSize;
-  for (int f = 0; f < cube::kFaces; ++f)
-    for (std::size_t k = 0; k < perFace; ++k) {
-      for (int c = 0; c < 3; ++c)
-        out.faces[f][k * channels + c] = cube.faces[f][k * cube.channels + (cube.channels >= 3 ? c : 0)];
-      if (withPdf) out.faces[f][k * channels + 3] = dist->table[f * perFace + k].probability;
-    }
-  return gl::createFloatCubeTexture(out);
-}
-
 }  // namespace
 
 glm::vec3 directionalLightDirection(const RenderSettings& settings) {
@@ -51,7 +30,7 @@ glm::vec3 directionalLightDirection(const RenderSettings& settings) {
 }
 
 Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist)
-    : cube_(uploadRadiance(cube, dist)), cubeMap_(cube) {
+    : cube_(uploadRadianceCube(cube, dist)), cubeMap_(cube) {
   if (dist) envTable_.emplace(*dist);
 }
 
