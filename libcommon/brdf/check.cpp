@@ -4,11 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "brdf/chi_square.hpp"
+#include "brdf/pdf_integral.hpp"
 #include "core/error.hpp"
 #include "gl/fullscreen.hpp"
 #include "gl/render_target.hpp"
@@ -18,8 +21,7 @@ namespace ibl::brdf {
 
 namespace {
 
-constexpr int kQuantileCells = 16;           // rings, and sectors per ring, from the pilot's quantiles
-constexpr int kSubTheta = 16, kSubPhi = 16;  // midpoint sub-cells per bin
+constexpr int kQuantileCells = 16;  // rings, and sectors per ring, from the pilot's quantiles
 constexpr int kMaxBins = 4096;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -66,7 +68,8 @@ void setCommon(const gl::ShaderProgram& p, const Frame& f, int width, std::uint3
   glUniform3fv(p.uniform("ibl_uN"), 1, f.n);
   glUniform3fv(p.uniform("ibl_uX"), 1, f.x);
   glUniform3fv(p.uniform("ibl_uY"), 1, f.y);
-  glUniform3f(p.uniform("ibl_uV"), static_cast<float>(f.v[0]), static_cast<float>(f.v[1]), static_cast<float>(f.v[2]));
+  const FloatDirection v = unitFloatDirection(f.v[0], f.v[1], f.v[2]);
+  glUniform3f(p.uniform("ibl_uV"), v[0], v[1], v[2]);
   glUniform1i(p.uniform("ibl_uWidth"), width);
   glUniform1ui(p.uniform("ibl_uSeed"), seed);
 }
@@ -134,13 +137,56 @@ std::vector<double> clusterEdges(std::vector<double> edges, std::vector<double> 
   return edges;
 }
 
-// cyclic: the first and last cells are neighbours (phi wraps around).
-std::vector<double> refineEdges(std::vector<double> e, bool cyclic, double kMaxRatio) {
+// The float32 step of a value: what a pdf computed from a direction's
+// components in float can tell apart.
+double floatStep(double c) {
+  const float f = std::abs(static_cast<float>(c));
+  return double(std::nextafter(f, 2.0f * f + 1.0f)) - double(f);
+}
+
+// The smallest angle a float32 direction at theta resolves, along theta and
+// along phi: a component's step over its rate of change, the coarser of the
+// two components (a pdf may use either; GGX at grazing uses l + v, whose x and y
+// cancel). Derivatives are floored at 1e-3, so the step stays finite at the
+// horizon and the pole.
+double thetaResolution(double theta) {
+  const double s = std::sin(theta), c = std::cos(theta);
+  return std::max(floatStep(s) / std::max(std::abs(c), 1e-3), floatStep(c) / std::max(s, 1e-3));
+}
+double phiResolution(double theta) {
+  const double s = std::sin(theta);
+  return floatStep(s) / std::max(s, 1e-3);
+}
+
+// Bins narrower than these many float32 steps of L hold too few distinct
+// directions: the sampler's and the quadrature's roundings then decide counts.
+constexpr double kThetaResolutionCells = 4;
+// Along phi the sampler's own rounding (L through the frame and normalize) moves
+// directions by about a step too; so do the quadrature's, differently: 32 steps.
+constexpr double kPhiResolutionCells = 32;
+
+// Edges closer than minWidth(x) to the previous one are dropped; `keep` (the
+// horizon) always stays, its too-close neighbour going instead.
+std::vector<double> dropNarrowCells(std::vector<double> e, const std::function<double(double)>& minWidth,
+                                    std::optional<double> keep) {
   std::sort(e.begin(), e.end());
   std::vector<double> u{e.front()};
-  for (double x : e)
-    if (x > u.back() + 1e-7) u.push_back(x);
-  if (u.back() < e.back()) u.back() = e.back();
+  for (double x : e) {
+    const bool kept = keep && x == *keep;
+    if (kept && u.size() > 1 && x < u.back() + minWidth(u.back())) u.pop_back();
+    if (kept || x > u.back() + std::max(1e-12, minWidth(u.back()))) u.push_back(x);
+  }
+  if (u.back() < e.back()) {
+    if (u.size() > 2 && e.back() < u.back() + minWidth(u.back()) && !(keep && u.back() == *keep)) u.pop_back();
+    if (u.back() < e.back()) u.push_back(e.back());
+  }
+  return u;
+}
+
+// cyclic: the first and last cells are neighbours (phi wraps around).
+std::vector<double> refineEdges(std::vector<double> e, bool cyclic, double kMaxRatio,
+                                const std::function<double(double)>& minWidth, std::optional<double> keep = {}) {
+  std::vector<double> u = dropNarrowCells(std::move(e), minWidth, keep);
   for (bool changed = true; changed && u.size() < 400;) {
     changed = false;
     for (std::size_t i = 0; i + 1 < u.size(); ++i) {
@@ -225,10 +271,12 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     glUniform1i(pilot.program.uniform("ibl_uStage"), 0);
     const auto pv = draw(pilot, tri);
     std::vector<Angles> pilotAngles;
+    std::vector<float> pilotPdfs;
     std::vector<double> thetas;
     for (std::size_t i = 0; i < pv.size(); i += 4) {
       if (!(pv[i + 3] > 0) || !std::isfinite(pv[i + 3])) continue;
       pilotAngles.push_back(anglesOf(pv[i], pv[i + 1], pv[i + 2]));
+      pilotPdfs.push_back(pv[i + 3]);
       thetas.push_back(pilotAngles.back().theta);
     }
     // Neighbouring bins differ in width by at most `ratio`; a coarser ratio when that makes too many.
@@ -246,7 +294,8 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     for (double ratio : {3.0, 5.0, 8.0, 16.0}) {
       thetaEdges = quantileEdges(thetas, kQuantileCells, 0, kPi);
       thetaEdges.push_back(kPi / 2);  // the horizon is always an edge: the pdf usually stops there
-      thetaEdges = refineEdges(thetaEdges, false, ratio);
+      thetaEdges = refineEdges(
+          thetaEdges, false, ratio, [](double t) { return kThetaResolutionCells * thetaResolution(t); }, kPi / 2);
       rings = static_cast<int>(thetaEdges.size()) - 1;
       phiEdges.assign(rings, {});
       ringStart.assign(rings + 1, 0);
@@ -262,8 +311,10 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
           for (const Angles& a : pilotAngles)
             if (a.theta >= lo && a.theta < hi) phis.push_back(a.phi);
         }
-        phiEdges[ring] =
-            refineEdges(clusterEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), ringPhis(ring)), true, ratio);
+        const double phiStep =
+            kPhiResolutionCells * std::max(phiResolution(thetaEdges[ring]), phiResolution(thetaEdges[ring + 1]));
+        phiEdges[ring] = refineEdges(clusterEdges(quantileEdges(phis, kQuantileCells, -kPi, kPi), ringPhis(ring)), true,
+                                     ratio, [&](double) { return phiStep; });
         ringStart[ring + 1] = ringStart[ring] + static_cast<int>(phiEdges[ring].size()) - 1;
       }
       if (ringStart[rings] <= kMaxBins) break;
@@ -271,53 +322,53 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     const int bins = ringStart[rings];
     if (bins > kMaxBins)
       throw ToolError("", brdf.displayName + ": --check: too many bins (" + std::to_string(bins) + ")");
-    // 2. Expected counts: the integral of pdfBRDF over each bin, by midpoints of
-    // sub-cells uniform in theta and phi, each with its exact solid angle.
-    const int perBin = kSubTheta * kSubPhi, width = 512;
-    const int height = (bins * perBin + width - 1) / width;
-    std::vector<float> directions(static_cast<std::size_t>(width) * height * 4, 0.0f);
-    std::vector<double> solidAngle(static_cast<std::size_t>(width) * height, 0.0);
+    // 2. Expected counts: the integral of pdfBRDF over each bin, adaptive
+    // (brdf/pdf_integral.hpp), each point binned by its float32 direction as the samples are.
+    std::vector<SphereRect> rects;
     std::vector<float> cells;  // (theta0, theta1, phi0, phi1) per bin, for debugging output
-    for (int ring = 0, bin = 0; ring < rings; ++ring) {
-      const double t0 = thetaEdges[ring], t1 = thetaEdges[ring + 1];
-      for (std::size_t sec = 0; sec + 1 < phiEdges[ring].size(); ++sec, ++bin) {
-        const double p0 = phiEdges[ring][sec], p1 = phiEdges[ring][sec + 1];
-        for (double v : {t0, t1, p0, p1}) cells.push_back(static_cast<float>(v));
-        for (int a = 0; a < kSubTheta; ++a) {
-          const double ta = t0 + (t1 - t0) * a / kSubTheta, tb = t0 + (t1 - t0) * (a + 1) / kSubTheta;
-          const double dcos = 2 * std::sin(0.5 * (ta + tb)) * std::sin(0.5 * (tb - ta));
-          const double c = std::cos(ta) - 0.5 * dcos, sn = std::sqrt(std::max(0.0, 1 - c * c));
-          for (int b = 0; b < kSubPhi; ++b) {
-            const double phi = p0 + (p1 - p0) * (b + 0.5) / kSubPhi;
-            const std::size_t k = static_cast<std::size_t>(bin) * perBin + a * kSubPhi + b;
-            directions[4 * k] = static_cast<float>(sn * std::cos(phi));
-            directions[4 * k + 1] = static_cast<float>(sn * std::sin(phi));
-            directions[4 * k + 2] = static_cast<float>(c);
-            directions[4 * k + 3] = 1.0f;
-            solidAngle[k] = dcos * (p1 - p0) / kSubPhi;
-          }
-        }
+    for (int ring = 0; ring < rings; ++ring)
+      for (std::size_t sec = 0; sec + 1 < phiEdges[ring].size(); ++sec) {
+        rects.push_back({thetaEdges[ring], thetaEdges[ring + 1], phiEdges[ring][sec], phiEdges[ring][sec + 1]});
+        for (double v : {thetaEdges[ring], thetaEdges[ring + 1], phiEdges[ring][sec], phiEdges[ring][sec + 1]})
+          cells.push_back(static_cast<float>(v));
       }
-    }
-    const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, directions.data());
-    const Pass integrate{integrateProgram, gl::FloatRenderTarget(width, height)};
-    integrate.program.use();
-    setParameterUniforms(integrate.program, set.values);
-    setCommon(integrate.program, f, width, seed);
-    textures.bind(integrate.program);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, directionTexture.id());
-    glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
-    const auto iv = draw(integrate, tri);
-    std::vector<double> integral(bins + 1, 0.0);
-    for (std::size_t k = 0; k < static_cast<std::size_t>(bins) * perBin; ++k) {
-      if (bad(iv[4 * k]))
-        ++r.badValues;
-      else
-        integral[k / perBin] += iv[4 * k] * solidAngle[k];
-    }
-    double total = 0;
-    for (int b = 0; b < bins; ++b) total += integral[b];
+    auto binOfAngles = [&](const Angles& a) {
+      const int ring = findCell(thetaEdges, a.theta);
+      return ringStart[ring] + findCell(phiEdges[ring], a.phi);
+    };
+    const PdfEvaluator evaluatePdf = [&](const std::vector<FloatDirection>& dirs) {
+      const int width = 512, height = static_cast<int>((dirs.size() + width - 1) / width);
+      std::vector<float> texels(static_cast<std::size_t>(width) * height * 4, 0.0f);
+      for (std::size_t k = 0; k < dirs.size(); ++k)
+        for (int c = 0; c < 3; ++c) texels[4 * k + c] = dirs[k][c], texels[4 * k + 3] = 1.0f;
+      const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, texels.data());
+      const Pass integrate{integrateProgram, gl::FloatRenderTarget(width, height)};
+      integrate.program.use();
+      setParameterUniforms(integrate.program, set.values);
+      setCommon(integrate.program, f, width, seed);
+      textures.bind(integrate.program);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, directionTexture.id());
+      glUniform1i(integrate.program.uniform("ibl_uDirections"), 0);
+      const auto iv = draw(integrate, tri);
+      std::vector<float> v(dirs.size());
+      for (std::size_t k = 0; k < dirs.size(); ++k) v[k] = iv[4 * k];
+      return v;
+    };
+    const double n = static_cast<double>(o.sampleWidth) * o.sampleHeight;
+    PdfIntegralOptions io;
+    io.cellTolerance = o.quadratureTolerance / n;
+    std::vector<PilotPoint> pilotPoints;
+    for (std::size_t k = 0; k < pilotAngles.size(); ++k)
+      pilotPoints.push_back({pilotAngles[k].theta, pilotAngles[k].phi, binOfAngles(pilotAngles[k]), pilotPdfs[k]});
+    const PdfIntegral pi = integratePdf(
+        rects, evaluatePdf, [&](const FloatDirection& d) { return binOfAngles(anglesOf(d[0], d[1], d[2])); },
+        pilotPoints, io);
+    r.badValues += pi.badValues;
+    r.quadraturePoints = static_cast<long>(pi.points);
+    r.unresolvedCells = pi.unresolvedCells;
+    const std::vector<double>& integral = pi.perBin;
+    const double total = pi.total;
     r.pdfIntegral = total;
 
     // The samples, then pdfBRDF and the albedo weight at the same directions.
@@ -329,7 +380,6 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     const auto sv = draw(sample, tri);
     glUniform1i(sample.program.uniform("ibl_uStage"), 1);
     const auto sw = draw(sample, tri);
-    const double n = static_cast<double>(sv.size() / 4);
     std::vector<double> observed(bins + 1, 0.0);  // the last cell: no sample (pdf 0)
     long mismatches = 0;
     double sum[3] = {0, 0, 0}, sumSq[3] = {0, 0, 0};
@@ -344,9 +394,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
         observed[bins] += 1;
         continue;
       }
-      const Angles a = anglesOf(sv[i], sv[i + 1], sv[i + 2]);
-      const int ring = findCell(thetaEdges, a.theta);
-      observed[ringStart[ring] + findCell(phiEdges[ring], a.phi)] += 1;
+      observed[binOfAngles(anglesOf(sv[i], sv[i + 1], sv[i + 2]))] += 1;
       const double rel = std::abs(double(pdf) - pdfEval) / std::max(double(pdf), double(pdfEval));
       r.maxMismatch = std::max(r.maxMismatch, rel);
       if (rel > o.pdfTolerance) ++mismatches;
@@ -365,7 +413,7 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
       });
       for (int k = 0; k < 8 && k < bins; ++k) {
         const int b = idx[k];
-        std::fprintf(stderr, "%s %.1f bin %d th [%g %g] ph [%g %g] O %g E %g\n", set.label.c_str(), angle, b,
+        std::fprintf(stderr, "%s %.1f bin %d th [%.9g %.9g] ph [%.9g %.9g] O %g E %g\n", set.label.c_str(), angle, b,
                      cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b]);
       }
     }

@@ -10,7 +10,8 @@
 //   4. (warnings) reciprocity and directional albedo at most 1.
 // Bins are rings of theta around N (one edge at the horizon, others at quantiles
 // of a pilot sample set drawn with another seed) cut into sectors at the pilot's
-// phi quantiles, so narrow lobes (GGX alpha 1e-4) get narrow bins.
+// phi quantiles, so narrow lobes get narrow bins, but none narrower than a few
+// float32 steps of L; the integral over each is adaptive (brdf/pdf_integral.hpp).
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -26,10 +27,11 @@ struct CheckOptions {
   int evalSide = 128;                                              // random (L, V) pairs for values and reciprocity
   std::vector<double> viewAngles = {0.0, 30.0, 60.0, 80.0, 89.9};  // degrees from N
   double viewPhi = 0.5;                                            // radians from X (breaks symmetry)
-  double familyLevel = 0.01;        // chance of a false failure over the whole run (Sidak-corrected)
-  double pdfTolerance = 1e-2;       // relative |pdf_sample - pdfBRDF| allowed
-  double mismatchFraction = 1e-3;   // share of samples allowed to exceed it (float noise)
-  double integralTolerance = 1e-2;  // pdf integral allowed over 1 (quadrature error)
+  double familyLevel = 0.01;          // chance of a false failure over the whole run (Sidak-corrected)
+  double pdfTolerance = 1e-2;         // relative |pdf_sample - pdfBRDF| allowed
+  double mismatchFraction = 1e-3;     // share of samples allowed to exceed it (float noise)
+  double integralTolerance = 1e-2;    // pdf integral allowed over 1 (quadrature error)
+  double quadratureTolerance = 0.01;  // expected samples a quadrature sub-cell may be off before it is split
   double reciprocityTolerance = 1e-3;
   std::uint32_t seed = 1;
 };
@@ -41,9 +43,10 @@ struct CaseResult {
   double chiSquare = 0, pValue = 1;
   int dof = 0;
   double pdfIntegral = 0;
-  double mismatchShare = 0, maxMismatch = 0;  // test 3
-  double albedo = 0, albedoError = 0;         // max channel, and its standard error
-  double reciprocity = 0;                     // max relative error
+  long quadraturePoints = 0, unresolvedCells = 0;  // the pdf integral's work, and sub-cells left over tolerance
+  double mismatchShare = 0, maxMismatch = 0;       // test 3
+  double albedo = 0, albedoError = 0;              // max channel, and its standard error
+  double reciprocity = 0;                          // max relative error
   bool failValues = false, failChiSquare = false, failIntegral = false, failMismatch = false;
   bool warnAlbedo = false, warnReciprocity = false;
   bool retried = false;  // the chi-square was repeated with another seed

@@ -10,7 +10,7 @@ import pytest
 from conftest import SOURCE_DIR, run
 
 BRDFS = sorted((SOURCE_DIR / "brdfs").glob("*.brdf"))
-EXPECTED = {"lambert", "phong", "modified_phong", "blinn_phong", "ward", "ggx", "beckmann",
+EXPECTED = {"lambert", "phong", "modified_phong", "blinn_phong", "ward", "ward_xy", "ggx", "beckmann",
             "cook_torrance", "ashikhmin_shirley", "oren_nayar", "disney"}
 
 

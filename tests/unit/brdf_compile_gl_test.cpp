@@ -213,3 +213,43 @@ TEST(BrdfCompileGl, DefaultSamplerPassesCheckAndSamplerWithoutPdfIsRefusedForMis
   EXPECT_THROW(runCheck(noPdf, o), ToolError);
   fs::remove(p);
 }
+
+// GGX at alpha 1e-4 seen at 89.9 degrees: the reflected lobe is 3.5e-7 rad across,
+// a few float32 steps of L. --check must still see a pdf that is wrong there:
+// alpha 10% off in pdfBRDF only (the sampler right), the VNDF pdf without the
+// reflection's Jacobian 1 / (4 V.H), and a pdf 1.3 times too large (its integral).
+TEST(BrdfCompileGl, CheckFailsWrongGgxPdfsAtAlpha1e4AndGrazing) {
+  test::glContext();
+  std::string ggx = readFile(dataPath("brdfs/ggx.brdf"));
+  auto replaced = [](std::string s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+  };
+  // One parameter set: alpha 1e-4, no anisotropy.
+  ggx = replaced(ggx, "float alpha 0.001 1 0.3", "float alpha 0.0001 0.0001 0.0001");
+  ggx = replaced(ggx, "float anisotropy 0 0.9 0", "float anisotropy 0 0 0");
+  ggx = replaced(ggx, "float f0 0 1 0.04", "float f0 0.04 0.04 0.04");
+  const std::string pdf = "    return ggxD(h) / ((1.0 + ggxLambda(v)) * 4.0 * v.z);";
+  CheckOptions o;
+  o.viewAngles = {89.9};
+  auto check = [&](const std::string& name, const std::string& text) {
+    const fs::path p = writeTemp(name, text);
+    const CheckReport r = runCheck(compileBrdfFile(p.string(), {}), o);
+    fs::remove(p);
+    EXPECT_EQ(r.cases.size(), 1u);
+    return r.cases.at(0);
+  };
+  const CaseResult alpha =
+      check("ggx_alpha.brdf",
+            replaced(ggx, pdf, "    return ggxD(vec3(h.xy / 1.1, h.z)) / (1.21 * (1.0 + ggxLambda(v)) * 4.0 * v.z);"));
+  EXPECT_TRUE(alpha.failChiSquare) << alpha.pValue;
+  EXPECT_FALSE(alpha.failMismatch);
+  const CaseResult jacobian =
+      check("ggx_jacobian.brdf", replaced(ggx, pdf, "    return ggxD(h) * dot(v, h) / ((1.0 + ggxLambda(v)) * v.z);"));
+  EXPECT_TRUE(jacobian.failChiSquare) << jacobian.pValue;
+  const CaseResult scaled =
+      check("ggx_scaled.brdf", replaced(ggx, pdf, "    return 1.3 * ggxD(h) / ((1.0 + ggxLambda(v)) * 4.0 * v.z);"));
+  EXPECT_TRUE(scaled.failIntegral) << scaled.pdfIntegral;
+  EXPECT_TRUE(scaled.failChiSquare);
+}

@@ -1,0 +1,216 @@
+#include "brdf/pdf_integral.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ibl::brdf {
+
+namespace {
+
+struct Cell {
+  SphereRect r;
+  double coarse;            // midpoint value times solid angle
+  std::vector<int> pilots;  // indices of the pilot samples inside
+};
+
+// Midpoint in cos(theta) and phi, and the exact solid angle.
+struct Node {
+  double theta, phi, solidAngle;
+};
+Node midpointOf(const SphereRect& r) {
+  const double dcos = 2 * std::sin(0.5 * (r.theta0 + r.theta1)) * std::sin(0.5 * (r.theta1 - r.theta0));
+  const double c = std::cos(r.theta0) - 0.5 * dcos;
+  return {std::acos(std::clamp(c, -1.0, 1.0)), 0.5 * (r.phi0 + r.phi1), dcos * (r.phi1 - r.phi0)};
+}
+
+// How a cell splits in four: into strips across its longer side when it is
+// more than 64 times longer in phi (a lobe squeezed in phi at grazing angles
+// lies in cells 1e5 times longer in phi than in theta), else into quarters.
+enum class Split { Theta, Phi, Both };
+Split splitOf(const SphereRect& r) {
+  const double t = r.theta1 - r.theta0, p = (r.phi1 - r.phi0) * std::sin(0.5 * (r.theta0 + r.theta1));
+  return p > 64 * t ? Split::Phi : Split::Both;
+}
+
+// theta at fraction f of the way from theta0 to theta1 in cos(theta) (equal solid angles).
+double thetaAt(const SphereRect& r, double f) {
+  return std::acos(std::clamp(std::cos(r.theta0) + f * (std::cos(r.theta1) - std::cos(r.theta0)), -1.0, 1.0));
+}
+
+std::array<SphereRect, 4> quarters(const SphereRect& r) {
+  std::array<SphereRect, 4> q;
+  switch (splitOf(r)) {
+    case Split::Phi:
+      for (int i = 0; i < 4; ++i)
+        q[i] = {r.theta0, r.theta1, r.phi0 + (r.phi1 - r.phi0) * i / 4, r.phi0 + (r.phi1 - r.phi0) * (i + 1) / 4};
+      break;
+    case Split::Theta:
+      for (int i = 0; i < 4; ++i)
+        q[i] = {i == 0 ? r.theta0 : thetaAt(r, i / 4.0), i == 3 ? r.theta1 : thetaAt(r, (i + 1) / 4.0), r.phi0, r.phi1};
+      break;
+    case Split::Both: {
+      const double tm = thetaAt(r, 0.5), pm = 0.5 * (r.phi0 + r.phi1);
+      q = {SphereRect{r.theta0, tm, r.phi0, pm}, SphereRect{r.theta0, tm, pm, r.phi1},
+           SphereRect{tm, r.theta1, r.phi0, pm}, SphereRect{tm, r.theta1, pm, r.phi1}};
+    }
+  }
+  return q;
+}
+
+// Which of quarters(r) holds the angles.
+int quarterOf(const SphereRect& r, double theta, double phi) {
+  const double fc = (std::cos(r.theta0) - std::cos(theta)) / (std::cos(r.theta0) - std::cos(r.theta1));
+  const double fp = (phi - r.phi0) / (r.phi1 - r.phi0);
+  const auto at = [](double f, int n) { return std::clamp(static_cast<int>(f * n), 0, n - 1); };
+  switch (splitOf(r)) {
+    case Split::Phi:
+      return at(fp, 4);
+    case Split::Theta:
+      return at(fc, 4);
+    default:
+      return 2 * at(fc, 2) + at(fp, 2);
+  }
+}
+
+bool bad(float v) {
+  return !std::isfinite(v) || v < 0;
+}
+
+}  // namespace
+
+FloatDirection unitFloatDirection(double x, double y, double z) {
+  const float r[3] = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
+  float c[3][3];
+  for (int i = 0; i < 3; ++i)
+    c[i][0] = r[i], c[i][1] = std::nextafter(r[i], -2.0f), c[i][2] = std::nextafter(r[i], 2.0f);
+  FloatDirection best{r[0], r[1], r[2]};
+  double bestError = 2;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int k = 0; k < 3; ++k) {
+        const double u = c[0][a], v = c[1][b], w = c[2][k];
+        const double e = std::abs(u * u + v * v + w * w - 1);
+        if (e < bestError) bestError = e, best = {c[0][a], c[1][b], c[2][k]};
+      }
+  return best;
+}
+
+FloatDirection directionOf(double theta, double phi) {
+  const double s = std::sin(theta);
+  return unitFloatDirection(s * std::cos(phi), s * std::sin(phi), std::cos(theta));
+}
+
+PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator& pdf, const BinOfDirection& binOf,
+                         const std::vector<PilotPoint>& pilots, const PdfIntegralOptions& o) {
+  PdfIntegral out;
+  out.perBin.assign(bins.size(), 0.0);
+  std::vector<float> raw;  // the pdf values of the last evaluation
+  auto evaluate = [&](const std::vector<Node>& nodes, std::vector<FloatDirection>& dirs) {
+    dirs.clear();
+    for (const Node& n : nodes) dirs.push_back(directionOf(n.theta, n.phi));
+    std::vector<float> v = pdf(dirs);
+    out.points += nodes.size();
+    std::vector<double> value(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (bad(v[i])) ++out.badValues, v[i] = 0;
+      value[i] = double(v[i]) * nodes[i].solidAngle;
+    }
+    raw.swap(v);
+    return value;
+  };
+  auto accept = [&](const FloatDirection& d, double value) {
+    const int b = binOf(d);
+    if (b >= 0) out.perBin[b] += value;
+    out.total += value;
+  };
+
+  // Round 0: the midpoints of the initial sub-cells.
+  std::vector<Cell> cells;
+  const int k = o.initialSplit;
+  for (const SphereRect& b : bins) {
+    const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
+    for (int i = 0; i < k; ++i) {
+      const double ta = std::acos(std::clamp(c0 + (c1 - c0) * i / k, -1.0, 1.0));
+      const double tb = std::acos(std::clamp(c0 + (c1 - c0) * (i + 1) / k, -1.0, 1.0));
+      for (int j = 0; j < k; ++j)
+        cells.push_back(
+            {{ta, tb, b.phi0 + (b.phi1 - b.phi0) * j / k, b.phi0 + (b.phi1 - b.phi0) * (j + 1) / k}, 0, {}});
+    }
+  }
+  for (std::size_t p = 0; p < pilots.size(); ++p) {
+    const PilotPoint& q = pilots[p];
+    if (q.bin < 0 || q.bin >= static_cast<int>(bins.size())) continue;
+    const SphereRect& b = bins[q.bin];
+    const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
+    const int i = std::clamp(static_cast<int>((c0 - std::cos(q.theta)) / (c0 - c1) * k), 0, k - 1);
+    const int j = std::clamp(static_cast<int>((q.phi - b.phi0) / (b.phi1 - b.phi0) * k), 0, k - 1);
+    cells[static_cast<std::size_t>(q.bin) * k * k + i * k + j].pilots.push_back(static_cast<int>(p));
+  }
+  // A pilot sample inside whose pdf no quadrature point comes near: a lobe missed.
+  auto missesPilots = [&](const Cell& c, const float* pdfs) {
+    float pilotPdf = 0, seen = 0;
+    for (int p : c.pilots) pilotPdf = std::max(pilotPdf, pilots[p].pdf);
+    for (int q = 0; q < 4; ++q) seen = std::max(seen, pdfs[q]);
+    return seen < 0.01f * pilotPdf;
+  };
+  std::vector<Node> nodes;
+  std::vector<FloatDirection> dirs;
+  for (const Cell& c : cells) nodes.push_back(midpointOf(c.r));
+  std::vector<double> value = evaluate(nodes, dirs);
+  for (std::size_t i = 0; i < cells.size(); ++i) cells[i].coarse = value[i];
+  std::vector<FloatDirection> coarseDirs = dirs;
+
+  // Each round: the quarters of every open cell; a cell whose quarters agree
+  // with its midpoint is done (its quarters counted), the others open next round.
+  for (int round = 1; !cells.empty(); ++round) {
+    out.rounds = round;
+    // Over budget: the cells not refined count with their midpoint value.
+    if (cells.size() * 4 > o.maxPoints) {
+      std::vector<std::size_t> idx(cells.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+      std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
+        return cells[a].pilots.size() != cells[b].pilots.size() ? cells[a].pilots.size() > cells[b].pilots.size()
+                                                                : cells[a].coarse > cells[b].coarse;
+      });
+      std::vector<Cell> kept;
+      std::vector<FloatDirection> keptDirs;
+      for (std::size_t k = 0; k < idx.size(); ++k) {
+        if (k < o.maxPoints / 4) {
+          kept.push_back(cells[idx[k]]), keptDirs.push_back(coarseDirs[idx[k]]);
+        } else {
+          accept(coarseDirs[idx[k]], cells[idx[k]].coarse);
+          ++out.unresolvedCells;
+        }
+      }
+      cells.swap(kept), coarseDirs.swap(keptDirs);
+    }
+    nodes.clear();
+    std::vector<SphereRect> children;
+    for (const Cell& c : cells)
+      for (const SphereRect& q : quarters(c.r)) children.push_back(q), nodes.push_back(midpointOf(q));
+    value = evaluate(nodes, dirs);
+    std::vector<Cell> open;
+    std::vector<FloatDirection> openDirs;
+    const bool last = round >= o.maxRounds;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      double fine = 0;
+      for (int q = 0; q < 4; ++q) fine += value[4 * i + q];
+      const bool done = std::abs(fine - cells[i].coarse) <= o.cellTolerance && !missesPilots(cells[i], &raw[4 * i]);
+      if (!done && last) ++out.unresolvedCells;
+      std::array<std::vector<int>, 4> split;
+      if (!done && !last)
+        for (int p : cells[i].pilots) split[quarterOf(cells[i].r, pilots[p].theta, pilots[p].phi)].push_back(p);
+      for (int q = 0; q < 4; ++q) {
+        if (done || last)
+          accept(dirs[4 * i + q], value[4 * i + q]);
+        else
+          open.push_back({children[4 * i + q], value[4 * i + q], std::move(split[q])}),
+              openDirs.push_back(dirs[4 * i + q]);
+      }
+    }
+    cells.swap(open), coarseDirs.swap(openDirs);
+  }
+  return out;
+}
+
+}  // namespace ibl::brdf
