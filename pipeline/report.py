@@ -79,6 +79,13 @@ def flags(mode, rows):
     nans = sum(r["nan_count"] for r in rows if math.isfinite(r["nan_count"]))
     if nans > 0:
         out.append(f"NaN: {nans:.0f} samples zeroed")
+    if mode == "directional":
+        # Deterministic (one light, no sampling): every render must equal the reference
+        # up to float summation over passes.
+        worst = max((r["relmse"] for r in rows if math.isfinite(r["relmse"])), default=0.0)
+        if worst > 1e-6:  # passes averaged in float32 differ in the last bits
+            out.append(f"differs from its reference (relMSE up to {worst:.3g}): not deterministic")
+        return out
     rungs = [r for r in ladder(rows) if finite_positive(r["relmse"])]
     if len(rungs) >= 3:
         a, b = rungs[-3], rungs[-1]

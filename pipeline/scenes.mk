@@ -12,12 +12,16 @@ material.ggx-0.1     := ggx alpha=0.1
 # Near-delta lobes (stiff set).
 material.ggx-1e-3    := ggx alpha=0.001
 # ggx alpha 1e-4 is outside ggx.brdf's range until brdf-compile --check passes there
-# (issue 4: the chi-square at 89.9 degrees); add ggx-1e-4@sky-sun@front then.
+# (issue 4: the chi-square at 89.9 degrees, docs/brdf-format.md); add
+# ggx-1e-4@sky-sun@front (its ref like ref.ggx-1e-3) and ggx-1e-4@sun-dir@front then.
 material.ggx-1e-4    := ggx alpha=0.0001
 material.phong-1e5   := phong n=100000
 material.ward-1e-3   := ward alpha=0.001 anisotropy=0
+# ward.brdf's (alpha, anisotropy) keeps ax / ay within about 5; ward_xy.brdf takes them apart.
+material.ward-1e-3x0.5 := ward_xy alpha_x=0.001 alpha_y=0.5
 
-# env.NAME := shipped | blender | generated (generated: gen.NAME is the envmap-gen command line)
+# env.NAME := shipped | blender | generated | directional (generated: gen.NAME is the
+# envmap-gen command line; directional: no IBL, the directional mode under light.NAME)
 env.sky-sun     := shipped
 env.studio      := shipped
 env.sunrise     := blender
@@ -28,6 +32,8 @@ env.sky-4096    := generated
 gen.sun-1e8     := sun-1e8
 gen.black       := black
 gen.sky-4096    := sky-sun --width 4096
+env.sun-dir     := directional
+light.sun-dir   := --light-dir 0,1,1 --light-irradiance 3.14159
 
 # view.NAME := brdf-render arguments placing the camera and object.
 view.front     :=
@@ -47,6 +53,7 @@ res.graze88    := 512
 ref.ggx-1e-3   := --mode mis --samples 65536
 ref.phong-1e5  := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536
+ref.ward-1e-3x0.5 := --mode mis --samples 65536
 
 # Scene sets. The default set: every default material under every default map.
 DEFAULT_MATERIALS := lambert blinn-phong ward-aniso ggx-0.3 ggx-0.05 disney
@@ -56,7 +63,8 @@ scenes.default    := $(foreach m,$(DEFAULT_MATERIALS),$(foreach e,$(DEFAULT_ENVS
 scenes.stiff      := ggx-1e-3@sky-sun@front phong-1e5@sky-sun@front \
                      ward-1e-3@sky-sun@front ggx-0.1@sky-sun@graze85 ggx-0.1@sky-sun@graze88 \
                      lambert@sun-1e8@front ggx-0.1@sun-1e8@front lambert@black@front \
-                     ggx-0.3@sky-4096@front
+                     ggx-0.3@sky-4096@front ward-1e-3x0.5@sky-sun@front \
+                     ggx-1e-3@sun-dir@front lambert@sun-dir@front
 scenes.all        := $(scenes.default) $(scenes.stiff)
 # A tiny matrix for CI (make -f Makefile.pipeline smoke).
 scenes.smoke      := lambert@studio@front ggx-0.3@studio@front

@@ -96,3 +96,29 @@ def test_a_failed_render_leaves_no_result(tmp_path):
     assert (scene / "mis-spp4.exr").is_file() and (scene / "mis-spp4.json").is_file()
     assert not list(scene.glob("mis-spp64*")), sorted(p.name for p in scene.iterdir())
     assert not (out / "results.csv").exists() and not (out / "report.md").exists()
+
+
+def test_a_directional_scene_builds_no_cube_and_no_distribution(tmp_path):
+    """The stiff set's IBL-free scenes: only directional renders, none of them given
+    --ibl or --cdf, and no latlong2cube, envcdf or mis check anywhere in the plan."""
+    out = tmp_path / "out"
+    proc = make("-n", "report", "SCENES=stiff", "ENVS=sun-dir", "RES=16", "SPP=4 16", "TIMES=0.1", f"OUT={out}")
+    lines = proc.stdout.splitlines()
+    renders = [line for line in lines if "brdf-render" in line]
+    scenes = {"ggx-1e-3@sun-dir@front", "lambert@sun-dir@front"}
+    assert len(renders) == len(scenes) * (2 + 1 + 1), proc.stdout  # the ladder, one equal-time render, the reference
+    assert all("--mode directional" in line and "--light-dir 0,1,1" in line for line in renders), renders
+    assert not any("--ibl" in line or "--cdf" in line or "--mode mis" in line for line in renders), renders
+    assert not any("latlong2cube" in line or "envcdf" in line or "envmap-gen" in line for line in lines), proc.stdout
+    assert {s for s in scenes if any(f"/scenes/{s}/directional-spp4" in line for line in renders)} == scenes
+    # The same plan with a map does build the cube and the distribution: the test could see them.
+    with_ibl = make("-n", "report", "SCENES=stiff", "BRDFS=lambert", "ENVS=black", "RES=16", "SPP=4", "TIMES=0.1",
+                    f"OUT={out}").stdout
+    assert "latlong2cube" in with_ibl and "envcdf build" in with_ibl
+
+
+def test_the_stiff_set_has_ward_1e3_by_0p5():
+    """ward_xy's alphas reach the render: 1e-3 along X and 0.5 along Y."""
+    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ward-1e-3x0.5", "RES=16", "SPP=4", "TIMES=0.1", "OUT=/nonexistent")
+    renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ward_xy.brdfc" in line]
+    assert renders and all("--param alpha_x=0.001 --param alpha_y=0.5" in line for line in renders), proc.stdout
