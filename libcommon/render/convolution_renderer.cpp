@@ -11,6 +11,7 @@
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
+#include "render/convolution_definition.hpp"
 #include "render/convolution_texels.hpp"
 #include "render/env_rotation.hpp"
 #include "render/lobe_probe.hpp"
@@ -48,30 +49,19 @@ gl::Texture uploadTable(const TexelList& list) {
   return gl::createFloatTexture2D(width, rows, 4, data.data());
 }
 
-// Texels one draw may sum: every loop iteration counts against the driver's
-// limit, the sub-cell loops' included. Counted per texel as 1 (the texel loop)
-// + (K + 1) (rows, with the exit test) + K (K + 1) (cells): with 1 + K^2,
-// linear-order draws of 6553 texels at K = 2 came out short on llvmpipe
-// (test_sub_cell_draws_stay_under_the_loop_limit).
-int loopTexels(int k) {
-  const long long perTexel = k == 1 ? 1 : 1 + (k + 1) + static_cast<long long>(k) * (k + 1);
-  if (perTexel > gl::kDefaultIterationBudget)
-    throw ToolError("",
-                    "--convolution-definition " + std::to_string(k) + ": " + std::to_string(k * k) +
-                        " sub-cells per texel exceed the " + std::to_string(gl::kDefaultIterationBudget) +
-                        " loop iterations one draw may run",
-                    kExitUsage);
-  return static_cast<int>(gl::kDefaultIterationBudget / perTexel);
+// The definition's #defines for shaders/render/convolution.frag.
+std::string definitionDefines(const ConvolutionDefinition& d) {
+  return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n";
 }
 
 // One convolution of a texel list into a target, in draws; the observer side is the caller's.
 class TexelPasses {
  public:
-  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k,
-              MeshGBuffer* mesh)
+  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
+              const ConvolutionDefinition& definition, MeshGBuffer* mesh)
       : list_(list),
-        k_(k),
-        program_(buildModeProgram(brdf, settings, k)),
+        perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
+        program_(buildModeProgram(brdf, settings, definitionDefines(definition))),
         table_(uploadTable(list)),
         brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
@@ -83,12 +73,18 @@ class TexelPasses {
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
     glUniform1i(program_.uniform("ibl_uTexelsPerRow"), kTexelsPerRow);
+    glUniform1f(program_.uniform("ibl_uLobeRadius"), static_cast<float>(std::min(4.0, definition.lobeRadius)));
+    glUniform4i(program_.uniform("ibl_uLobeCells"), definition.cells[0], definition.cells[1], definition.cells[2],
+                definition.cells[3]);
+    const auto bandCos = [](int b) { return static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180)); };
+    glUniform3f(program_.uniform("ibl_uBandCos"), bandCos(1), bandCos(2), bandCos(3));
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
   }
 
   long long size() const { return static_cast<long long>(list_.texels.size()); }
-  int definition() const { return k_; }
+  // Texels one draw may sum under the loop limit.
+  long long perDraw() const { return perDraw_; }
 
   // Adds texels [begin, end) in one draw; marks: this draw counts the object pixels
   // (exactly one draw of a run must; end == begin: a draw that does only that).
@@ -114,7 +110,7 @@ class TexelPasses {
 
  private:
   const TexelList& list_;
-  int k_;
+  long long perDraw_;
   gl::ShaderProgram program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
@@ -127,12 +123,12 @@ NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSetti
 }
 
 // The whole sum at once (for the level probe): the object pixels' rgb.
-Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list, int k,
-                  MeshGBuffer* mesh) {
-  TexelPasses passes(brdf, settings, list, k, mesh);
+Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
+                  const ConvolutionDefinition& definition, MeshGBuffer* mesh) {
+  TexelPasses passes(brdf, settings, list, definition, mesh);
   gl::FloatRenderTarget target(settings.width, settings.height, 2);
   target.clear();
-  const int step = loopTexels(k);
+  const long long step = passes.perDraw();
   long long next = 0;
   do {
     const long long end = std::min(passes.size(), next + step);
@@ -160,8 +156,8 @@ double objectRelMse(const Image& x, const Image& ref) {
 
 struct Plan {
   int level = 0;
-  int k = 1;
-  double lobeWidth = 0;
+  ConvolutionDefinition definition;
+  LobeWidth lobe;  // measured under definition auto
   std::string levelProbe;
 };
 
@@ -169,13 +165,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
                      std::vector<CubeMap>& levels) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
-  LobeWidth lobe;
-  if (autoK) {
-    lobe = measureLobeWidth(brdf);
-    plan.lobeWidth = lobe.width;
-  }
+  if (autoK) plan.lobe = measureLobeWidth(brdf);
   const auto definitionAt = [&](int level) {
-    return autoK ? autoDefinition(lobe, context.cube.faceSize >> level) : s.convolutionDefinition;
+    if (!autoK) return uniformDefinition(s.convolutionDefinition);
+    ConvolutionDefinition d = autoDefinition(plan.lobe, context.cube.faceSize >> level);
+    return d;
   };
   const auto level = [&](int l) -> const CubeMap& {
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
@@ -187,7 +181,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
     level(s.level);
-    plan.k = definitionAt(s.level);
+    plan.definition = definitionAt(s.level);
     return plan;
   }
   // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
@@ -198,20 +192,20 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  plan.k = definitionAt(0);
+  plan.definition = definitionAt(0);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, plan.k, context.mesh);
+  const Image reference = convolveAll(brdf, probe, finest, plan.definition, context.mesh);
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
-    const int k = definitionAt(l);
-    if (autoK && k > 1) break;
+    const ConvolutionDefinition d = definitionAt(l);
+    if (autoK && d.bulk() > 1) break;
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
-    const double e = objectRelMse(convolveAll(brdf, probe, list, k, context.mesh), reference);
+    const double e = objectRelMse(convolveAll(brdf, probe, list, d, context.mesh), reference);
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;
     if (e > s.levelTolerance / 2) break;
     plan.level = l;
-    plan.k = k;
+    plan.definition = d;
   }
   return plan;
 }
@@ -226,7 +220,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   const Plan plan = planConvolution(context, brdf, s, levels);
   const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
                                            objectNormalCone(context, s), s.convolutionOrder);
-  TexelPasses passes(brdf, s, list, plan.k, context.mesh);
+  TexelPasses passes(brdf, s, list, plan.definition, context.mesh);
   gl::FloatRenderTarget target(s.width, s.height, 2);
   target.clear();
 
@@ -234,20 +228,22 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   ConvolutionFacts& facts = run.convolution;
   facts.level = plan.level;
   facts.faceSize = list.faceSize;
-  facts.definition = plan.k;
-  facts.lobeWidth = plan.lobeWidth;
+  facts.definition = plan.definition.largest();
+  facts.definitionByView = definitionText(plan.definition);
+  facts.lobeRadius = plan.definition.lobeRadius;
+  facts.lobeWidth = plan.lobe.width;
   facts.levelProbe = plan.levelProbe;
   facts.texels = list.texels.size();
   facts.skippedZero = list.skippedZero;
   facts.skippedHorizon = list.skippedHorizon;
   facts.maxDrawMs = s.maxDrawMs > 0 ? s.maxDrawMs : (context.llvmpipe ? 0.0 : 100.0);
-  const int byLoop = loopTexels(plan.k);
-  int perDraw = byLoop;
+  const long long byLoop = passes.perDraw();
+  long long perDraw = byLoop;
   glFinish();
   facts.planSeconds = secondsSince(start);
 
   const long long total = passes.size();
-  const long long subPerTexel = static_cast<long long>(plan.k) * plan.k;
+  const long long subPerTexel = static_cast<long long>(plan.definition.largest()) * plan.definition.largest();
   const auto read = [&] {
     Accumulation a;
     a.sum = target.readImage(0);
@@ -272,7 +268,8 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
         passes.draw(target, next, end, !marked);
         glFinish();
         const double ms = std::max(1e-3, secondsSince(t0) * 1e3);
-        perDraw = static_cast<int>(std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, byLoop));
+        perDraw = static_cast<long long>(
+            std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, static_cast<double>(byLoop)));
         timing = false;
       } else {
         passes.draw(target, next, end, !marked);
@@ -291,7 +288,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
       if (!more) break;
     }
   }
-  facts.texelsPerDraw = perDraw;
+  facts.texelsPerDraw = static_cast<int>(perDraw);
   run.draws = passes.draws();
   glFinish();
   run.renderSeconds = secondsSince(start) - observerSeconds;

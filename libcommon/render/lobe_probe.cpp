@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "brdf/assembly.hpp"
 #include "gl/errors.hpp"
@@ -13,7 +17,69 @@ namespace ibl::render {
 namespace {
 
 constexpr int kGrid = 256;  // samples per view: kGrid^2
-constexpr double kViewDegrees[] = {0.0, 45.0, 75.0};
+
+struct ViewMeasure {
+  double effectiveSolidAngle = 4 * M_PI;
+  double narrowWidth = 2 * M_PI;  // 2 sqrt(pi) sqrt(smallest eigenvalue of the spread): a cap's sqrt(area)
+  double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
+};
+
+// px: the probe's RGBA (g / pdf, g^2 / pdf, L.x, L.y); view: V.
+ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
+  ViewMeasure m;
+  const auto direction = [&](std::size_t k) {
+    const double x = px[k + 2], y = px[k + 3];
+    return glm::dvec3(x, y, std::sqrt(std::max(0.0, 1 - x * x - y * y)));
+  };
+  double g = 0, g2 = 0;
+  glm::dvec3 mean(0.0);
+  std::vector<std::size_t> lit;
+  lit.reserve(px.size() / 4);
+  for (std::size_t k = 0; k < px.size(); k += 4) {
+    if (!(px[k] > 0)) continue;
+    g += px[k];
+    g2 += px[k + 1];
+    mean += static_cast<double>(px[k + 1]) * direction(k);
+    lit.push_back(k);
+  }
+  const double n = static_cast<double>(kGrid) * kGrid;
+  if (!(g > 0) || !(g2 > 0)) return m;
+  m.effectiveSolidAngle = (g / n) * (g / n) / (g2 / n);
+  // The spread about the g^2-weighted mean direction (the peak's, as Omega weighs it), in its tangent plane.
+  const glm::dvec3 axis = glm::length(mean) > 0 ? glm::normalize(mean) : glm::dvec3(0, 0, 1);
+  const glm::dvec3 t1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
+                                                              : glm::cross(axis, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 t2 = glm::cross(axis, t1);
+  double s11 = 0, s12 = 0, s22 = 0;
+  for (std::size_t k : lit) {
+    const glm::dvec3 l = direction(k);
+    const double a = glm::dot(l, t1), b = glm::dot(l, t2), w = px[k + 1] / g2;
+    s11 += w * a * a;
+    s12 += w * a * b;
+    s22 += w * b * b;
+  }
+  const double half = 0.5 * (s11 + s22), d = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
+  // A lobe of axes a >= b has Omega ~ a b: its narrow width is sqrt(Omega) sqrt(b / a), the axes from the spread.
+  const double ratio = half + d > 0 ? std::max(0.0, half - d) / (half + d) : 1.0;
+  m.narrowWidth = std::sqrt(m.effectiveSolidAngle) * std::sqrt(std::sqrt(ratio));
+  // The g-weighted quantile of the angle from the mirror direction, from the far end.
+  const glm::dvec3 mirror(-view.x, -view.y, view.z);
+  std::vector<std::pair<double, double>> angles;  // (angle, weight)
+  angles.reserve(lit.size());
+  for (std::size_t k : lit)
+    angles.emplace_back(std::acos(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0)), px[k]);
+  std::sort(angles.begin(), angles.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  double outside = 0;
+  m.radius = 0;
+  for (const auto& [angle, w] : angles) {
+    outside += w;
+    if (outside > kLobeMassLeftOut * g) {
+      m.radius = angle;
+      break;
+    }
+  }
+  return m;
+}
 
 }  // namespace
 
@@ -27,8 +93,9 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
   glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
   LobeWidth lobe;
   lobe.effectiveSolidAngle = 4 * M_PI;
-  for (double deg : kViewDegrees) {
-    const double t = deg * M_PI / 180;
+  lobe.radius = 0;
+  for (std::size_t v = 0; v < kProbeViewDegrees.size(); ++v) {
+    const double t = kProbeViewDegrees[v] * M_PI / 180;
     glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(std::sin(t)), 0.0f,
                 static_cast<float>(std::cos(t)));
     target.clear();
@@ -36,22 +103,20 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
     program.use();
     gl::FullscreenTriangle().draw();
     gl::checkGlError("drawing the lobe probe");
-    const std::vector<float> px = target.readRgba();
-    double g = 0, g2 = 0;
-    for (std::size_t k = 0; k < px.size(); k += 4) {
-      g += px[k];
-      g2 += px[k + 1];
-    }
-    const double n = static_cast<double>(kGrid) * kGrid;
-    if (g2 > 0) lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, (g / n) * (g / n) / (g2 / n));
+    const ViewMeasure m = measureView(target.readRgba(), glm::dvec3(std::sin(t), 0, std::cos(t)));
+    if (kProbeViewDegrees[v] <= 75.0)
+      lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, m.effectiveSolidAngle);
+    lobe.narrowWidth[v] = m.narrowWidth;
+    lobe.radius = std::max(lobe.radius, m.radius);
   }
   lobe.width = std::sqrt(lobe.effectiveSolidAngle);
   return lobe;
 }
 
-int autoDefinition(const LobeWidth& lobe, int faceSize) {
-  const double k = std::ceil(kCellsPerLobe * (2.0 / faceSize) / lobe.width - 1e-9);
-  return std::max(1, static_cast<int>(k));
+int cellsForWidth(double width, int faceSize) {
+  if (!(width > 0)) return 1;
+  const double k = std::ceil(kCellsPerLobe * (2.0 / faceSize) / width - 1e-9);
+  return std::max(1, static_cast<int>(std::min(k, 1e6)));
 }
 
 }  // namespace ibl::render

@@ -1,25 +1,42 @@
 #pragma once
-// How wide a BRDF's lobe is, for the convolution's --convolution-definition auto:
-// a short GPU probe draws stratified samples from the BRDF's own sampleBRDF at
-// N = +Z and three view angles, and estimates with g = Y(f_r) N.L the
-// effective solid angle Omega = (int g)^2 / int g^2 (a cap of solid angle S
-// gives S; lambert gives 3 pi / 2). The narrowest of the three views counts.
+// How wide a BRDF's lobe is and how far it reaches, for the convolution's
+// --convolution-definition auto: a short GPU probe draws stratified samples
+// from the BRDF's own sampleBRDF at N = +Z and four view angles, and
+// estimates with g = Y(f_r) N.L, per view, the effective solid angle
+// Omega = (int g)^2 / int g^2 (a cap of solid angle S gives S; lambert gives
+// 3 pi / 2), the lobe's narrow width (sqrt(Omega) sqrt(b / a), a >= b the
+// axes of the g^2-weighted spread about its peak: a grazing view squeezes the
+// lobe against the horizon), and the angle from the mirror direction within
+// which all but kLobeMassLeftOut of int g lies.
+#include <array>
+
 #include "brdf/compiled_brdf.hpp"
 
 namespace ibl::render {
 
+// Views of the probe, degrees from N; a pixel whose view lies between two of
+// them takes the larger definition of the two (beyond the last: the last's).
+inline constexpr std::array<double, 4> kProbeViewDegrees = {0.0, 45.0, 75.0, 85.0};
+
+// Share of int g (at each probe view) allowed outside the lobe radius.
+inline constexpr double kLobeMassLeftOut = 1e-3;
+
 struct LobeWidth {
-  double effectiveSolidAngle = 0;  // sr
-  double width = 0;                // sqrt(effectiveSolidAngle): an angular width in radians
+  double effectiveSolidAngle = 0;       // sr, narrowest of the views up to 75 degrees (reported)
+  double width = 0;                     // sqrt(effectiveSolidAngle): an angular width in radians
+  std::array<double, 4> narrowWidth{};  // radians, per view of kProbeViewDegrees
+  // Radians from the mirror direction holding all but kLobeMassLeftOut of int g at every
+  // view; >= pi: the lobe is not gathered about the mirror direction.
+  double radius = 4;
 };
 
 // Needs a current GL context.
 LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf);
 
 // Sub-cells per texel side so that a sub-cell is at most 1/kCellsPerLobe of
-// the lobe's width: K = max(1, ceil(kCellsPerLobe (2 / F) / width)), 2/F the
+// a lobe's width w: K = max(1, ceil(kCellsPerLobe (2 / F) / w)), 2/F the
 // angular width of the largest texel (at a face's centre) of face size F.
 inline constexpr double kCellsPerLobe = 4;
-int autoDefinition(const LobeWidth& lobe, int faceSize);
+int cellsForWidth(double width, int faceSize);
 
 }  // namespace ibl::render

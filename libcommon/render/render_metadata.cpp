@@ -1,6 +1,7 @@
 #include "render/render_metadata.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -86,6 +87,8 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     m.erase("brdfibl:samplesPerPass");
     m.erase("brdfibl:seed");
     m["brdfibl:convolutionDefinition"] = std::to_string(c.definition);
+    m["brdfibl:convolutionDefinitionByView"] = c.definitionByView;
+    m["brdfibl:convolutionLobeRadius"] = c.lobeRadius >= M_PI ? "all" : number(c.lobeRadius);
     m["brdfibl:convolutionOrder"] = convolutionOrderName(s.convolutionOrder);
     m["brdfibl:convolutionLevel"] = std::to_string(c.level);
     m["brdfibl:convolutionLevelRequest"] = s.level < 0 ? "auto" : std::to_string(s.level);

@@ -24,7 +24,8 @@ double cameraDistance(const RenderSettings& settings) {
   return kHalfHeight / std::tan(settings.fovDeg * M_PI / 360.0);
 }
 
-gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, int convolutionK) {
+gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                                   const std::string& modeDefines) {
   const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
   if (!refusal.empty()) throw ToolError("", refusal);
   std::vector<gl::SourceChunk> library = brdf.library;
@@ -33,7 +34,7 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
     if (settings.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
     if (settings.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
   }
-  if (settings.mode == Mode::Convolution) defines += "#define IBL_CONV_K " + std::to_string(convolutionK) + "\n";
+  defines += modeDefines;
   if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
   return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
 }

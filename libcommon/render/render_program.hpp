@@ -2,6 +2,8 @@
 // A render mode's program for one BRDF: the BRDF library, the mode's defines
 // (MIS heuristic and sampling) and shaders/render/<mode>.frag, plus the
 // uniforms every mode shares (camera, environment, rotation).
+#include <string>
+
 #include "brdf/compiled_brdf.hpp"
 #include "gl/program.hpp"
 #include "render/render_settings.hpp"
@@ -12,9 +14,9 @@ namespace ibl::render {
 inline constexpr double kHalfHeight = 1.1;
 
 // ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
-// convolutionK: the convolution's sub-cells per texel side (#define IBL_CONV_K).
+// modeDefines: more #define lines of the mode (the convolution's sub-cell definition).
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
-                                   int convolutionK = 1);
+                                   const std::string& modeDefines = {});
 
 // The background pass (shaders/render/lib/background.frag).
 gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);

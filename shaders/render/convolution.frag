@@ -5,8 +5,13 @@
 // three RGBA32F entries each (world centre + solid angle; radiance + sine of
 // the bounding-cone half-angle; face, lower corner a0 b0, width in face
 // coordinates). This draw sums texels [ibl_uTexelOffset + ibl_uFirst, + ibl_uCount).
-// IBL_CONV_K (generated #define): K x K sub-cells per texel, each at its centre
-// with its own solid angle; the radiance is the texel's (piecewise constant).
+// Sub-cells (libcommon/render/convolution_definition): IBL_CONV_K (generated
+// #define) is the largest definition; a pixel takes K from ibl_uLobeCells by
+// the band of its view angle (ibl_uBandCos: the bands' cosines), and a texel
+// whose bounding cone comes within ibl_uLobeRadius of the pixel's mirror
+// direction gets K x K sub-cells, each evaluated at its centre with its own
+// solid angle (the radiance is the texel's: piecewise constant); any other
+// texel, its centre alone.
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
 // so the accumulation's mean is the partial sum and its variance is 0.
 #include "render/lib/accumulate.glsl"
@@ -15,16 +20,20 @@ uniform int ibl_uTexelOffset;
 uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
 uniform int ibl_uTexelsPerRow;  // texels per row of ibl_uTexels (3 entries each)
 uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts the pixel
+uniform float ibl_uLobeRadius;  // radians; >= pi: K x K on every texel
+uniform ivec4 ibl_uLobeCells;   // K for views [0, 45), [45, 75), [75, 85), [85, 90] degrees from N
+uniform vec3 ibl_uBandCos;      // cos 45, cos 75, cos 85 degrees
 
 #ifndef IBL_CONV_K
 #define IBL_CONV_K 1
 #endif
+#define IBL_CONV_CELLS (IBL_CONV_K > 1)
 
 vec4 ibl_texelEntry(int k, int e) {
   return texelFetch(ibl_uTexels, ivec2(3 * (k % ibl_uTexelsPerRow) + e, k / ibl_uTexelsPerRow), 0);
 }
 
-#if IBL_CONV_K > 1
+#if IBL_CONV_CELLS
 // CONVENTIONS' cube table: the (unnormalised) direction of face coordinates (a, b).
 vec3 ibl_faceDirection(int face, float a, float b) {
   if (face == 0) return vec3(1.0, -b, -a);
@@ -55,23 +64,37 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
+#if IBL_CONV_CELLS
+  vec3 mirror = reflect(-s.V, s.N);
+  float nv = dot(s.N, s.V);
+  int cells = nv > ibl_uBandCos.x   ? ibl_uLobeCells.x
+              : nv > ibl_uBandCos.y ? ibl_uLobeCells.y
+              : nv > ibl_uBandCos.z ? ibl_uLobeCells.z
+                                    : ibl_uLobeCells.w;
+#endif
   for (int i = 0; i < ibl_uCount; ++i) {
     int k = ibl_uTexelOffset + ibl_uFirst + i;
     if (k >= ibl_uTexelCount) break;
     vec4 e0 = ibl_texelEntry(k, 0);
     float c = dot(s.N, e0.xyz);
-#if IBL_CONV_K == 1
+#if !IBL_CONV_CELLS
     if (c <= 0.0) continue;  // below this pixel's horizon
     vec3 L = ibl_texelEntry(k, 1).rgb;
     acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * L * (c * e0.w), acc);
 #else
     vec4 e1 = ibl_texelEntry(k, 1);
     if (c <= -e1.w) continue;  // the whole texel is below this pixel's horizon
+    // K x K where it may hold the lobe.
+    int n = cells > 1 && acos(clamp(dot(e0.xyz, mirror), -1.0, 1.0)) < ibl_uLobeRadius + asin(e1.w) ? cells : 1;
+    if (n == 1) {
+      if (c > 0.0) acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * e1.rgb * (c * e0.w), acc);
+      continue;
+    }
     vec4 e2 = ibl_texelEntry(k, 2);
     int face = int(e2.x + 0.5);
-    float h = e2.w / float(IBL_CONV_K);
-    for (int v = 0; v < IBL_CONV_K; ++v)
-      for (int u = 0; u < IBL_CONV_K; ++u) {
+    float h = e2.w / float(n);
+    for (int v = 0; v < n; ++v)
+      for (int u = 0; u < n; ++u) {
         float a = e2.y + (float(u) + 0.5) * h, b = e2.z + (float(v) + 0.5) * h;
         vec3 L = normalize(ibl_uEnvToWorld * ibl_faceDirection(face, a, b));
         float cl = dot(s.N, L);

@@ -114,13 +114,12 @@ TEST(ConvolutionTexels, SphereNormalConeFollowsTheCamera) {
 }
 
 TEST(ConvolutionDefinition, AutoRule) {
-  r::LobeWidth lambert{1.5 * M_PI, std::sqrt(1.5 * M_PI)};
-  EXPECT_EQ(r::autoDefinition(lambert, 4), 1);
-  EXPECT_EQ(r::autoDefinition(lambert, 512), 1);
-  r::LobeWidth narrow{0, 0.03};
-  EXPECT_EQ(r::autoDefinition(narrow, 64), 5);   // 4 x (2/64) / 0.03 = 4.17
-  EXPECT_EQ(r::autoDefinition(narrow, 128), 3);  // 2.08
-  EXPECT_EQ(r::autoDefinition(narrow, 512), 1);
+  const double lambert = std::sqrt(1.5 * M_PI);
+  EXPECT_EQ(r::cellsForWidth(lambert, 4), 1);
+  EXPECT_EQ(r::cellsForWidth(lambert, 512), 1);
+  EXPECT_EQ(r::cellsForWidth(0.03, 64), 5);   // 4 x (2/64) / 0.03 = 4.17
+  EXPECT_EQ(r::cellsForWidth(0.03, 128), 3);  // 2.08
+  EXPECT_EQ(r::cellsForWidth(0.03, 512), 1);
 }
 
 TEST(ConvolutionOptions, Parse) {

@@ -1,8 +1,10 @@
-// The lobe-width probe of the convolution's definition auto
+// The lobe probe of the convolution's definition auto
 // (libcommon/render/lobe_probe.cpp): one sampleBRDF draw per fragment on a
 // stratified grid, N = +Z, X = +X, Y = +Y, V = ibl_uProbeView. With g = Y(f_r) N.L,
-// each fragment writes (g / pdf, g^2 / pdf): their means estimate the integrals
-// of g and of g^2, whose ratio (int g)^2 / int g^2 is the lobe's effective solid angle.
+// each fragment writes (g / pdf, g^2 / pdf, L.x, L.y), L.z > 0 where g > 0:
+// the means of the first two estimate the integrals of g and of g^2, whose ratio
+// (int g)^2 / int g^2 is the lobe's effective solid angle; L weighted by them
+// gives the lobe's narrowest spread and how far from the mirror direction it reaches.
 uniform ivec2 ibl_uProbeGrid;
 uniform vec3 ibl_uProbeView;
 out vec4 ibl_fragOut;
@@ -19,5 +21,6 @@ void main() {
     w = 0.0;
     w2 = 0.0;
   }
-  ibl_fragOut = vec4(w, w2, 0.0, 1.0);
+  vec3 l = w > 0.0 ? normalize(L) : vec3(0.0);
+  ibl_fragOut = vec4(w, w2, l.x, l.y);
 }

@@ -1,0 +1,52 @@
+#pragma once
+// How finely the convolution subdivides each texel, and how many texels one
+// draw may then sum under the loop limit. A pixel whose view makes angle
+// theta_v with its normal has a definition K(theta_v) (per band of
+// kProbeViewDegrees: grazing views squeeze the lobe); a texel gets K x K
+// sub-cells where its bounding cone comes within lobeRadius of the pixel's
+// mirror direction (everywhere when lobeRadius >= pi, as for an explicit
+// --convolution-definition K), else one evaluation at its centre
+// (docs/brdf-render.md, "Convolution").
+#include <array>
+#include <cmath>
+
+#include "render/convolution_texels.hpp"
+#include "render/lobe_probe.hpp"
+
+namespace ibl::render {
+
+struct ConvolutionDefinition {
+  // K per band of views: [0, 45), [45, 75), [75, 85), [85, 90] degrees.
+  std::array<int, 4> cells{1, 1, 1, 1};
+  double lobeRadius = 4;  // radians about the mirror direction; >= pi: every texel
+  bool everywhere() const { return lobeRadius >= M_PI; }
+  int largest() const;
+  // The views up to 75 degrees (most of a sphere's pixels).
+  int bulk() const { return cells[0] > cells[1] ? cells[0] : cells[1]; }
+};
+
+// K x K on every texel (an explicit definition).
+ConvolutionDefinition uniformDefinition(int k);
+
+// Definition auto: band b takes the larger of cellsForWidth at its two bounding
+// views' narrow widths (the last band the last view's); lobeRadius the probe's.
+ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize);
+
+// "0:K 45:K 75:K 85:K" (metadata).
+std::string definitionText(const ConvolutionDefinition& d);
+
+// Texels one draw of `list` may sum: every loop iteration counts against the
+// driver's limit (`budget`), the sub-cell loops' included: 1 per texel (the
+// texel loop), and for a texel of K > 1 cells per side (K + 1) (rows, with
+// the exit test) + K (K + 1) (cells). Per pixel at most lobeTexels(list,
+// lobeRadius) texels are subdivided. ToolError (usage) when one texel alone
+// exceeds the budget.
+long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget);
+
+// Bound over any one pixel (any mirror direction): texels near the lobe lie
+// in the cap of radius lobeRadius + 2 alpha_max (alpha_max the largest
+// bounding-cone half-angle), so at most its area / the smallest texel solid
+// angle of the list (and at most the list).
+long long lobeTexels(const TexelList& list, double lobeRadius);
+
+}  // namespace ibl::render

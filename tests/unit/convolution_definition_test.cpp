@@ -1,0 +1,88 @@
+// The convolution's sub-cell definition: definition auto's bands, and the
+// bound on texels near a pixel's lobe that sizes the draws under the loop limit.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "envmap/cube.hpp"
+#include "render/convolution_definition.hpp"
+
+namespace r = ibl::render;
+
+namespace {
+
+r::TexelList fullList(int f) {
+  ibl::CubeMap cube(f, 3);
+  for (auto& face : cube.faces)
+    for (float& v : face) v = 1.0f;
+  r::NormalCone all;
+  all.halfAngle = M_PI;
+  return r::convolutionTexels(cube, glm::dmat3(1.0), all, r::ConvolutionOrder::Linear);
+}
+
+}  // namespace
+
+TEST(ConvolutionDefinition, BandsTakeTheLargerOfTheirViews) {
+  r::LobeWidth lobe;
+  lobe.narrowWidth = {0.5, 0.2, 0.07, 0.03};
+  lobe.radius = 0.4;
+  const r::ConvolutionDefinition d = r::autoDefinition(lobe, 32);  // 2/F = 0.0625
+  EXPECT_EQ(d.cells[0], r::cellsForWidth(0.2, 32));                // 2
+  EXPECT_EQ(d.cells[1], r::cellsForWidth(0.07, 32));               // 4
+  EXPECT_EQ(d.cells[2], r::cellsForWidth(0.03, 32));               // 9
+  EXPECT_EQ(d.cells[3], r::cellsForWidth(0.03, 32));
+  EXPECT_EQ(d.cells[1], 4);
+  EXPECT_EQ(d.largest(), 9);
+  EXPECT_EQ(d.bulk(), 4);
+  EXPECT_DOUBLE_EQ(d.lobeRadius, 0.4);
+  EXPECT_FALSE(d.everywhere());
+  EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:9");
+  EXPECT_TRUE(r::uniformDefinition(3).everywhere());
+  EXPECT_EQ(r::uniformDefinition(3).largest(), 3);
+}
+
+TEST(ConvolutionDefinition, LobeTexelBoundHoldsForAnyMirrorDirection) {
+  // Brute force: the texels the shader subdivides for a mirror direction R are those with
+  // angle(centre, R) < radius + half-angle; their count never exceeds the bound.
+  for (int f : {8, 16}) {
+    const r::TexelList list = fullList(f);
+    for (double radius : {0.05, 0.2, 0.6}) {
+      const long long bound = r::lobeTexels(list, radius);
+      std::mt19937 rng(7);
+      std::normal_distribution<double> n;
+      long long most = 0;
+      for (int trial = 0; trial < 300; ++trial) {
+        const glm::dvec3 m = glm::normalize(glm::dvec3(n(rng), n(rng), n(rng)));
+        long long count = 0;
+        for (const auto& t : list.texels) {
+          const double c = glm::dot(glm::dvec3(t.world[0], t.world[1], t.world[2]), m);
+          if (std::acos(std::clamp(c, -1.0, 1.0)) < radius + std::asin(t.sinHalfAngle)) ++count;
+        }
+        most = std::max(most, count);
+      }
+      EXPECT_LE(most, bound) << f << " " << radius;
+      EXPECT_GT(most, 0);
+      EXPECT_LT(bound, static_cast<long long>(list.texels.size())) << f << " " << radius;
+    }
+    EXPECT_EQ(r::lobeTexels(list, 4.0), static_cast<long long>(list.texels.size()));
+  }
+}
+
+TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
+  const r::TexelList list = fullList(32);
+  const long long budget = 32768;
+  // Uniform K: per texel 1 + (K + 1) + K (K + 1).
+  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(1), list, budget), budget);
+  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(4), list, budget), budget / (1 + 5 + 20));
+  // Lobe-local: count + near x 20 iterations at most, and never fewer texels than uniform K.
+  r::ConvolutionDefinition d = r::uniformDefinition(4);
+  d.lobeRadius = 0.1;
+  const long long near = r::lobeTexels(list, d.lobeRadius);
+  const long long count = r::texelsPerDraw(d, list, budget);
+  EXPECT_LE(count + std::min(count, near) * 25, budget);
+  EXPECT_GT(count + 1 + std::min(count + 1, near) * 25, budget);
+  EXPECT_GT(count, budget / 26);
+  EXPECT_THROW(r::texelsPerDraw(r::uniformDefinition(200), list, budget), ibl::ToolError);
+}
