@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "gl/split_passes.hpp"
 
 namespace ibl::render {
 
@@ -27,12 +28,21 @@ ConvolutionDefinition uniformDefinition(int k) {
   return d;
 }
 
+int maxCellsPerSide(long long budget) {
+  int k = 1;
+  while (1 + cellIterations(k + 1) <= budget) ++k;
+  return k;
+}
+
 ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize) {
   ConvolutionDefinition d;
   const std::size_t n = kProbeViewDegrees.size();
+  const int most = maxCellsPerSide(gl::kDefaultIterationBudget);
   for (std::size_t b = 0; b < n; ++b) {
-    d.cells[b] = cellsForWidth(lobe.narrowWidth[b], faceSize);
-    if (b + 1 < n) d.cells[b] = std::max(d.cells[b], cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
+    int k = cellsForWidth(lobe.narrowWidth[b], faceSize);
+    if (b + 1 < n) k = std::max(k, cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
+    d.capped = d.capped || k > most;
+    d.cells[b] = std::min(k, most);
   }
   d.lobeRadius = lobe.radius;
   return d;

@@ -19,6 +19,7 @@ struct ConvolutionDefinition {
   // K per band of views: [0, 45), [45, 75), [75, 85), [85, 90] degrees.
   std::array<int, 4> cells{1, 1, 1, 1};
   double lobeRadius = 4;  // radians about the mirror direction; >= pi: every texel
+  bool capped = false;    // auto wanted more cells than one draw's loop budget allows (kMaxAutoCells)
   bool everywhere() const { return lobeRadius >= M_PI; }
   int largest() const;
   // The views up to 75 degrees (most of a sphere's pixels).
@@ -28,8 +29,13 @@ struct ConvolutionDefinition {
 // K x K on every texel (an explicit definition).
 ConvolutionDefinition uniformDefinition(int k);
 
+// The most cells per side one texel may have in a draw: 1 + (K + 1) + K (K + 1)
+// <= the loop budget (32768): 180.
+int maxCellsPerSide(long long budget);
+
 // Definition auto: band b takes the larger of cellsForWidth at its two bounding
-// views' narrow widths (the last band the last view's); lobeRadius the probe's.
+// views' narrow widths (the last band the last view's), at most
+// maxCellsPerSide (then `capped`: the lobe wants a finer cube); lobeRadius the probe's.
 ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize);
 
 // "0:K 45:K 75:K 85:K" (metadata).

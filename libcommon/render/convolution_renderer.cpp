@@ -230,6 +230,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.faceSize = list.faceSize;
   facts.definition = plan.definition.largest();
   facts.definitionByView = definitionText(plan.definition);
+  facts.definitionCapped = plan.definition.capped;
   facts.lobeRadius = plan.definition.lobeRadius;
   facts.lobeWidth = plan.lobe.width;
   facts.levelProbe = plan.levelProbe;

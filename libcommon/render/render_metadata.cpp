@@ -88,6 +88,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     m.erase("brdfibl:seed");
     m["brdfibl:convolutionDefinition"] = std::to_string(c.definition);
     m["brdfibl:convolutionDefinitionByView"] = c.definitionByView;
+    if (c.definitionCapped) m["brdfibl:convolutionDefinitionCapped"] = "1";
     m["brdfibl:convolutionLobeRadius"] = c.lobeRadius >= M_PI ? "all" : number(c.lobeRadius);
     m["brdfibl:convolutionOrder"] = convolutionOrderName(s.convolutionOrder);
     m["brdfibl:convolutionLevel"] = std::to_string(c.level);

@@ -27,6 +27,7 @@ struct ConvolutionFacts {
   int faceSize = 0;                  // of that level
   int definition = 1;                // K: K x K sub-cells per texel (the largest, near the lobe)
   std::string definitionByView;      // K per band of view angles ("0:K 45:K 75:K 85:K")
+  bool definitionCapped = false;     // auto wanted more cells than one draw allows
   double lobeRadius = 4;             // radians about the mirror direction where K applies (>= pi: everywhere)
   double lobeWidth = 0;              // radians, from the lobe probe; 0 when not measured
   std::uint64_t texels = 0;          // in the list (6 F^2 less the skipped)

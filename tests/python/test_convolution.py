@@ -133,7 +133,8 @@ def test_definition_auto_removes_near_mirror_aliasing(tmp_path, small_lights):
     e1, eauto = rel_mse(k1, ref, mask), rel_mse(auto, ref, mask)
     print(f"relMSE vs mis: K=1 {e1:.3g}, auto (K={attrs['brdfibl:convolutionDefinition']}) {eauto:.3g}")
     assert int(attrs["brdfibl:convolutionDefinition"]) > 1
-    # Measured here: K=1 4.6e-3, auto (K=5) 4.2e-4, K=9 3.6e-4 (the rest is the edges of the lights' texels).
+    # Measured here: K=1 4.6e-3, auto (bands 0:5 45:8 75:24 85:24, near the lobe) 3.0e-4, K=9 everywhere
+    # 3.6e-4 (the rest is the edges of the lights' texels and the mis noise).
     assert eauto < ALIASING_TOLERANCE
     assert e1 > 2e-3 and e1 > 5 * eauto
 
@@ -147,6 +148,72 @@ def test_definition_auto_keeps_lambert_at_one(tmp_path, small_lights):
                       "convolution")
     assert attrs["brdfibl:convolutionDefinition"] == "1"
     assert abs(float(attrs["brdfibl:lobeWidth"]) - math.sqrt(1.5 * math.pi)) < 0.01  # lambert: 3 pi / 2 sr
+
+
+def test_definition_auto_resolves_a_grazing_plane(tmp_path):
+    # The plane at 85 degrees, GGX alpha 0.1, 32-face sun map: the horizon squeezes the lobe to a
+    # sliver (narrow width 0.07 at the probe's 85-degree view, 0.26 by area at 75), so a
+    # definition from the 0-75 degree views alone (K = 1) gave half the light (measured here:
+    # K = 1 0.0381, auto 0.0587, K = 16 0.0592, mis 0.0592). Auto must be within 2% of K = 16.
+    cube = tmp_path / "sun32.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
+    common = ["--ibl", cube, "--mesh", "plane", "--mesh-tilt", "85", "--resolution", "16x64", "--param",
+              "alpha=0.1", "--background", "transparent", "--mode", "convolution"]
+    means = {}
+    for k in ("1", "16", "auto"):
+        img, attrs = render(tmp_path, f"k{k}", "ggx.brdf", *common, "--convolution-definition", k)
+        mask = img[..., 3] > 0
+        assert mask.sum() > 16
+        means[k] = float(img[mask][:, :3].mean())
+        if k == "auto":
+            bands = dict(b.split(":") for b in attrs["brdfibl:convolutionDefinitionByView"].split())
+    print(means, bands)
+    assert bands["0"] == "1" and int(bands["85"]) > 1
+    assert abs(means["auto"] / means["16"] - 1) < 0.02
+    assert abs(means["1"] / means["16"] - 1) > 0.2
+
+
+@pytest.fixture(scope="module")
+def sparse_lights(tmp_path_factory):
+    """A 16-face cube: zero but for 1 texel in 8 of random radiance up to 50 (seeded); zero texels
+    are skipped, so even a near-delta lobe's full definition stays cheap."""
+    f = 16
+    rng = np.random.default_rng(5)
+    faces = np.zeros((6, f, f, 3), np.float32)
+    lit = rng.random((6, f, f)) < 0.125
+    faces[lit] = rng.random((int(lit.sum()), 3)).astype(np.float32) * 50
+    path = tmp_path_factory.mktemp("sparse") / "sparse.exr"
+    write_cube(path, faces)
+    return path
+
+
+@pytest.mark.parametrize("alpha,res", [("0.01", 16), ("0.001", 6)])
+def test_sub_cells_only_near_the_lobe_match_the_full_definition(tmp_path, sparse_lights, alpha, res):
+    # Definition auto subdivides only texels within the lobe radius of a pixel's mirror direction
+    # (all but 1e-3 of the lobe inside it). Against K x K on every texel, on the pixels of the
+    # first view band (N.V > cos 45 degrees, where auto's K is that band's), the stated
+    # tolerance: relMSE 1e-6 (measured here: 0.01 7.6e-10, 0.001 7.0e-9; K = 1 0.33 and 0.16; with the radius
+    # cut to a tenth, 2.1e-4 and 5.6e-6).
+    common = ["--ibl", sparse_lights, "--resolution", str(res), "--param", f"alpha={alpha}", "--mode",
+              "convolution"]
+    auto, attrs = render(tmp_path, "auto", "ggx.brdf", *common)
+    radius = float(attrs["brdfibl:convolutionLobeRadius"])
+    assert radius < 0.6  # gathered about the mirror direction: most texels are not subdivided
+    k = attrs["brdfibl:convolutionDefinitionByView"].split()[0].split(":")[1]
+    assert int(k) > 4
+    full, _ = render(tmp_path, "full", "ggx.brdf", *common, "--convolution-definition", k)
+    one, _ = render(tmp_path, "one", "ggx.brdf", *common, "--convolution-definition", "1")
+    mask, n = sphere_normals(res, res)
+    mask &= n[..., 2] > math.cos(math.radians(45))
+    assert mask.sum() >= 4
+    e, e1 = rel_mse(auto, full, mask), rel_mse(one, full, mask)
+    print(f"alpha {alpha}: K {k}, radius {radius:.3g}, relMSE auto {e:.3g}, K=1 {e1:.3g}")
+    assert e < LOBE_TOLERANCE
+    assert e1 > 100 * LOBE_TOLERANCE
+
+
+# docs/brdf-render.md: the stated error of sub-cells only near the lobe against K x K everywhere.
+LOBE_TOLERANCE = 1e-6
 
 
 # ---- order ----

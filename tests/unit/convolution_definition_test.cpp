@@ -39,6 +39,14 @@ TEST(ConvolutionDefinition, BandsTakeTheLargerOfTheirViews) {
   EXPECT_DOUBLE_EQ(d.lobeRadius, 0.4);
   EXPECT_FALSE(d.everywhere());
   EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:9");
+  EXPECT_FALSE(d.capped);
+  lobe.narrowWidth[3] = 1e-4;  // wants 2500 cells per side
+  const r::ConvolutionDefinition capped = r::autoDefinition(lobe, 32);
+  EXPECT_TRUE(capped.capped);
+  EXPECT_EQ(capped.cells[3], 180);
+  EXPECT_EQ(capped.cells[2], 180);
+  EXPECT_EQ(capped.cells[1], 4);
+  EXPECT_EQ(r::maxCellsPerSide(32768), 180);  // 1 + 181 + 180 x 181 = 32762
   EXPECT_TRUE(r::uniformDefinition(3).everywhere());
   EXPECT_EQ(r::uniformDefinition(3).largest(), 3);
 }
