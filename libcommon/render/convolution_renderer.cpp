@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "brdf/assembly.hpp"
 #include "core/error.hpp"
@@ -54,14 +56,33 @@ std::string definitionDefines(const ConvolutionDefinition& d) {
   return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n";
 }
 
+// The mode's programs of one run by their definition's #defines: the level
+// probes and the final passes share one when their definitions agree (a
+// compile on llvmpipe is ~0.1 s).
+class ProgramCache {
+ public:
+  ProgramCache(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) : brdf_(brdf), settings_(settings) {}
+  const gl::ShaderProgram& get(const ConvolutionDefinition& d) {
+    const std::string defines = definitionDefines(d);
+    auto it = programs_.find(defines);
+    if (it == programs_.end()) it = programs_.emplace(defines, buildModeProgram(brdf_, settings_, defines)).first;
+    return it->second;
+  }
+
+ private:
+  const brdf::CompiledBrdf& brdf_;
+  const RenderSettings& settings_;
+  std::map<std::string, gl::ShaderProgram> programs_;
+};
+
 // One convolution of a texel list into a target, in draws; the observer side is the caller's.
 class TexelPasses {
  public:
   TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
-              const ConvolutionDefinition& definition, MeshGBuffer* mesh)
+              const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh)
       : list_(list),
         perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
-        program_(buildModeProgram(brdf, settings, definitionDefines(definition))),
+        program_(programs.get(definition)),
         table_(uploadTable(list)),
         brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
@@ -111,7 +132,7 @@ class TexelPasses {
  private:
   const TexelList& list_;
   long long perDraw_;
-  gl::ShaderProgram program_;
+  const gl::ShaderProgram& program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
   GLint offsetLoc_ = -1, marksLoc_ = -1;
@@ -124,8 +145,8 @@ NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSetti
 
 // The whole sum at once (for the level probe): the object pixels' rgb.
 Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
-                  const ConvolutionDefinition& definition, MeshGBuffer* mesh) {
-  TexelPasses passes(brdf, settings, list, definition, mesh);
+                  const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh) {
+  TexelPasses passes(brdf, settings, list, definition, programs, mesh);
   gl::FloatRenderTarget target(settings.width, settings.height, 2);
   target.clear();
   const long long step = passes.perDraw();
@@ -162,7 +183,7 @@ struct Plan {
 };
 
 Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels) {
+                     std::vector<CubeMap>& levels, ProgramCache& programs) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   if (autoK) plan.lobe = measureLobeWidth(brdf);
@@ -185,7 +206,9 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     return plan;
   }
   // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
-  // searched upward; a level where auto K exceeds 1 is never coarser in effect, so the search stops there.
+  // searched upward, with a render of kLevelProbeSize pixels on the longer side. Under definition
+  // auto, coarser levels are tried at K = 1: sub-cells there integrate the lobe over a texel whose
+  // radiance is already averaged, and measured no closer to level 0 (docs).
   RenderSettings probe = s;
   const double scale = static_cast<double>(kLevelProbeSize) / std::max(s.width, s.height);
   probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
@@ -194,13 +217,12 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const NormalCone cone = objectNormalCone(context, probe);
   plan.definition = definitionAt(0);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, plan.definition, context.mesh);
+  const Image reference = convolveAll(brdf, probe, finest, plan.definition, programs, context.mesh);
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
-    const ConvolutionDefinition d = definitionAt(l);
-    if (autoK && d.bulk() > 1) break;
+    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l);
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
-    const double e = objectRelMse(convolveAll(brdf, probe, list, d, context.mesh), reference);
+    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;
     if (e > s.levelTolerance / 2) break;
@@ -217,10 +239,11 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   glFinish();
   const auto start = Clock::now();
   std::vector<CubeMap> levels;
-  const Plan plan = planConvolution(context, brdf, s, levels);
+  ProgramCache programs(brdf, s);
+  const Plan plan = planConvolution(context, brdf, s, levels, programs);
   const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
                                            objectNormalCone(context, s), s.convolutionOrder);
-  TexelPasses passes(brdf, s, list, plan.definition, context.mesh);
+  TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);
   gl::FloatRenderTarget target(s.width, s.height, 2);
   target.clear();
 

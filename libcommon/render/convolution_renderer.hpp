@@ -25,6 +25,6 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
                             const RenderSettings& settings, const PassObserver& observer);
 
 // Size of the --level auto probe render (its longer side, pixels).
-inline constexpr int kLevelProbeSize = 24;
+inline constexpr int kLevelProbeSize = 16;
 
 }  // namespace ibl::render
