@@ -5,7 +5,7 @@
 # convolution (level 0, definition auto, linear order), texels visited, K, and the
 # seconds `--level auto --convolution-order luminance` takes to reach relMSE 1e-4
 # against that full result (its render seconds up to the first pass at or below it,
-# planning probes included), next to the seed's figures.
+# planning probes included; --level-tolerance 1e-4), next to the seed's figures.
 # Usage: bench/convolution.sh [BUILD_DIR] [FACE_SIZES]   (defaults: build, "64 128 256")
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"

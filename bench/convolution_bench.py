@@ -41,14 +41,15 @@ def print_row(f, label, full, fast, reached):
     rate = full["rate"] / 1e6  # object pixels x texels x K^2 per second
     rs = f"{reached:9.2f} {reached / s:6.2f}" if reached is not None else f"{'never':>9} {'-':>6}"
     print(f"{f:>5} {label:<10} {k:>2} {s:8.2f} {texels:>8} {rate:8.0f} | {fast['brdfibl:convolutionLevel']:>8} "
-          f"{int(fast['brdfibl:texelsVisited']):>8} {rs} {float(fast['brdfibl:renderSeconds']):7.2f}", flush=True)
+          f"{int(fast['brdfibl:texelsVisited']):>8} {rs} {float(fast['brdfibl:renderSeconds']):7.2f} "
+          f"{float(fast['brdfibl:planSeconds']):6.2f} {full['brdfibl:convolutionDefinitionByView']}", flush=True)
 
 
 with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
     print(f"brdf-render --mode convolution, {res}x{res}, {hdri.name}", flush=True)
     print(f"{'faces':>5} {'brdf':<10} {'K':>2} {'full s':>8} {'texels':>8} {'Mevals/s':>8} | "
-          f"{'auto lvl':>8} {'texels':>8} {'to 1e-4 s':>9} {'ratio':>6} {'all s':>7}")
+          f"{'auto lvl':>8} {'texels':>8} {'to 1e-4 s':>9} {'ratio':>6} {'all s':>7} {'plan s':>6} K by view")
     for f in faces:
         cube = tmp / f"cube{f}.exr"
         subprocess.run([str(build / "bin/latlong2cube"), str(hdri), "-o", str(cube), "--face-size", str(f),
@@ -58,8 +59,10 @@ with tempfile.TemporaryDirectory() as t:
                           "--stats", str(tmp / "stats.json"))
             full["rate"] = json.loads((tmp / "stats.json").read_text())[0]["object_samples_per_second"]
             log = tmp / "log.csv"
+            # --level-tolerance at the target: the coarsest level whose probe stays within target / 2.
             fast = render(tmp, cube, "fast", brdf, params, "--level", "auto", "--convolution-order", "luminance",
-                          "--passes", "64", "--reference", str(tmp / "full.exr"), "--error-log", str(log))
+                          "--level-tolerance", str(target), "--passes", "64", "--reference", str(tmp / "full.exr"),
+                          "--error-log", str(log))
             reached = None
             for line in log.read_text().splitlines()[1:]:
                 v = line.split(",")
