@@ -128,7 +128,23 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
   TexelList list;
   const int f = list.faceSize = cube.faceSize;
   const glm::dvec3 axis = glm::normalize(cone.axis);
-  for (int face = 0; face < cube::kFaces; ++face)
+  // Per-corner tables (a 256-face cube has 393216 texels): the corner formula's terms, shared by
+  // every face, and each face's unit corner directions; the same expressions as
+  // cube::texelSolidAngle and cube::faceDirection, so the same values.
+  const int g = f + 1;
+  const auto coord = [f](int i) { return 2.0 * i / f - 1.0; };
+  std::vector<double> area(static_cast<std::size_t>(g) * g);
+  for (int j = 0; j < g; ++j)
+    for (int i = 0; i < g; ++i) {
+      const double x = coord(i), y = coord(j);
+      area[static_cast<std::size_t>(j) * g + i] = std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));
+    }
+  std::vector<glm::dvec3> corners(area.size());
+  list.texels.reserve(static_cast<std::size_t>(cube::kFaces) * f * f);
+  for (int face = 0; face < cube::kFaces; ++face) {
+    for (int j = 0; j < g; ++j)
+      for (int i = 0; i < g; ++i)
+        corners[static_cast<std::size_t>(j) * g + i] = glm::normalize(cube::faceDirection(face, coord(i), coord(j)));
     for (int j = 0; j < f; ++j)
       for (int i = 0; i < f; ++i) {
         ConvolutionTexel t{};
@@ -142,28 +158,28 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
           continue;
         }
         const glm::dvec3 centre = cube::texelCenterDirection(face, i, j, f);
-        double half = 0;
-        for (int cj = 0; cj < 2; ++cj)
-          for (int ci = 0; ci < 2; ++ci) {
-            const glm::dvec3 corner =
-                glm::normalize(cube::faceDirection(face, 2.0 * (i + ci) / f - 1.0, 2.0 * (j + cj) / f - 1.0));
-            half = std::max(half, angleBetween(centre, corner));
-          }
-        half += 1e-6;  // float rounding of the shader's directions
+        const std::size_t c00 = static_cast<std::size_t>(j) * g + i;
+        // The farthest corner: acos decreases, so the smallest cosine.
+        double nearest = 1;
+        for (std::size_t c : {c00, c00 + 1, c00 + g, c00 + g + 1})
+          nearest = std::min(nearest, glm::dot(centre, corners[c]));
+        const double half =
+            std::acos(std::clamp(nearest, -1.0, 1.0)) + 1e-6;  // + float rounding of the shader's directions
         const glm::dvec3 world = glm::normalize(envToWorld * centre);
         if (angleBetween(world, axis) >= M_PI / 2 + cone.halfAngle + half) {
           ++list.skippedHorizon;
           continue;
         }
         for (int c = 0; c < 3; ++c) t.world[c] = static_cast<float>(world[c]);
-        t.solidAngle = static_cast<float>(cube::texelSolidAngle(i, j, f));
+        t.solidAngle = static_cast<float>(area[c00] - area[c00 + g] - area[c00 + 1] + area[c00 + g + 1]);
         t.sinHalfAngle = static_cast<float>(std::sin(std::min(half, M_PI / 2)));
         t.face = static_cast<float>(face);
-        t.a0 = static_cast<float>(2.0 * i / f - 1.0);
-        t.b0 = static_cast<float>(2.0 * j / f - 1.0);
+        t.a0 = static_cast<float>(coord(i));
+        t.b0 = static_cast<float>(coord(j));
         t.size = static_cast<float>(2.0 / f);
         list.texels.push_back(t);
       }
+  }
   if (order == ConvolutionOrder::Luminance) {
     // Decreasing power; ties keep storage order, so the order is deterministic.
     std::vector<double> power(list.texels.size());
