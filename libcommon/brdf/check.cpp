@@ -24,6 +24,7 @@ namespace {
 constexpr int kQuantileCells = 16;  // rings, and sectors per ring, from the pilot's quantiles
 constexpr int kMaxBins = 4096;
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kSecondInitialSplit = 7;  // the pdf integral's second node set (its first: 8x8)
 
 struct ParameterSet {
   std::string label;
@@ -164,6 +165,8 @@ constexpr double kThetaResolutionCells = 4;
 // Along phi the sampler's own rounding (L through the frame and normalize) moves
 // directions by about a step too; so do the quadrature's, differently: 32 steps.
 constexpr double kPhiResolutionCells = 32;
+// How far (in float32 steps of L along phi) rounding moves a sample across a bin edge.
+constexpr double kEdgeSteps = 1;
 
 // Edges closer than minWidth(x) to the previous one are dropped; `keep` (the
 // horizon) always stays, its too-close neighbour going instead.
@@ -194,11 +197,13 @@ std::vector<double> refineEdges(std::vector<double> e, bool cyclic, double kMaxR
       const double first = u[1] - u[0], last = u[u.size() - 1] - u[u.size() - 2];
       const double left = i > 0 ? u[i] - u[i - 1] : (cyclic ? last : w);
       const double right = i + 2 < u.size() ? u[i + 2] - u[i + 1] : (cyclic ? first : w);
+      // The cut leaves a remainder no narrower than the neighbour (else it is cut
+      // in half): a sliver of a few float32 steps would undo dropNarrowCells.
       if (w > kMaxRatio * left * 1.0001) {
-        u.insert(u.begin() + i + 1, u[i] + kMaxRatio * left);
+        u.insert(u.begin() + i + 1, w - kMaxRatio * left >= left ? u[i] + kMaxRatio * left : u[i] + 0.5 * w);
         changed = true;
       } else if (w > kMaxRatio * right * 1.0001) {
-        u.insert(u.begin() + i + 1, u[i + 1] - kMaxRatio * right);
+        u.insert(u.begin() + i + 1, w - kMaxRatio * right >= right ? u[i + 1] - kMaxRatio * right : u[i] + 0.5 * w);
         changed = true;
       }
     }
@@ -361,15 +366,27 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     std::vector<PilotPoint> pilotPoints;
     for (std::size_t k = 0; k < pilotAngles.size(); ++k)
       pilotPoints.push_back({pilotAngles[k].theta, pilotAngles[k].phi, binOfAngles(pilotAngles[k]), pilotPdfs[k]});
-    const PdfIntegral pi = integratePdf(
-        rects, evaluatePdf, [&](const FloatDirection& d) { return binOfAngles(anglesOf(d[0], d[1], d[2])); },
-        pilotPoints, io);
-    r.badValues += pi.badValues;
-    r.quadraturePoints = static_cast<long>(pi.points);
-    r.unresolvedCells = pi.unresolvedCells;
-    const std::vector<double>& integral = pi.perBin;
-    const double total = pi.total;
-    r.pdfIntegral = total;
+    const BinOfDirection binOfDirection = [&](const FloatDirection& d) {
+      return binOfAngles(anglesOf(d[0], d[1], d[2]));
+    };
+    // Twice, on different nodes (8x8 and 7x7 sub-cells to start with): where a
+    // lobe is a few float32 steps of L wide, pdfBRDF sees its half vector only to
+    // a fraction of alpha, and the two integrals differ by what float32 (and the
+    // quadrature) cannot resolve. That spread is each bin's uncertainty in the
+    // chi-square; elsewhere both agree to the tolerance and nothing is loosened.
+    const PdfIntegral pi = integratePdf(rects, evaluatePdf, binOfDirection, pilotPoints, io);
+    PdfIntegralOptions io2 = io;
+    io2.initialSplit = kSecondInitialSplit;
+    const PdfIntegral pi2 = integratePdf(rects, evaluatePdf, binOfDirection, pilotPoints, io2);
+    r.badValues += pi.badValues + pi2.badValues;
+    r.quadraturePoints = static_cast<long>(pi.points + pi2.points);
+    r.unresolvedCells = pi.unresolvedCells + pi2.unresolvedCells;
+    std::vector<double> integral(bins), spread(bins + 1);
+    for (int b = 0; b < bins; ++b)
+      integral[b] = 0.5 * (pi.perBin[b] + pi2.perBin[b]), spread[b] = std::abs(pi.perBin[b] - pi2.perBin[b]) * n;
+    const double total = 0.5 * (pi.total + pi2.total);
+    spread[bins] = std::abs(pi.total - pi2.total) * n;
+    r.pdfIntegral = std::max(pi.total, pi2.total);
 
     // The samples, then pdfBRDF and the albedo weight at the same directions.
     sample.program.use();
@@ -403,7 +420,20 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
     std::vector<double> expected(bins + 1);
     for (int b = 0; b < bins; ++b) expected[b] = integral[b] * n;
     expected[bins] = std::max(0.0, 1.0 - total) * n;
-    const ChiSquareResult chi = chiSquareTest(observed, expected);
+    // Each bin's uncertainty: the two integrals' spread, and the samples within
+    // a float32 step of L of a phi edge, whose side of it rounding decides (the
+    // sampler's L and pdfBRDF's L round differently): a bin's count times one
+    // step over its width, 3% for the narrowest bins (32 steps), ~1e-5 for
+    // ordinary ones. Only where a lobe is a few steps wide does it matter.
+    std::vector<double> uncertainty(spread);
+    for (int ring = 0; ring < rings; ++ring) {
+      const double step = std::max(phiResolution(thetaEdges[ring]), phiResolution(thetaEdges[ring + 1]));
+      for (int b = ringStart[ring]; b < ringStart[ring + 1]; ++b) {
+        const double width = rects[b].phi1 - rects[b].phi0, edge = expected[b] * kEdgeSteps * step / width;
+        uncertainty[b] = std::hypot(spread[b], edge);
+      }
+    }
+    const ChiSquareResult chi = chiSquareTest(observed, expected, uncertainty);
     if (std::getenv("BRDFIBL_CHECK_DEBUG")) {  // the worst bins, to diagnose a failing case
       std::vector<int> idx(bins);
       for (int b = 0; b < bins; ++b) idx[b] = b;
@@ -411,10 +441,24 @@ CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& o) {
         return std::pow(observed[a] - expected[a], 2) / (expected[a] + 1e-9) >
                std::pow(observed[b] - expected[b], 2) / (expected[b] + 1e-9);
       });
+      double po = 0, pe = 0;  // the pooled cells (expecting under 5)
+      for (int b = 0; b <= bins; ++b)
+        if (expected[b] < 5) po += observed[b], pe += expected[b];
+      std::fprintf(stderr, "pooled O %g E %g nosample O %g E %g chi2 %g\n", po, pe, observed[bins], expected[bins],
+                   chi.statistic);
+      std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+        auto c = [&](int x) {
+          return expected[x] < 5
+                     ? -1.0
+                     : std::pow(observed[x] - expected[x], 2) / (expected[x] + uncertainty[x] * uncertainty[x]);
+        };
+        return c(a) > c(b);
+      });
       for (int k = 0; k < 8 && k < bins; ++k) {
         const int b = idx[k];
-        std::fprintf(stderr, "%s %.1f bin %d th [%.9g %.9g] ph [%.9g %.9g] O %g E %g\n", set.label.c_str(), angle, b,
-                     cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b]);
+        std::fprintf(stderr, "%s %.1f bin %d th [%.9g %.9g] ph [%.9g %.9g] O %g E %g U %g\n", set.label.c_str(), angle,
+                     b, cells[4 * b], cells[4 * b + 1], cells[4 * b + 2], cells[4 * b + 3], observed[b], expected[b],
+                     uncertainty[b]);
       }
     }
     r.chiSquare = chi.statistic, r.dof = chi.degreesOfFreedom, r.pValue = chi.pValue;

@@ -36,28 +36,30 @@ double sidakLevel(double familyLevel, int tests) {
   return 1.0 - std::pow(1.0 - familyLevel, 1.0 / std::max(tests, 1));
 }
 
-ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::vector<double>& expected) {
+ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::vector<double>& expected,
+                              const std::vector<double>& uncertainty) {
+  const auto u = [&](std::size_t i) { return i < uncertainty.size() ? uncertainty[i] : 0.0; };
   std::vector<std::size_t> order(expected.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return expected[a] < expected[b]; });
   ChiSquareResult r;
   // Every cell expecting fewer than kMinExpected goes into one pool; while the pool
   // itself is under it, the smallest regular cell joins it.
-  double pooledO = 0, pooledE = 0;
+  double pooledO = 0, pooledE = 0, pooledU = 0;
   std::size_t first = 0;
   for (; first < order.size(); ++first) {
     if (expected[order[first]] >= kMinExpected && (first == 0 || pooledE >= kMinExpected)) break;
-    pooledO += observed[order[first]], pooledE += expected[order[first]];
+    pooledO += observed[order[first]], pooledE += expected[order[first]], pooledU += u(order[first]);
   }
   for (std::size_t i = first; i < order.size(); ++i) {
     const double o = observed[order[i]], e = expected[order[i]];
-    r.statistic += (o - e) * (o - e) / e;
+    r.statistic += (o - e) * (o - e) / (e + u(order[i]) * u(order[i]));
     ++r.cells;
   }
   if (pooledE > 0 || pooledO > 0) {
     // A pool still under kMinExpected (all cells tiny) is kept: samples where the pdf says none must fail.
     const double e = std::max(pooledE, 1e-12);
-    r.statistic += (pooledO - e) * (pooledO - e) / e;
+    r.statistic += (pooledO - e) * (pooledO - e) / (e + pooledU * pooledU);
     ++r.cells;
   }
   r.degreesOfFreedom = std::max(r.cells - 1, 1);

@@ -15,7 +15,12 @@ struct ChiSquareResult {
 };
 
 // observed[i] against expected[i] (same total, or the caller adds a remainder cell).
-ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::vector<double>& expected);
+// `uncertainty[i]`, when given, is how far expected[i] itself may be off (in
+// samples, one standard deviation): each cell's variance is then
+// expected + uncertainty^2, so only mismatches beyond what the expected counts
+// resolve count. A pool's uncertainty is the sum of its cells' (they may be off together).
+ChiSquareResult chiSquareTest(const std::vector<double>& observed, const std::vector<double>& expected,
+                              const std::vector<double>& uncertainty = {});
 
 // Q(a, x), the regularised upper incomplete gamma function (Numerical Recipes 6.2 method).
 double upperIncompleteGammaQ(double a, double x);

@@ -7,10 +7,15 @@ namespace ibl::brdf {
 
 namespace {
 
+// How a cell splits in four: into strips along phi, or into quarters (Theta:
+// strips along theta, unused by the refinement but kept for symmetry).
+enum class Split { Theta, Phi, Both };
+
 struct Cell {
   SphereRect r;
   double coarse;            // midpoint value times solid angle
   std::vector<int> pilots;  // indices of the pilot samples inside
+  Split split;              // how it splits when refined
 };
 
 // Midpoint in cos(theta) and phi, and the exact solid angle.
@@ -23,10 +28,11 @@ Node midpointOf(const SphereRect& r) {
   return {std::acos(std::clamp(c, -1.0, 1.0)), 0.5 * (r.phi0 + r.phi1), dcos * (r.phi1 - r.phi0)};
 }
 
-// How a cell splits in four: into strips across its longer side when it is
-// more than 64 times longer in phi (a lobe squeezed in phi at grazing angles
+// How a cell of this shape splits: into strips across its longer side when it
+// is more than 64 times longer in phi (a lobe squeezed in phi at grazing angles
 // lies in cells 1e5 times longer in phi than in theta), else into quarters.
-enum class Split { Theta, Phi, Both };
+// A strip that is still hunting a lobe narrower than itself keeps splitting
+// along phi (see childSplit in integratePdf).
 Split splitOf(const SphereRect& r) {
   const double t = r.theta1 - r.theta0, p = (r.phi1 - r.phi0) * std::sin(0.5 * (r.theta0 + r.theta1));
   return p > 64 * t ? Split::Phi : Split::Both;
@@ -37,9 +43,9 @@ double thetaAt(const SphereRect& r, double f) {
   return std::acos(std::clamp(std::cos(r.theta0) + f * (std::cos(r.theta1) - std::cos(r.theta0)), -1.0, 1.0));
 }
 
-std::array<SphereRect, 4> quarters(const SphereRect& r) {
+std::array<SphereRect, 4> quarters(const SphereRect& r, Split split) {
   std::array<SphereRect, 4> q;
-  switch (splitOf(r)) {
+  switch (split) {
     case Split::Phi:
       for (int i = 0; i < 4; ++i)
         q[i] = {r.theta0, r.theta1, r.phi0 + (r.phi1 - r.phi0) * i / 4, r.phi0 + (r.phi1 - r.phi0) * (i + 1) / 4};
@@ -58,11 +64,11 @@ std::array<SphereRect, 4> quarters(const SphereRect& r) {
 }
 
 // Which of quarters(r) holds the angles.
-int quarterOf(const SphereRect& r, double theta, double phi) {
+int quarterOf(const SphereRect& r, Split split, double theta, double phi) {
   const double fc = (std::cos(r.theta0) - std::cos(theta)) / (std::cos(r.theta0) - std::cos(r.theta1));
   const double fp = (phi - r.phi0) / (r.phi1 - r.phi0);
   const auto at = [](double f, int n) { return std::clamp(static_cast<int>(f * n), 0, n - 1); };
-  switch (splitOf(r)) {
+  switch (split) {
     case Split::Phi:
       return at(fp, 4);
     case Split::Theta:
@@ -133,8 +139,10 @@ PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator
       const double ta = std::acos(std::clamp(c0 + (c1 - c0) * i / k, -1.0, 1.0));
       const double tb = std::acos(std::clamp(c0 + (c1 - c0) * (i + 1) / k, -1.0, 1.0));
       for (int j = 0; j < k; ++j)
-        cells.push_back(
-            {{ta, tb, b.phi0 + (b.phi1 - b.phi0) * j / k, b.phi0 + (b.phi1 - b.phi0) * (j + 1) / k}, 0, {}});
+        cells.push_back({{ta, tb, b.phi0 + (b.phi1 - b.phi0) * j / k, b.phi0 + (b.phi1 - b.phi0) * (j + 1) / k},
+                         0,
+                         {},
+                         Split::Both});
     }
   }
   for (std::size_t p = 0; p < pilots.size(); ++p) {
@@ -153,6 +161,20 @@ PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator
     for (int q = 0; q < 4; ++q) seen = std::max(seen, pdfs[q]);
     return seen < 0.01f * pilotPdf;
   };
+  // A strip that misses its pilot, or whose four strips put most of their value
+  // in one (a lobe narrower than a strip), is cut into strips again: a lobe
+  // squeezed in phi and long in theta (GGX alpha 1e-4 near the horizon) then
+  // stays inside one cell with its pilot sample, where quartering would leave
+  // most of its length in cells without one, whose midpoints all miss it.
+  auto childSplit = [&](const Cell& c, const float* pdfs, const double* fine, const SphereRect& child) {
+    if (c.split == Split::Phi) {
+      double sum = 0, top = 0;
+      for (int q = 0; q < 4; ++q) sum += std::abs(fine[q]), top = std::max(top, std::abs(fine[q]));
+      if (missesPilots(c, pdfs) || (sum > 0 && top > 0.5 * sum)) return Split::Phi;
+    }
+    return splitOf(child);
+  };
+  for (Cell& c : cells) c.split = splitOf(c.r);
   std::vector<Node> nodes;
   std::vector<FloatDirection> dirs;
   for (const Cell& c : cells) nodes.push_back(midpointOf(c.r));
@@ -187,7 +209,7 @@ PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator
     nodes.clear();
     std::vector<SphereRect> children;
     for (const Cell& c : cells)
-      for (const SphereRect& q : quarters(c.r)) children.push_back(q), nodes.push_back(midpointOf(q));
+      for (const SphereRect& q : quarters(c.r, c.split)) children.push_back(q), nodes.push_back(midpointOf(q));
     value = evaluate(nodes, dirs);
     std::vector<Cell> open;
     std::vector<FloatDirection> openDirs;
@@ -199,12 +221,14 @@ PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator
       if (!done && last) ++out.unresolvedCells;
       std::array<std::vector<int>, 4> split;
       if (!done && !last)
-        for (int p : cells[i].pilots) split[quarterOf(cells[i].r, pilots[p].theta, pilots[p].phi)].push_back(p);
+        for (int p : cells[i].pilots)
+          split[quarterOf(cells[i].r, cells[i].split, pilots[p].theta, pilots[p].phi)].push_back(p);
       for (int q = 0; q < 4; ++q) {
         if (done || last)
           accept(dirs[4 * i + q], value[4 * i + q]);
         else
-          open.push_back({children[4 * i + q], value[4 * i + q], std::move(split[q])}),
+          open.push_back({children[4 * i + q], value[4 * i + q], std::move(split[q]),
+                          childSplit(cells[i], &raw[4 * i], &value[4 * i], children[4 * i + q])}),
               openDirs.push_back(dirs[4 * i + q]);
       }
     }
