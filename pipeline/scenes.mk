@@ -11,9 +11,6 @@ material.disney      := disney
 material.ggx-0.1     := ggx alpha=0.1
 # Near-delta lobes (stiff set).
 material.ggx-1e-3    := ggx alpha=0.001
-# ggx alpha 1e-4 is outside ggx.brdf's range until brdf-compile --check passes there
-# (issue 4: the chi-square at 89.9 degrees, docs/brdf-format.md); add
-# ggx-1e-4@sky-sun@front (its ref like ref.ggx-1e-3) and ggx-1e-4@sun-dir@front then.
 material.ggx-1e-4    := ggx alpha=0.0001
 material.phong-1e5   := phong n=100000
 material.ward-1e-3   := ward alpha=0.001 anisotropy=0
@@ -51,6 +48,7 @@ res.graze88    := 512
 # their reference is a long mis render (unbiased; brdf sampling finds the lobe),
 # checked like every reference against a mis render of another seed.
 ref.ggx-1e-3   := --mode mis --samples 65536
+ref.ggx-1e-4   := --mode mis --samples 65536
 ref.phong-1e5  := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536
 ref.ward-1e-3x0.5 := --mode mis --samples 65536
@@ -64,7 +62,8 @@ scenes.stiff      := ggx-1e-3@sky-sun@front phong-1e5@sky-sun@front \
                      ward-1e-3@sky-sun@front ggx-0.1@sky-sun@graze85 ggx-0.1@sky-sun@graze88 \
                      lambert@sun-1e8@front ggx-0.1@sun-1e8@front lambert@black@front \
                      ggx-0.3@sky-4096@front ward-1e-3x0.5@sky-sun@front \
-                     ggx-1e-3@sun-dir@front lambert@sun-dir@front
+                     ggx-1e-3@sun-dir@front lambert@sun-dir@front \
+                     ggx-1e-4@sky-sun@front ggx-1e-4@sun-dir@front
 scenes.all        := $(scenes.default) $(scenes.stiff)
 # A tiny matrix for CI (make -f Makefile.pipeline smoke).
 scenes.smoke      := lambert@studio@front ggx-0.3@studio@front

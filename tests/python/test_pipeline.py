@@ -105,7 +105,7 @@ def test_a_directional_scene_builds_no_cube_and_no_distribution(tmp_path):
     proc = make("-n", "report", "SCENES=stiff", "ENVS=sun-dir", "RES=16", "SPP=4 16", "TIMES=0.1", f"OUT={out}")
     lines = proc.stdout.splitlines()
     renders = [line for line in lines if "brdf-render" in line]
-    scenes = {"ggx-1e-3@sun-dir@front", "lambert@sun-dir@front"}
+    scenes = {"ggx-1e-3@sun-dir@front", "ggx-1e-4@sun-dir@front", "lambert@sun-dir@front"}
     assert len(renders) == len(scenes) * (2 + 1 + 1), proc.stdout  # the ladder, one equal-time render, the reference
     assert all("--mode directional" in line and "--light-dir 0,1,1" in line for line in renders), renders
     assert not any("--ibl" in line or "--cdf" in line or "--mode mis" in line for line in renders), renders
@@ -115,6 +115,16 @@ def test_a_directional_scene_builds_no_cube_and_no_distribution(tmp_path):
     with_ibl = make("-n", "report", "SCENES=stiff", "BRDFS=lambert", "ENVS=black", "RES=16", "SPP=4", "TIMES=0.1",
                     f"OUT={out}").stdout
     assert "latlong2cube" in with_ibl and "envcdf build" in with_ibl
+
+
+def test_the_stiff_set_has_ggx_1e4():
+    """GGX alpha 1e-4 (in ggx.brdf's range since --check passes there) reaches the
+    renders, under the sky and the sun and under the directional light."""
+    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ggx-1e-4", "RES=16", "SPP=4", "TIMES=0.1", "OUT=/nonexistent")
+    renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ggx.brdfc" in line]
+    assert renders and all("--param alpha=0.0001" in line for line in renders), proc.stdout
+    assert {s for s in ("ggx-1e-4@sky-sun@front", "ggx-1e-4@sun-dir@front")
+            if any(f"/scenes/{s}/" in line for line in renders)} == {"ggx-1e-4@sky-sun@front", "ggx-1e-4@sun-dir@front"}
 
 
 def test_the_stiff_set_has_ward_1e3_by_0p5():

@@ -48,3 +48,23 @@ TEST(BrdfChiSquare, SidakLevel) {
   EXPECT_NEAR(sidakLevel(0.01, 1), 0.01, 1e-15);
   EXPECT_NEAR(1 - std::pow(1 - sidakLevel(0.01, 30), 30), 0.01, 1e-12);
 }
+
+TEST(BrdfChiSquare, AnExpectedCountsUncertaintyWidensOnlyItsCells) {
+  // Two cells of 40000 expected, observed 3% apart (what float32 rounding at a
+  // lobe's edges does): fails as counts alone, passes when each expected count
+  // is uncertain by 3%, and a 10% error still fails with that uncertainty.
+  const std::vector<double> e = {40000, 40000, 20000};
+  const std::vector<double> o = {41200, 38800, 20000};
+  EXPECT_LT(chiSquareTest(o, e).pValue, 1e-6);
+  const std::vector<double> u = {1200, 1200, 0};
+  EXPECT_GT(chiSquareTest(o, e, u).pValue, 0.1);
+  const std::vector<double> far = {44000, 36000, 20000};
+  EXPECT_LT(chiSquareTest(far, e, u).pValue, 1e-4);
+  // An uncertainty on another cell changes nothing here.
+  EXPECT_LT(chiSquareTest(o, e, {0, 0, 1200}).pValue, 1e-6);
+  // A pool's uncertainty is the sum of its cells': five cells expecting 1 with 10 observed each.
+  std::vector<double> po(5, 10.0), pe(5, 1.0), pu(5, 4.0);
+  po.push_back(145), pe.push_back(145), pu.push_back(0);
+  EXPECT_LT(chiSquareTest(po, pe).pValue, 1e-6);
+  EXPECT_GT(chiSquareTest(po, pe, pu).pValue, 1e-3);
+}

@@ -218,6 +218,8 @@ TEST(BrdfCompileGl, DefaultSamplerPassesCheckAndSamplerWithoutPdfIsRefusedForMis
 // a few float32 steps of L. --check must still see a pdf that is wrong there:
 // alpha 10% off in pdfBRDF only (the sampler right), the VNDF pdf without the
 // reflection's Jacobian 1 / (4 V.H), and a pdf 1.3 times too large (its integral).
+// The right pdf passes (before the pdf integral followed the lobe in phi strips
+// and the chi-square allowed for float32 rounding at bin edges: p = 0).
 TEST(BrdfCompileGl, CheckFailsWrongGgxPdfsAtAlpha1e4AndGrazing) {
   test::glContext();
   std::string ggx = readFile(dataPath("brdfs/ggx.brdf"));
@@ -227,7 +229,7 @@ TEST(BrdfCompileGl, CheckFailsWrongGgxPdfsAtAlpha1e4AndGrazing) {
     return at == std::string::npos ? s : s.replace(at, from.size(), to);
   };
   // One parameter set: alpha 1e-4, no anisotropy.
-  ggx = replaced(ggx, "float alpha 0.001 1 0.3", "float alpha 0.0001 0.0001 0.0001");
+  ggx = replaced(ggx, "float alpha 0.0001 1 0.3", "float alpha 0.0001 0.0001 0.0001");
   ggx = replaced(ggx, "float anisotropy 0 0.9 0", "float anisotropy 0 0 0");
   ggx = replaced(ggx, "float f0 0 1 0.04", "float f0 0.04 0.04 0.04");
   const std::string pdf = "    return ggxD(h) / ((1.0 + ggxLambda(v)) * 4.0 * v.z);";
@@ -240,6 +242,8 @@ TEST(BrdfCompileGl, CheckFailsWrongGgxPdfsAtAlpha1e4AndGrazing) {
     EXPECT_EQ(r.cases.size(), 1u);
     return r.cases.at(0);
   };
+  const CaseResult right = check("ggx_1e4.brdf", ggx);
+  EXPECT_FALSE(right.failed()) << right.pValue << " " << right.pdfIntegral;
   const CaseResult alpha =
       check("ggx_alpha.brdf",
             replaced(ggx, pdf, "    return ggxD(vec3(h.xy / 1.1, h.z)) / (1.21 * (1.0 + ggxLambda(v)) * 4.0 * v.z);"));
