@@ -1,19 +1,35 @@
 #pragma once
-// A walk over an EXR file's header attributes before OpenEXR parses them:
-// OpenEXR 3.1 sizes an attribute's buffer from the size the header claims
-// (a string attribute claiming 2 GB in a 100-byte file is a 2 GB allocation
-// and memset before the read fails), so a claim larger than what is left of
-// the file is refused here first.
+// What OpenEXR 3.1 and readExr allocate for a file, bounded by what the file can
+// hold, before either allocates: OpenEXR sizes its offset tables by the chunk
+// count (from the data window, the tiles and the compression, or a chunkCount
+// attribute), its line and tile buffers by the data window and tile size, and
+// readExr its float image by the data window and channels. A file cannot justify
+// more decoded bytes than its compression can expand what follows the headers
+// into (deflate at most 1032 to 1, and so on: maxExpansion), nor more chunks than
+// it holds 8-byte offsets for. The headers are read by exr_header_walk, the way
+// OpenEXR reads them.
 #include <cstdint>
 #include <string>
 
 #include <OpenEXR/ImfIO.h>
 
+#include "image/exr_header_walk.hpp"
+
 namespace ibl {
 
 // Reads from the stream's start and leaves it there; throws ToolError naming `name`
-// for an attribute larger than the rest of the file (fileBytes in all), and lets
-// OpenEXR's own exceptions through for anything else it cannot read.
-void checkExrAttributeSizes(Imf::IStream& stream, std::uint64_t fileBytes, const std::string& name);
+// ("cannot read EXR: ...") for a header OpenEXR would read or allocate beyond the
+// file for (fileBytes in all), and lets OpenEXR refuse a file that is not EXR.
+void checkExrHeader(Imf::IStream& stream, std::uint64_t fileBytes, const std::string& name);
+
+// The bounds alone, on headers already walked.
+void checkExrAllocations(const ExrHeaders& headers, std::uint64_t fileBytes, const std::string& name);
+
+// The largest ratio of decoded to stored bytes a compression method (OpenEXR's
+// numbering, 0 none to 9 dwab) can reach; 0 for an unknown method.
+std::uint64_t exrMaxExpansion(int compression);
+
+// The number of chunks (scan-line blocks or tiles over every level) OpenEXR counts for a part.
+std::uint64_t exrChunkCount(const ExrPartHeader& part, bool tiled);
 
 }  // namespace ibl

@@ -114,7 +114,7 @@ Image readExr(const std::filesystem::path& path) {
   useEveryCore();
   try {
     Imf::StdIFStream stream(path.c_str());
-    checkExrAttributeSizes(stream, std::filesystem::file_size(path), path.string());
+    checkExrHeader(stream, std::filesystem::file_size(path), path.string());
     Imf::InputFile file(stream);
     return readOpened(file, path.string());
   } catch (const ToolError&) {
@@ -127,7 +127,7 @@ Image readExr(const std::filesystem::path& path) {
 Image readExrBytes(std::span<const char> bytes, const std::string& name) {
   try {
     MemoryStream stream(bytes, name);
-    checkExrAttributeSizes(stream, bytes.size(), name);
+    checkExrHeader(stream, bytes.size(), name);
     Imf::InputFile file(stream, 0);  // 0: no worker threads
     return readOpened(file, name);
   } catch (const ToolError&) {

@@ -3,8 +3,10 @@
 // (cube-layout metadata, layout size checks) is unpacked, anything else goes
 // through the lat-long checks, as environment inputs do.
 //
-// OpenEXR's own limit on image and tile sizes keeps a 100-byte header from
-// asking for gigabytes (what a reader of real files must allow is the limits' business).
+// readExrBytes bounds what a header can make OpenEXR and the reader allocate by the
+// file's size (image/exr_header_check); OpenEXR's own limit on image and tile sizes,
+// at 1024, only keeps single executions fast where a compression could justify more
+// (a few kilobytes of DWA can hold hundreds of megabytes).
 #include <OpenEXR/ImfHeader.h>
 
 #include "core/error.hpp"
@@ -17,8 +19,8 @@ namespace {
 
 void fuzzExrImage(const std::uint8_t* data, std::size_t size) {
   static const bool limited = [] {
-    Imf::Header::setMaxImageSize(256, 256);
-    Imf::Header::setMaxTileSize(256, 256);
+    Imf::Header::setMaxImageSize(1024, 1024);
+    Imf::Header::setMaxTileSize(1024, 1024);
     return true;
   }();
   (void)limited;

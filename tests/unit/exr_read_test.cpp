@@ -58,9 +58,12 @@ TEST(ExrRead, FileAndMemoryAgreeAndRefuseAnOversizedAttribute) {
   std::string bad = bytes;
   bad.replace(value - 4, 4, std::string("\xff\xff\xff\x7f", 4));
   std::ofstream(dir.path / "bad.exr", std::ios::binary) << bad;
-  EXPECT_NE(refusal([&] { readImage(dir.path / "bad.exr"); }).find("'brdfibl:note' claims 2147483647 bytes"),
+  EXPECT_NE(refusal([&] {
+              readImage(dir.path / "bad.exr");
+            }).find("'brdfibl:note' (2147483647 bytes) runs past the end of the file"),
             std::string::npos);
-  EXPECT_NE(refusal([&] { readExrBytes(bad, "bad.exr"); }).find("claims 2147483647 bytes"), std::string::npos);
+  EXPECT_NE(refusal([&] { readExrBytes(bad, "bad.exr"); }).find("(2147483647 bytes) runs past the end"),
+            std::string::npos);
   // Cut short, the file is refused by OpenEXR itself, from memory as from disk.
   EXPECT_NE(refusal([&] { readExrBytes(std::string_view(bytes).substr(0, bytes.size() / 2), "half.exr"); }), "");
 }
