@@ -26,38 +26,44 @@ std::int32_t int32At(std::string_view b, std::size_t offset) {
 }  // namespace
 
 MerlTable parseMerlBytes(const std::string& name, std::string_view bytes) {
+  return parseMerlBytes(name, bytes, MerlShape{});
+}
+
+MerlTable parseMerlBytes(const std::string& name, std::string_view bytes, const MerlShape& shape) {
   if (bytes.size() < 12)
     throw ToolError(
         name, "not a MERL .binary file: " + std::to_string(bytes.size()) + " bytes, shorter than its 12-byte header");
   const std::int64_t d0 = int32At(bytes, 0), d1 = int32At(bytes, 4), d2 = int32At(bytes, 8);
   // Each factor at most the cell count, so the product fits in 64 bits.
-  const auto cells = static_cast<std::int64_t>(kMerlCells);
+  const std::size_t cellCount = shape.cells(), fileBytes = shape.fileBytes();
+  const auto cells = static_cast<std::int64_t>(cellCount);
   if (d0 <= 0 || d1 <= 0 || d2 <= 0 || d0 > cells || d1 > cells || d2 > cells || d0 * d1 * d2 != cells)
     throw ToolError(name, "not a MERL .binary file: header dimensions " + std::to_string(d0) + " x " +
-                              std::to_string(d1) + " x " + std::to_string(d2) +
-                              ", expected a product of 90 x 90 x 180 = " + std::to_string(kMerlCells));
-  if (bytes.size() < kMerlFileBytes)
-    throw ToolError(name, "truncated MERL file: " + std::to_string(bytes.size()) + " bytes, expected " +
-                              std::to_string(kMerlFileBytes));
-  if (bytes.size() > kMerlFileBytes)
-    throw ToolError(name, "wrong size for a MERL file: " + std::to_string(bytes.size() - kMerlFileBytes) +
-                              " bytes after the table (expected " + std::to_string(kMerlFileBytes) + " in all)");
+                              std::to_string(d1) + " x " + std::to_string(d2) + ", expected a product of " +
+                              std::to_string(shape.thetaH) + " x " + std::to_string(shape.thetaD) + " x " +
+                              std::to_string(shape.phiD) + " = " + std::to_string(cellCount));
+  if (bytes.size() < fileBytes)
+    throw ToolError(
+        name, "truncated MERL file: " + std::to_string(bytes.size()) + " bytes, expected " + std::to_string(fileBytes));
+  if (bytes.size() > fileBytes)
+    throw ToolError(name, "wrong size for a MERL file: " + std::to_string(bytes.size() - fileBytes) +
+                              " bytes after the table (expected " + std::to_string(fileBytes) + " in all)");
   MerlTable t;
-  t.rgb.resize(kMerlCells * 3);
+  t.rgb.resize(cellCount * 3);
   const char* data = bytes.data() + 12;
+  const std::size_t perThetaH = std::size_t(shape.thetaD) * shape.phiD;
   for (int c = 0; c < 3; ++c) {
-    for (std::size_t k = 0; k < kMerlCells; ++k) {
+    for (std::size_t k = 0; k < cellCount; ++k) {
       double v;
-      std::memcpy(&v, data + (c * kMerlCells + k) * 8, 8);
+      std::memcpy(&v, data + (c * cellCount + k) * 8, 8);
       if (!std::isfinite(v))
         throw ToolError(name, std::string(std::isnan(v) ? "NaN" : "infinite") + " entry in the " +
                                   (c == 0   ? "red"
                                    : c == 1 ? "green"
                                             : "blue") +
-                                  " plane at cell " + std::to_string(k) + " (theta_h " +
-                                  std::to_string(k / (kMerlThetaD * kMerlPhiD)) + ", theta_d " +
-                                  std::to_string(k / kMerlPhiD % kMerlThetaD) + ", phi_d " +
-                                  std::to_string(k % kMerlPhiD) + ")");
+                                  " plane at cell " + std::to_string(k) + " (theta_h " + std::to_string(k / perThetaH) +
+                                  ", theta_d " + std::to_string(k / shape.phiD % shape.thetaD) + ", phi_d " +
+                                  std::to_string(k % shape.phiD) + ")");
       if (v < 0) {
         ++t.missing;
         v = 0;

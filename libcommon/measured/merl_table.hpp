@@ -30,8 +30,19 @@ inline std::size_t merlCell(int thetaH, int thetaD, int phiD) {
   return (std::size_t(thetaH) * kMerlThetaD + thetaD) * kMerlPhiD + phiD;
 }
 
+// The dimensions a parse expects (theta_h, theta_d, phi_d): the real table's, or,
+// as a test seam, a smaller one, so the fuzz harness drives the same header, size
+// and value checks with a body of a few hundred bytes instead of 35 MB.
+struct MerlShape {
+  int thetaH = kMerlThetaH, thetaD = kMerlThetaD, phiD = kMerlPhiD;
+  std::size_t cells() const { return std::size_t(thetaH) * thetaD * phiD; }
+  std::size_t fileBytes() const { return 12 + cells() * 3 * 8; }
+};
+
 // Parses a whole file's bytes; `name` is what errors call it. ToolError(name, ...) on bad input.
 MerlTable parseMerlBytes(const std::string& name, std::string_view bytes);
+// The same for a table of `shape` (rgb then holds shape.cells() * 3 values).
+MerlTable parseMerlBytes(const std::string& name, std::string_view bytes, const MerlShape& shape);
 MerlTable readMerlFile(const std::string& path);
 
 // The file's bytes for a table of f_r values (rgb interleaved, kMerlCells * 3);

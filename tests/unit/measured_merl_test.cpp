@@ -284,3 +284,33 @@ TEST(MitLookup, AzimuthsFollowTheTangentFrame) {
   EXPECT_THROW(parseMitDims("45,45,180"), ToolError);
   EXPECT_THROW(parseMitDims("45,45,180,0"), ToolError);
 }
+
+// The fuzz harness's seam: the same checks for a smaller table, with messages in its dimensions.
+TEST(MerlReader, ASmallShapeRunsTheSameChecks) {
+  const MerlShape shape{2, 3, 4};
+  std::string b(shape.fileBytes(), '\0');
+  const std::int32_t dims[3] = {4, 3, 2};  // any order with the right product, as for the real table
+  std::memcpy(b.data(), dims, 12);
+  const double v = 3.0, missing = -1.0, nan = std::nan("");
+  std::memcpy(b.data() + 12 + (1 * 24 + 5) * 8, &v, 8);        // green, cell 5
+  std::memcpy(b.data() + 12 + (2 * 24 + 7) * 8, &missing, 8);  // blue, cell 7
+  const MerlTable t = parseMerlBytes("s.binary", b, shape);
+  ASSERT_EQ(t.rgb.size(), 24u * 3);
+  EXPECT_FLOAT_EQ(t.rgb[5 * 3 + 1], static_cast<float>(3.0 * kMerlScale[1]));
+  EXPECT_EQ(t.missing, 1u);
+  const auto error = [&](const std::string& bytes) {
+    try {
+      parseMerlBytes("s.binary", bytes, shape);
+    } catch (const ToolError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(b + "x").find("1 bytes after the table (expected 588 in all)"), std::string::npos);
+  std::memcpy(b.data() + 12 + (0 * 24 + 23) * 8, &nan, 8);
+  EXPECT_NE(error(b).find("NaN entry in the red plane at cell 23 (theta_h 1, theta_d 2, phi_d 3)"), std::string::npos)
+      << error(b);
+  const std::int32_t real[3] = {90, 90, 180};
+  std::memcpy(b.data(), real, 12);
+  EXPECT_NE(error(b).find("expected a product of 2 x 3 x 4 = 24"), std::string::npos) << error(b);
+}
