@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
+#include <sstream>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -56,14 +58,21 @@ MerlTable parseMerlBytes(const std::string& name, std::string_view bytes, const 
     for (std::size_t k = 0; k < cellCount; ++k) {
       double v;
       std::memcpy(&v, data + (c * cellCount + k) * 8, 8);
+      const auto where = [&] {
+        return std::string(c == 0   ? "red"
+                           : c == 1 ? "green"
+                                    : "blue") +
+               " plane at cell " + std::to_string(k) + " (theta_h " + std::to_string(k / perThetaH) + ", theta_d " +
+               std::to_string(k / shape.phiD % shape.thetaD) + ", phi_d " + std::to_string(k % shape.phiD) + ")";
+      };
       if (!std::isfinite(v))
-        throw ToolError(name, std::string(std::isnan(v) ? "NaN" : "infinite") + " entry in the " +
-                                  (c == 0   ? "red"
-                                   : c == 1 ? "green"
-                                            : "blue") +
-                                  " plane at cell " + std::to_string(k) + " (theta_h " + std::to_string(k / perThetaH) +
-                                  ", theta_d " + std::to_string(k / shape.phiD % shape.thetaD) + ", phi_d " +
-                                  std::to_string(k % shape.phiD) + ")");
+        throw ToolError(name, std::string(std::isnan(v) ? "NaN" : "infinite") + " entry in the " + where());
+      // The table is float: a finite double beyond its range would become infinite there.
+      if (v * kMerlScale[c] > std::numeric_limits<float>::max()) {
+        std::ostringstream value;
+        value << v;
+        throw ToolError(name, "entry " + value.str() + " in the " + where() + " is beyond float range");
+      }
       if (v < 0) {
         ++t.missing;
         v = 0;

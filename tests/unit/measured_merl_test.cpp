@@ -314,3 +314,15 @@ TEST(MerlReader, ASmallShapeRunsTheSameChecks) {
   std::memcpy(b.data(), real, 12);
   EXPECT_NE(error(b).find("expected a product of 2 x 3 x 4 = 24"), std::string::npos) << error(b);
 }
+
+// A finite double beyond float's range would be an infinite f_r in the float table (a fuzz finding).
+TEST(MerlReader, RejectsAnEntryBeyondFloatRange) {
+  std::string b = onesFile();
+  setRaw(b, 2, 17, 1e300);
+  EXPECT_NE(errorOf(b).find(
+                "entry 1e+300 in the blue plane at cell 17 (theta_h 0, theta_d 0, phi_d 17) is beyond float range"),
+            std::string::npos)
+      << errorOf(b);
+  setRaw(b, 2, 17, 1e30);  // 1e30 / 1500 * 1.66 fits a float
+  EXPECT_EQ(errorOf(b), "");
+}
