@@ -66,7 +66,7 @@ std::uint64_t pixelTypeBytes(std::int32_t type) {
 // Bytes of one part's decoded pixels (level 0) and of one of its pixels (full-resolution channels).
 std::uint64_t decodedBytes(const ExrPartHeader& part) {
   std::uint64_t bytes = 0;
-  for (const ExrChannelEntry& c : part.channels)
+  for (const auto& [channel, c] : part.channels)
     bytes = addSat(bytes, mulSat(mulSat(static_cast<std::uint64_t>(widthOf(part.dataWindow) / c.xSampling),
                                         static_cast<std::uint64_t>(heightOf(part.dataWindow) / c.ySampling)),
                                  pixelTypeBytes(c.type)));
@@ -75,7 +75,7 @@ std::uint64_t decodedBytes(const ExrPartHeader& part) {
 
 std::uint64_t bytesPerPixel(const ExrPartHeader& part) {
   std::uint64_t bytes = 0;
-  for (const ExrChannelEntry& c : part.channels) bytes += pixelTypeBytes(c.type);
+  for (const auto& [channel, c] : part.channels) bytes += pixelTypeBytes(c.type);
   return bytes;
 }
 
@@ -146,7 +146,7 @@ void checkExrAllocations(const ExrHeaders& headers, std::uint64_t fileBytes, con
     const std::int64_t w = widthOf(part.dataWindow), h = heightOf(part.dataWindow);
     if (w <= 0 || h <= 0 || w > std::numeric_limits<int>::max() || h > std::numeric_limits<int>::max())
       fail(index, "invalid data window (" + std::to_string(w) + " x " + std::to_string(h) + " pixels)");
-    for (const ExrChannelEntry& c : part.channels) {
+    for (const auto& [channel, c] : part.channels) {
       if (c.type < 0 || c.type > 2)
         fail(index, "channel '" + c.name + "' has unknown pixel type " + std::to_string(c.type));
       if (c.xSampling < 1 || c.ySampling < 1 || w % c.xSampling != 0 || h % c.ySampling != 0)

@@ -148,10 +148,7 @@ std::uint64_t readValue(HeaderReader& r, const std::string& attribute, const std
   if (type == "chlist") {
     std::vector<ExrChannelEntry> entries = readChannelList(r, attribute);
     if (attribute == "channels")
-      for (ExrChannelEntry& e : entries) {
-        std::erase_if(part.channels, [&](const ExrChannelEntry& c) { return c.name == e.name; });
-        part.channels.push_back(std::move(e));
-      }
+      for (ExrChannelEntry& e : entries) part.channels[e.name] = std::move(e);
     return r.pos() - start;
   }
   if (type == "preview") {

@@ -10,6 +10,7 @@
 // cannot part ways. tests/unit/exr_header_check_test compares the two walks
 // position by position for every attribute type.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +40,7 @@ struct ExrTileDescription {
 // What one header says about the allocations that follow; OpenEXR's defaults
 // (Imf::Header()) where an attribute is absent, the last value where it repeats.
 struct ExrPartHeader {
-  std::vector<ExrChannelEntry> channels;  // every chlist entry; a repeated name replaces the earlier one
+  std::map<std::string, ExrChannelEntry> channels;  // by name, as Imf::ChannelList; a repeated name replaces
   ExrBox dataWindow{0, 0, 63, 63};
   int compression = 3;  // ZIP
   std::optional<ExrTileDescription> tiles;
