@@ -196,9 +196,43 @@ void checkExrAllocations(const ExrHeaders& headers, std::uint64_t fileBytes, con
   }
 }
 
+void checkExrChunkTable(Imf::IStream& in, const ExrHeaders& headers, std::uint64_t fileBytes, const std::string& name) {
+  if ((headers.version & kExrMultipartFlag) || headers.parts.size() != 1) return;
+  const ExrPartHeader& part = headers.parts[0];
+  const bool tiled = (headers.version & kExrTiledFlag) != 0;
+  const std::uint64_t chunks = exrChunkCount(part, tiled);  // checkExrAllocations: 8 x chunks fit the file
+  const std::uint64_t firstChunk = headers.end + 8 * chunks;
+  const std::uint64_t chunkHeader = tiled ? 20 : 8;  // tile x, y, level x, y, or scan line y; then the data size
+  const auto read = [&](std::uint64_t at, int bytes) {
+    unsigned char b[8] = {};
+    in.seekg(at);
+    in.read(reinterpret_cast<char*>(b), bytes);
+    std::uint64_t v = 0;
+    for (int k = bytes - 1; k >= 0; --k) v = v << 8 | b[k];
+    return v;
+  };
+  for (std::uint64_t i = 0; i < chunks; ++i) {
+    const auto fail = [&](const std::string& what) {
+      throw ToolError(name,
+                      "cannot read EXR: chunk " + std::to_string(i) + " of " + std::to_string(chunks) + " " + what);
+    };
+    const std::uint64_t at = read(headers.end + 8 * i, 8);
+    if (at == 0) fail("is missing (offset 0: an incomplete file)");
+    if (at < firstChunk || at > fileBytes || chunkHeader > fileBytes - at)
+      fail("is at offset " + std::to_string(at) + ", outside the file's " + std::to_string(fileBytes) + " bytes");
+    const auto size = static_cast<std::int32_t>(read(at + chunkHeader - 4, 4));
+    if (size <= 0 || static_cast<std::uint64_t>(size) > fileBytes - at - chunkHeader)
+      fail("has a data size of " + std::to_string(size) + " bytes, " +
+           (size <= 0 ? std::string("not a chunk") : "past the end of the file"));
+  }
+  in.seekg(0);
+}
+
 void checkExrHeader(Imf::IStream& in, std::uint64_t fileBytes, const std::string& name) {
-  if (const std::optional<ExrHeaders> headers = walkExrHeaders(in, fileBytes, name))
+  if (const std::optional<ExrHeaders> headers = walkExrHeaders(in, fileBytes, name)) {
     checkExrAllocations(*headers, fileBytes, name);
+    checkExrChunkTable(in, *headers, fileBytes, name);
+  }
 }
 
 }  // namespace ibl

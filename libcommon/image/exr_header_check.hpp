@@ -22,6 +22,13 @@ namespace ibl {
 // file for (fileBytes in all), and lets OpenEXR refuse a file that is not EXR.
 void checkExrHeader(Imf::IStream& stream, std::uint64_t fileBytes, const std::string& name);
 
+// The chunk table of a single-part file, after the headers: every chunk present
+// (an offset of 0 marks an incomplete file, which OpenEXR would patch up by
+// scanning), inside the file, with a positive data size that fits. OpenEXR 3.1
+// decodes a chunk of data size 0 from a stale buffer: pixels no file holds.
+void checkExrChunkTable(Imf::IStream& stream, const ExrHeaders& headers, std::uint64_t fileBytes,
+                        const std::string& name);
+
 // The bounds alone, on headers already walked.
 void checkExrAllocations(const ExrHeaders& headers, std::uint64_t fileBytes, const std::string& name);
 

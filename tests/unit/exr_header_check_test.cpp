@@ -371,3 +371,28 @@ TEST(ExrHeaderCheck, RefusesHugeTilesChunkCountsAndSubsampling) {
   EXPECT_NE(refusal(bytes).find("'chunkCount' attribute says 1073741824 chunks, the layout has 1"), std::string::npos)
       << refusal(bytes);
 }
+
+// OpenEXR 3.1 decodes a chunk of data size 0 from a stale buffer (two reads of one
+// such file gave different pixels): the chunk table is checked before it reads.
+TEST(ExrHeaderCheck, RefusesMissingEmptyAndStrayChunks) {
+  TempDir dir;
+  const std::string good = scanLineFile(dir, 4, 40, Imf::ZIP_COMPRESSION);  // 3 chunks of 16 lines
+  Memory in(good);
+  const std::uint64_t table = walkExrHeaders(in, good.size(), "t.exr")->end;
+  std::uint64_t second;
+  std::memcpy(&second, good.data() + table + 8, 8);
+  std::string empty = good;
+  setI32(empty, second + 4, 0);  // chunk 1's data size
+  EXPECT_NE(refusal(empty).find("chunk 1 of 3 has a data size of 0 bytes"), std::string::npos) << refusal(empty);
+  std::string missing = good;
+  std::memset(missing.data() + table + 16, 0, 8);  // chunk 2's offset
+  EXPECT_NE(refusal(missing).find("chunk 2 of 3 is missing (offset 0"), std::string::npos) << refusal(missing);
+  std::string stray = good;
+  const std::uint64_t past = good.size() + 100;
+  std::memcpy(stray.data() + table, &past, 8);
+  EXPECT_NE(refusal(stray).find("chunk 0 of 3 is at offset"), std::string::npos) << refusal(stray);
+  std::string overlong = good;
+  setI32(overlong, second + 4, 1 << 30);
+  EXPECT_NE(refusal(overlong).find("past the end of the file"), std::string::npos) << refusal(overlong);
+  EXPECT_EQ(refusal(good), "");
+}
