@@ -196,7 +196,15 @@ def address_space_limit(limit):
     return apply
 
 
+def address_sanitized(binary):
+    # AddressSanitizer maps terabytes of shadow address space at start-up, which an
+    # address-space limit forbids: such a build aborts before it runs (scripts/test-sanitizers.sh).
+    return b"__asan_init" in Path(binary).read_bytes()
+
+
 def test_gpu_out_of_memory_is_a_clear_error(tmp_path):
+    if address_sanitized(tool("brdf-render")):
+        pytest.skip("an address-space limit cannot hold an AddressSanitizer build")
     # llvmpipe keeps textures in process memory: 1.5 GB of address space leaves no room for a 2 GB target.
     proc = subprocess.run([tool("brdf-render"), str(LAMBERT), "--quiet", "--mode", "directional", "--allow-huge",
                            "--resolution", "16384x8192", "--export", str(tmp_path / "r")], capture_output=True,
