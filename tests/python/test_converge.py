@@ -185,13 +185,19 @@ def test_preview_window_shows_the_png_under_xvfb(tmp_path, xvfb, mode):
         if "close the window" in line:
             break
     assert proc.poll() is None, "".join(lines)
-    screen = screen_pixels(xvfb, tmp_path)
+    png = png_pixels(f"{out}.png")
+    assert png.std() > 1  # an image with something in it, not a flat colour the screen could match by chance
+    # The X server maps and exposes a new window asynchronously, and the hold redraws every 0.25 s:
+    # under load the first screenshot can precede the first frame, so look again for a few seconds.
+    deadline = time.monotonic() + 10
+    while True:
+        d, y, x = find(screen_pixels(xvfb, tmp_path), png)
+        if d <= 1 or time.monotonic() > deadline:
+            break
+        time.sleep(0.25)
     proc.send_signal(signal.SIGTERM)  # ends the hold; the render itself was complete
     proc.communicate(timeout=60)
     assert proc.returncode == 0
-    png = png_pixels(f"{out}.png")
-    assert png.std() > 1  # an image with something in it, not a flat colour the screen could match by chance
-    d, y, x = find(screen, png)
     assert d <= 1, f"the window does not show the PNG (best offset {x},{y} differs by {d})"
     assert find(before, png)[0] > 1  # it was not there before the render
     _, attrs = read_exr(f"{out}.exr")
