@@ -22,6 +22,20 @@ constexpr int kCubeUnit = 0;
 constexpr int kEnvTableUnit = 1;
 constexpr int kGBufferUnit = 2;  // 2, 3, 4
 
+// The sums a Monte Carlo target holds: sum and moments, and with four attachments
+// (two-sample mis) each technique's own sum and squares.
+Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background) {
+  Accumulation a;
+  a.sum = target.readImage(0);
+  a.moments = target.readImage(1);
+  a.background = std::move(background);
+  if (target.attachments() == 4) {
+    a.envSum = target.readImage(2);
+    a.brdfSquares = target.readImage(3);
+  }
+  return a;
+}
+
 }  // namespace
 
 glm::vec3 directionalLightDirection(const RenderSettings& settings) {
@@ -80,13 +94,7 @@ MisChoice Renderer::probeMisEnvFraction(const gl::ShaderProgram& program, const 
     options.firstUniform = "ibl_uFirst";
     options.countUniform = "ibl_uCount";
     gl::drawSplit(target, program, p.samples, options);
-    Accumulation a;
-    a.sum = target.readImage(0);
-    a.moments = target.readImage(1);
-    a.envSum = target.readImage(2);
-    a.brdfSquares = target.readImage(3);
-    a.background = Image(p.width, p.height, 4);
-    relativeVariance.push_back(misProbeRelativeVariance(a));
+    relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
   }
   return chooseMisEnvFraction(relativeVariance);
 }
@@ -141,17 +149,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   }
   const bool twoSampleMis = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
   gl::FloatRenderTarget target(settings.width, settings.height, twoSampleMis ? 4 : 2);
-  const auto read = [&] {
-    Accumulation a;
-    a.sum = target.readImage(0);
-    a.moments = target.readImage(1);
-    a.background = backgroundImage;
-    if (twoSampleMis) {
-      a.envSum = target.readImage(2);
-      a.brdfSquares = target.readImage(3);
-    }
-    return a;
-  };
+  const auto read = [&] { return readAccumulation(target, backgroundImage); };
   bindModeInputs(*program, brdf, settings);
   // One loop iteration per sample (two-sample mis: the n_env environment samples,
   // then the BRDF samples); the directional mode is deterministic and evaluates once per pass.
