@@ -18,61 +18,90 @@ constexpr double kPi = latlong::kPi;
 constexpr int kMaxChannels = 4;
 
 // A point of the theta axis with its cosine and sine, so interval ends computed
-// from geometry need no extra trigonometry.
+// from geometry need no extra trigonometry, and the source row segment holding it
+// (MeridianIntegrator::locate), found once for all the texels that share the point.
 struct ThetaPoint {
   double theta, cos, sin;
+  int segment = 0;
 };
 
 // Integrates the bilinear reconstruction of a lat-long map along meridians.
 class MeridianIntegrator {
  public:
   explicit MeridianIntegrator(const Image& image)
-      : image_(image), W_(image.width), H_(image.height), C_(image.channels), dTheta_(kPi / H_) {
+      : image_(image),
+        W_(image.width),
+        H_(image.height),
+        C_(image.channels),
+        rowFloats_(static_cast<std::size_t>(W_) * C_),
+        dTheta_(kPi / H_),
+        invDTheta_(H_ / kPi) {
     rows_.resize(H_);
     for (int j = 0; j < H_; ++j) {
       const double t = (j + 0.5) * dTheta_;
-      rows_[j] = {t, std::cos(t), std::sin(t)};
+      rows_[j] = {t, std::cos(t), std::sin(t), j};
     }
+  }
+
+  ThetaPoint locate(ThetaPoint p) const {
+    p.segment = segmentOf(p.theta);
+    return p;
   }
 
   // acc += weight * integral over [a, b] of g(theta) sin(theta) d(theta), where g
   // blends columns c0 and c1 with factor t (linear in theta between row centres).
+  // a and b come from locate().
   void add(int c0, int c1, double t, const ThetaPoint& a, const ThetaPoint& b, double weight, double* acc) const {
-    int k = segmentOf(a.theta);
-    const int kEnd = segmentOf(b.theta);
+    switch (C_) {  // a fixed channel count lets the compiler unroll the innermost loop
+      case 1:
+        return addChannels<1>(c0, c1, t, a, b, weight, acc);
+      case 2:
+        return addChannels<2>(c0, c1, t, a, b, weight, acc);
+      case 3:
+        return addChannels<3>(c0, c1, t, a, b, weight, acc);
+      default:
+        return addChannels<4>(c0, c1, t, a, b, weight, acc);
+    }
+  }
+
+ private:
+  template <int C>
+  void addChannels(int c0, int c1, double t, const ThetaPoint& a, const ThetaPoint& b, double weight,
+                   double* acc) const {
+    int k = a.segment;
+    const int kEnd = b.segment;
+    const std::size_t x0 = static_cast<std::size_t>(c0) * C, x1 = static_cast<std::size_t>(c1) * C;
     ThetaPoint lo = a;
     for (; k <= kEnd; ++k) {
       const ThetaPoint hi = k == kEnd ? b : rows_[k + 1];
       const int r0 = std::max(k, 0), r1 = std::min(k + 1, H_ - 1);
       const double dcos = lo.cos - hi.cos;
-      // Linear in theta from row r0's centre: g = g0 + slope (theta - theta_r0).
+      // Linear in theta from row r0's centre: g = g0 + (g1 - g0) (theta - theta_r0) / dTheta.
       // The antiderivative of (theta - c) sin(theta) is sin(theta) - (theta - c) cos(theta).
-      const bool linear = r0 != r1;
       const double c = rows_[r0].theta;
-      const double moment = linear ? (hi.sin - (hi.theta - c) * hi.cos) - (lo.sin - (lo.theta - c) * lo.cos) : 0.0;
-      const float* p00 = &image_.pixels[image_.index(c0, r0)];
-      const float* p10 = &image_.pixels[image_.index(c1, r0)];
-      const float* p01 = &image_.pixels[image_.index(c0, r1)];
-      const float* p11 = &image_.pixels[image_.index(c1, r1)];
-      for (int ch = 0; ch < C_; ++ch) {
-        const double g0 = (1.0 - t) * p00[ch] + t * p10[ch];
-        const double g1 = (1.0 - t) * p01[ch] + t * p11[ch];
-        acc[ch] += weight * (g0 * dcos + (g1 - g0) / dTheta_ * moment);
-      }
+      const double moment =
+          r0 != r1 ? ((hi.sin - (hi.theta - c) * hi.cos) - (lo.sin - (lo.theta - c) * lo.cos)) * invDTheta_ : 0.0;
+      // The integral is w0 g0 + w1 g1, and g0, g1 blend two columns: one weight per corner pixel.
+      const double w0 = weight * (dcos - moment), w1 = weight * moment;
+      const double w00 = w0 * (1.0 - t), w10 = w0 * t, w01 = w1 * (1.0 - t), w11 = w1 * t;
+      const float* row0 = &image_.pixels[static_cast<std::size_t>(r0) * rowFloats_];
+      const float* row1 = &image_.pixels[static_cast<std::size_t>(r1) * rowFloats_];
+      for (int ch = 0; ch < C; ++ch)
+        acc[ch] += w00 * row0[x0 + ch] + w10 * row0[x1 + ch] + w01 * row1[x0 + ch] + w11 * row1[x1 + ch];
       lo = hi;
     }
   }
 
- private:
   // Segment k spans [theta of row k, theta of row k+1]; -1 and H-1 are the
   // clamped caps [0, row 0] and [row H-1, pi].
   int segmentOf(double theta) const {
-    return std::clamp(static_cast<int>(std::floor(theta / dTheta_ - 0.5)), -1, H_ - 1);
+    return std::clamp(static_cast<int>(std::floor(theta * invDTheta_ - 0.5)), -1, H_ - 1);
   }
 
   const Image& image_;
   int W_, H_, C_;
-  double dTheta_;
+  std::size_t rowFloats_;
+  double dTheta_, invDTheta_;
   std::vector<ThetaPoint> rows_;
 };
 
@@ -197,6 +226,7 @@ ColumnBlend blendAt(double phi, double dPhi, int W) {
 struct MeridianNode {
   double phi, weight;
   ThetaPoint lo, hi;
+  ThetaPoint mirroredLo, mirroredHi;  // the span reflected to -Y (theta -> pi - theta)
 };
 
 // Per-thread buffers, reused across tasks.
@@ -230,8 +260,8 @@ struct Conversion {
     forEachSpan(s.breaks, start, end, [&](double phi, double half) {
       const glm::dvec3 n(std::cos(phi), 0.0, std::sin(phi));
       const double a = -glm::dot(n, plane.origin) / glm::dot(n, plane.ea);
-      s.nodes.push_back({phi, 2.0 * half, {}, {}});
-      for (int jb = 0; jb <= F; ++jb) s.edges.push_back(thetaOf(plane.at(a, 2.0 * jb / F - 1.0)));
+      s.nodes.push_back({phi, 2.0 * half, {}, {}, {}, {}});
+      for (int jb = 0; jb <= F; ++jb) s.edges.push_back(integrator.locate(thetaOf(plane.at(a, 2.0 * jb / F - 1.0))));
     });
   }
 
@@ -307,8 +337,13 @@ struct Conversion {
     }
     addColumnCentres(breaks, start, end, dPhi);
     forEachSpan(breaks, start, end, [&](double mid, double half) {
-      MeridianNode n{mid, 2.0 * half, {}, {}};
-      if (meridianSpan(plane, a0, a1, b0, b1, n.phi, n.lo, n.hi)) nodes.push_back(n);
+      MeridianNode n{mid, 2.0 * half, {}, {}, {}, {}};
+      if (!meridianSpan(plane, a0, a1, b0, b1, n.phi, n.lo, n.hi)) return;
+      n.mirroredLo = integrator.locate({kPi - n.hi.theta, -n.hi.cos, n.hi.sin});
+      n.mirroredHi = integrator.locate({kPi - n.lo.theta, -n.lo.cos, n.lo.sin});
+      n.lo = integrator.locate(n.lo);
+      n.hi = integrator.locate(n.hi);
+      nodes.push_back(n);
     });
   }
 
@@ -320,8 +355,8 @@ struct Conversion {
     double area = 0.0;
     for (const MeridianNode& n : nodes) {
       const ColumnBlend blend = blendAt(n.phi + quarterTurns * 0.5 * kPi, dPhi, source.width);
-      const ThetaPoint lo = mirror ? ThetaPoint{kPi - n.hi.theta, -n.hi.cos, n.hi.sin} : n.lo;
-      const ThetaPoint hi = mirror ? ThetaPoint{kPi - n.lo.theta, -n.lo.cos, n.lo.sin} : n.hi;
+      const ThetaPoint& lo = mirror ? n.mirroredLo : n.lo;
+      const ThetaPoint& hi = mirror ? n.mirroredHi : n.hi;
       integrator.add(blend.c0, blend.c1, blend.t, lo, hi, n.weight, acc);
       area += n.weight * (lo.cos - hi.cos);
     }
