@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 
 namespace ibl::brdf {
 
@@ -228,12 +228,7 @@ BrdfFile parseBrdfText(const std::string& displayName, const std::string& text) 
 }
 
 std::string readBrdfBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path, "cannot open the BRDF file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw ToolError(path, "cannot read the BRDF file");
-  return s.str();
+  return std::string(FileBytes(path, "BRDF file").view());
 }
 
 BrdfFile parseBrdfFile(const std::string& path) {

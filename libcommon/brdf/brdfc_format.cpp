@@ -2,11 +2,10 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 
 namespace ibl::brdf {
 
@@ -162,7 +161,7 @@ void writeBrdfc(const std::string& path, const CompiledBrdf& brdf) {
   writeFileAtomically(path, {brdfcBytes(brdf)}, "the compiled BRDF");
 }
 
-CompiledBrdf parseBrdfc(const std::string& data, const std::string& path) {
+CompiledBrdf parseBrdfc(std::string_view data, const std::string& path) {
   const std::string rebuild = "rebuild it with brdf-compile FILE.brdf -o " + path;
   if (data.size() < 12 || std::memcmp(data.data(), kBrdfcMagic, sizeof(kBrdfcMagic)) != 0)
     throw ToolError(path, "not a compiled BRDF (wrong magic); " + rebuild);
@@ -176,7 +175,7 @@ CompiledBrdf parseBrdfc(const std::string& data, const std::string& path) {
   std::memcpy(&size, data.data() + 12, 8);
   if (size > data.size() || data.size() - 20 < size || data.size() - 20 - size != 8)
     throw ToolError(path, "truncated or padded compiled BRDF (size does not match its header); " + rebuild);
-  const std::string body = data.substr(20, size);
+  const std::string body(data.substr(20, size));
   std::memcpy(&sum, data.data() + 20 + size, 8);
   if (sum != hashBytes(body)) throw ToolError(path, "corrupt compiled BRDF (checksum mismatch); " + rebuild);
   return parsePayload(body, path);
@@ -204,11 +203,8 @@ void checkBrdfcFresh(const CompiledBrdf& b, const std::string& path) {
 }
 
 CompiledBrdf readBrdfc(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path, "cannot open the compiled BRDF");
-  std::ostringstream s;
-  s << in.rdbuf();
-  CompiledBrdf b = parseBrdfc(s.str(), path);
+  const FileBytes bytes(path, "compiled BRDF");
+  CompiledBrdf b = parseBrdfc(bytes.view(), path);
   checkBrdfcFresh(b, path);
   return b;
 }

@@ -7,6 +7,7 @@
 // provided lines (i32 BRDF, sampleBRDF, pdfBRDF, PI); library chunks (name, i32 line, text);
 // mode files. Strings are u32 length + bytes; lists are u32 count + items.
 #include <string>
+#include <string_view>
 
 #include "brdf/compiled_brdf.hpp"
 
@@ -23,7 +24,7 @@ std::string brdfcBytes(const CompiledBrdf& brdf);
 
 // Parses a .brdfc's bytes (path names it in messages): wrong magic, another version,
 // truncation or corruption are ToolErrors saying how to rebuild. Reads no other file.
-CompiledBrdf parseBrdfc(const std::string& bytes, const std::string& path);
+CompiledBrdf parseBrdfc(std::string_view bytes, const std::string& path);
 // Refuses a compiled BRDF whose source or shader files changed since (they are read).
 void checkBrdfcFresh(const CompiledBrdf& brdf, const std::string& path);
 

@@ -1,13 +1,13 @@
 #include "gl/shader_source.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 
 namespace ibl::gl {
 
@@ -16,11 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path.string(), "cannot read shader file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return std::string(FileBytes(path.string(), "shader file").view());
 }
 
 std::string where(const std::string& name, int line) {

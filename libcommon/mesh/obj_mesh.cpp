@@ -4,14 +4,13 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <utility>
 
 #include <tiny_obj_loader.h>
 
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 #include "mesh/obj_syntax.hpp"
 
 namespace ibl::mesh {
@@ -163,11 +162,8 @@ TriangleMesh parseObj(const std::string& name, std::string_view bytes) {
 }
 
 TriangleMesh loadObjFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError(path.string(), "cannot open the OBJ file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return parseObj(path.string(), bytes.str());
+  const FileBytes bytes(path.string(), "OBJ file");
+  return parseObj(path.string(), bytes.view());
 }
 
 }  // namespace ibl::mesh
