@@ -8,10 +8,13 @@
 
 namespace ibl {
 
-FileBytes::FileBytes(const std::string& path, const std::string& what) {
-  // A directory opens as a stream here, and its "size" is no size at all.
+void refuseFolder(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ToolError(path, "is a folder, not the " + what);
+}
+
+FileBytes::FileBytes(const std::string& path, const std::string& what) {
+  refuseFolder(path, what);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ToolError(path, "cannot open the " + what);
   const std::streamoff end = in.tellg();

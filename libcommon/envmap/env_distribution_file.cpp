@@ -10,6 +10,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/file_bytes.hpp"
 
 namespace ibl {
 
@@ -149,6 +150,7 @@ void checkCells(std::span<const AliasCell> table, const std::string& name) {
 
 EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
   const std::string name = path.string();
+  refuseFolder(name, "distribution file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw ToolError(name, "cannot open the distribution file");
   f.seekg(0, std::ios::end);

@@ -213,6 +213,18 @@ TEST_F(EnvCacheFile, RefusesAnEmptyFile) {
   EXPECT_TRUE(contains(readError(path("empty.envcdf")), "is truncated (0 bytes")) << readError(path("empty.envcdf"));
 }
 
+// A folder opens as a stream; it read as a file of wrong magic.
+TEST_F(EnvCacheFile, RefusesAFolder) {
+  std::filesystem::create_directories(path("folder.envcdf"));
+  std::string message;
+  try {
+    readEnvDistribution(path("folder.envcdf"));
+  } catch (const ToolError& e) {
+    message = std::string(e.file()) + ": " + e.what();
+  }
+  EXPECT_TRUE(contains(message, "folder.envcdf: is a folder, not the distribution file")) << message;
+}
+
 TEST_F(EnvCacheFile, InMemoryReaderGivesTheSameDistribution) {
   const EnvDistribution d = buildEnvDistribution(test::hashedCube(3, 0.0f, 1.0f, 2), "m.exr", {});
   writeEnvDistribution(path("a.envcdf"), d);
