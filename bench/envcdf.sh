@@ -13,7 +13,7 @@ runs=${RUNS:-5}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+. "$here/bench/lib/timing.sh"
 step() { awk -v what="$1" '$4 == what { print $2 }'; }
 
 printf '%-6s %10s %10s %10s %10s %12s\n' faces read_s build_s write_s load_s file_MB

@@ -18,21 +18,13 @@ oiiotool "$SRC" --resize:filter=triangle 2048x1024 --clamp:min=0 -d float --comp
 # The resize leaves a few values of -1e-6: both tools get the same input, ours with --sanitize.
 F=656  # latlong2cube's default for W = 2048: the smallest multiple of 8 >= W / pi
 
-now() { date +%s.%N; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-time_cmd() {
-  local t0 t1
-  t0=$(now)
-  "$@" >/dev/null 2>"$WORK/err" || { echo "bench: failed: $* ($(cat "$WORK/err"))" >&2; exit 1; }
-  t1=$(now)
-  echo "$t1 - $t0" | bc -l
-}
+. bench/lib/timing.sh
 
 : >"$WORK/ours" ; : >"$WORK/ours_zip"; : >"$WORK/exr"; : >"$WORK/load"
 for _ in $(seq "$RUNS"); do
-  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours.exr" >>"$WORK/ours"
-  time_cmd "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours_zip.exr" --compression zip >>"$WORK/ours_zip"
-  time_cmd exrenvmap -li -c -w "$F" "$WORK/in.exr" "$WORK/exr.exr" >>"$WORK/exr"
+  seconds "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours.exr" >>"$WORK/ours"
+  seconds "$BIN/latlong2cube" --sanitize "$WORK/in.exr" -o "$WORK/ours_zip.exr" --compression zip >>"$WORK/ours_zip"
+  seconds exrenvmap -li -c -w "$F" "$WORK/in.exr" "$WORK/exr.exr" >>"$WORK/exr"
   # Load and convert only: the read and conversion steps of --verbose.
   "$BIN/latlong2cube" --sanitize -v "$WORK/in.exr" -o "$WORK/ours.exr" 2>&1 >/dev/null |
     awk '/ read | converted /{s+=$2} END{print s}' >>"$WORK/load"

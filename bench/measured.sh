@@ -17,14 +17,7 @@ export BRDFIBL_DATA_DIR="${BRDFIBL_DATA_DIR:-$build/share/brdf-ibl}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-seconds() {
-  local t0 t1
-  t0=$(date +%s.%N)
-  "$@" > /dev/null 2>&1 || { echo "bench: failed: $*" >&2; exit 1; }
-  t1=$(date +%s.%N)
-  echo "$t1 - $t0" | bc -l
-}
+. "$here/bench/lib/timing.sh"
 
 ggx="$here/brdfs/ggx.brdf"
 twin="$tmp/ggx-twin.binary"
