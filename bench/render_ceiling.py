@@ -18,9 +18,11 @@ rows = [("1 loop + pcg4d hash", "uniform", "1-hash.frag", []),
         ("2 + cube fetch", "uniform", "2-cube.frag", []),
         ("3 GGX sample + cube fetch", "uniform", "3-ggx-cube.frag", []),
         ("4 alias-table texel + cube", "env-is", "4-env-texel.frag", []),
+        ("4L sample-list entry, not 4's table+cube", "env-is", "4l-env-list.frag", []),
         ("5 + inside texel, pdf", "env-is", "5-env-sample.frag", []),
         ("6 + BRDF x cos (no bookkeeping)", "env-is", "6-env-brdf.frag", []),
-        ("7 env-is as shipped", "env-is", None, []),
+        ("7 env-is as shipped (sample list)", "env-is", None, []),
+        ("  env-is, list M = 65536", "env-is", None, ["--env-list-size", "65536"]),
         ("  env-is, 8 passes x spp/8", "env-is", None, ["passes8"]),
         ("  brdf-is", "brdf-is", None, []),
         ("  mis (F = 1/2)", "mis", None, []),
@@ -29,7 +31,8 @@ rows = [("1 loop + pcg4d hash", "uniform", "1-hash.frag", []),
         ("  env-is, 1 spp x 64 passes", "env-is", None, ["draws"])]
 builds = [("", build)] + ([("base ", base)] if base else [])
 if base:
-    rows += [("base " + r[0].strip(), r[1], None, r[3]) for r in rows if r[2] is None and "--mis-env-fraction" not in r[3]]
+    rows += [("base " + r[0].strip().replace(" (sample list)", ""), r[1], None, r[3]) for r in rows
+             if r[2] is None and "--mis-env-fraction" not in r[3] and "--env-list-size" not in r[3]]
 
 
 def data_dir(tmp, name, mode, shader):
@@ -79,8 +82,8 @@ with tempfile.TemporaryDirectory() as t:
     print(f"GGX alpha 0.1, sphere 256x256, {hdri.name}, {spp} spp in one draw unless said; median of {runs}"
           f" interleaved runs; M object samples per second (brdfibl:renderSeconds)")
     ref = statistics.median(rates["3 GGX sample + cube fetch"])
-    print(f"{'step':36s} {'M samples/s':>11s} {'min':>7s} {'max':>7s} {'vs step 3':>9s}")
+    print(f"{'step':42s} {'M samples/s':>11s} {'min':>7s} {'max':>7s} {'vs step 3':>9s}")
     for r in rows:
         v = rates[r[0]]
         m = statistics.median(v)
-        print(f"{r[0]:36s} {m:11.1f} {min(v):7.1f} {max(v):7.1f} {m / ref:9.2f}")
+        print(f"{r[0]:42s} {m:11.1f} {min(v):7.1f} {max(v):7.1f} {m / ref:9.2f}")

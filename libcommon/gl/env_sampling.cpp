@@ -37,6 +37,10 @@ void EnvSamplingTextures::bind(const ShaderProgram& program, int unit) const {
   glBindTexture(GL_TEXTURE_2D_ARRAY, table_.id());
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(program.requireUniform("ibl_uEnvTable"), unit);
+  setShapeUniforms(program);
+}
+
+void EnvSamplingTextures::setShapeUniforms(const ShaderProgram& program) const {
   glUniform1i(program.uniform("ibl_uEnvFaceSize"), faceSize_);
   glUniform1i(program.uniform("ibl_uEnvUniform"), uniform_ ? 1 : 0);
 }

@@ -17,6 +17,8 @@ class EnvSamplingTextures {
   // Binds the table to texture unit `unit` and sets ibl_uEnvTable, ibl_uEnvFaceSize, ibl_uEnvUniform
   // on the program (which must be in use).
   void bind(const ShaderProgram& program, int unit) const;
+  // Only ibl_uEnvFaceSize and ibl_uEnvUniform (what ibl_pdfEnvOfTexel reads), where the program has them.
+  void setShapeUniforms(const ShaderProgram& program) const;
 
  private:
   Texture table_;

@@ -53,7 +53,13 @@ std::string MisChoice::report() const {
   return s;
 }
 
-MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance) {
+std::string MisSampleCost::report() const {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "env=%.4g brdf=%.4g", env, brdf);
+  return buf;
+}
+
+MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance, const MisSampleCost& cost) {
   const auto& f = misProbeFractions();
   if (relativeVariance.size() != f.size())
     throw ToolError("", "mis probe: " + std::to_string(relativeVariance.size()) + " variances for " +
@@ -62,7 +68,7 @@ MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance) {
   c.relativeVariance = relativeVariance;
   double best = INFINITY;
   for (std::size_t k = 0; k < f.size(); ++k) {
-    const double v = relativeVariance[k];
+    const double v = relativeVariance[k] * cost.at(f[k]);
     if (!std::isfinite(v)) continue;  // a probe image with NaN/Inf variance never wins
     if (v < best || (v == best && std::abs(f[k] - 0.5) < std::abs(c.fraction - 0.5))) {
       best = v;

@@ -2,9 +2,10 @@
 // --mis-env-fraction auto: which share of two-sample mis's samples to draw from
 // the environment (docs/brdf-render.md, "MIS allocation"). The renderer draws a
 // short probe image at each candidate fraction (probeSettings) and keeps the
-// fraction whose estimated relative variance is least (chooseMisEnvFraction).
-// Equal cost per sample is assumed, so the choice depends on the seed only,
-// never on timing: the same seed still gives the same image.
+// fraction whose estimated relative variance times cost per sample is least
+// (chooseMisEnvFraction). The costs come from a fixed model (kMisSampleCost), never
+// from a timer, so the choice depends on the seed only: the same seed still gives
+// the same image.
 #include <string>
 #include <vector>
 
@@ -26,6 +27,20 @@ RenderSettings misProbeSettings(const RenderSettings& settings);
 // of the variance of the mean / (mean^2 + 0.01).
 double misProbeRelativeVariance(const Accumulation& accumulation);
 
+// Cost of one sample of each technique in a fixed unit: what the efficiency 1 / (variance x
+// time) weighs. An environment sample reads the draw's sample list (two texels of a small,
+// cache-resident table); a BRDF sample runs sampleBRDF and a cube fetch at a random place.
+// On llvmpipe (bench/render_ceiling.sh: mis at F = 1 against F = 0, GGX 0.1, lambert, Ward,
+// courtyard) a BRDF sample costs 3.0-3.5 environment samples: the model says 3.
+struct MisSampleCost {
+  double env = 1;
+  double brdf = 3;
+  // Per sample of a pass with a share F of environment samples.
+  double at(double fraction) const { return fraction * env + (1 - fraction) * brdf; }
+  std::string report() const;  // "env=1 brdf=3" for the metadata (brdfibl:misCostModel)
+};
+inline constexpr MisSampleCost kMisSampleCost{};
+
 struct MisChoice {
   double fraction = 0.5;
   std::vector<double> relativeVariance;  // one per misProbeFractions(), same order
@@ -33,7 +48,8 @@ struct MisChoice {
   std::string report() const;
 };
 
-// The least relative variance; ties go to the fraction nearest 1/2.
-MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance);
+// The least relative variance x cost.at(F) (the inverse of the efficiency at equal time);
+// ties go to the fraction nearest 1/2.
+MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance, const MisSampleCost& cost);
 
 }  // namespace ibl::render

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "render/mis_allocation.hpp"
+
 namespace ibl::render {
 
 namespace {
@@ -72,6 +74,11 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
   m["brdfibl:seed"] = std::to_string(s.seed);
+  if (usesEnvDistribution(s.mode)) {
+    // Environment samples come from a fresh list of M per draw (docs/brdf-render.md).
+    m["brdfibl:envSampling"] = "list";
+    m["brdfibl:envListSize"] = std::to_string(s.envListSize);
+  }
   if (s.mode == Mode::Mis) {
     m["brdfibl:misHeuristic"] = heuristicName(s.heuristic);
     m["brdfibl:misSampling"] = misSamplingName(s.misSampling);
@@ -85,6 +92,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
       m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
     if (f.misKnown && !f.mis.probe.empty()) {
       m["brdfibl:misProbe"] = f.mis.probe;
+      m["brdfibl:misCostModel"] = kMisSampleCost.report();
       m["brdfibl:misProbeSeconds"] = number(f.mis.probeSeconds);
     }
   }

@@ -30,6 +30,9 @@ struct RenderSettings {
   // BRDF); misEnvFractionAuto: chosen per BRDF by a short probe (render/mis_allocation).
   double misEnvFraction = 0.5;
   bool misEnvFractionAuto = false;
+  // env-is and mis: entries M of each draw's environment sample list (render/env_sample_list);
+  // 16384 (512 KB, cache-resident; draws of at most 256 samples) by default, bench/render_ceiling.sh.
+  int envListSize = 16384;
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "brdf/assembly.hpp"
@@ -21,6 +22,7 @@ namespace {
 constexpr int kCubeUnit = 0;
 constexpr int kEnvTableUnit = 1;
 constexpr int kGBufferUnit = 2;  // 2, 3, 4
+constexpr int kEnvListUnit = 5;  // 5, 6
 
 // The sums a Monte Carlo target holds: sum and moments, and with four attachments
 // (two-sample mis) each technique's own sum and squares.
@@ -60,7 +62,13 @@ void Renderer::bindModeInputs(const gl::ShaderProgram& program, const brdf::Comp
   if (usesMesh(settings)) mesh_->bind(program, kGBufferUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
-  if (usesEnvDistribution(settings.mode)) envTable_->bind(program, kEnvTableUnit);
+  if (usesEnvDistribution(settings.mode)) {
+    // The modes take their environment samples from the list; the table is bound only for a
+    // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
+    if (program.uniform("ibl_uEnvTable") >= 0) envTable_->bind(program, kEnvTableUnit);
+    envTable_->setShapeUniforms(program);
+    envSampleList(settings).bind(program, kEnvListUnit);
+  }
   if (settings.mode == Mode::Directional) {
     const glm::vec3 d = directionalLightDirection(settings);
     const float e = static_cast<float>(settings.lightIrradiance);
@@ -80,6 +88,35 @@ void Renderer::bindModeInputs(const gl::ShaderProgram& program, const brdf::Comp
   }
 }
 
+const EnvSampleList& Renderer::envSampleList(const RenderSettings& settings) const {
+  if (!envList_ || envList_->size() != settings.envListSize) envList_.emplace(settings.envListSize);
+  return *envList_;
+}
+
+int Renderer::drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+                          const RenderSettings& settings, std::uint32_t pass, bool clear) const {
+  const bool listed = usesEnvDistribution(settings.mode);
+  gl::SplitOptions options;
+  options.firstUniform = "ibl_uFirst";
+  options.countUniform = "ibl_uCount";
+  options.clear = clear;
+  // A pixel takes at most one list entry per iteration: draws of at most M iterations
+  // never take an entry twice.
+  if (listed) options.budget = std::min(options.budget, envSampleList(settings).maxSamplesPerDraw());
+  const GLint passLoc = program.uniform("ibl_uPass");
+  return gl::drawSplit(target, program, iterations, options, [&](const gl::IterationRange& r) {
+    if (listed) {
+      // A fresh list for every draw, keyed by (seed, pass, draw), then back to the draw's state.
+      envSampleList(settings).draw(*envTable_, kCubeUnit, kEnvTableUnit, settings, pass,
+                                   static_cast<std::uint32_t>(r.first));
+      target.bind();
+      program.use();
+      glEnable(GL_BLEND);
+    }
+    glUniform1ui(passLoc, pass);
+  });
+}
+
 MisChoice Renderer::probeMisEnvFraction(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                         const RenderSettings& settings) const {
   RenderSettings p = misProbeSettings(settings);
@@ -89,14 +126,10 @@ MisChoice Renderer::probeMisEnvFraction(const gl::ShaderProgram& program, const 
   for (const double fraction : misProbeFractions()) {
     p.misEnvFraction = fraction;
     bindModeInputs(program, brdf, p);
-    glUniform1ui(program.uniform("ibl_uPass"), 0u);
-    gl::SplitOptions options;
-    options.firstUniform = "ibl_uFirst";
-    options.countUniform = "ibl_uCount";
-    gl::drawSplit(target, program, p.samples, options);
+    drawSamples(target, program, p.samples, p, 0u, true);
     relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
   }
-  return chooseMisEnvFraction(relativeVariance);
+  return chooseMisEnvFraction(relativeVariance, kMisSampleCost);
 }
 
 RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
@@ -154,18 +187,12 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   // One loop iteration per sample (two-sample mis: the n_env environment samples,
   // then the BRDF samples); the directional mode is deterministic and evaluates once per pass.
   const int iterations = settings.mode == Mode::Directional ? 1 : settings.samples;
-  const GLint passLoc = program->uniform("ibl_uPass");
 
   double observerSeconds = 0;  // left out of the render seconds
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   for (int pass = 0; pass < settings.passes; ++pass) {
-    gl::SplitOptions options;
-    options.firstUniform = "ibl_uFirst";
-    options.countUniform = "ibl_uCount";
-    options.clear = pass == 0;
-    run.draws += gl::drawSplit(target, *program, iterations, options,
-                               [&](const gl::IterationRange&) { glUniform1ui(passLoc, static_cast<GLuint>(pass)); });
+    run.draws += drawSamples(target, *program, iterations, settings, static_cast<std::uint32_t>(pass), pass == 0);
     run.passesDone = pass + 1;
     if (observer) {
       glFinish();

@@ -13,9 +13,11 @@
 #include "envmap/env_distribution.hpp"
 #include "gl/env_sampling.hpp"
 #include "gl/objects.hpp"
+#include "gl/render_target.hpp"
 #include "mesh/triangle_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/convolution_texels.hpp"
+#include "render/env_sample_list.hpp"
 #include "render/mesh_gbuffer.hpp"
 #include "render/mis_allocation.hpp"
 #include "render/render_settings.hpp"
@@ -88,6 +90,12 @@ class Renderer {
   // seed, environment table, light, MIS shares. Leaves the program in use.
   void bindModeInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                       const RenderSettings& settings) const;
+  // The sample list of settings' size (made at first use, kept while the size is the same).
+  const EnvSampleList& envSampleList(const RenderSettings& settings) const;
+  // One pass's iterations into target by gl::drawSplit, with ibl_uPass = pass; env-is and mis
+  // draw a fresh sample list before each draw, whose iterations are at most the list's size.
+  int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+                  const RenderSettings& settings, std::uint32_t pass, bool clear) const;
   // --mis-env-fraction auto: the probe images at each candidate fraction.
   MisChoice probeMisEnvFraction(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                 const RenderSettings& settings) const;
@@ -96,6 +104,7 @@ class Renderer {
   CubeMap cubeMap_;  // the convolution reads its texels on the CPU
   std::string glRenderer_;
   std::optional<gl::EnvSamplingTextures> envTable_;
+  mutable std::optional<EnvSampleList> envList_;
   mutable std::optional<MeshGBuffer> mesh_;  // its G-buffer is redrawn by every render
   NormalCone meshCone_;
 };

@@ -10,6 +10,8 @@
 // Weights: balance w_t = c_t p_t / (c_env p_env + c_brdf p_brdf); IBL_MIS_POWER:
 // power (beta = 2), w_t = (c_t p_t)^2 / sum (c_k p_k)^2, written as 1 / (1 + q^2),
 // q = c_o p_o / (c_t p_t).
+// Environment samples are entries of the draw's sample list (render/lib/env_list.glsl):
+// the k-th environment sample of a pixel in a draw is entry (o + k) mod M.
 // Two-sample accumulates each technique's moments apart (locations 2 and 3), as
 // the two kinds of samples are independent but not identically distributed:
 // the variance of the mean is sum_t n_t Var(v_t) / N^2 (render/accumulation.cpp).
@@ -18,6 +20,7 @@
 #endif
 #include "render/lib/accumulate.glsl"
 #include "env/env_sampling.glsl"
+#include "render/lib/env_list.glsl"
 
 uniform float ibl_uEnvShare;   // c_env: n_env / N, one-sample: the probability of an environment sample
 uniform float ibl_uBrdfShare;  // c_brdf = 1 - c_env
@@ -38,20 +41,17 @@ float ibl_misFactor(float cpThis, float cpOther) {
 #endif
 }
 
-// Value w f / (c p) of an environment sample (0 when it cannot contribute). The
-// radiance cube's alpha is the texel's probability: one fetch gives radiance and pdfEnv.
-vec3 ibl_envTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
-  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
-  vec3 L = ibl_uEnvToWorld * d;
-  float cosine = dot(s.N, L);
-  if (cosine <= 0.0) return vec3(0.0);
-  vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
-  float pe = ibl_pdfEnvOfTexel(t.a, d);
-  if (!(pe > 0.0)) return vec3(0.0);
-  float cpb = ibl_uBrdfShare > 0.0 ? ibl_uBrdfShare * pdfBRDF(L, s.V, s.N, s.X, s.Y) : 0.0;
-  return ibl_finite(BRDF(L, s.V, s.N, s.X, s.Y) * t.rgb * (cosine * ibl_misFactor(ibl_uEnvShare * pe, cpb)), acc);
+// Value w f / (c p) of an environment sample (0 when it cannot contribute): entry e of
+// the draw's sample list, which holds its world direction, pdfEnv and radiance.
+vec3 ibl_envTechnique(ibl_EnvListEntry e, ibl_Shading s, inout ibl_Accum acc) {
+  float cosine = dot(s.N, e.L);
+  if (cosine <= 0.0 || !(e.pdf > 0.0)) return vec3(0.0);
+  float cpb = ibl_uBrdfShare > 0.0 ? ibl_uBrdfShare * pdfBRDF(e.L, s.V, s.N, s.X, s.Y) : 0.0;
+  return ibl_finite(BRDF(e.L, s.V, s.N, s.X, s.Y) * e.radiance * (cosine * ibl_misFactor(ibl_uEnvShare * e.pdf, cpb)),
+                    acc);
 }
 
+// Value of a BRDF sample; its pdfEnv from the radiance cube's alpha (the texel's probability).
 vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
   float pb = 0.0;
   vec3 L = sampleBRDF(ibl_unit2(ibl_randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
@@ -67,11 +67,13 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
+  uint o = ibl_envListOffset();
 #ifdef IBL_MIS_ONE_SAMPLE
+  // Iteration i may take list entry i: at most one per iteration, so distinct within the draw.
   for (int i = 0; i < ibl_uCount; ++i) {
     uvec4 key = ibl_key(uint(ibl_uFirst + i));
     bool env = ibl_unitFloat(ibl_randomBlock(key, 3u).x) < ibl_uEnvShare;
-    ibl_addUnit(acc, env ? ibl_envTechnique(key, s, acc) : ibl_brdfTechnique(key, s, acc), 1.0);
+    ibl_addUnit(acc, env ? ibl_envTechnique(ibl_envListEntry(o, i), s, acc) : ibl_brdfTechnique(key, s, acc), 1.0);
   }
   ibl_writeAccum(acc);
 #else
@@ -79,7 +81,7 @@ void main() {
   int end = ibl_uFirst + ibl_uCount;
   vec4 envSum = vec4(0.0);
   for (int i = ibl_uFirst; i < min(end, ibl_uEnvSamples); ++i) {
-    vec3 ce = ibl_envTechnique(ibl_key(uint(i)), s, acc);
+    vec3 ce = ibl_envTechnique(ibl_envListEntry(o, i - ibl_uFirst), s, acc);
     ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the environment samples' squares
     envSum += vec4(ce, 1.0);
   }

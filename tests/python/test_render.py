@@ -123,10 +123,15 @@ def test_mse_falls_as_one_over_spp(tmp_path, maps):
     common = ["--ibl", cube, "--cdf", cdf, "--resolution", "24", "--mode", "env-is", "--param", "alpha=0.1"]
     ref, _ = render(tmp_path, "ref", "ggx.brdf", *common, "--samples", "65536", "--seed", "7")
     mask = object_mask(ref)
+    # Mean over 4 seeds: env-is under GGX has a heavy tail, and one image's MSE at 64 spp
+    # scatters by 3x between seeds (with the previous per-pixel sampling as with the lists).
     mse = []
     for spp in (64, 256, 1024):
-        x, _ = render(tmp_path, f"x{spp}", "ggx.brdf", *common, "--samples", str(spp))
-        mse.append(np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2))
+        per_seed = []
+        for seed in range(4):
+            x, _ = render(tmp_path, f"x{spp}", "ggx.brdf", *common, "--samples", str(spp), "--seed", str(seed))
+            per_seed.append(np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2))
+        mse.append(np.mean(per_seed))
     for a, b in zip(mse, mse[1:]):
         assert 2.5 < a / b < 6.5, mse
 
@@ -449,18 +454,24 @@ def test_mis_with_any_allocation_is_unbiased_with_a_valid_variance(tmp_path, stu
 def test_auto_env_fraction_follows_the_scene_and_keeps_the_seed(tmp_path, sun_1e8_map):
     # Nearly all the power in a 2x2-texel sun under a diffuse BRDF: environment samples
     # find it, BRDF samples almost never do, so the probe must give the environment the
-    # larger share. A smooth studio map under a glossy lobe: the BRDF's samples are the
-    # better ones. (Under sky-sun, lambert's best is 1/4: its sky is lit by BRDF samples.)
+    # larger share. A constant map under a glossy lobe: the environment's samples are
+    # uniform over the sphere, the BRDF's are far better, even at 3x their cost per sample.
+    # (On the studio map the probe's curve is flat from 1/16 to 1/2 at GGX 0.05, and the
+    # cheaper environment samples win there.)
     fractions = {}
     for name, brdf, args in [("sun", "lambert.brdf", ["--ibl", sun_1e8_map]),
-                             ("glossy", "ggx.brdf", ["--ibl", ENVMAPS / "studio.exr", "--param", "alpha=0.05"])]:
+                             ("glossy", "ggx.brdf", ["--ibl", ENVMAPS / "furnace.exr", "--param", "alpha=0.05"])]:
         x, attrs = render(tmp_path, name, brdf, *args, "--resolution", "24", "--samples", "64",
                           "--mis-env-fraction", "auto")
         assert attrs["brdfibl:misAllocation"] == "auto"
         probe = [tuple(map(float, e.split(":"))) for e in attrs["brdfibl:misProbe"].split()]
         assert [f for f, _ in probe] == [1 / 16, 1 / 8, 1 / 4, 1 / 2, 3 / 4, 7 / 8, 15 / 16]
         chosen = float(attrs["brdfibl:misEnvFraction"])
-        assert chosen == min(probe, key=lambda e: e[1])[0], (chosen, probe)  # the least relative variance
+        cost = dict((k, float(v)) for k, v in (e.split("=") for e in attrs["brdfibl:misCostModel"].split()))
+        assert cost["env"] > 0 and cost["brdf"] > 0, cost
+        # The least relative variance x cost per sample (the fixed model's), i.e. the best efficiency.
+        score = [(f, v * (f * cost["env"] + (1 - f) * cost["brdf"])) for f, v in probe]
+        assert chosen == min(score, key=lambda e: e[1])[0], (chosen, score)
         assert int(attrs["brdfibl:misEnvSamplesPerPass"]) == math.ceil(chosen * 64)
         assert 0 < float(attrs["brdfibl:misProbeSeconds"]) <= float(attrs["brdfibl:renderSeconds"])
         fractions[name] = chosen

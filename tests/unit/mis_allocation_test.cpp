@@ -65,15 +65,28 @@ TEST(MisAllocation, ProbeIsSmallTwoSampleAndOnItsOwnSeed) {
 
 TEST(MisAllocation, ChoosesTheLeastVarianceTiesTowardOneHalfAndSkipsNan) {
   const auto& f = r::misProbeFractions();
+  const r::MisSampleCost equal{1, 1};
   ASSERT_EQ(f.size(), 7u);
-  EXPECT_EQ(r::chooseMisEnvFraction({5, 4, 3, 2, 1, 0.5, 0.7}).fraction, f[5]);
-  EXPECT_EQ(r::chooseMisEnvFraction({0.1, 4, 3, 2, 1, 0.5, 0.7}).fraction, f[0]);
-  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 1, 1, 1, 1, 1}).fraction, 0.5);
-  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 2, 3, 2, 1, 1}).fraction, 0.125);  // 1/8 and 7/8 tie: 1/8 first
-  EXPECT_EQ(r::chooseMisEnvFraction({NAN, 3, 3, 3, 3, 3, INFINITY}).fraction, 0.5);
-  const r::MisChoice c = r::chooseMisEnvFraction({1, 2, 3, 4, 5, 6, 7});
+  EXPECT_EQ(r::chooseMisEnvFraction({5, 4, 3, 2, 1, 0.5, 0.7}, equal).fraction, f[5]);
+  EXPECT_EQ(r::chooseMisEnvFraction({0.1, 4, 3, 2, 1, 0.5, 0.7}, equal).fraction, f[0]);
+  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 1, 1, 1, 1, 1}, equal).fraction, 0.5);
+  EXPECT_EQ(r::chooseMisEnvFraction({1, 1, 2, 3, 2, 1, 1}, equal).fraction, 0.125);  // 1/8 and 7/8 tie: 1/8 first
+  EXPECT_EQ(r::chooseMisEnvFraction({NAN, 3, 3, 3, 3, 3, INFINITY}, equal).fraction, 0.5);
+  const r::MisChoice c = r::chooseMisEnvFraction({1, 2, 3, 4, 5, 6, 7}, equal);
   EXPECT_EQ(c.report(), "0.0625:1 0.125:2 0.25:3 0.5:4 0.75:5 0.875:6 0.9375:7");
-  EXPECT_THROW(r::chooseMisEnvFraction({1, 2}), ibl::ToolError);
+  EXPECT_THROW(r::chooseMisEnvFraction({1, 2}, equal), ibl::ToolError);
+}
+
+TEST(MisAllocation, WeighsVarianceByTheCostModel) {
+  // Variances that favour F = 1/4 at equal cost; a BRDF sample 3x an environment
+  // sample's cost moves the optimum to F = 1/2: 2 x 2 = 4 < 1.8 x 2.5 = 4.5 at 1/4.
+  const std::vector<double> v{3, 2.5, 1.8, 2, 3.2, 4, 4.5};
+  EXPECT_EQ(r::chooseMisEnvFraction(v, {1, 1}).fraction, 0.25);
+  EXPECT_EQ(r::chooseMisEnvFraction(v, {1, 3}).fraction, 0.5);
+  // Costlier environment samples push toward the BRDF.
+  EXPECT_EQ(r::chooseMisEnvFraction({1.2, 1.1, 1, 1.05, 1.3, 1.4, 1.5}, {5, 1}).fraction, 0.0625);
+  EXPECT_DOUBLE_EQ(r::kMisSampleCost.at(0.25), 0.25 * r::kMisSampleCost.env + 0.75 * r::kMisSampleCost.brdf);
+  EXPECT_EQ(r::kMisSampleCost.report(), "env=1 brdf=3");
 }
 
 TEST(MisAllocation, RelativeVarianceOfTheProbeImage) {

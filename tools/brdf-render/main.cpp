@@ -17,6 +17,7 @@
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
 #include "render/convergence.hpp"
+#include "render/env_sample_list.hpp"
 #include "render/error_log.hpp"
 #include "render/legacy_arguments.hpp"
 #include "render/preview_window.hpp"
@@ -94,6 +95,11 @@ int main(int argc, char** argv) {
                  "mis: share of the samples drawn from the environment, F in [0, 1], or auto (a short probe "
                  "picks F per BRDF)")
       ->capture_default_str();
+  std::string envListSize = std::to_string(s.envListSize);
+  app.add_option("--env-list-size", envListSize,
+                 "env-is, mis: environment samples drawn per draw into the list the pixels share (a power of "
+                 "two in [16, 65536]; a draw takes at most this many samples per pixel)")
+      ->capture_default_str();
   app.add_flag("--variance", variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
@@ -144,6 +150,9 @@ int main(int argc, char** argv) {
     r::parseMisEnvFraction(misEnvFraction, s);
     if (s.mode != r::Mode::Mis && app.count("--mis-env-fraction") > 0)
       throw ibl::ToolError("", "--mis-env-fraction is for the mis mode", ibl::kExitUsage);
+    s.envListSize = r::parseEnvListSize(envListSize);
+    if (!r::usesEnvDistribution(s.mode) && app.count("--env-list-size") > 0)
+      throw ibl::ToolError("", "--env-list-size is for the env-is and mis modes", ibl::kExitUsage);
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
     r::parseResolution(resolution, s.width, s.height);

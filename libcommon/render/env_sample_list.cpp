@@ -1,0 +1,77 @@
+#include "render/env_sample_list.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.hpp"
+#include "gl/errors.hpp"
+#include "gl/fullscreen.hpp"
+#include "render/env_rotation.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+constexpr int kMinListSize = 16, kMaxListSize = 65536;
+constexpr int kMaxWidthBits = 6;  // 64 entries per row: a square-ish texture
+
+int log2Exact(int n) {
+  int b = 0;
+  while ((1 << b) < n) ++b;
+  return b;
+}
+
+}  // namespace
+
+int parseEnvListSize(const std::string& text) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < kMinListSize || v > kMaxListSize || (v & (v - 1)) != 0)
+    throw ToolError("", "--env-list-size must be a power of two in [16, 65536], got '" + text + "'", kExitUsage);
+  return static_cast<int>(v);
+}
+
+EnvSampleList::EnvSampleList(int size)
+    : size_(size),
+      widthBits_(std::min(log2Exact(size), kMaxWidthBits)),
+      program_(gl::loadProgram(gl::kFullscreenVertexShader, "env/env_sample_list.frag")),
+      target_(1 << widthBits_, size >> widthBits_, 2) {
+  if (size < kMinListSize || size > kMaxListSize || (size & (size - 1)) != 0)
+    throw ToolError(
+        "", "environment sample list of " + std::to_string(size) + " entries: not a power of two in [16, 65536]");
+}
+
+void EnvSampleList::draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
+                         const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst) const {
+  glDisable(GL_BLEND);
+  target_.bind();
+  program_.use();
+  table.bind(program_, tableUnit);
+  glUniform1i(program_.requireUniform("ibl_uEnvCube"), cubeUnit);
+  const glm::mat3 r(envToWorld(settings.thetaDeg, settings.phiDeg));
+  glUniformMatrix3fv(program_.requireUniform("ibl_uEnvToWorld"), 1, GL_FALSE, glm::value_ptr(r));
+  glUniform1i(program_.requireUniform("ibl_uListWidth"), 1 << widthBits_);
+  glUniform1ui(program_.requireUniform("ibl_uListPass"), pass);
+  glUniform1ui(program_.requireUniform("ibl_uListDraw"), drawFirst);
+  glUniform1ui(program_.requireUniform("ibl_uListSeed"), settings.seed ^ 0x656e766cu);  // "envl"
+  gl::FullscreenTriangle().draw();
+  gl::checkGlError("drawing the environment sample list");
+}
+
+void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit) const {
+  const GLint direction = program.uniform("ibl_uEnvListDirectionPdf");
+  if (direction < 0) return;
+  glActiveTexture(GL_TEXTURE0 + firstUnit);
+  glBindTexture(GL_TEXTURE_2D, target_.texture(0));
+  glActiveTexture(GL_TEXTURE0 + firstUnit + 1);
+  glBindTexture(GL_TEXTURE_2D, target_.texture(1));
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(direction, firstUnit);
+  glUniform1i(program.uniform("ibl_uEnvListRadiance"), firstUnit + 1);
+  glUniform1ui(program.uniform("ibl_uEnvListMask"), static_cast<GLuint>(size_ - 1));
+  glUniform1i(program.uniform("ibl_uEnvListWidthBits"), widthBits_);
+}
+
+}  // namespace ibl::render

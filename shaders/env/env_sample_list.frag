@@ -1,0 +1,31 @@
+#version 410 core
+// One draw's environment sample list (docs/brdf-render.md, "Environment sample lists"):
+// texel (x, y) of the uWidth-wide list target is entry k = y * uWidth + x, an independent
+// draw from envcdf's distribution with the key (k, pass, draw, seed ^ "envl"), blocks 0 and 1
+// as every environment sample. Written: (world direction, pdfEnv) and (radiance, 0), so a
+// render shader needs neither the alias table nor the cube for an environment sample.
+#include "common/random.glsl"
+#include "env/env_sampling.glsl"
+
+uniform samplerCube ibl_uEnvCube;  // radiance, and the texel's table probability in alpha
+uniform mat3 ibl_uEnvToWorld;      // R = Rx(theta) Ry(phi)
+uniform int ibl_uListWidth;
+uniform uint ibl_uListPass;
+uniform uint ibl_uListDraw;  // the draw's first iteration: a draw's own key within its pass
+uniform uint ibl_uListSeed;  // the render's seed, already xor "envl"
+layout(location = 0) out vec4 ibl_outDirectionPdf;
+layout(location = 1) out vec4 ibl_outRadiance;
+
+vec2 ibl_unitPair(uvec4 b) {
+  return vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
+}
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
+  uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unitPair(ibl_randomBlock(key, 1u)));
+  vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
+  ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, ibl_pdfEnvOfTexel(t.a, d));
+  ibl_outRadiance = vec4(t.rgb, 0.0);
+}
