@@ -27,17 +27,21 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kCubeUnit = 0;
 constexpr int kTableUnit = 2;
-constexpr int kGBufferUnit = 3;      // 3, 4, 5
-constexpr int kTexelsPerRow = 2048;  // 3 entries each: 6144 texels wide
+constexpr int kGBufferUnit = 3;  // 3, 4, 5
+constexpr int kRowShift = 11;    // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
+constexpr int kTexelsPerRow = 1 << kRowShift;
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The list as an RGBA32F texture: texel k's entries at (3 (k % perRow) + e, k / perRow).
+// The list as an RGBA32F texture: texel k's entries at (3 (k % perRow) + e, k / perRow). Its
+// height is a power of two whatever the list's length: llvmpipe compiles a shader variant per
+// power-of-two-ness of a texture's sides, so the level probes and the passes share one.
 gl::Texture uploadTable(const TexelList& list) {
   const std::size_t n = std::max<std::size_t>(1, list.texels.size());
-  const int rows = static_cast<int>((n + kTexelsPerRow - 1) / kTexelsPerRow);
+  int rows = 1;
+  while (static_cast<std::size_t>(rows) * kTexelsPerRow < n) rows *= 2;
   const int width = 3 * kTexelsPerRow;
   std::vector<float> data(static_cast<std::size_t>(width) * rows * 4, 0.0f);
   for (std::size_t k = 0; k < list.texels.size(); ++k) {
@@ -53,7 +57,8 @@ gl::Texture uploadTable(const TexelList& list) {
 
 // The definition's #defines for shaders/render/convolution.frag.
 std::string definitionDefines(const ConvolutionDefinition& d) {
-  return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n";
+  return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n#define IBL_CONV_ROW_SHIFT " +
+         std::to_string(kRowShift) + "\n";
 }
 
 // The mode's programs of one run by their definition's #defines: the level
@@ -93,7 +98,6 @@ class TexelPasses {
     brdfTextures_.bind(program_);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
-    glUniform1i(program_.uniform("ibl_uTexelsPerRow"), kTexelsPerRow);
     glUniform1f(program_.uniform("ibl_uLobeRadius"), static_cast<float>(std::min(4.0, definition.lobeRadius)));
     glUniform4i(program_.uniform("ibl_uLobeCells"), definition.cells[0], definition.cells[1], definition.cells[2],
                 definition.cells[3]);

@@ -24,6 +24,35 @@ struct ViewMeasure {
   double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
 };
 
+// The angle at which the weights summed from the largest angle down first exceed `mass`
+// (0 when they never do). Only the far tail is sorted: the largest-angle 1/64 of the samples
+// (a sampler that follows the lobe puts about 1e-3 of the mass in 1e-3 of its samples), and
+// everything only when the tail holds too little; a full sort of 256^2 pairs per view was
+// half of the lobe probe's time.
+double farQuantile(std::vector<std::pair<double, double>>& angles, double mass) {
+  const auto farther = [](const auto& a, const auto& b) { return a.first > b.first; };
+  const auto accumulate = [&](std::size_t n, double& out) {
+    double outside = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      outside += angles[k].second;
+      if (outside > mass) {
+        out = angles[k].first;
+        return true;
+      }
+    }
+    return false;
+  };
+  const std::size_t tail = std::min(angles.size(), std::max<std::size_t>(1024, angles.size() / 64));
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail) - (tail > 0), angles.end(),
+                   farther);
+  std::sort(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail), farther);
+  double radius = 0;
+  if (accumulate(tail, radius)) return radius;
+  std::sort(angles.begin(), angles.end(), farther);
+  accumulate(angles.size(), radius);
+  return radius;
+}
+
 // px: the probe's RGBA (g / pdf, g^2 / pdf, L.x, L.y); view: V.
 ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
   ViewMeasure m;
@@ -68,16 +97,7 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
   angles.reserve(lit.size());
   for (std::size_t k : lit)
     angles.emplace_back(std::acos(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0)), px[k]);
-  std::sort(angles.begin(), angles.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  double outside = 0;
-  m.radius = 0;
-  for (const auto& [angle, w] : angles) {
-    outside += w;
-    if (outside > kLobeMassLeftOut * g) {
-      m.radius = angle;
-      break;
-    }
-  }
+  m.radius = farQuantile(angles, kLobeMassLeftOut * g);
   return m;
 }
 

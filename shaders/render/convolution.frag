@@ -18,7 +18,6 @@
 uniform sampler2D ibl_uTexels;
 uniform int ibl_uTexelOffset;
 uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
-uniform int ibl_uTexelsPerRow;  // texels per row of ibl_uTexels (3 entries each)
 uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts the pixel
 uniform float ibl_uLobeRadius;  // radians; >= pi: K x K on every texel
 uniform ivec4 ibl_uLobeCells;   // K for views [0, 45), [45, 75), [75, 85), [85, 90] degrees from N
@@ -27,10 +26,15 @@ uniform vec3 ibl_uBandCos;      // cos 45, cos 75, cos 85 degrees
 #ifndef IBL_CONV_K
 #define IBL_CONV_K 1
 #endif
+// 2^IBL_CONV_ROW_SHIFT texels per row of ibl_uTexels (3 entries each): a constant shift and mask,
+// not a per-lane integer division by a uniform, which llvmpipe runs lane by lane (~25% of a lambert).
+#ifndef IBL_CONV_ROW_SHIFT
+#define IBL_CONV_ROW_SHIFT 11
+#endif
 #define IBL_CONV_CELLS (IBL_CONV_K > 1)
 
 vec4 ibl_texelEntry(int k, int e) {
-  return texelFetch(ibl_uTexels, ivec2(3 * (k % ibl_uTexelsPerRow) + e, k / ibl_uTexelsPerRow), 0);
+  return texelFetch(ibl_uTexels, ivec2(3 * (k & ((1 << IBL_CONV_ROW_SHIFT) - 1)) + e, k >> IBL_CONV_ROW_SHIFT), 0);
 }
 
 #if IBL_CONV_CELLS
