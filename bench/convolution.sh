@@ -7,6 +7,8 @@
 # against that full result (its render seconds up to the first pass at or below it,
 # planning probes included; --level-tolerance 1e-4), next to the seed's figures.
 # Usage: bench/convolution.sh [BUILD_DIR] [FACE_SIZES]   (defaults: build, "64 128 256")
+# BASE_BUILD=DIR: each row also for that build, run just before this build's (same load).
+# BENCH_BRDFS="ggx a=0.3,lambert": only those rows.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"

@@ -1,6 +1,7 @@
 #include "render/convolution_definition.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "core/error.hpp"
@@ -24,6 +25,7 @@ int ConvolutionDefinition::largest() const {
 ConvolutionDefinition uniformDefinition(int k) {
   ConvolutionDefinition d;
   d.cells.fill(k);
+  d.radii.fill(4);
   d.lobeRadius = 4;
   return d;
 }
@@ -34,17 +36,28 @@ int maxCellsPerSide(long long budget) {
   return k;
 }
 
-ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize) {
+ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees) {
   ConvolutionDefinition d;
-  const std::size_t n = kProbeViewDegrees.size();
+  const std::size_t n = kProbeViews;
   const int most = maxCellsPerSide(gl::kDefaultIterationBudget);
+  d.lobeRadius = 0;
   for (std::size_t b = 0; b < n; ++b) {
+    if (b > 0 && kProbeViewDegrees[b] > maxViewDegrees) {
+      d.cells[b] = 1;
+      d.radii[b] = 0;
+      continue;
+    }
     int k = cellsForWidth(lobe.narrowWidth[b], faceSize);
-    if (b + 1 < n) k = std::max(k, cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
+    double radius = lobe.radiusByView[b];
+    if (b + 1 < n) {
+      k = std::max(k, cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
+      radius = std::max(radius, lobe.radiusByView[b + 1]);
+    }
     d.capped = d.capped || k > most;
     d.cells[b] = std::min(k, most);
+    d.radii[b] = radius;
+    d.lobeRadius = std::max(d.lobeRadius, radius);
   }
-  d.lobeRadius = lobe.radius;
   return d;
 }
 
@@ -81,10 +94,25 @@ long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, l
                         std::to_string(budget) + " loop iterations one draw may run",
                     kExitUsage);
   if (d.everywhere() || k == 1) return budget / worst;
-  const long long near = lobeTexels(list, d.lobeRadius);
-  // count texels of which at most `near` are subdivided: count + min(count, near) cells' iterations.
-  if (near * worst >= budget) return budget / worst;
-  return std::max(budget / worst, budget - near * cellIterations(k));
+  std::array<long long, kProbeViews> near{};
+  for (std::size_t b = 0; b < kProbeViews; ++b) near[b] = d.cells[b] > 1 ? lobeTexels(list, d.radii[b]) : 0;
+  // The iterations of a draw's worst pixel for `count` texels: grows with count.
+  const auto iterations = [&](long long count) {
+    long long most = 0;
+    for (std::size_t b = 0; b < kProbeViews; ++b)
+      most = std::max(most, std::min(count, near[b]) * cellIterations(d.cells[b]));
+    return count + most;
+  };
+  // The largest count within the budget, never below budget / worst (each texel subdivided at K).
+  long long lo = std::max<long long>(1, budget / worst), hi = budget;
+  while (lo < hi) {
+    const long long mid = lo + (hi - lo + 1) / 2;
+    if (iterations(mid) <= budget)
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return lo;
 }
 
 }  // namespace ibl::render

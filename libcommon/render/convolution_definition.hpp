@@ -16,9 +16,12 @@
 namespace ibl::render {
 
 struct ConvolutionDefinition {
-  // K per band of views: [0, 45), [45, 75), [75, 85), [85, 90] degrees.
-  std::array<int, 4> cells{1, 1, 1, 1};
-  double lobeRadius = 4;  // radians about the mirror direction; >= pi: every texel
+  // K per band of views: [0, 45), [45, 75), [75, 85), [85, 88), [88, 89.5), [89.5, 90] degrees
+  // (kProbeViewDegrees); a band no pixel of the image reaches keeps 1.
+  std::array<int, kProbeViews> cells{1, 1, 1, 1, 1, 1};
+  // Radians about the mirror direction where a band's K applies; >= pi: every texel.
+  std::array<double, kProbeViews> radii{4, 4, 4, 4, 4, 4};
+  double lobeRadius = 4;  // the largest of the bands' radii (reported); >= pi: every texel
   bool capped = false;    // auto wanted more cells than one draw's loop budget allows (kMaxAutoCells)
   bool everywhere() const { return lobeRadius >= M_PI; }
   int largest() const;
@@ -34,19 +37,22 @@ ConvolutionDefinition uniformDefinition(int k);
 int maxCellsPerSide(long long budget);
 
 // Definition auto: band b takes the larger of cellsForWidth at its two bounding
-// views' narrow widths (the last band the last view's), at most
-// maxCellsPerSide (then `capped`: the lobe wants a finer cube); lobeRadius the probe's.
-ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize);
+// views' narrow widths and the larger of their radii (the last band the last
+// view's), at most maxCellsPerSide cells (then `capped`: the lobe wants a finer
+// cube). Bands that begin beyond maxViewDegrees (the largest angle between a
+// visible normal and its view) keep K = 1: no pixel takes them.
+ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees = 90);
 
-// "0:K 45:K 75:K 85:K" (metadata).
+// "0:K 45:K 75:K 85:K 88:K 89.5:K" (metadata).
 std::string definitionText(const ConvolutionDefinition& d);
 
 // Texels one draw of `list` may sum: every loop iteration counts against the
 // driver's limit (`budget`), the sub-cell loops' included: 1 per texel (the
 // texel loop), and for a texel of K > 1 cells per side (K + 1) (rows, with
-// the exit test) + K (K + 1) (cells). Per pixel at most lobeTexels(list,
-// lobeRadius) texels are subdivided. ToolError (usage) when one texel alone
-// exceeds the budget.
+// the exit test) + K (K + 1) (cells). A pixel of band b subdivides at most
+// lobeTexels(list, radii[b]) texels at K_b, so a draw of n texels runs at most
+// n + max_b min(n, that) (K_b + 1)^2 iterations. ToolError (usage) when one
+// texel alone exceeds the budget.
 long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget);
 
 // Bound over any one pixel (any mirror direction): texels near the lobe lie

@@ -1,6 +1,7 @@
 #include "render/convolution_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,9 +56,10 @@ gl::Texture uploadTable(const TexelList& list) {
   return gl::createFloatTexture2D(width, rows, 4, data.data());
 }
 
-// The definition's #defines for shaders/render/convolution.frag.
+// The definition's #defines for shaders/render/convolution.frag: only whether any band
+// subdivides (K itself is a uniform), so definitions that differ in K share a program.
 std::string definitionDefines(const ConvolutionDefinition& d) {
-  return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n#define IBL_CONV_ROW_SHIFT " +
+  return std::string("#define IBL_CONV_CELLS ") + (d.largest() > 1 ? "1" : "0") + "\n#define IBL_CONV_ROW_SHIFT " +
          std::to_string(kRowShift) + "\n";
 }
 
@@ -98,11 +100,16 @@ class TexelPasses {
     brdfTextures_.bind(program_);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
-    glUniform1f(program_.uniform("ibl_uLobeRadius"), static_cast<float>(std::min(4.0, definition.lobeRadius)));
-    glUniform4i(program_.uniform("ibl_uLobeCells"), definition.cells[0], definition.cells[1], definition.cells[2],
-                definition.cells[3]);
-    const auto bandCos = [](int b) { return static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180)); };
-    glUniform3f(program_.uniform("ibl_uBandCos"), bandCos(1), bandCos(2), bandCos(3));
+    std::array<GLint, kProbeViews> cells{};
+    std::array<float, kProbeViews> radii{}, bandCos{};
+    for (std::size_t b = 0; b < kProbeViews; ++b) {
+      cells[b] = definition.cells[b];
+      radii[b] = static_cast<float>(std::min(4.0, definition.radii[b]));
+      bandCos[b] = static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180));
+    }
+    glUniform1iv(program_.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
+    glUniform1fv(program_.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
+    glUniform1fv(program_.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
   }
@@ -145,6 +152,14 @@ class TexelPasses {
 
 NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSettings& s) {
   return context.mesh ? context.meshCone : sphereNormalCone(s);
+}
+
+// The largest angle between a visible normal and its view, degrees: ortho (V = +Z) from the
+// normal cone; persp, where V varies per pixel, 90.
+double maxViewDegrees(const NormalCone& cone, const RenderSettings& s) {
+  if (s.camera == Camera::Persp) return 90;
+  const double axis = std::acos(std::clamp(glm::normalize(cone.axis).z, -1.0, 1.0));
+  return std::min(90.0, (axis + cone.halfAngle) * 180 / M_PI);
 }
 
 // The whole sum at once (for the level probe): the object pixels' rgb.
@@ -191,10 +206,10 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   if (autoK) plan.lobe = measureLobeWidth(brdf);
-  const auto definitionAt = [&](int level) {
+  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are fewer).
+  const auto definitionAt = [&](int level, const RenderSettings& at) {
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
-    ConvolutionDefinition d = autoDefinition(plan.lobe, context.cube.faceSize >> level);
-    return d;
+    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxViewDegrees(objectNormalCone(context, at), at));
   };
   const auto level = [&](int l) -> const CubeMap& {
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
@@ -206,7 +221,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
     level(s.level);
-    plan.definition = definitionAt(s.level);
+    plan.definition = definitionAt(s.level, s);
     return plan;
   }
   // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
@@ -219,12 +234,12 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  plan.definition = definitionAt(0);
+  plan.definition = definitionAt(0, s);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, plan.definition, programs, context.mesh);
+  const Image reference = convolveAll(brdf, probe, finest, definitionAt(0, probe), programs, context.mesh);
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
-    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l);
+    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
     const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);

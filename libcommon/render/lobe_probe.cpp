@@ -114,20 +114,27 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
   LobeWidth lobe;
   lobe.effectiveSolidAngle = 4 * M_PI;
   lobe.radius = 0;
-  for (std::size_t v = 0; v < kProbeViewDegrees.size(); ++v) {
+  for (std::size_t v = 0; v < kProbeViews; ++v) {
     const double t = kProbeViewDegrees[v] * M_PI / 180;
-    glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(std::sin(t)), 0.0f,
-                static_cast<float>(std::cos(t)));
-    target.clear();
-    target.bind();
-    program.use();
-    gl::FullscreenTriangle().draw();
-    gl::checkGlError("drawing the lobe probe");
-    const ViewMeasure m = measureView(target.readRgba(), glm::dvec3(std::sin(t), 0, std::cos(t)));
-    if (kProbeViewDegrees[v] <= 75.0)
-      lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, m.effectiveSolidAngle);
-    lobe.narrowWidth[v] = m.narrowWidth;
-    lobe.radius = std::max(lobe.radius, m.radius);
+    lobe.narrowWidth[v] = 2 * M_PI;
+    lobe.radiusByView[v] = 0;
+    for (const double azimuth : {0.0, M_PI / 2}) {
+      if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
+      const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
+      glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(view.x), static_cast<float>(view.y),
+                  static_cast<float>(view.z));
+      target.clear();
+      target.bind();
+      program.use();
+      gl::FullscreenTriangle().draw();
+      gl::checkGlError("drawing the lobe probe");
+      const ViewMeasure m = measureView(target.readRgba(), view);
+      if (kProbeViewDegrees[v] <= 75.0)
+        lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, m.effectiveSolidAngle);
+      lobe.narrowWidth[v] = std::min(lobe.narrowWidth[v], m.narrowWidth);
+      lobe.radiusByView[v] = std::max(lobe.radiusByView[v], m.radius);
+    }
+    lobe.radius = std::max(lobe.radius, lobe.radiusByView[v]);
   }
   lobe.width = std::sqrt(lobe.effectiveSolidAngle);
   return lobe;

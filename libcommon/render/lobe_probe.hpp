@@ -1,32 +1,41 @@
 #pragma once
 // How wide a BRDF's lobe is and how far it reaches, for the convolution's
 // --convolution-definition auto: a short GPU probe draws stratified samples
-// from the BRDF's own sampleBRDF at N = +Z and four view angles, and
+// from the BRDF's own sampleBRDF at N = +Z and the views of kProbeViewDegrees,
+// each (but 0 degrees) along both tangent axes (azimuth 0, toward +X, and 90,
+// toward +Y: an anisotropic lobe is narrowest along one of them), and
 // estimates with g = Y(f_r) N.L, per view, the effective solid angle
 // Omega = (int g)^2 / int g^2 (a cap of solid angle S gives S; lambert gives
 // 3 pi / 2), the lobe's narrow width (sqrt(Omega) sqrt(b / a), a >= b the
 // axes of the g^2-weighted spread about its peak: a grazing view squeezes the
 // lobe against the horizon), and the angle from the mirror direction within
-// which all but kLobeMassLeftOut of int g lies.
+// which all but kLobeMassLeftOut of int g lies; per view, the narrower width
+// and the larger radius of the two azimuths.
 #include <array>
+#include <cstddef>
 
 #include "brdf/compiled_brdf.hpp"
 
 namespace ibl::render {
 
 // Views of the probe, degrees from N; a pixel whose view lies between two of
-// them takes the larger definition of the two (beyond the last: the last's).
-inline constexpr std::array<double, 4> kProbeViewDegrees = {0.0, 45.0, 75.0, 85.0};
+// them takes the larger definition of the two (beyond the last: the last's;
+// cos^2 89.5 = 7.6e-5 of a sphere's pixels lie there). The grazing views are
+// dense: the lobe narrows fastest there (GGX alpha 0.01: narrow width 0.0053,
+// 0.0022, 0.0013, 0.00097 rad at 85, 88, 89, 89.5 degrees).
+inline constexpr std::size_t kProbeViews = 6;
+inline constexpr std::array<double, kProbeViews> kProbeViewDegrees = {0.0, 45.0, 75.0, 85.0, 88.0, 89.5};
 
 // Share of int g (at each probe view) allowed outside the lobe radius.
 inline constexpr double kLobeMassLeftOut = 1e-3;
 
 struct LobeWidth {
-  double effectiveSolidAngle = 0;       // sr, narrowest of the views up to 75 degrees (reported)
-  double width = 0;                     // sqrt(effectiveSolidAngle): an angular width in radians
-  std::array<double, 4> narrowWidth{};  // radians, per view of kProbeViewDegrees
-  // Radians from the mirror direction holding all but kLobeMassLeftOut of int g at every
-  // view; >= pi: the lobe is not gathered about the mirror direction.
+  double effectiveSolidAngle = 0;                 // sr, narrowest of the views up to 75 degrees (reported)
+  double width = 0;                               // sqrt(effectiveSolidAngle): an angular width in radians
+  std::array<double, kProbeViews> narrowWidth{};  // radians, per view of kProbeViewDegrees
+  // Radians from the mirror direction holding all but kLobeMassLeftOut of int g, per view
+  // and (radius) at every view; >= pi: the lobe is not gathered about the mirror direction.
+  std::array<double, kProbeViews> radiusByView{};
   double radius = 4;
 };
 

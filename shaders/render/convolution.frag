@@ -5,11 +5,11 @@
 // three RGBA32F entries each (world centre + solid angle; radiance + sine of
 // the bounding-cone half-angle; face, lower corner a0 b0, width in face
 // coordinates). This draw sums texels [ibl_uTexelOffset + ibl_uFirst, + ibl_uCount).
-// Sub-cells (libcommon/render/convolution_definition): IBL_CONV_K (generated
-// #define) is the largest definition; a pixel takes K from ibl_uLobeCells by
-// the band of its view angle (ibl_uBandCos: the bands' cosines), and a texel
-// whose bounding cone comes within ibl_uLobeRadius of the pixel's mirror
-// direction gets K x K sub-cells, each evaluated at its centre with its own
+// Sub-cells (libcommon/render/convolution_definition): IBL_CONV_CELLS (generated
+// #define) is 1 when some band's definition is above 1; a pixel takes K from ibl_uLobeCells and
+// a radius from ibl_uLobeRadii by the band of its view angle (ibl_uBandCos: the
+// bands' lower cosines), and a texel whose bounding cone comes within that
+// radius of the pixel's mirror direction gets K x K sub-cells, each evaluated at its centre with its own
 // solid angle (the radiance is the texel's: piecewise constant); any other
 // texel, its centre alone.
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
@@ -19,19 +19,20 @@ uniform sampler2D ibl_uTexels;
 uniform int ibl_uTexelOffset;
 uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
 uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts the pixel
-uniform float ibl_uLobeRadius;  // radians; >= pi: K x K on every texel
-uniform ivec4 ibl_uLobeCells;   // K for views [0, 45), [45, 75), [75, 85), [85, 90] degrees from N
-uniform vec3 ibl_uBandCos;      // cos 45, cos 75, cos 85 degrees
+// Per band of views [0, 45), [45, 75), [75, 85), [85, 88), [88, 89.5), [89.5, 90] degrees from N
+// (libcommon/render/lobe_probe.hpp, kProbeViewDegrees):
+uniform int ibl_uLobeCells[6];     // K
+uniform float ibl_uLobeRadii[6];   // radians; >= pi: K x K on every texel
+uniform float ibl_uBandCos[5];     // cos 45, 75, 85, 88, 89.5 degrees
 
-#ifndef IBL_CONV_K
-#define IBL_CONV_K 1
+#ifndef IBL_CONV_CELLS
+#define IBL_CONV_CELLS 0
 #endif
 // 2^IBL_CONV_ROW_SHIFT texels per row of ibl_uTexels (3 entries each): a constant shift and mask,
 // not a per-lane integer division by a uniform, which llvmpipe runs lane by lane (~25% of a lambert).
 #ifndef IBL_CONV_ROW_SHIFT
 #define IBL_CONV_ROW_SHIFT 11
 #endif
-#define IBL_CONV_CELLS (IBL_CONV_K > 1)
 
 vec4 ibl_texelEntry(int k, int e) {
   return texelFetch(ibl_uTexels, ivec2(3 * (k & ((1 << IBL_CONV_ROW_SHIFT) - 1)) + e, k >> IBL_CONV_ROW_SHIFT), 0);
@@ -71,10 +72,14 @@ void main() {
 #if IBL_CONV_CELLS
   vec3 mirror = reflect(-s.V, s.N);
   float nv = dot(s.N, s.V);
-  int cells = nv > ibl_uBandCos.x   ? ibl_uLobeCells.x
-              : nv > ibl_uBandCos.y ? ibl_uLobeCells.y
-              : nv > ibl_uBandCos.z ? ibl_uLobeCells.z
-                                    : ibl_uLobeCells.w;
+  int band = 0;  // written out, not a loop: no iterations for the driver's loop limit to count
+  if (nv <= ibl_uBandCos[0]) band = 1;
+  if (nv <= ibl_uBandCos[1]) band = 2;
+  if (nv <= ibl_uBandCos[2]) band = 3;
+  if (nv <= ibl_uBandCos[3]) band = 4;
+  if (nv <= ibl_uBandCos[4]) band = 5;
+  int cells = ibl_uLobeCells[band];
+  float lobeRadius = ibl_uLobeRadii[band];
 #endif
   for (int i = 0; i < ibl_uCount; ++i) {
     int k = ibl_uTexelOffset + ibl_uFirst + i;
@@ -89,7 +94,7 @@ void main() {
     vec4 e1 = ibl_texelEntry(k, 1);
     if (c <= -e1.w) continue;  // the whole texel is below this pixel's horizon
     // K x K where it may hold the lobe.
-    int n = cells > 1 && acos(clamp(dot(e0.xyz, mirror), -1.0, 1.0)) < ibl_uLobeRadius + asin(e1.w) ? cells : 1;
+    int n = cells > 1 && acos(clamp(dot(e0.xyz, mirror), -1.0, 1.0)) < lobeRadius + asin(e1.w) ? cells : 1;
     if (n == 1) {
       if (c > 0.0) acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * e1.rgb * (c * e0.w), acc);
       continue;

@@ -216,6 +216,64 @@ def test_sub_cells_only_near_the_lobe_match_the_full_definition(tmp_path, sparse
 LOBE_TOLERANCE = 1e-6
 
 
+def test_definition_auto_resolves_a_view_near_89_degrees(tmp_path):
+    # The plane at 88.5 degrees, GGX alpha 0.05, 32-face sun map: the lobe keeps narrowing past
+    # 85 degrees (narrow width at the probe's 85, 88 and 89.5-degree views), so the 85-degree
+    # view's K alone (the 75-85 band's, 9) gave 0.0847 against mis 0.0954 (11% low). Measured
+    # here: auto (88-89.5 band K = 17) 0.0934, K = 24 0.0949, K = 64 0.0954, mis 0.0954: within
+    # GRAZING_TOLERANCE.
+    cube = tmp_path / "sun32.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
+    common = ["--ibl", cube, "--mesh", "plane", "--mesh-tilt", "88.5", "--resolution", "16x64", "--param",
+              "alpha=0.05", "--background", "transparent"]
+    means = {}
+    for name, extra in [("mis", ["--mode", "mis", "--samples", "4096"]), ("auto", ["--mode", "convolution"])]:
+        img, attrs = render(tmp_path, name, "ggx.brdf", *common, *extra)
+        mask = img[..., 3] > 0
+        assert mask.sum() > 16
+        means[name] = float(img[mask][:, :3].mean())
+        if name == "auto":
+            bands = dict(b.split(":") for b in attrs["brdfibl:convolutionDefinitionByView"].split())
+    img, _ = render(tmp_path, "k85", "ggx.brdf", *common, "--mode", "convolution", "--convolution-definition",
+                    bands["75"])
+    means["85 only"] = float(img[img[..., 3] > 0][:, :3].mean())
+    print(means, bands)
+    assert int(bands["88"]) > int(bands["75"]) > 1
+    assert abs(means["auto"] / means["mis"] - 1) < GRAZING_TOLERANCE
+    assert abs(means["85 only"] / means["mis"] - 1) > 2 * GRAZING_TOLERANCE
+
+
+# docs/brdf-render.md: definition auto's stated error on the mean of a plane seen at up to 89.5 degrees.
+GRAZING_TOLERANCE = 0.03
+
+
+def test_anisotropic_lobes_are_probed_along_both_tangent_axes(tmp_path, sparse_lights):
+    # ward_xy 0.01 x 0.3 and its axes swapped: a probe at one azimuth (toward +X) measured the
+    # first by its wide axis at grazing views (bands 45:12 75:6 85:6 88:5 against 18 18 23 42 for
+    # the swapped lobe); probed along both axes they get the same definition.
+    common = ["--ibl", sparse_lights, "--resolution", "12", "--mode", "convolution"]
+    bands = {}
+    for ax, ay in [("0.01", "0.3"), ("0.3", "0.01")]:
+        img, attrs = render(tmp_path, f"w{ax}", "ward_xy.brdf", *common, "--param", f"alpha_x={ax}", "--param",
+                            f"alpha_y={ay}")
+        bands[ax] = attrs["brdfibl:convolutionDefinitionByView"]
+        if ax == "0.01":
+            auto = img
+    print(bands)
+    assert bands["0.01"] == bands["0.3"]
+    # The near-mirror axis resolved: auto against twice its largest K on every texel.
+    k = max(int(b.split(":")[1]) for b in bands["0.01"].split())
+    full, _ = render(tmp_path, "wfull", "ward_xy.brdf", *common, "--param", "alpha_x=0.01", "--param",
+                     "alpha_y=0.3", "--convolution-definition", str(2 * k))
+    mask, _ = sphere_normals(12, 12)
+    e = rel_mse(auto, full, mask)
+    print("relMSE auto vs K", 2 * k, e)
+    assert e < ANISOTROPIC_TOLERANCE
+
+
+ANISOTROPIC_TOLERANCE = 1e-3
+
+
 # ---- order ----
 
 def texels_to_reach(log, texels_per_row, target):

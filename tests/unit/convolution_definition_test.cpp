@@ -26,20 +26,30 @@ r::TexelList fullList(int f) {
 
 TEST(ConvolutionDefinition, BandsTakeTheLargerOfTheirViews) {
   r::LobeWidth lobe;
-  lobe.narrowWidth = {0.5, 0.2, 0.07, 0.03};
-  lobe.radius = 0.4;
+  lobe.narrowWidth = {0.5, 0.2, 0.07, 0.03, 0.02, 0.015};
+  lobe.radiusByView = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  lobe.radius = 0.6;
   const r::ConvolutionDefinition d = r::autoDefinition(lobe, 32);  // 2/F = 0.0625
   EXPECT_EQ(d.cells[0], r::cellsForWidth(0.2, 32));                // 2
   EXPECT_EQ(d.cells[1], r::cellsForWidth(0.07, 32));               // 4
   EXPECT_EQ(d.cells[2], r::cellsForWidth(0.03, 32));               // 9
-  EXPECT_EQ(d.cells[3], r::cellsForWidth(0.03, 32));
+  EXPECT_EQ(d.cells[3], r::cellsForWidth(0.02, 32));               // 13
+  EXPECT_EQ(d.cells[4], r::cellsForWidth(0.015, 32));              // 17
+  EXPECT_EQ(d.cells[5], r::cellsForWidth(0.015, 32));
   EXPECT_EQ(d.cells[1], 4);
-  EXPECT_EQ(d.largest(), 9);
+  EXPECT_EQ(d.largest(), 17);
   EXPECT_EQ(d.bulk(), 4);
-  EXPECT_DOUBLE_EQ(d.lobeRadius, 0.4);
+  EXPECT_DOUBLE_EQ(d.radii[0], 0.2);  // the larger of its two views'
+  EXPECT_DOUBLE_EQ(d.radii[4], 0.6);
+  EXPECT_DOUBLE_EQ(d.radii[5], 0.6);
+  EXPECT_DOUBLE_EQ(d.lobeRadius, 0.6);
   EXPECT_FALSE(d.everywhere());
-  EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:9");
+  EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:13 88:17 89.5:17");
   EXPECT_FALSE(d.capped);
+  // Bands beyond the image's largest view angle stay at 1 (no pixel takes them).
+  const r::ConvolutionDefinition sphere = r::autoDefinition(lobe, 32, 80.0);
+  EXPECT_EQ(r::definitionText(sphere), "0:2 45:4 75:9 85:1 88:1 89.5:1");
+  EXPECT_DOUBLE_EQ(sphere.lobeRadius, 0.4);
   lobe.narrowWidth[3] = 1e-4;  // wants 2500 cells per side
   const r::ConvolutionDefinition capped = r::autoDefinition(lobe, 32);
   EXPECT_TRUE(capped.capped);
@@ -87,10 +97,21 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   // Lobe-local: count + near x 20 iterations at most, and never fewer texels than uniform K.
   r::ConvolutionDefinition d = r::uniformDefinition(4);
   d.lobeRadius = 0.1;
+  d.radii.fill(0.1);
   const long long near = r::lobeTexels(list, d.lobeRadius);
   const long long count = r::texelsPerDraw(d, list, budget);
   EXPECT_LE(count + std::min(count, near) * 25, budget);
   EXPECT_GT(count + 1 + std::min(count + 1, near) * 25, budget);
   EXPECT_GT(count, budget / 26);
+  // Per band: a band of fewer cells but a wider radius may be the worst pixel.
+  r::ConvolutionDefinition bands = d;
+  bands.cells = {2, 2, 2, 4, 4, 4};
+  bands.radii = {0.5, 0.5, 0.5, 0.1, 0.1, 0.1};
+  bands.lobeRadius = 0.5;
+  const long long wide = r::lobeTexels(list, 0.5);
+  const long long mixed = r::texelsPerDraw(bands, list, budget);
+  const auto worst = [&](long long n) { return n + std::max(std::min(n, wide) * 9, std::min(n, near) * 25); };
+  EXPECT_LE(worst(mixed), budget);
+  EXPECT_GT(worst(mixed + 1), budget);
   EXPECT_THROW(r::texelsPerDraw(r::uniformDefinition(200), list, budget), ibl::ToolError);
 }
