@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "brdf/assembly.hpp"
@@ -205,11 +206,15 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
                      std::vector<CubeMap>& levels, ProgramCache& programs) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
-  if (autoK) plan.lobe = measureLobeWidth(brdf);
-  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are fewer).
+  std::optional<LobeProbe> lobe;
+  if (autoK) lobe.emplace(brdf);
+  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are
+  // fewer), and the lobe probe measures only the views those bands need, when first needed.
   const auto definitionAt = [&](int level, const RenderSettings& at) {
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
-    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxViewDegrees(objectNormalCone(context, at), at));
+    const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
+    plan.lobe = lobe->upTo(maxView);
+    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
   };
   const auto level = [&](int l) -> const CubeMap& {
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
@@ -234,7 +239,6 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  plan.definition = definitionAt(0, s);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
   const Image reference = convolveAll(brdf, probe, finest, definitionAt(0, probe), programs, context.mesh);
   char text[64];
@@ -248,6 +252,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.level = l;
     plan.definition = d;
   }
+  if (plan.level == 0) plan.definition = definitionAt(0, s);  // the full image's bands
   return plan;
 }
 

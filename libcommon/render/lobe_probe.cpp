@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -103,41 +104,61 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
 
 }  // namespace
 
-LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
-  const gl::ShaderProgram program = brdf::buildProgram(brdf.displayName, brdf.library, "render/lib/lobe_probe.frag");
-  gl::FloatRenderTarget target(kGrid, kGrid);
-  program.use();
-  brdf::setParameterUniforms(program, brdf.parameters);
-  const brdf::UploadedBrdfTextures textures = brdf::uploadBrdfTextures(brdf.uploadTextures);
-  textures.bind(program);
-  glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
-  LobeWidth lobe;
-  lobe.effectiveSolidAngle = 4 * M_PI;
-  lobe.radius = 0;
-  for (std::size_t v = 0; v < kProbeViews; ++v) {
-    const double t = kProbeViewDegrees[v] * M_PI / 180;
-    lobe.narrowWidth[v] = 2 * M_PI;
-    lobe.radiusByView[v] = 0;
-    for (const double azimuth : {0.0, M_PI / 2}) {
-      if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
-      const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
-      glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(view.x), static_cast<float>(view.y),
-                  static_cast<float>(view.z));
-      target.clear();
-      target.bind();
-      program.use();
-      gl::FullscreenTriangle().draw();
-      gl::checkGlError("drawing the lobe probe");
-      const ViewMeasure m = measureView(target.readRgba(), view);
-      if (kProbeViewDegrees[v] <= 75.0)
-        lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, m.effectiveSolidAngle);
-      lobe.narrowWidth[v] = std::min(lobe.narrowWidth[v], m.narrowWidth);
-      lobe.radiusByView[v] = std::max(lobe.radiusByView[v], m.radius);
-    }
-    lobe.radius = std::max(lobe.radius, lobe.radiusByView[v]);
+LobeProbe::LobeProbe(const brdf::CompiledBrdf& brdf) : brdf_(brdf) {
+  lobe_.effectiveSolidAngle = 4 * M_PI;
+  lobe_.radius = 0;
+  lobe_.narrowWidth.fill(2 * M_PI);
+}
+
+LobeProbe::~LobeProbe() = default;
+
+const LobeWidth& LobeProbe::upTo(double maxViewDegrees) {
+  // The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
+  std::size_t needed = 1;
+  while (needed < kProbeViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
+  for (std::size_t v = measured_; v < needed; ++v) measure(v);
+  measured_ = std::max(measured_, needed);
+  lobe_.width = std::sqrt(lobe_.effectiveSolidAngle);
+  return lobe_;
+}
+
+void LobeProbe::measure(std::size_t v) {
+  if (!program_) {
+    program_ = std::make_unique<gl::ShaderProgram>(
+        brdf::buildProgram(brdf_.displayName, brdf_.library, "render/lib/lobe_probe.frag"));
+    target_ = std::make_unique<gl::FloatRenderTarget>(kGrid, kGrid);
+    textures_ = std::make_unique<brdf::UploadedBrdfTextures>(brdf::uploadBrdfTextures(brdf_.uploadTextures));
   }
-  lobe.width = std::sqrt(lobe.effectiveSolidAngle);
-  return lobe;
+  const gl::ShaderProgram& program = *program_;
+  program.use();
+  brdf::setParameterUniforms(program, brdf_.parameters);
+  textures_->bind(program);
+  glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
+  const double t = kProbeViewDegrees[v] * M_PI / 180;
+  lobe_.narrowWidth[v] = 2 * M_PI;
+  lobe_.radiusByView[v] = 0;
+  for (const double azimuth : {0.0, M_PI / 2}) {
+    if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
+    const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
+    glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(view.x), static_cast<float>(view.y),
+                static_cast<float>(view.z));
+    target_->clear();
+    target_->bind();
+    program.use();
+    gl::FullscreenTriangle().draw();
+    gl::checkGlError("drawing the lobe probe");
+    const ViewMeasure m = measureView(target_->readRgba(), view);
+    if (kProbeViewDegrees[v] <= 75.0)
+      lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, m.effectiveSolidAngle);
+    lobe_.narrowWidth[v] = std::min(lobe_.narrowWidth[v], m.narrowWidth);
+    lobe_.radiusByView[v] = std::max(lobe_.radiusByView[v], m.radius);
+  }
+  lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
+}
+
+LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
+  LobeProbe probe(brdf);
+  return probe.upTo(90);
 }
 
 int cellsForWidth(double width, int faceSize) {

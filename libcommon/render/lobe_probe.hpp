@@ -13,8 +13,17 @@
 // and the larger radius of the two azimuths.
 #include <array>
 #include <cstddef>
+#include <memory>
 
 #include "brdf/compiled_brdf.hpp"
+
+namespace ibl::gl {
+class ShaderProgram;
+class FloatRenderTarget;
+}  // namespace ibl::gl
+namespace ibl::brdf {
+struct UploadedBrdfTextures;
+}  // namespace ibl::brdf
 
 namespace ibl::render {
 
@@ -39,7 +48,27 @@ struct LobeWidth {
   double radius = 4;
 };
 
-// Needs a current GL context.
+// The probe, measured lazily: upTo(d) measures the views the bands reaching a view angle of d
+// degrees need (those up to d and the next), each view once; the rest keep narrowWidth 2 pi
+// and radiusByView 0. A rough lobe whose --level auto settles on a coarser level (K = 1 there)
+// never pays for the grazing views of the full-size image. Needs a current GL context.
+class LobeProbe {
+ public:
+  explicit LobeProbe(const brdf::CompiledBrdf& brdf);
+  ~LobeProbe();
+  const LobeWidth& upTo(double maxViewDegrees);
+
+ private:
+  void measure(std::size_t view);
+  const brdf::CompiledBrdf& brdf_;
+  LobeWidth lobe_;
+  std::size_t measured_ = 0;
+  std::unique_ptr<gl::ShaderProgram> program_;
+  std::unique_ptr<gl::FloatRenderTarget> target_;
+  std::unique_ptr<brdf::UploadedBrdfTextures> textures_;
+};
+
+// Every view (upTo(90)). Needs a current GL context.
 LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf);
 
 // Sub-cells per texel side so that a sub-cell is at most 1/kCellsPerLobe of
