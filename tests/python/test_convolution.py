@@ -310,25 +310,43 @@ def test_luminance_order_converges_in_fewer_texels_than_linear(tmp_path, cubes64
 
 # ---- levels ----
 
-def test_level_auto_coarsens_a_rough_brdf_within_tolerance(tmp_path, cubes64):
-    cube = cubes64.get("courtyard", cubes64["sky-sun"])
-    common = ["--ibl", cube, "--resolution", "32", "--mode", "convolution"]
-    for brdf, params, tol in [("lambert.brdf", [], 1e-4), ("ggx.brdf", ["--param", "alpha=0.5"], 1e-4)]:
+LEVEL_CASES = [("lambert.brdf", []), ("ggx.brdf", ["--param", "alpha=0.3"]), ("ggx.brdf", ["--param", "alpha=0.5"])]
+
+
+@pytest.mark.parametrize("env", ["courtyard", "sky-sun"])
+def test_level_auto_coarsens_a_rough_brdf_within_tolerance(tmp_path, cubes64, env):
+    # What the probe guarantees (docs/brdf-render.md, --level auto): the chosen level's relMSE
+    # against level 0 on the probe's 16-pixel render is <= tolerance / 2; the full image's is
+    # checked here, with the level-0 and chosen-level images at 48^2, under a real HDRI and under
+    # the sun map (one texel-sized bright source: the hard case for a coarser level).
+    if env not in cubes64:
+        pytest.skip("blender-data not installed")
+    cube = cubes64[env]
+    common = ["--ibl", cube, "--resolution", "48", "--mode", "convolution"]
+    tol = 1e-4 if env == "courtyard" else 1e-3  # the sun's level 1 is at ~2e-4
+    mask, _ = sphere_normals(48, 48)
+    for brdf, params in LEVEL_CASES:
         fine, fa = render(tmp_path, "fine", brdf, *common, *params, "--level", "0")
         coarse, ca = render(tmp_path, "coarse", brdf, *common, *params, "--level", "auto", "--level-tolerance",
                             str(tol))
-        mask, _ = sphere_normals(32, 32)
+        level = int(ca["brdfibl:convolutionLevel"])
         e = rel_mse(coarse, fine, mask)
-        print(brdf, "level", ca["brdfibl:convolutionLevel"], ca["brdfibl:levelProbe"], "relMSE", e)
-        assert int(ca["brdfibl:convolutionLevel"]) >= 1, ca["brdfibl:levelProbe"]
+        probe = dict(p.split(":") for p in ca["brdfibl:levelProbe"].split())
+        print(env, brdf, params, "level", level, ca["brdfibl:levelProbe"], "relMSE", e,
+              "full/probe", e / float(probe[str(level)]) if level else None)
         assert e <= tol
+        assert level >= 1, ca["brdfibl:levelProbe"]
+        assert float(probe[str(level)]) <= tol / 2
         assert int(ca["brdfibl:texelsVisited"]) < int(fa["brdfibl:texelsVisited"]) / 3
 
 
-def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64):
-    _, attrs = render(tmp_path, "m", "ggx.brdf", "--ibl", cubes64["sky-sun"], "--resolution", "8", "--mode",
+@pytest.mark.parametrize("env", ["courtyard", "sky-sun"])
+def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64, env):
+    if env not in cubes64:
+        pytest.skip("blender-data not installed")
+    _, attrs = render(tmp_path, "m", "ggx.brdf", "--ibl", cubes64[env], "--resolution", "8", "--mode",
                       "convolution", "--param", "alpha=0.01", "--level", "auto")
-    assert attrs["brdfibl:convolutionLevel"] == "0"
+    assert attrs["brdfibl:convolutionLevel"] == "0", attrs["brdfibl:levelProbe"]
 
 
 def test_explicit_level_preserves_power(tmp_path, hdri_cube):
