@@ -133,7 +133,7 @@ def test_definition_auto_removes_near_mirror_aliasing(tmp_path, small_lights):
     e1, eauto = rel_mse(k1, ref, mask), rel_mse(auto, ref, mask)
     print(f"relMSE vs mis: K=1 {e1:.3g}, auto (K={attrs['brdfibl:convolutionDefinition']}) {eauto:.3g}")
     assert int(attrs["brdfibl:convolutionDefinition"]) > 1
-    # Measured here: K=1 4.6e-3, auto (bands 0:3 45:8 75:24 85:24, near the lobe) 3.0e-4, K=9 everywhere
+    # Measured here: K=1 4.6e-3, auto (bands 0:3 45:8 75:24 85:58 88:1 89.5:1, near the lobe) 3.2e-4, K=9 everywhere
     # 3.6e-4 (the rest is the edges of the lights' texels and the mis noise).
     assert eauto < ALIASING_TOLERANCE
     assert e1 > 2e-3 and e1 > 5 * eauto
