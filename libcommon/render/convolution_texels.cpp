@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "core/error.hpp"
 #include "render/render_program.hpp"
@@ -181,15 +180,15 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
       }
   }
   if (order == ConvolutionOrder::Luminance) {
-    // Decreasing power; ties keep storage order, so the order is deterministic.
-    std::vector<double> power(list.texels.size());
-    for (std::size_t k = 0; k < power.size(); ++k) power[k] = texelPower(list.texels[k]);
-    std::vector<std::size_t> index(power.size());
-    std::iota(index.begin(), index.end(), 0);
-    std::stable_sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) { return power[a] > power[b]; });
+    // Decreasing power; ties keep storage order, so the order is deterministic: one sort of
+    // (-power, index) keys, the stable sort's order without its indirect comparisons.
+    std::vector<std::pair<double, std::uint32_t>> keys(list.texels.size());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      keys[k] = {-texelPower(list.texels[k]), static_cast<std::uint32_t>(k)};
+    std::sort(keys.begin(), keys.end());
     std::vector<ConvolutionTexel> sorted;
-    sorted.reserve(index.size());
-    for (std::size_t k : index) sorted.push_back(list.texels[k]);
+    sorted.reserve(keys.size());
+    for (const auto& key : keys) sorted.push_back(list.texels[key.second]);
     list.texels = std::move(sorted);
   }
   return list;
