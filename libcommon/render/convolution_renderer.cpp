@@ -1,10 +1,12 @@
 #include "render/convolution_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "brdf/assembly.hpp"
@@ -27,17 +29,21 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kCubeUnit = 0;
 constexpr int kTableUnit = 2;
-constexpr int kGBufferUnit = 3;      // 3, 4, 5
-constexpr int kTexelsPerRow = 2048;  // 3 entries each: 6144 texels wide
+constexpr int kGBufferUnit = 3;  // 3, 4, 5
+constexpr int kRowShift = 11;    // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
+constexpr int kTexelsPerRow = 1 << kRowShift;
 
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The list as an RGBA32F texture: texel k's entries at (3 (k % perRow) + e, k / perRow).
+// The list as an RGBA32F texture: texel k's entries at (3 (k % perRow) + e, k / perRow). Its
+// height is a power of two whatever the list's length: llvmpipe compiles a shader variant per
+// power-of-two-ness of a texture's sides, so the level probes and the passes share one.
 gl::Texture uploadTable(const TexelList& list) {
   const std::size_t n = std::max<std::size_t>(1, list.texels.size());
-  const int rows = static_cast<int>((n + kTexelsPerRow - 1) / kTexelsPerRow);
+  int rows = 1;
+  while (static_cast<std::size_t>(rows) * kTexelsPerRow < n) rows *= 2;
   const int width = 3 * kTexelsPerRow;
   std::vector<float> data(static_cast<std::size_t>(width) * rows * 4, 0.0f);
   for (std::size_t k = 0; k < list.texels.size(); ++k) {
@@ -51,9 +57,11 @@ gl::Texture uploadTable(const TexelList& list) {
   return gl::createFloatTexture2D(width, rows, 4, data.data());
 }
 
-// The definition's #defines for shaders/render/convolution.frag.
+// The definition's #defines for shaders/render/convolution.frag: only whether any band
+// subdivides (K itself is a uniform), so definitions that differ in K share a program.
 std::string definitionDefines(const ConvolutionDefinition& d) {
-  return "#define IBL_CONV_K " + std::to_string(d.largest()) + "\n";
+  return std::string("#define IBL_CONV_CELLS ") + (d.largest() > 1 ? "1" : "0") + "\n#define IBL_CONV_ROW_SHIFT " +
+         std::to_string(kRowShift) + "\n";
 }
 
 // The mode's programs of one run by their definition's #defines: the level
@@ -93,12 +101,16 @@ class TexelPasses {
     brdfTextures_.bind(program_);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
-    glUniform1i(program_.uniform("ibl_uTexelsPerRow"), kTexelsPerRow);
-    glUniform1f(program_.uniform("ibl_uLobeRadius"), static_cast<float>(std::min(4.0, definition.lobeRadius)));
-    glUniform4i(program_.uniform("ibl_uLobeCells"), definition.cells[0], definition.cells[1], definition.cells[2],
-                definition.cells[3]);
-    const auto bandCos = [](int b) { return static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180)); };
-    glUniform3f(program_.uniform("ibl_uBandCos"), bandCos(1), bandCos(2), bandCos(3));
+    std::array<GLint, kProbeViews> cells{};
+    std::array<float, kProbeViews> radii{}, bandCos{};
+    for (std::size_t b = 0; b < kProbeViews; ++b) {
+      cells[b] = definition.cells[b];
+      radii[b] = static_cast<float>(std::min(4.0, definition.radii[b]));
+      bandCos[b] = static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180));
+    }
+    glUniform1iv(program_.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
+    glUniform1fv(program_.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
+    glUniform1fv(program_.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
   }
@@ -141,6 +153,14 @@ class TexelPasses {
 
 NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSettings& s) {
   return context.mesh ? context.meshCone : sphereNormalCone(s);
+}
+
+// The largest angle between a visible normal and its view, degrees: ortho (V = +Z) from the
+// normal cone; persp, where V varies per pixel, 90.
+double maxViewDegrees(const NormalCone& cone, const RenderSettings& s) {
+  if (s.camera == Camera::Persp) return 90;
+  const double axis = std::acos(std::clamp(glm::normalize(cone.axis).z, -1.0, 1.0));
+  return std::min(90.0, (axis + cone.halfAngle) * 180 / M_PI);
 }
 
 // The whole sum at once (for the level probe): the object pixels' rgb.
@@ -186,11 +206,15 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
                      std::vector<CubeMap>& levels, ProgramCache& programs) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
-  if (autoK) plan.lobe = measureLobeWidth(brdf);
-  const auto definitionAt = [&](int level) {
+  std::optional<LobeProbe> lobe;
+  if (autoK) lobe.emplace(brdf);
+  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are
+  // fewer), and the lobe probe measures only the views those bands need, when first needed.
+  const auto definitionAt = [&](int level, const RenderSettings& at) {
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
-    ConvolutionDefinition d = autoDefinition(plan.lobe, context.cube.faceSize >> level);
-    return d;
+    const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
+    plan.lobe = lobe->upTo(maxView);
+    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
   };
   const auto level = [&](int l) -> const CubeMap& {
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
@@ -202,7 +226,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
     level(s.level);
-    plan.definition = definitionAt(s.level);
+    plan.definition = definitionAt(s.level, s);
     return plan;
   }
   // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
@@ -215,12 +239,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  plan.definition = definitionAt(0);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, plan.definition, programs, context.mesh);
+  const Image reference = convolveAll(brdf, probe, finest, definitionAt(0, probe), programs, context.mesh);
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
-    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l);
+    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
     const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
@@ -229,6 +252,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.level = l;
     plan.definition = d;
   }
+  if (plan.level == 0) plan.definition = definitionAt(0, s);  // the full image's bands
   return plan;
 }
 

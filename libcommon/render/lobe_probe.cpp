@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -23,6 +24,35 @@ struct ViewMeasure {
   double narrowWidth = 2 * M_PI;  // 2 sqrt(pi) sqrt(smallest eigenvalue of the spread): a cap's sqrt(area)
   double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
 };
+
+// The angle at which the weights summed from the largest angle down first exceed `mass`
+// (0 when they never do). Only the far tail is sorted: the largest-angle 1/64 of the samples
+// (a sampler that follows the lobe puts about 1e-3 of the mass in 1e-3 of its samples), and
+// everything only when the tail holds too little; a full sort of 256^2 pairs per view was
+// half of the lobe probe's time.
+double farQuantile(std::vector<std::pair<double, double>>& angles, double mass) {
+  const auto farther = [](const auto& a, const auto& b) { return a.first > b.first; };
+  const auto accumulate = [&](std::size_t n, double& out) {
+    double outside = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      outside += angles[k].second;
+      if (outside > mass) {
+        out = angles[k].first;
+        return true;
+      }
+    }
+    return false;
+  };
+  const std::size_t tail = std::min(angles.size(), std::max<std::size_t>(1024, angles.size() / 64));
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail) - (tail > 0), angles.end(),
+                   farther);
+  std::sort(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail), farther);
+  double radius = 0;
+  if (accumulate(tail, radius)) return radius;
+  std::sort(angles.begin(), angles.end(), farther);
+  accumulate(angles.size(), radius);
+  return radius;
+}
 
 // px: the probe's RGBA (g / pdf, g^2 / pdf, L.x, L.y); view: V.
 ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
@@ -68,49 +98,67 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
   angles.reserve(lit.size());
   for (std::size_t k : lit)
     angles.emplace_back(std::acos(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0)), px[k]);
-  std::sort(angles.begin(), angles.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  double outside = 0;
-  m.radius = 0;
-  for (const auto& [angle, w] : angles) {
-    outside += w;
-    if (outside > kLobeMassLeftOut * g) {
-      m.radius = angle;
-      break;
-    }
-  }
+  m.radius = farQuantile(angles, kLobeMassLeftOut * g);
   return m;
 }
 
 }  // namespace
 
-LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
-  const gl::ShaderProgram program = brdf::buildProgram(brdf.displayName, brdf.library, "render/lib/lobe_probe.frag");
-  gl::FloatRenderTarget target(kGrid, kGrid);
+LobeProbe::LobeProbe(const brdf::CompiledBrdf& brdf) : brdf_(brdf) {
+  lobe_.effectiveSolidAngle = 4 * M_PI;
+  lobe_.radius = 0;
+  lobe_.narrowWidth.fill(2 * M_PI);
+}
+
+LobeProbe::~LobeProbe() = default;
+
+const LobeWidth& LobeProbe::upTo(double maxViewDegrees) {
+  // The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
+  std::size_t needed = 1;
+  while (needed < kProbeViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
+  for (std::size_t v = measured_; v < needed; ++v) measure(v);
+  measured_ = std::max(measured_, needed);
+  lobe_.width = std::sqrt(lobe_.effectiveSolidAngle);
+  return lobe_;
+}
+
+void LobeProbe::measure(std::size_t v) {
+  if (!program_) {
+    program_ = std::make_unique<gl::ShaderProgram>(
+        brdf::buildProgram(brdf_.displayName, brdf_.library, "render/lib/lobe_probe.frag"));
+    target_ = std::make_unique<gl::FloatRenderTarget>(kGrid, kGrid);
+    textures_ = std::make_unique<brdf::UploadedBrdfTextures>(brdf::uploadBrdfTextures(brdf_.uploadTextures));
+  }
+  const gl::ShaderProgram& program = *program_;
   program.use();
-  brdf::setParameterUniforms(program, brdf.parameters);
-  const brdf::UploadedBrdfTextures textures = brdf::uploadBrdfTextures(brdf.uploadTextures);
-  textures.bind(program);
+  brdf::setParameterUniforms(program, brdf_.parameters);
+  textures_->bind(program);
   glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
-  LobeWidth lobe;
-  lobe.effectiveSolidAngle = 4 * M_PI;
-  lobe.radius = 0;
-  for (std::size_t v = 0; v < kProbeViewDegrees.size(); ++v) {
-    const double t = kProbeViewDegrees[v] * M_PI / 180;
-    glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(std::sin(t)), 0.0f,
-                static_cast<float>(std::cos(t)));
-    target.clear();
-    target.bind();
+  const double t = kProbeViewDegrees[v] * M_PI / 180;
+  lobe_.narrowWidth[v] = 2 * M_PI;
+  lobe_.radiusByView[v] = 0;
+  for (const double azimuth : {0.0, M_PI / 2}) {
+    if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
+    const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
+    glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(view.x), static_cast<float>(view.y),
+                static_cast<float>(view.z));
+    target_->clear();
+    target_->bind();
     program.use();
     gl::FullscreenTriangle().draw();
     gl::checkGlError("drawing the lobe probe");
-    const ViewMeasure m = measureView(target.readRgba(), glm::dvec3(std::sin(t), 0, std::cos(t)));
+    const ViewMeasure m = measureView(target_->readRgba(), view);
     if (kProbeViewDegrees[v] <= 75.0)
-      lobe.effectiveSolidAngle = std::min(lobe.effectiveSolidAngle, m.effectiveSolidAngle);
-    lobe.narrowWidth[v] = m.narrowWidth;
-    lobe.radius = std::max(lobe.radius, m.radius);
+      lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, m.effectiveSolidAngle);
+    lobe_.narrowWidth[v] = std::min(lobe_.narrowWidth[v], m.narrowWidth);
+    lobe_.radiusByView[v] = std::max(lobe_.radiusByView[v], m.radius);
   }
-  lobe.width = std::sqrt(lobe.effectiveSolidAngle);
-  return lobe;
+  lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
+}
+
+LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
+  LobeProbe probe(brdf);
+  return probe.upTo(90);
 }
 
 int cellsForWidth(double width, int faceSize) {
