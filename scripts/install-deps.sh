@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache clang
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libglm-dev libcli11-dev libtinyobjloader-dev libglew-dev libegl-dev libgl-dev libglfw3-dev
   libegl-mesa0 libgl1-mesa-dri

@@ -7,8 +7,8 @@ list(TRANSFORM fuzz_harnesses APPEND _fuzz.cpp OUTPUT_VARIABLE fuzz_sources)
 add_executable(fuzz_replay_tests replay_test.cpp fuzz_registry.cpp ${fuzz_sources})
 target_link_libraries(fuzz_replay_tests PRIVATE brdfibl_common GTest::gtest GTest::gtest_main)
 target_compile_definitions(fuzz_replay_tests PRIVATE BRDFIBL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(fuzz_replay_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "BRDFIBL_DATA_DIR=${BRDFIBL_SHARE_DIR}")
+gtest_discover_tests(fuzz_replay_tests DISCOVERY_TIMEOUT ${discovery_timeout}
+  PROPERTIES ENVIRONMENT "BRDFIBL_DATA_DIR=${BRDFIBL_SHARE_DIR}" TIMEOUT ${test_timeout})
 
 # -DBRDFIBL_FUZZ=ON (clang): one libFuzzer binary per harness, bin/fuzz_<name> (bench/fuzz.sh runs them),
 # linking the whole library, built with the fuzzing flags like everything else in that build.

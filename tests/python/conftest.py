@@ -12,6 +12,14 @@ import pytest
 BIN_DIR = Path(os.environ.get("BRDFIBL_BIN_DIR", Path(__file__).resolve().parents[2] / "build" / "bin"))
 SOURCE_DIR = Path(os.environ.get("BRDFIBL_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 BLENDER_WORLDS = Path("/usr/share/blender/datafiles/studiolights/world")
+# Sanitized builds run the tools several times slower; ctest sets the factor
+# (tests/CMakeLists.txt, BRDFIBL_TEST_TIMEOUT_SCALE) for every timeout below.
+TIMEOUT_SCALE = float(os.environ.get("BRDFIBL_TIMEOUT_SCALE", "1"))
+
+
+def scaled(seconds):
+    """A wall-clock limit in seconds, longer in sanitized builds."""
+    return seconds * TIMEOUT_SCALE
 
 
 def tool(name):
@@ -23,7 +31,7 @@ def tool(name):
 
 def run(name, *args, check=True):
     """Runs a tool; returns the CompletedProcess (text mode)."""
-    proc = subprocess.run([tool(name), *map(str, args)], capture_output=True, text=True, timeout=600)
+    proc = subprocess.run([tool(name), *map(str, args)], capture_output=True, text=True, timeout=scaled(600))
     if check and proc.returncode != 0:
         raise AssertionError(f"{name} {' '.join(map(str, args))} exited {proc.returncode}: {proc.stderr}")
     return proc

@@ -12,7 +12,7 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run, tool
+from conftest import SOURCE_DIR, read_exr, run, scaled, tool
 
 LAMBERT = SOURCE_DIR / "brdfs" / "lambert.brdf"
 # Passes short enough to stop often, many enough that the render is still going when we stop it.
@@ -23,7 +23,7 @@ def render_cmd(out, *args):
     return [tool("brdf-render"), str(LAMBERT), "--quiet", "--export", str(out), *map(str, args)]
 
 
-def wait_for(path, proc, timeout=60):
+def wait_for(path, proc, timeout=scaled(60)):
     end = time.time() + timeout
     while not Path(path).exists():
         assert proc.poll() is None, f"exited {proc.returncode} before {path} appeared: {proc.stderr.read()}"
@@ -80,7 +80,7 @@ def test_signal_writes_the_image_so_far_marked_incomplete_and_exits_non_zero(tmp
         time.sleep(1.5)
         assert proc.poll() is None and not Path(f"{out}.checkpoint.exr").exists()
     proc.send_signal(sig)
-    _, err = proc.communicate(timeout=60)
+    _, err = proc.communicate(timeout=scaled(60))
     assert proc.returncode == code, err
     name = signal.Signals(sig).name
     assert len(err.strip().splitlines()) == 1 and f"interrupted by {name}" in err and "checkpoint.exr" in err
@@ -100,7 +100,7 @@ def test_checkpoints_in_every_mode(tmp_path, mode):
                             text=True)
     wait_for(f"{out}.checkpoint.exr", proc)
     proc.send_signal(signal.SIGINT)
-    proc.communicate(timeout=60)
+    proc.communicate(timeout=scaled(60))
     assert proc.returncode == 130
     pixels, attrs = read_exr(f"{out}.checkpoint.exr")
     assert attrs["brdfibl:mode"] == mode and attrs["brdfibl:complete"] == "false"
@@ -113,13 +113,13 @@ def test_checkpoints_in_every_mode(tmp_path, mode):
 def test_preview_without_a_display_is_one_clear_line(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     proc = subprocess.run(render_cmd(tmp_path / "r", "--resolution", "8", "--preview"), env=env,
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=scaled(60))
     assert proc.returncode == 64
     assert len(proc.stderr.strip().splitlines()) == 1 and "--preview" in proc.stderr and "DISPLAY" in proc.stderr
     assert list(tmp_path.iterdir()) == []
     # DISPLAY naming no X server: also one line, naming --preview.
     proc = subprocess.run(render_cmd(tmp_path / "r", "--resolution", "8", "--preview"),
-                          env={**env, "DISPLAY": ":987"}, capture_output=True, text=True, timeout=60)
+                          env={**env, "DISPLAY": ":987"}, capture_output=True, text=True, timeout=scaled(60))
     assert proc.returncode == 1
     assert len(proc.stderr.strip().splitlines()) == 1 and "--preview: no window on DISPLAY=:987" in proc.stderr
     assert list(tmp_path.iterdir()) == []
@@ -145,7 +145,7 @@ def xvfb():
 def screen_pixels(env, tmp_path):
     assert shutil.which("import"), "ImageMagick's import is missing (scripts/install-deps.sh installs imagemagick)"
     shot = tmp_path / "screen.png"
-    subprocess.run(["import", "-window", "root", str(shot)], env=env, check=True, timeout=60)
+    subprocess.run(["import", "-window", "root", str(shot)], env=env, check=True, timeout=scaled(60))
     return rgb(shot)
 
 
@@ -189,14 +189,14 @@ def test_preview_window_shows_the_png_under_xvfb(tmp_path, xvfb, mode):
     assert png.std() > 1  # an image with something in it, not a flat colour the screen could match by chance
     # The X server maps and exposes a new window asynchronously, and the hold redraws every 0.25 s:
     # under load the first screenshot can precede the first frame, so look again for a few seconds.
-    deadline = time.monotonic() + 10
+    deadline = time.monotonic() + scaled(10)
     while True:
         d, y, x = find(screen_pixels(xvfb, tmp_path), png)
         if d <= 1 or time.monotonic() > deadline:
             break
         time.sleep(0.25)
     proc.send_signal(signal.SIGTERM)  # ends the hold; the render itself was complete
-    proc.communicate(timeout=60)
+    proc.communicate(timeout=scaled(60))
     assert proc.returncode == 0
     assert d <= 1, f"the window does not show the PNG (best offset {x},{y} differs by {d})"
     assert find(before, png)[0] > 1  # it was not there before the render
@@ -207,7 +207,7 @@ def test_preview_window_shows_the_png_under_xvfb(tmp_path, xvfb, mode):
 def test_preview_window_closes_by_itself_and_changes_nothing(tmp_path, xvfb):
     args = ["--resolution", "24", "--samples", "64", "--passes", "2"]
     proc = subprocess.run(render_cmd(tmp_path / "p", *args, "--preview"), env=xvfb, capture_output=True, text=True,
-                          timeout=120)
+                          timeout=scaled(120))
     assert proc.returncode == 0, proc.stderr
     run("brdf-render", LAMBERT, "--quiet", "--export", tmp_path / "q", *args)
     assert np.array_equal(read_exr(tmp_path / "p.exr")[0], read_exr(tmp_path / "q.exr")[0])
@@ -225,8 +225,8 @@ def test_second_signal_ends_the_process_at_once(tmp_path):
     assert proc.poll() is None  # the first one waits for the pass
     start = time.time()
     proc.send_signal(signal.SIGINT)
-    proc.communicate(timeout=60)
-    assert proc.returncode == -signal.SIGINT and time.time() - start < 5
+    proc.communicate(timeout=scaled(60))
+    assert proc.returncode == -signal.SIGINT and time.time() - start < scaled(5)
     assert list(tmp_path.iterdir()) == []
 
 

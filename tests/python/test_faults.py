@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run, tool
+from conftest import SOURCE_DIR, read_exr, run, scaled, tool
 
 LAMBERT = SOURCE_DIR / "brdfs" / "lambert.brdf"
 SKY = SOURCE_DIR / "envmaps" / "sky-sun.exr"
@@ -52,7 +52,7 @@ def writers(out, cube):
 def test_output_folder_under_a_regular_file(tmp_path, cube):
     (tmp_path / "file").write_text("x")
     for name, cmd in writers(tmp_path / "file", cube).items():
-        proc = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=120)
+        proc = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=scaled(120))
         assert proc.returncode == 1, (name, proc.stderr)
         one_line(proc, "output folder does not exist")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
@@ -65,7 +65,7 @@ def in_mount_namespace(script):
     probe = subprocess.run(["unshare", "-m", "true"], capture_output=True, text=True)
     if probe.returncode != 0:
         pytest.skip(f"no mount namespaces here: {probe.stderr.strip()}")
-    return subprocess.run(["unshare", "-m", "sh", "-ec", script], capture_output=True, text=True, timeout=300)
+    return subprocess.run(["unshare", "-m", "sh", "-ec", script], capture_output=True, text=True, timeout=scaled(300))
 
 
 def test_read_only_output_folder(tmp_path, cube):
@@ -102,14 +102,14 @@ def test_file_size_limit_fails_the_write_and_leaves_nothing(tmp_path, cube, name
     cmd = [str(c) for c in writers(out, cube)[name]]
     # Large enough for the small files before the one that fails, too small for it.
     limit = {"brdf-render": 20000, "latlong2cube": 20000, "envcdf": 4000, "brdf-compile": 1000, "stats": 100}[name]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120, preexec_fn=file_size_limit(limit))
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=scaled(120), preexec_fn=file_size_limit(limit))
     assert proc.returncode == 1, proc.stderr
     one_line(proc, "cannot write", "File too large")
     # --stats is written after the images, which are complete by then: only it must be missing.
     left = [p.name for p in out.iterdir()]
     assert left == (["s.exr"] if name == "stats" else []), f"partial output or a temporary left behind: {left}"
     # The same command without the limit works: the limit, nothing else, made it fail.
-    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    subprocess.run(cmd, check=True, capture_output=True, timeout=scaled(120))
 
 
 def test_full_tmpfs_fails_with_no_space_and_keeps_the_earlier_files(tmp_path, cube):
@@ -140,7 +140,7 @@ def test_kill_9_while_writing_leaves_the_earlier_file_intact(tmp_path):
     # zip at face 384: a few tenths of a second of writing, the window we kill in.
     proc = subprocess.Popen([tool("latlong2cube"), SKY, "-o", out, "--face-size", "384", "--compression", "zip"],
                             stderr=subprocess.DEVNULL)
-    end = time.time() + 60
+    end = time.time() + scaled(60)
     temps = []
     while not temps:
         temps = [p for p in tmp_path.iterdir() if p.name.startswith(".c.tmp-")]
@@ -208,7 +208,7 @@ def test_gpu_out_of_memory_is_a_clear_error(tmp_path):
     # llvmpipe keeps textures in process memory: 1.5 GB of address space leaves no room for a 2 GB target.
     proc = subprocess.run([tool("brdf-render"), str(LAMBERT), "--quiet", "--mode", "directional", "--allow-huge",
                            "--resolution", "16384x8192", "--export", str(tmp_path / "r")], capture_output=True,
-                          text=True, timeout=120, preexec_fn=address_space_limit(1536 << 20))
+                          text=True, timeout=scaled(120), preexec_fn=address_space_limit(1536 << 20))
     assert proc.returncode == 1
     one_line(proc, "GL_OUT_OF_MEMORY", "16384x8192", "smaller image")
     assert list(tmp_path.iterdir()) == []
@@ -243,7 +243,7 @@ def test_limits_refuse_before_any_work(tmp_path, name, args, what):
     assert proc.returncode == 64
     one_line(proc, what, "--allow-huge")
     assert list(tmp_path.iterdir()) == []
-    assert time.time() - start < 30  # refused, not attempted
+    assert time.time() - start < scaled(30)  # refused, not attempted
 
 
 def test_limits_refuse_cube2latlong_and_envcdf_sample(tmp_path, cube):

@@ -36,6 +36,8 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 
+from conftest import scaled
+
 BIN_DIR = os.environ.get("BRDFIBL_BIN_DIR")
 if not BIN_DIR:
     pytest.skip("BRDFIBL_BIN_DIR is not set (run through ctest)", allow_module_level=True)
@@ -73,7 +75,7 @@ def read(path):
 
 
 def imgdiff(*args):
-    return subprocess.run([IMGDIFF, *map(str, args)], capture_output=True, text=True, timeout=120)
+    return subprocess.run([IMGDIFF, *map(str, args)], capture_output=True, text=True, timeout=scaled(120))
 
 
 def as_f64(a):
@@ -366,7 +368,7 @@ def im_reads_exr():
 
 def im_metric(metric, a, b):
     r = subprocess.run([IM_COMPARE, "-precision", "15", "-metric", metric, str(a), str(b), "null:"],
-                       capture_output=True, text=True, timeout=60)
+                       capture_output=True, text=True, timeout=scaled(60))
     assert r.returncode in (0, 1), r.stderr  # 1: the images differ
     m = re.fullmatch(r"\s*(\S+) \((\S+)\)\s*", r.stderr)
     assert m, r.stderr
@@ -395,7 +397,7 @@ def test_mse_agrees_with_imagemagick(tmp_path, ext):
 
 
 def idiff_numbers(a, b):
-    r = subprocess.run([IDIFF, "-v", str(a), str(b)], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([IDIFF, "-v", str(a), str(b)], capture_output=True, text=True, timeout=scaled(120))
     assert r.returncode in (0, 1, 2), r.stdout + r.stderr
     out = r.stdout
     num = r"([-+0-9.eE]+|inf|nan)"

@@ -10,13 +10,13 @@ from pathlib import Path
 
 import pytest
 
-from conftest import BIN_DIR, SOURCE_DIR, run
+from conftest import BIN_DIR, SOURCE_DIR, run, scaled
 
 MAKE = ["make", "--no-print-directory", "-f", str(SOURCE_DIR / "Makefile.pipeline"), "-C", str(SOURCE_DIR)]
 
 
 def make(*args, check=True):
-    proc = subprocess.run(MAKE + [f"BIN={BIN_DIR}", *map(str, args)], capture_output=True, text=True, timeout=900)
+    proc = subprocess.run(MAKE + [f"BIN={BIN_DIR}", *map(str, args)], capture_output=True, text=True, timeout=scaled(900))
     if check and proc.returncode != 0:
         raise AssertionError(f"make {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stdout}\n{proc.stderr}")
     return proc
