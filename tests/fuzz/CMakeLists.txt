@@ -1,6 +1,6 @@
 # Fuzz harnesses for every reader of outside input (README, "Hardening and fuzzing").
 # Each <name>_fuzz.cpp is one harness; corpus/<name>/ and regressions/<name>/ are its inputs.
-set(fuzz_harnesses brdf_file brdfc envcdf cube_layout exr_image obj_mesh merl)
+set(fuzz_harnesses brdf_file brdfc envcdf cube_layout exr_image obj_mesh merl mit)
 list(TRANSFORM fuzz_harnesses APPEND _fuzz.cpp OUTPUT_VARIABLE fuzz_sources)
 
 # The normal build: every committed input replayed through the same harness functions.

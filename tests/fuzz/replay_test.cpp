@@ -15,6 +15,7 @@
 #include "envmap/env_distribution_file.hpp"
 #include "fuzz_target.hpp"
 #include "image/exr_io.hpp"
+#include "measured/mit_table.hpp"
 #include "mesh/obj_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -96,6 +97,8 @@ TEST(FuzzSeeds, ReadersAcceptEveryFileSeed) {
     EXPECT_NO_THROW(ibl::readExrBytes(text(f), f.string())) << f;
   for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "obj_mesh"))
     EXPECT_NO_THROW(ibl::mesh::parseObj(f.string(), text(f))) << f;
+  for (const fs::path& f : inputsIn(kFuzzDir / "corpus" / "mit"))
+    EXPECT_NO_THROW(ibl::measured::parseMitBytes(f.string(), text(f))) << f;
   // The merl seeds are in the harness's own encoding (a mode byte first): replayed above only.
 }
 
