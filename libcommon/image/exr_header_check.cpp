@@ -230,6 +230,11 @@ void checkExrChunkTable(Imf::IStream& in, const ExrHeaders& headers, std::uint64
 
 void checkExrHeader(Imf::IStream& in, std::uint64_t fileBytes, const std::string& name) {
   if (const std::optional<ExrHeaders> headers = walkExrHeaders(in, fileBytes, name)) {
+    // OpenEXR 3.1 decodes a zero-size chunk of a multi-part file from a stale buffer
+    // too, and checkExrChunkTable reads the single-part layout only; no tool needs parts.
+    if (headers->version & kExrMultipartFlag)
+      throw ToolError(name, "cannot read EXR: a multi-part file (" + std::to_string(headers->parts.size()) +
+                                " parts); only single-part EXR files are read");
     checkExrAllocations(*headers, fileBytes, name);
     checkExrChunkTable(in, *headers, fileBytes, name);
   }

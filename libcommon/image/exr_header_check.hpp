@@ -19,7 +19,8 @@ namespace ibl {
 
 // Reads from the stream's start and leaves it there; throws ToolError naming `name`
 // ("cannot read EXR: ...") for a header OpenEXR would read or allocate beyond the
-// file for (fileBytes in all), and lets OpenEXR refuse a file that is not EXR.
+// file for (fileBytes in all), and for a multi-part file (OpenEXR would decode a
+// chunk of size 0 there from a stale buffer), and lets OpenEXR refuse a file that is not EXR.
 void checkExrHeader(Imf::IStream& stream, std::uint64_t fileBytes, const std::string& name);
 
 // The chunk table of a single-part file, after the headers: every chunk present

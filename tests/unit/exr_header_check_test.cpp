@@ -18,8 +18,10 @@
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfKeyCodeAttribute.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOpaqueAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
 #include <OpenEXR/ImfPreviewImageAttribute.h>
 #include <OpenEXR/ImfRationalAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
@@ -395,4 +397,56 @@ TEST(ExrHeaderCheck, RefusesMissingEmptyAndStrayChunks) {
   setI32(overlong, second + 4, 1 << 30);
   EXPECT_NE(refusal(overlong).find("past the end of the file"), std::string::npos) << refusal(overlong);
   EXPECT_EQ(refusal(good), "");
+}
+
+namespace {
+
+// Two scan-line parts of W x H RGB half pixels ("a" and "b"), written by OpenEXR's multi-part writer.
+std::string multiPartFile(const TempDir& dir, int w, int h) {
+  std::vector<Imf::Header> headers;
+  for (const char* partName : {"a", "b"}) {
+    Imf::Header header(w, h);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.setName(partName);
+    header.setType("scanlineimage");
+    for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::HALF));
+    headers.push_back(header);
+  }
+  const fs::path path = dir.path / "m.exr";
+  {
+    Imf::MultiPartOutputFile file(path.c_str(), headers.data(), 2);
+    std::vector<half> pixels(std::size_t(w) * h * 3);
+    for (int p = 0; p < 2; ++p) {
+      for (std::size_t k = 0; k < pixels.size(); ++k) pixels[k] = half(float((k + p) % 7) * 0.25f);
+      Imf::OutputPart part(file, p);
+      Imf::FrameBuffer fb;
+      for (int c = 0; c < 3; ++c)
+        fb.insert(std::string(1, "RGB"[c]),
+                  Imf::Slice(Imf::HALF, reinterpret_cast<char*>(pixels.data() + c), 6, std::size_t(6) * w));
+      part.setFrameBuffer(fb);
+      part.writePixels(h);
+    }
+  }
+  return bytesOf(path);
+}
+
+}  // namespace
+
+// A multi-part file is refused by name: OpenEXR 3.1 read part 0 of one whose chunk 1
+// declares a data size of 0 without an error, 192 of its 480 values (that chunk's
+// 16 rows) not the file's; the single-part chunk-table check does not cover the
+// multi-part layout, and no tool needs more than one part.
+TEST(ExrHeaderCheck, RefusesMultiPartFilesByName) {
+  TempDir dir;
+  const std::string good = multiPartFile(dir, 4, 40);
+  Memory in(good);
+  const auto headers = walkExrHeaders(in, good.size(), "m.exr");
+  ASSERT_TRUE(headers);
+  ASSERT_EQ(headers->parts.size(), 2u);
+  EXPECT_NO_THROW(checkExrAllocations(*headers, good.size(), "m.exr"));  // within the file's bounds
+  EXPECT_NE(refusal(good).find("cannot read EXR: a multi-part file (2 parts); only single-part EXR files are read"),
+            std::string::npos)
+      << refusal(good);
+  // The same pixels in a single-part file are read.
+  EXPECT_EQ(refusal(scanLineFile(dir, 4, 40, Imf::ZIP_COMPRESSION)), "");
 }
