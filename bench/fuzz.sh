@@ -21,9 +21,15 @@ fi
 
 # Warnings are not errors here: clang warns where g++ (the project's compiler) does not,
 # e.g. -Wunused-private-field; the normal build keeps -Werror.
+# ccache (scripts/install-deps.sh) where present: worktrees side by side share one cache.
+launcher=()
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DBRDFIBL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" > /dev/null
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "${launcher[@]}" > /dev/null
 fi
 cmake "$build" -DBRDFIBL_WERROR=OFF > /dev/null
 targets=()

@@ -49,6 +49,34 @@ const std::map<std::string, std::string>& predefinedTypes() {
   return types;
 }
 
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+// What a read is for, in a refusal's words, put together only when a read fails:
+// the walk runs on every input, and a message string per attribute and channel
+// was most of its cost (fuzz_exr_image: allocations, each on fresh pages under ASan).
+class What {
+ public:
+  What(const char* text) : text_(text) {}  // NOLINT: implicit from a literal, as the plain messages are
+  What(const char* text, const std::string& name) : text_(text), name_(&name) {}
+  What withBytes(std::uint64_t bytes) const {
+    What w = *this;
+    w.bytes_ = bytes;
+    return w;
+  }
+  std::string str() const {
+    std::string s = name_ ? text_ + quoted(*name_) : std::string(text_);
+    if (bytes_) s += " (" + std::to_string(*bytes_) + " bytes)";
+    return s;
+  }
+
+ private:
+  const char* text_;
+  const std::string* name_ = nullptr;
+  std::optional<std::uint64_t> bytes_;
+};
+
 // Reads through an Imf::IStream without ever asking for a byte past fileBytes,
 // so a short file is a ToolError here rather than OpenEXR's exception type.
 class HeaderReader {
@@ -62,32 +90,32 @@ class HeaderReader {
     return p >= fileBytes_ ? 0 : fileBytes_ - p;
   }
   [[noreturn]] void fail(const std::string& what) const { throw ToolError(file_, "cannot read EXR: " + what); }
-  void need(std::uint64_t n, const std::string& what) {
-    if (n > left()) fail(what + " runs past the end of the file");
+  void need(std::uint64_t n, const What& what) {
+    if (n > left()) fail(what.str() + " runs past the end of the file");
   }
   void seek(std::uint64_t p) { in_.seekg(p); }
-  void skip(std::uint64_t n, const std::string& what) {
+  void skip(std::uint64_t n, const What& what) {
     need(n, what);
     in_.seekg(pos() + n);
   }
-  std::uint32_t u32(const std::string& what) {
+  std::uint32_t u32(const What& what) {
     need(4, what);
     unsigned char b[4];
     in_.read(reinterpret_cast<char*>(b), 4);
     return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
   }
-  std::int32_t i32(const std::string& what) { return static_cast<std::int32_t>(u32(what)); }
-  std::uint8_t u8(const std::string& what) {
+  std::int32_t i32(const What& what) { return static_cast<std::int32_t>(u32(what)); }
+  std::uint8_t u8(const What& what) {
     need(1, what);
     char c;
     in_.read(&c, 1);
     return static_cast<std::uint8_t>(c);
   }
   // A NUL-terminated name of at most 255 bytes, as Xdr::read(is, Name::MAX_LENGTH, name) reads it.
-  std::string name(const std::string& what) {
+  std::string name(const What& what) {
     std::string s;
     for (char c; need(1, what), in_.read(&c, 1), c != '\0';) {
-      if (s.size() == kMaxNameBytes) fail(what + " is longer than 255 bytes");
+      if (s.size() == kMaxNameBytes) fail(what.str() + " is longer than 255 bytes");
       s += c;
     }
     return s;
@@ -99,18 +127,14 @@ class HeaderReader {
   const std::string& file_;
 };
 
-std::string quoted(const std::string& s) {
-  return "'" + s + "'";
-}
-
 // A chlist's entries, read by content as ChannelListAttribute::readValueFrom does.
 std::vector<ExrChannelEntry> readChannelList(HeaderReader& r, const std::string& attribute) {
   std::vector<ExrChannelEntry> entries;
   for (;;) {
     ExrChannelEntry e;
-    e.name = r.name("a channel name in " + quoted(attribute));
+    e.name = r.name(What("a channel name in ", attribute));
     if (e.name.empty()) return entries;
-    const std::string what = "channel " + quoted(e.name);
+    const What what("channel ", e.name);
     e.type = r.i32(what);
     r.skip(4, what);  // pLinear and three reserved bytes
     e.xSampling = r.i32(what);
@@ -124,7 +148,7 @@ std::vector<ExrChannelEntry> readChannelList(HeaderReader& r, const std::string&
 // decide allocations.
 std::uint64_t readValue(HeaderReader& r, const std::string& attribute, const std::string& type, std::uint64_t size,
                         ExrPartHeader& part) {
-  const std::string what = "header attribute " + quoted(attribute);
+  const What what("header attribute ", attribute);
   const std::uint64_t start = r.pos();
   if (const auto fixed = fixedSizeTypes().find(type); fixed != fixedSizeTypes().end()) {
     r.need(fixed->second, what);
@@ -155,7 +179,8 @@ std::uint64_t readValue(HeaderReader& r, const std::string& attribute, const std
     // PreviewImage(width, height) allocates width x height pixels of 4 bytes before reading them.
     const std::uint64_t w = r.u32(what), h = r.u32(what);
     if (h != 0 && w > r.left() / 4 / h)
-      r.fail(what + " is a " + std::to_string(w) + " x " + std::to_string(h) + " preview, more than the file holds");
+      r.fail(what.str() + " is a " + std::to_string(w) + " x " + std::to_string(h) +
+             " preview, more than the file holds");
     return 8 + 4 * w * h;
   }
   if (type == "idmanifest") {
@@ -164,14 +189,15 @@ std::uint64_t readValue(HeaderReader& r, const std::string& attribute, const std
   }
   // Read by the declared size: string, stringvector, floatvector, and types OpenEXR
   // does not know (kept as opaque bytes).
-  r.need(size, what + " (" + std::to_string(size) + " bytes)");
+  r.need(size, what.withBytes(size));
   if (type == "stringvector") {
     for (std::uint64_t read = 0; read < size;) {
-      if (size - read < 4) r.fail(what + ": a string size that overruns the attribute");
+      if (size - read < 4) r.fail(what.str() + ": a string size that overruns the attribute");
       const std::int32_t n = r.i32(what);
       read += 4;
       if (n < 0 || static_cast<std::uint64_t>(n) > size - read)
-        r.fail(what + ": a string of " + std::to_string(n) + " bytes in " + std::to_string(size - read) + " left");
+        r.fail(what.str() + ": a string of " + std::to_string(n) + " bytes in " + std::to_string(size - read) +
+               " left");
       r.skip(static_cast<std::uint64_t>(n), what);
       read += static_cast<std::uint64_t>(n);
     }
@@ -189,21 +215,26 @@ std::uint64_t readValue(HeaderReader& r, const std::string& attribute, const std
 
 ExrPartHeader readHeader(HeaderReader& r, std::string attribute) {
   ExrPartHeader part;
-  std::map<std::string, std::string> typeOf = predefinedTypes();
+  std::map<std::string, std::string> typeOf;  // the attributes read so far (predefinedTypes() besides)
   for (; !attribute.empty(); attribute = r.name("a header attribute name")) {
-    const std::string what = "header attribute " + quoted(attribute);
-    const std::string type = r.name("the type of " + what);
+    const What what("header attribute ", attribute);
+    const std::string type = r.name(What("the type of header attribute ", attribute));
     const std::int32_t declared = r.i32(what);
-    if (declared < 0) r.fail(what + " declares a negative size");
+    if (declared < 0) r.fail(what.str() + " declares a negative size");
     // OpenEXR refuses a name it knows under another type ("Unexpected type for image attribute").
-    if (const auto known = typeOf.find(attribute); known != typeOf.end() && known->second != type)
-      r.fail(what + " has type " + quoted(type) + ", expected " + quoted(known->second));
+    const std::string* expected = nullptr;
+    if (const auto read = typeOf.find(attribute); read != typeOf.end())
+      expected = &read->second;
+    else if (const auto predefined = predefinedTypes().find(attribute); predefined != predefinedTypes().end())
+      expected = &predefined->second;
+    if (expected && *expected != type)
+      r.fail(what.str() + " has type " + quoted(type) + ", expected " + quoted(*expected));
     typeOf[attribute] = type;
     const std::uint64_t start = r.pos();
     const std::uint64_t consumed = readValue(r, attribute, type, static_cast<std::uint64_t>(declared), part);
     if (consumed != static_cast<std::uint64_t>(declared))
-      r.fail(what + " of type " + quoted(type) + " declares " + std::to_string(declared) + " bytes, OpenEXR reads " +
-             std::to_string(consumed));
+      r.fail(what.str() + " of type " + quoted(type) + " declares " + std::to_string(declared) +
+             " bytes, OpenEXR reads " + std::to_string(consumed));
     r.seek(start + consumed);
   }
   return part;
