@@ -2,8 +2,9 @@
 (from the EXR's metadata), its cost (brdf-render --stats), its error against the
 scene's reference (imgdiff's JSON), and two diagnostics computed here against the
 reference: the relative variance the renderer itself estimates (what relMSE should
-be if the mode is unbiased) and the median per-pixel luminance ratio (a mode that
-cannot reach a lobe renders most pixels too dark)."""
+be if the mode is unbiased), the median per-pixel luminance ratio (a mode that
+cannot reach a lobe renders most pixels too dark) and the ratio of total luminance
+(a mode that reaches some light too rarely renders less of it)."""
 import argparse
 import csv
 import math
@@ -35,6 +36,9 @@ def row_for(exr_path, refs):
     ly, lx = luminance(y), luminance(image[mask][:, :3].astype(np.float64))
     lit = ly > 1e-6 * max(float(ly.max()) if ly.size else 0.0, 1e-30)
     median_ratio = float(np.median(lx[lit] / ly[lit])) if lit.any() else math.nan
+    # Light it renders against the reference's (an estimator that never reaches a small
+    # bright light through a lobe's tail renders less, however low its variance estimate).
+    energy_ratio = float(lx.sum() / ly.sum()) if ly.sum() > 0 else math.nan
     mode, budget = split_render_name(base.name)
     material, env, view = (scene_dir.name.split("@") + ["", ""])[:3]
     relmse = diff["overall"]["relmse"]
@@ -47,6 +51,7 @@ def row_for(exr_path, refs):
         "object_samples": stats["object_samples"], "mse": diff["overall"]["mse"],
         "relmse": "nan" if relmse is None else relmse, "nan_count": attrs["brdfibl:nanCount"],
         "rel_variance": f"{rel_variance:.9g}", "median_ratio": f"{median_ratio:.9g}",
+        "energy_ratio": f"{energy_ratio:.9g}",
         "renderer": attrs["brdfibl:glRenderer"], "file": str(exr_path),
     } if mode == attrs["brdfibl:mode"] else None
 

@@ -9,9 +9,11 @@ Rules (docs/pipeline.md states them for users):
   of its last three ladder rungs when that slope is falling (marked ~).
 - efficiency: 1 / (relMSE x render seconds), the median over the mode's
   equal-time renders (the ladder's when there are none); ranked best first.
-- biased: over the last three rungs of the sample ladder, relMSE falls by less
-  than a factor 1.5 per 4x samples while the renderer's own variance estimate
-  falls by more than 2.5x, and relMSE exceeds twice that estimate.
+- biased or under-sampled: over the last three rungs of the sample ladder, relMSE
+  falls by less than a factor 1.5 per 4x samples while the renderer's own variance
+  estimate falls by more than 2.5x, and relMSE exceeds twice that estimate; when
+  the render holds less light than the reference, the flag says by how much (a
+  light reached too rarely, e.g. the sun through a near-mirror lobe's tail).
 - reference check: the reference is flagged when fewer than 97.5% of object
   pixels of a long mis render lie within 4 standard errors of it.
 - cannot reach the integrand's peak: at the largest rung relMSE > 0.1 and the
@@ -93,8 +95,15 @@ def flags(mode, rows):
         err_drop = (a["relmse"] / b["relmse"]) ** per4
         var_drop = (a["rel_variance"] / b["rel_variance"]) ** per4 if finite_positive(b["rel_variance"]) else math.inf
         if err_drop < 1.5 and var_drop > 2.5 and b["relmse"] > 2 * b["rel_variance"]:
-            out.append(f"biased: relMSE {b['relmse']:.3g} stops falling (x{err_drop:.2f} per 4x spp) while the "
-                       f"variance estimate {b['rel_variance']:.3g} falls (x{var_drop:.2f})")
+            # Both a bias and a light the mode's samples reach too rarely (its variance
+            # estimate cannot see what it never sampled) give this floor; the second one
+            # renders less light than the reference.
+            missing = 1.0 - b["energy_ratio"]
+            cause = (f"; it renders {100 * missing:.2g}% less light than the reference: a light its samples "
+                     "reach too rarely (a small bright one in the lobe's tail) does this, and so can a bias"
+                     if math.isfinite(missing) and missing > 0 else "")
+            out.append(f"biased or under-sampled: relMSE {b['relmse']:.3g} stops falling (x{err_drop:.2f} per 4x spp) "
+                       f"while the variance estimate {b['rel_variance']:.3g} falls (x{var_drop:.2f}){cause}")
     if rungs:
         top = rungs[-1]
         if top["relmse"] > 0.1 and math.isfinite(top["median_ratio"]) and top["median_ratio"] < 0.8:

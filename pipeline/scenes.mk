@@ -42,14 +42,28 @@ view.graze88   := --mesh plane --mesh-tilt 88
 # cos(tilt) x 1.41): more rows, and background pixels cost no samples.
 res.graze85    := 256
 res.graze88    := 512
-# ref.NAME (of a material): how its references are rendered instead of REF_ARGS.
-# Near-delta lobes: convolution at auto definition sums K x K sub-cells of every
-# texel (K = 23 to 81: about 500 s for 376 pixels at a 32-face cube here), so
-# their reference is a long mis render (unbiased; brdf sampling finds the lobe),
-# checked like every reference against a mis render of another seed.
-ref.ggx-1e-3   := --mode mis --samples 65536
+# ref.NAME (of a material): how its references are rendered instead of REF_ARGS
+# (convolution at definition auto). Every reference, whatever it is, is checked
+# against a mis render of another seed (relMSE and a per-pixel z-test). Measured at
+# RES=16 on a 128-face sky-sun cube against a 65536-spp mis render (docs/pipeline.md,
+# "Near-delta references"):
+# - ggx-1e-3: REF_ARGS (bands 0:15 45:40 75:117 85:117; relMSE 2.4e-9, 100% of pixels
+#   within 4 standard errors; 7.0 s where 65536-spp mis takes 1.9 s).
+# - phong-1e5: convolution at auto, in at least 5 passes: at the default 4 passes
+#   (24441 texels per draw) a quarter of the pixels lose their lobe (relMSE 2.1 against
+#   brdf-is; the draw's loop is cut short, see docs/pipeline.md), at 5 and more it agrees
+#   to 4.6e-9. 16 passes leave a margin.
+# - ggx-1e-4: mis. Its lobe wants K = 313 sub-cells per texel side at FACE=128, over
+#   the renderer's cap of 180 (convolutionDefinitionCapped): the capped convolution is
+#   off by 0.19% on average (relMSE 2.2e-6 but only 80% of pixels within 4 standard
+#   errors of mis). Uncapped from FACE=143 on.
+# - ward-1e-3, ward-1e-3x0.5: mis. ward's diffuse term (rho_d 0.2) puts the lobe
+#   radius at 2.88 rad, so every texel is subdivided: ward-1e-3 agrees (relMSE 9.4e-6,
+#   mis variance 7.7e-6) but took 60 s at 16x16, about an hour at RES=128; for
+#   ward-1e-3x0.5 the probe's narrow width comes out at 0.14 (K = 3, the specular lobe's
+#   narrow axis is ~2e-3) and the convolution is 11% off (relMSE 1.9e-3).
+ref.phong-1e5  := $(REF_ARGS) --passes 16
 ref.ggx-1e-4   := --mode mis --samples 65536
-ref.phong-1e5  := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536
 ref.ward-1e-3x0.5 := --mode mis --samples 65536
 
