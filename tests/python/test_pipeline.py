@@ -15,11 +15,22 @@ from conftest import BIN_DIR, SOURCE_DIR, run
 MAKE = ["make", "--no-print-directory", "-f", str(SOURCE_DIR / "Makefile.pipeline"), "-C", str(SOURCE_DIR)]
 
 
-def make(*args, check=True):
-    proc = subprocess.run(MAKE + [f"BIN={BIN_DIR}", *map(str, args)], capture_output=True, text=True, timeout=900)
+def make(*args, check=True, env=None):
+    """Makefile.pipeline on the test build's tools as they are (REBUILD=no: a test
+    never rebuilds the tools other tests are running), unless args say otherwise."""
+    proc = subprocess.run(MAKE + [f"BIN={BIN_DIR}", "REBUILD=no", *map(str, args)], capture_output=True, text=True,
+                          timeout=900, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"make {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stdout}\n{proc.stderr}")
     return proc
+
+
+def planned(proc):
+    """The commands of a make -n, less the tool stamps' steps (they run on every make)."""
+    return [line for line in proc.stdout.splitlines() if "tool-stamp.sh" not in line]
+
+
+SMOKE_ARGS = ["SCENES=smoke", "RES=32", "FACE=16", "SPP=4 16 64 256", "TIMES=0.2", "CHECK_SPP=1024"]
 
 
 @pytest.fixture(scope="module")
@@ -74,13 +85,75 @@ def test_csv_relmse_is_imgdiffs(smoke):
 def test_touching_one_brdf_remakes_only_its_renders(smoke):
     brdf = smoke["brdfs"] / "ggx.brdf"
     os.utime(brdf)
-    proc = make("-n", "report", "SCENES=smoke", "RES=32", "FACE=16", "SPP=4 16 64 256", "TIMES=0.2", "CHECK_SPP=1024",
-                f"OUT={smoke['out']}", f"BRDF_DIR={smoke['brdfs']}")
-    renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line]
-    assert any("brdf-compile" in line and "ggx.brdf" in line for line in proc.stdout.splitlines())
+    proc = make("-n", "report", *SMOKE_ARGS, f"OUT={smoke['out']}", f"BRDF_DIR={smoke['brdfs']}")
+    lines = planned(proc)
+    renders = [line for line in lines if "brdf-render" in line]
+    assert any("brdf-compile" in line and "ggx.brdf" in line for line in lines)
     assert len(renders) == 4 * 5 + 2, proc.stdout  # the ladder, the equal-time renders, the reference and its check
     assert all("ggx-0.3@studio@front" in line for line in renders)
-    assert not any("latlong2cube" in line or "envcdf build" in line for line in proc.stdout.splitlines())
+    assert not any("latlong2cube" in line or "envcdf build" in line for line in lines)
+
+
+def copy_of_smoke(smoke, root):
+    """A copy of the smoke run's results (times kept, so Make sees them as it would
+    the original), of its BRDFs (dated before them: another test touches one) and of
+    the tools, for a test to change."""
+    out, bin_dir, brdfs = root / "out", root / "bin", root / "brdfs"
+    shutil.copytree(smoke["out"], out, copy_function=shutil.copy2)
+    shutil.copytree(smoke["brdfs"], brdfs)
+    for brdf in brdfs.iterdir():
+        os.utime(brdf, (0, 0))
+    bin_dir.mkdir()
+    for tool in ["latlong2cube", "cube2latlong", "envcdf", "envmap-gen", "brdf-compile", "brdf-render", "imgdiff"]:
+        shutil.copy2(BIN_DIR / tool, bin_dir / tool)
+    return out, bin_dir, brdfs
+
+
+def test_a_changed_tool_remakes_only_what_it_made(smoke, tmp_path):
+    """The tools' stamps: the same bits at another path change nothing (make -q), one
+    tool of other bits re-makes what it made and what follows, nothing else."""
+    out, bin_dir, brdfs = copy_of_smoke(smoke, tmp_path)
+    args = ["report", *SMOKE_ARGS, f"OUT={out}", f"BRDF_DIR={brdfs}", f"BIN={bin_dir}"]
+    assert make("-q", *args, check=False).returncode == 0
+    with open(bin_dir / "imgdiff", "ab") as f:
+        f.write(b"\0")  # other bits, still the same program
+    assert make("-q", *args, check=False).returncode == 1
+    lines = planned(make("-n", *args))
+    assert sum(f"{bin_dir}/imgdiff" in line for line in lines) == 2 * (4 * 5 + 1), lines  # renders' and checks' errors
+    assert not any("brdf-render" in line or "latlong2cube" in line or "brdf-compile" in line for line in lines), lines
+    assert any("collect.py" in line for line in lines) and any("report.py" in line for line in lines)
+    # A changed shader re-renders (the GL tools load them at run time): one scene's worth
+    # of renders and references per scene.
+    shaders = tmp_path / "shaders"
+    shutil.copytree(SOURCE_DIR / "shaders", shaders)
+    (shaders / "render" / "mis.frag").write_text((shaders / "render" / "mis.frag").read_text() + "\n")
+    renders = [line for line in planned(make("-n", *args, f"SHADER_DIR={shaders}")) if "brdf-render" in line]
+    assert len(renders) == 2 * (4 * 5 + 2), renders
+
+
+def test_the_tools_are_brought_up_to_date_first(smoke, tmp_path):
+    """REBUILD=yes (the default) runs cmake --build on BIN's build folder before any
+    stamp is taken, under make -n too: a build that changes brdf-render re-renders."""
+    out, bin_dir, brdfs = copy_of_smoke(smoke, tmp_path)
+    build = tmp_path / "build"
+    build.mkdir()
+    bin_dir.rename(build / "bin")
+    (build / "CMakeCache.txt").write_text("")
+    fake = tmp_path / "fake-cmake"
+    fake.mkdir()
+    log = tmp_path / "cmake-calls"
+    # A stand-in cmake: records its arguments and 'rebuilds' brdf-render to other bits.
+    (fake / "cmake").write_text(f"#!/bin/bash\necho \"$*\" >> {log}\nprintf x >> {build}/bin/brdf-render\n")
+    (fake / "cmake").chmod(0o755)
+    env = dict(os.environ, PATH=f"{fake}:{os.environ['PATH']}")
+    args = ["report", *SMOKE_ARGS, f"OUT={out}", f"BRDF_DIR={brdfs}", f"BIN={build}/bin", "REBUILD=yes"]
+    lines = planned(make("-n", *args, env=env))
+    assert log.read_text().split()[:2] == ["--build", str(build)], log.read_text()
+    renders = [line for line in lines if f"{build}/bin/brdf-render --quiet" in line]
+    assert len(renders) == 2 * (4 * 5 + 2), lines
+    # Without a build folder there is nothing to bring up to date: one line, non-zero exit.
+    proc = make("-n", "report", *SMOKE_ARGS, f"OUT={out}", f"BIN={tmp_path}/elsewhere/bin", "REBUILD=yes", check=False)
+    assert proc.returncode != 0 and "no CMake build of BIN=" in proc.stderr, proc.stderr
 
 
 def test_a_failed_render_leaves_no_result(tmp_path):
@@ -103,7 +176,7 @@ def test_a_directional_scene_builds_no_cube_and_no_distribution(tmp_path):
     --ibl or --cdf, and no latlong2cube, envcdf or mis check anywhere in the plan."""
     out = tmp_path / "out"
     proc = make("-n", "report", "SCENES=stiff", "ENVS=sun-dir", "RES=16", "SPP=4 16", "TIMES=0.1", f"OUT={out}")
-    lines = proc.stdout.splitlines()
+    lines = planned(proc)
     renders = [line for line in lines if "brdf-render" in line]
     scenes = {"ggx-1e-3@sun-dir@front", "ggx-1e-4@sun-dir@front", "lambert@sun-dir@front"}
     assert len(renders) == len(scenes) * (2 + 1 + 1), proc.stdout  # the ladder, one equal-time render, the reference
@@ -117,18 +190,18 @@ def test_a_directional_scene_builds_no_cube_and_no_distribution(tmp_path):
     assert "latlong2cube" in with_ibl and "envcdf build" in with_ibl
 
 
-def test_the_stiff_set_has_ggx_1e4():
+def test_the_stiff_set_has_ggx_1e4(tmp_path):
     """GGX alpha 1e-4 (in ggx.brdf's range since --check passes there) reaches the
     renders, under the sky and the sun and under the directional light."""
-    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ggx-1e-4", "RES=16", "SPP=4", "TIMES=0.1", "OUT=/nonexistent")
+    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ggx-1e-4", "RES=16", "SPP=4", "TIMES=0.1", f"OUT={tmp_path}")
     renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ggx.brdfc" in line]
     assert renders and all("--param alpha=0.0001" in line for line in renders), proc.stdout
     assert {s for s in ("ggx-1e-4@sky-sun@front", "ggx-1e-4@sun-dir@front")
             if any(f"/scenes/{s}/" in line for line in renders)} == {"ggx-1e-4@sky-sun@front", "ggx-1e-4@sun-dir@front"}
 
 
-def test_the_stiff_set_has_ward_1e3_by_0p5():
+def test_the_stiff_set_has_ward_1e3_by_0p5(tmp_path):
     """ward_xy's alphas reach the render: 1e-3 along X and 0.5 along Y."""
-    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ward-1e-3x0.5", "RES=16", "SPP=4", "TIMES=0.1", "OUT=/nonexistent")
+    proc = make("-n", "report", "SCENES=stiff", "BRDFS=ward-1e-3x0.5", "RES=16", "SPP=4", "TIMES=0.1", f"OUT={tmp_path}")
     renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ward_xy.brdfc" in line]
     assert renders and all("--param alpha_x=0.001 --param alpha_y=0.5" in line for line in renders), proc.stdout
