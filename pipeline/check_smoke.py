@@ -1,6 +1,6 @@
 """Checks a smoke run of Makefile.pipeline: every output is there, the CSV has one
 row per render and agrees with the files, and the error of every Monte Carlo
-mode falls as its sample budget grows."""
+mode falls as its sample budget grows and from its shortest render to its longest."""
 import argparse
 import math
 import sys
@@ -46,6 +46,11 @@ def main():
             if not last["relmse"] * (last["spp"] / first["spp"]) / 4 < first["relmse"]:
                 problems.append(f"{scene}: {m}: relMSE {first['relmse']:.3g} at {first['spp']:.0f} spp -> "
                                 f"{last['relmse']:.3g} at {last['spp']:.0f} spp does not fall as 1/spp")
+            # And with time, over all its renders (ladder and equal-time budgets).
+            timed = sorted((r for r in srows if r["mode"] == m), key=lambda r: r["render_seconds"])
+            if not timed[-1]["relmse"] < timed[0]["relmse"]:
+                problems.append(f"{scene}: {m}: relMSE {timed[0]['relmse']:.3g} in {timed[0]['render_seconds']:.3g} s "
+                                f"-> {timed[-1]['relmse']:.3g} in {timed[-1]['render_seconds']:.3g} s does not fall")
     for name in ["report.md", "report.html"]:
         text = (out / name).read_text() if (out / name).exists() else ""
         for scene in scenes:

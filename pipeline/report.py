@@ -76,9 +76,14 @@ def cost_per_sample(rows):
     return sum(r["render_seconds"] for r in rungs) / samples if samples > 0 else math.nan
 
 
+def nan_samples(rows):
+    """Samples zeroed for NaN or Inf over all of a mode's renders."""
+    return sum(r["nan_count"] for r in rows if math.isfinite(r["nan_count"]))
+
+
 def flags(mode, rows):
     out = []
-    nans = sum(r["nan_count"] for r in rows if math.isfinite(r["nan_count"]))
+    nans = nan_samples(rows)
     if nans > 0:
         out.append(f"NaN: {nans:.0f} samples zeroed")
     if mode == "directional":
@@ -145,12 +150,12 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
     eff = {m: efficiency(per_mode[m]) for m in modes}
     ranked = sorted((m for m in modes if math.isfinite(eff[m])), key=lambda m: -eff[m])
     table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
-                                                                       "s per M samples", "flags"]]
+                                                                       "s per M samples", "NaN/Inf samples", "flags"]]
     for m in modes:
         cps = cost_per_sample(per_mode[m])
         table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
                      [f"{eff[m]:.3g}", str(ranked.index(m) + 1) if m in ranked else "-", f"{cps * 1e6:.3g}",
-                      "; ".join(mode_flags[m]) or "-"])
+                      f"{nan_samples(per_mode[m]):.0f}", "; ".join(mode_flags[m]) or "-"])
     notes = []
     if "mis" in modes and "env-is" in modes:
         ratio = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
