@@ -42,7 +42,7 @@ view.graze88   := --mesh plane --mesh-tilt 88
 # cos(tilt) x 1.41): more rows, and background pixels cost no samples.
 res.graze85    := 256
 res.graze88    := 512
-# ref.NAME (of a material): how its references are rendered instead of REF_ARGS
+# ref.NAME (of a material, else of a view): how its references are rendered instead of REF_ARGS
 # (convolution at definition auto). Every reference, whatever it is, is checked
 # against a mis render of another seed (relMSE and a per-pixel z-test). Measured at
 # RES=16 on a 128-face sky-sun cube against a 65536-spp mis render (docs/pipeline.md,
@@ -62,6 +62,12 @@ res.graze88    := 512
 #   mis variance 7.7e-6) but took 60 s at 16x16, about an hour at RES=128; for
 #   ward-1e-3x0.5 the probe's narrow width comes out at 0.14 (K = 3, the specular lobe's
 #   narrow axis is ~2e-3) and the convolution is 11% off (relMSE 1.9e-3).
+# ref.NAME of a view, when its material names none:
+# - graze88: definition auto takes the 85-degree band's K for views beyond 85 degrees,
+#   K = 1 for ggx-0.1 at FACE=128, and the convolution comes out 5.3% below mis (50% of
+#   pixels within 4 standard errors); K = 4 on every texel agrees (relMSE 5.4e-5, the
+#   mis variance 4.8e-5, 100%), in 4.5x auto's time (measured at 128x128).
+ref.graze88    := --mode convolution --convolution-definition 4
 ref.phong-1e5  := $(REF_ARGS) --passes 16
 ref.ggx-1e-4   := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536

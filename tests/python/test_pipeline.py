@@ -131,6 +131,26 @@ def test_a_changed_tool_remakes_only_what_it_made(smoke, tmp_path):
     assert len(renders) == 2 * (4 * 5 + 2), renders
 
 
+def test_changed_arguments_remake_what_they_change(smoke, tmp_path):
+    """Make does not see a recipe's arguments change; the recorded .args files make it:
+    RES re-renders every scene but builds no cube, FACE rebuilds the cube too, and a
+    run with the same arguments remakes nothing."""
+    out, _, brdfs = copy_of_smoke(smoke, tmp_path)
+    args = ["report", f"OUT={out}", f"BRDF_DIR={brdfs}"]
+    same = dict(arg.split("=", 1) for arg in SMOKE_ARGS)
+    def plan(**changed):
+        return planned(make("-n", *args, *(f"{k}={v}" for k, v in {**same, **changed}.items())))
+    assert not any("brdf-render" in line for line in plan())
+    res = plan(RES="24")
+    renders = [line for line in res if "brdf-render --quiet" in line]
+    assert len(renders) == 2 * (4 * 5 + 2) and all("--resolution 24" in line for line in renders), res
+    assert not any("latlong2cube" in line for line in res)
+    face = plan(FACE="8")
+    assert any("latlong2cube" in line and "--face-size 8" in line for line in face), face
+    assert any("envcdf build" in line for line in face)
+    assert len([line for line in face if "brdf-render --quiet" in line]) == 2 * (4 * 5 + 2)
+
+
 def test_the_tools_are_brought_up_to_date_first(smoke, tmp_path):
     """REBUILD=yes (the default) runs cmake --build on BIN's build folder before any
     stamp is taken, under make -n too: a build that changes brdf-render re-renders."""
