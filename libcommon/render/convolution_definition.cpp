@@ -96,12 +96,18 @@ long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, l
   if (d.everywhere() || k == 1) return budget / worst;
   std::array<long long, kProbeViews> near{};
   for (std::size_t b = 0; b < kProbeViews; ++b) near[b] = d.cells[b] > 1 ? lobeTexels(list, d.radii[b]) : 0;
-  // The iterations of a draw's worst pixel for `count` texels: grows with count.
+  // The iterations of a draw's worst invocation for `count` texels: grows with count. llvmpipe's
+  // limit is one counter per shader invocation, which runs up to kLanesPerInvocation pixels in
+  // lockstep: a sub-cell loop runs while any lane is in it, so a texel costs the most any lane
+  // spends on it, and neighbouring pixels (different mirror directions, even bands) subdivide
+  // different texels. The sub-cells' share is then at most the sum over the lanes of each one's,
+  // and at most every texel at the largest K.
+  const long long everyTexel = cellIterations(k);
   const auto iterations = [&](long long count) {
     long long most = 0;
     for (std::size_t b = 0; b < kProbeViews; ++b)
       most = std::max(most, std::min(count, near[b]) * cellIterations(d.cells[b]));
-    return count + most;
+    return count + std::min(count * everyTexel, kLanesPerInvocation * most);
   };
   // The largest count within the budget, never below budget / worst (each texel subdivided at K).
   long long lo = std::max<long long>(1, budget / worst), hi = budget;

@@ -46,13 +46,19 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
 // "0:K 45:K 75:K 85:K 88:K 89.5:K" (metadata).
 std::string definitionText(const ConvolutionDefinition& d);
 
+// Pixels one llvmpipe fragment-shader invocation runs in lockstep under one loop counter, at
+// most: its 4x4 pixel block (the widest SIMD it compiles, 512 bits, is 16 float lanes).
+inline constexpr long long kLanesPerInvocation = 16;
+
 // Texels one draw of `list` may sum: every loop iteration counts against the
 // driver's limit (`budget`), the sub-cell loops' included: 1 per texel (the
 // texel loop), and for a texel of K > 1 cells per side (K + 1) (rows, with
 // the exit test) + K (K + 1) (cells). A pixel of band b subdivides at most
-// lobeTexels(list, radii[b]) texels at K_b, so a draw of n texels runs at most
-// n + max_b min(n, that) (K_b + 1)^2 iterations. ToolError (usage) when one
-// texel alone exceeds the budget.
+// lobeTexels(list, radii[b]) texels at K_b; the driver counts an invocation's
+// kLanesPerInvocation pixels together (a texel costs the most any of them spends
+// on it), so a draw of n texels runs at most
+// n + min(n c(K_max), kLanesPerInvocation max_b min(n, that) c(K_b)) iterations,
+// c(K) = (K + 1) + K (K + 1). ToolError (usage) when one texel alone exceeds the budget.
 long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget);
 
 // Bound over any one pixel (any mirror direction): texels near the lobe lie

@@ -396,6 +396,23 @@ def test_sub_cell_draws_stay_under_the_loop_limit(tmp_path, cubes64):
     assert diff < 2 * n * 2.0 ** -24, diff
 
 
+def test_narrow_lobe_draws_stay_under_the_loop_limit(tmp_path, cubes64):
+    # Phong 1e5 under the sun: only the texels near each pixel's mirror direction get K x K
+    # sub-cells, and neighbouring pixels (one llvmpipe invocation, one loop counter) subdivide
+    # different texels. Draws sized for one pixel alone were cut short by the driver (a pixel's
+    # lobe lost: relMSE 0.02 against tiny draws at 8^2); sized for the invocation's lanes they
+    # give the image of tiny draws.
+    common = ["--mode", "convolution", "--ibl", cubes64["sky-sun"], "--resolution", "8", "--param", "n=100000",
+              "--convolution-definition", "auto"]
+    big, attrs = render(tmp_path, "big", "phong.brdf", *common, "--passes", "1")
+    small, _ = render(tmp_path, "small", "phong.brdf", *common, "--passes", "2000")
+    assert int(attrs["brdfibl:convolutionDefinition"]) > 1  # the sub-cells are what this tests
+    mask, _ = sphere_normals(8, 8)
+    n = int(attrs["brdfibl:texelsVisited"])
+    diff = np.max(np.abs(big[mask][:, :3] - small[mask][:, :3]) / np.maximum(small[mask][:, :3], 1e-6))
+    assert diff < 2 * n * 2.0 ** -24, diff
+
+
 def test_draw_time_target_splits_into_timed_passes(tmp_path):
     _, attrs = render(tmp_path, "t", "lambert.brdf", "--mode", "convolution", "--resolution", "16",
                       "--max-draw-ms", "0.5", "--stats", tmp_path / "s.json")

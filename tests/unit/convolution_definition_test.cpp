@@ -94,15 +94,26 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   // Uniform K: per texel 1 + (K + 1) + K (K + 1).
   EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(1), list, budget), budget);
   EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(4), list, budget), budget / (1 + 5 + 20));
-  // Lobe-local: count + near x 20 iterations at most, and never fewer texels than uniform K.
+  // Lobe-local: the sub-cells of an invocation's 16 lanes together (each lane's near texels may
+  // differ), at most every texel at K; never fewer texels than uniform K.
+  const long long lanes = r::kLanesPerInvocation;
   r::ConvolutionDefinition d = r::uniformDefinition(4);
   d.lobeRadius = 0.1;
   d.radii.fill(0.1);
   const long long near = r::lobeTexels(list, d.lobeRadius);
+  const auto lobe = [&](long long n) { return n + std::min(n * 25, lanes * std::min(n, near) * 25); };
   const long long count = r::texelsPerDraw(d, list, budget);
-  EXPECT_LE(count + std::min(count, near) * 25, budget);
-  EXPECT_GT(count + 1 + std::min(count + 1, near) * 25, budget);
-  EXPECT_GT(count, budget / 26);
+  EXPECT_LE(lobe(count), budget);
+  EXPECT_GT(lobe(count + 1), budget);
+  EXPECT_GE(count, budget / 26);
+  // A narrower lobe: more texels than uniform K.
+  r::ConvolutionDefinition narrow = d;
+  narrow.lobeRadius = 0.01;
+  narrow.radii.fill(0.01);
+  const long long few = r::lobeTexels(list, narrow.lobeRadius);
+  const long long narrowCount = r::texelsPerDraw(narrow, list, budget);
+  EXPECT_LE(narrowCount + lanes * std::min(narrowCount, few) * 25, budget);
+  EXPECT_GT(narrowCount, budget / 26);
   // Per band: a band of fewer cells but a wider radius may be the worst pixel.
   r::ConvolutionDefinition bands = d;
   bands.cells = {2, 2, 2, 4, 4, 4};
@@ -110,7 +121,9 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   bands.lobeRadius = 0.5;
   const long long wide = r::lobeTexels(list, 0.5);
   const long long mixed = r::texelsPerDraw(bands, list, budget);
-  const auto worst = [&](long long n) { return n + std::max(std::min(n, wide) * 9, std::min(n, near) * 25); };
+  const auto worst = [&](long long n) {
+    return n + std::min(n * 25, lanes * std::max(std::min(n, wide) * 9, std::min(n, near) * 25));
+  };
   EXPECT_LE(worst(mixed), budget);
   EXPECT_GT(worst(mixed + 1), budget);
   EXPECT_THROW(r::texelsPerDraw(r::uniformDefinition(200), list, budget), ibl::ToolError);
