@@ -49,10 +49,9 @@ res.graze88    := 512
 # "Near-delta references"):
 # - ggx-1e-3: REF_ARGS (bands 0:15 45:40 75:117 85:117; relMSE 2.4e-9, 100% of pixels
 #   within 4 standard errors; 7.0 s where 65536-spp mis takes 1.9 s).
-# - phong-1e5: convolution at auto, in at least 5 passes: at the default 4 passes
-#   (24441 texels per draw) a quarter of the pixels lose their lobe (relMSE 2.1 against
-#   brdf-is; the draw's loop is cut short, see docs/pipeline.md), at 5 and more it agrees
-#   to 4.6e-9. 16 passes leave a margin.
+# - phong-1e5: REF_ARGS (bands 0:6 45:6 75:6; object relMSE 5.0e-8 against 65536-spp
+#   brdf-is at any pass count, since draws are sized for llvmpipe's 16 lanes per loop
+#   counter; before, 4 passes lost a quarter of the lobes, see docs/pipeline.md).
 # - ggx-1e-4: mis. Its lobe wants K = 313 sub-cells per texel side at FACE=128, over
 #   the renderer's cap of 180 (convolutionDefinitionCapped): the capped convolution is
 #   off by 0.19% on average (relMSE 2.2e-6 but only 80% of pixels within 4 standard
@@ -68,7 +67,6 @@ res.graze88    := 512
 #   pixels within 4 standard errors); K = 4 on every texel agrees (relMSE 5.4e-5, the
 #   mis variance 4.8e-5, 100%), in 4.5x auto's time (measured at 128x128).
 ref.graze88    := --mode convolution --convolution-definition 4
-ref.phong-1e5  := $(REF_ARGS) --passes 16
 ref.ggx-1e-4   := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536
 ref.ward-1e-3x0.5 := --mode mis --samples 65536
