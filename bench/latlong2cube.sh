@@ -29,6 +29,14 @@ for _ in $(seq "$RUNS"); do
   "$BIN/latlong2cube" --sanitize -v "$WORK/in.exr" -o "$WORK/ours.exr" 2>&1 >/dev/null |
     awk '/ read | converted /{s+=$2} END{print s}' >>"$WORK/load"
 done
+# Load and convert again, runs back to back (the loop above measures each right
+# after exrenvmap, whose freed memory this VM must back again for our first touch).
+: >"$WORK/load_alone"
+for _ in $(seq "$RUNS"); do
+  "$BIN/latlong2cube" --sanitize -v "$WORK/in.exr" -o "$WORK/ours.exr" 2>&1 >/dev/null |
+    awk '/ read | converted /{s+=$2} END{print s}' >>"$WORK/load_alone"
+done
+load_alone=$(median <"$WORK/load_alone")
 ours=$(median <"$WORK/ours"); ours_zip=$(median <"$WORK/ours_zip"); exr=$(median <"$WORK/exr")
 load=$(median <"$WORK/load")
 
@@ -43,6 +51,6 @@ printf "latlong2cube (float32, zip):   median %.3f s\n" "$ours_zip"
 printf "exrenvmap -c (half, zip):      median %.3f s\n" "$exr"
 printf "ratio exrenvmap / latlong2cube: %.2fx (rle), %.2fx (zip)\n" "$(echo "$exr / $ours" | bc -l)" \
   "$(echo "$exr / $ours_zip" | bc -l)"
-printf "latlong2cube load + convert:   median %.3f s\n" "$load"
+printf "latlong2cube load + convert:   median %.3f s right after exrenvmap, %.3f s back to back\n" "$load" "$load_alone"
 echo "round trip latlong2cube + cube2latlong: $(err "$WORK/ours_back.exr")"
 echo "round trip exrenvmap -c + exrenvmap -l:  $(err "$WORK/exr_back.exr")"
