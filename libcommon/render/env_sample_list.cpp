@@ -1,6 +1,7 @@
 #include "render/env_sample_list.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -17,10 +18,8 @@ namespace {
 constexpr int kMinListSize = 16, kMaxListSize = 65536;
 constexpr int kMaxWidthBits = 6;  // 64 entries per row: a square-ish texture
 
-int log2Exact(int n) {
-  int b = 0;
-  while ((1 << b) < n) ++b;
-  return b;
+bool isListSize(long n) {
+  return n >= kMinListSize && n <= kMaxListSize && std::has_single_bit(static_cast<unsigned long>(n));
 }
 
 }  // namespace
@@ -28,17 +27,17 @@ int log2Exact(int n) {
 int parseEnvListSize(const std::string& text) {
   char* end = nullptr;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < kMinListSize || v > kMaxListSize || (v & (v - 1)) != 0)
+  if (text.empty() || *end != '\0' || !isListSize(v))
     throw ToolError("", "--env-list-size must be a power of two in [16, 65536], got '" + text + "'", kExitUsage);
   return static_cast<int>(v);
 }
 
 EnvSampleList::EnvSampleList(int size)
     : size_(size),
-      widthBits_(std::min(log2Exact(size), kMaxWidthBits)),
+      widthBits_(std::min(std::countr_zero(static_cast<unsigned>(size)), kMaxWidthBits)),
       program_(gl::loadProgram(gl::kFullscreenVertexShader, "env/env_sample_list.frag")),
       target_(1 << widthBits_, size >> widthBits_, 2) {
-  if (size < kMinListSize || size > kMaxListSize || (size & (size - 1)) != 0)
+  if (!isListSize(size))
     throw ToolError(
         "", "environment sample list of " + std::to_string(size) + " entries: not a power of two in [16, 65536]");
 }

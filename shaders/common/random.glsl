@@ -25,3 +25,8 @@ uvec4 ibl_randomBlock(uvec4 key, uint block) {
 float ibl_unitFloat(uint r) {
   return float(r >> 8u) * (1.0 / 16777216.0) + (1.0 / 33554432.0);
 }
+
+// The first two words of a block as a point of (0, 1)^2.
+vec2 ibl_unit2(uvec4 bits) {
+  return vec2(ibl_unitFloat(bits.x), ibl_unitFloat(bits.y));
+}

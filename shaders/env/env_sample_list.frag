@@ -16,15 +16,11 @@ uniform uint ibl_uListSeed;  // the render's seed, already xor "envl"
 layout(location = 0) out vec4 ibl_outDirectionPdf;
 layout(location = 1) out vec4 ibl_outRadiance;
 
-vec2 ibl_unitPair(uvec4 b) {
-  return vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
-}
-
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
   uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
-  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unitPair(ibl_randomBlock(key, 1u)));
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
   vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
   ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, ibl_pdfEnvOfTexel(t.a, d));
   ibl_outRadiance = vec4(t.rgb, 0.0);

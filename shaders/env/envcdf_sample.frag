@@ -17,7 +17,7 @@ void main() {
   uint s = uint(uHeight - 1 - p.y) * uint(uWidth) + uint(p.x);
   uvec4 key = uvec4(0u, 0u, s, uSeed);
   uvec4 pos = ibl_randomBlock(key, 1u);
-  ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), vec2(ibl_unitFloat(pos.x), ibl_unitFloat(pos.y)));
+  ibl_EnvSample e = ibl_sampleEnv(ibl_randomBlock(key, 0u), ibl_unit2(pos));
   if (uOutput == 0)
     fragColour = vec4(e.direction, e.pdf);
   else

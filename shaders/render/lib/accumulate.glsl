@@ -30,10 +30,6 @@ uvec4 ibl_key(uint sampleIndex) {
   return uvec4(ibl_pixelIndex(), ibl_uPass, sampleIndex, ibl_uSeed);
 }
 
-vec2 ibl_unit2(uvec4 bits) {
-  return vec2(ibl_unitFloat(bits.x), ibl_unitFloat(bits.y));
-}
-
 // c, or zero (counted) when any channel is NaN or infinite.
 vec3 ibl_finite(vec3 c, inout ibl_Accum a) {
   if (any(isnan(c)) || any(isinf(c))) {
