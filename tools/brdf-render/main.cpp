@@ -11,6 +11,7 @@
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
+#include "core/freed_memory.hpp"
 #include "core/interrupt.hpp"
 #include "gl/context.hpp"
 #include "mesh/scene_mesh.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   namespace r = ibl::render;
   const auto start = std::chrono::steady_clock::now();
   const std::string tool = "brdf-render";
+  ibl::keepFreedMemory();  // its probes and passes reuse same-sized buffers (core/freed_memory)
   CLI::App app{
       "Renders the unit sphere lit by an environment map through each BRDF (.brdf or .brdfc),\n"
       "Monte Carlo on the GPU in passes, and writes EXR (with metadata) and PNG.\n"
