@@ -23,9 +23,23 @@ std::string where(const std::string& name, int line) {
   return name + ":" + std::to_string(line) + ": ";
 }
 
-bool isDirective(const std::string& line, const char* word) {
-  const std::regex re(std::string(R"(^\s*#\s*)") + word + R"(\b.*)");
-  return std::regex_match(line, re);
+// The directives the assembler looks at, compiled once: a std::regex built for every line
+// of every file was most of a program's source assembly (~10 ms of the convolution's planning).
+const std::regex& includeDirective() {
+  static const std::regex re(R"(^\s*#\s*include\b.*)");
+  return re;
+}
+const std::regex& versionDirective() {
+  static const std::regex re(R"(^\s*#\s*version\b.*)");
+  return re;
+}
+// Both need a '#': the lines without one (nearly all) skip the regex.
+bool isDirective(const std::string& line, const std::regex& directive) {
+  return line.find('#') != std::string::npos && std::regex_match(line, directive);
+}
+const std::regex& includeLine() {
+  static const std::regex re(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?\r?$)re");
+  return re;
 }
 
 }  // namespace
@@ -58,18 +72,17 @@ void ShaderSource::appendFile(const fs::path& relative, const std::string& fromN
   stack_.push_back(key);
 
   const std::string name = full.string();
-  const std::regex includeRe(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?\r?$)re");
   std::istringstream in(readText(full));
   std::string line, chunk;
   int lineNo = 0, chunkStart = 1;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (!isDirective(line, "include")) {
+    if (!isDirective(line, includeDirective())) {
       chunk += line + "\n";
       continue;
     }
     std::smatch m;
-    if (!std::regex_match(line, m, includeRe))
+    if (!std::regex_match(line, m, includeLine()))
       throw ToolError("", where(name, lineNo) + "expected #include \"file\" (a path relative to shaders/)");
     if (!chunk.empty()) chunks_.push_back({name, chunkStart, chunk});
     chunk.clear();
@@ -100,7 +113,7 @@ AssembledSource assembleSource(const std::vector<SourceChunk>& chunks) {
     std::string line;
     int lineNo = chunk.firstLine;
     for (; std::getline(in, line); ++lineNo) {
-      if (isDirective(line, "version")) {
+      if (isDirective(line, versionDirective())) {
         if (c != 0)
           throw ToolError("", where(chunk.displayName, lineNo) + "#version is only allowed in the first file");
         version = line;
