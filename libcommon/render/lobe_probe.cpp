@@ -25,33 +25,34 @@ struct ViewMeasure {
   double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
 };
 
-// The angle at which the weights summed from the largest angle down first exceed `mass`
-// (0 when they never do). Only the far tail is sorted: the largest-angle 1/64 of the samples
-// (a sampler that follows the lobe puts about 1e-3 of the mass in 1e-3 of its samples), and
-// everything only when the tail holds too little; a full sort of 256^2 pairs per view was
-// half of the lobe probe's time.
-double farQuantile(std::vector<std::pair<double, double>>& angles, double mass) {
-  const auto farther = [](const auto& a, const auto& b) { return a.first > b.first; };
+// The cosine of the angle at which the weights summed from the largest angle (the smallest
+// cosine) down first exceed `mass` (1 when they never do). Only the far tail is sorted: the
+// largest-angle 1/64 of the samples (a sampler that follows the lobe puts about 1e-3 of the
+// mass in 1e-3 of its samples), and everything only when the tail holds too little; a full
+// sort of 256^2 pairs per view was half of the lobe probe's time. Cosines, not angles: acos is
+// monotone, so the same sample is found without an acos per sample.
+double farQuantileCosine(std::vector<std::pair<double, double>>& cosines, double mass) {
+  const auto farther = [](const auto& a, const auto& b) { return a.first < b.first; };
   const auto accumulate = [&](std::size_t n, double& out) {
     double outside = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      outside += angles[k].second;
+      outside += cosines[k].second;
       if (outside > mass) {
-        out = angles[k].first;
+        out = cosines[k].first;
         return true;
       }
     }
     return false;
   };
-  const std::size_t tail = std::min(angles.size(), std::max<std::size_t>(1024, angles.size() / 64));
-  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail) - (tail > 0), angles.end(),
+  const std::size_t tail = std::min(cosines.size(), std::max<std::size_t>(1024, cosines.size() / 64));
+  std::nth_element(cosines.begin(), cosines.begin() + static_cast<std::ptrdiff_t>(tail) - (tail > 0), cosines.end(),
                    farther);
-  std::sort(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(tail), farther);
-  double radius = 0;
-  if (accumulate(tail, radius)) return radius;
-  std::sort(angles.begin(), angles.end(), farther);
-  accumulate(angles.size(), radius);
-  return radius;
+  std::sort(cosines.begin(), cosines.begin() + static_cast<std::ptrdiff_t>(tail), farther);
+  double cosine = 1;
+  if (accumulate(tail, cosine)) return cosine;
+  std::sort(cosines.begin(), cosines.end(), farther);
+  accumulate(cosines.size(), cosine);
+  return cosine;
 }
 
 // px: the probe's RGBA (g / pdf, g^2 / pdf, L.x, L.y); view: V.
@@ -94,11 +95,10 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
   m.narrowWidth = std::sqrt(m.effectiveSolidAngle) * std::sqrt(std::sqrt(ratio));
   // The g-weighted quantile of the angle from the mirror direction, from the far end.
   const glm::dvec3 mirror(-view.x, -view.y, view.z);
-  std::vector<std::pair<double, double>> angles;  // (angle, weight)
-  angles.reserve(lit.size());
-  for (std::size_t k : lit)
-    angles.emplace_back(std::acos(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0)), px[k]);
-  m.radius = farQuantile(angles, kLobeMassLeftOut * g);
+  std::vector<std::pair<double, double>> cosines;  // (cosine of the angle, weight)
+  cosines.reserve(lit.size());
+  for (std::size_t k : lit) cosines.emplace_back(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0), px[k]);
+  m.radius = std::acos(farQuantileCosine(cosines, kLobeMassLeftOut * g));
   return m;
 }
 
