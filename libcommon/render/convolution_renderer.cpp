@@ -10,6 +10,7 @@
 #include <string>
 
 #include "brdf/assembly.hpp"
+#include "cli/step_timer.hpp"
 #include "core/error.hpp"
 #include "gl/errors.hpp"
 #include "gl/render_target.hpp"
@@ -195,6 +196,22 @@ double objectRelMse(const Image& x, const Image& ref) {
   return n ? sum / n : 0;
 }
 
+// --verbose: each planning step's wall and CPU seconds (cli/step_timer), after a glFinish
+// so the step's GPU work counts in it; without --verbose no glFinish is added.
+class PlanSteps {
+ public:
+  explicit PlanSteps(bool verbose) : verbose_(verbose), timer_("brdf-render", verbose) {}
+  void step(const std::string& what) {
+    if (!verbose_) return;
+    glFinish();
+    timer_.step("convolution: " + what);
+  }
+
+ private:
+  bool verbose_;
+  StepTimer timer_;
+};
+
 struct Plan {
   int level = 0;
   ConvolutionDefinition definition;
@@ -203,7 +220,7 @@ struct Plan {
 };
 
 Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels, ProgramCache& programs) {
+                     std::vector<CubeMap>& levels, ProgramCache& programs, PlanSteps& steps) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   std::optional<LobeProbe> lobe;
@@ -240,12 +257,17 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
   const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  const Image reference = convolveAll(brdf, probe, finest, definitionAt(0, probe), programs, context.mesh);
+  steps.step("level 0 texel list");
+  const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
+  steps.step(autoK ? "lobe probe" : "definition");
+  const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh);
+  steps.step("level probe 0 (" + std::to_string(finest.texels.size()) + " texels)");
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
     const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
+    steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;
     if (e > s.levelTolerance / 2) break;
@@ -264,10 +286,15 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   const auto start = Clock::now();
   std::vector<CubeMap> levels;
   ProgramCache programs(brdf, s);
-  const Plan plan = planConvolution(context, brdf, s, levels, programs);
+  PlanSteps steps(s.verbose);
+  const Plan plan = planConvolution(context, brdf, s, levels, programs, steps);
+  steps.step("plan (level " + std::to_string(plan.level) + ")");
   const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
                                            objectNormalCone(context, s), s.convolutionOrder);
+  steps.step("texel list (" + std::to_string(list.texels.size()) + " texels, " +
+             convolutionOrderName(s.convolutionOrder) + " order)");
   TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);
+  steps.step("table upload and program");
   gl::FloatRenderTarget target(s.width, s.height, 2);
   target.clear();
 

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", statsPath, "write a JSON summary of each render");
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
+  app.add_flag("--verbose", s.verbose, "convolution: print each planning step's wall and CPU seconds to stderr");
   std::string measuredSampling = "cosine", measuredCache;
   app.add_option("--measured-sampling", measuredSampling,
                  "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
