@@ -349,6 +349,24 @@ def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64, env):
     assert attrs["brdfibl:convolutionLevel"] == "0", attrs["brdfibl:levelProbe"]
 
 
+def test_verbose_prints_the_planning_steps(tmp_path, hdri_cube):
+    # --verbose: one line per planning step, the level probes those of brdfibl:levelProbe (and level 0),
+    # the final list's texel count the metadata's; without it (and --quiet) nothing on stderr.
+    import re
+    out = tmp_path / "v.exr"
+    args = [BRDFS / "lambert.brdf", "--ibl", hdri_cube, "--resolution", "8", "--mode", "convolution", "--level",
+            "auto", "--level-tolerance", "1e-4", "--export", out]
+    proc = run("brdf-render", *args, "--quiet", "--verbose")
+    _, attrs = read_exr(out)
+    steps = re.findall(r"^brdf-render: +[0-9.]+ s  convolution: (.*)  \(cpu [0-9.]+ s\)$", proc.stderr, re.M)
+    assert "lobe probe" in steps, proc.stderr
+    probed = [int(m.group(1)) for m in map(re.compile(r"level probe (\d+) \(\d+ texels\)").fullmatch, steps) if m]
+    assert probed == [0] + [int(p.split(":")[0]) for p in attrs["brdfibl:levelProbe"].split()], proc.stderr
+    listed = [m for m in map(re.compile(r"texel list \((\d+) texels, luminance order\)").fullmatch, steps) if m]
+    assert [int(m.group(1)) for m in listed] == [int(attrs["brdfibl:convolutionTexels"])], proc.stderr
+    assert run("brdf-render", *args, "--quiet").stderr == ""
+
+
 def test_explicit_level_preserves_power(tmp_path, hdri_cube):
     # Lambert's lobe is smooth: level 2 (face 4) changes the image little, and a furnace stays a furnace.
     fine, _ = render(tmp_path, "l0", "lambert.brdf", "--mode", "convolution", "--ibl", hdri_cube, "--resolution", "8")
