@@ -11,9 +11,17 @@ namespace ibl::render {
 
 namespace {
 
-// Loop iterations a texel of n x n cells adds beyond the texel loop's own.
-long long cellIterations(int n) {
-  return n > 1 ? (n + 1) + static_cast<long long>(n) * (n + 1) : 0;
+// Loop iterations of an n x n loop (rows with their exit test, then cells with theirs).
+long long squareIterations(long long rows, long long n) {
+  return (rows + 1) + rows * (n + 1);
+}
+
+// Loop iterations a texel of band b adds beyond the texel loop's own, in a segment of `rows` rows.
+long long bandIterations(const ConvolutionDefinition& d, std::size_t b, long long rows) {
+  const int k = d.cells[b];
+  if (k <= 1) return 0;
+  const long long test = d.floors[b] > 0 ? squareIterations(d.testCells[b], d.testCells[b]) : 0;
+  return test + squareIterations(std::min<long long>(rows, k), k);
 }
 
 }  // namespace
@@ -30,16 +38,44 @@ ConvolutionDefinition uniformDefinition(int k) {
   return d;
 }
 
-int maxCellsPerSide(long long budget) {
-  int k = 1;
-  while (1 + cellIterations(k + 1) <= budget) ++k;
-  return k;
+int maxCellsPerSide(int faceSize, long long budget) {
+  const long long byPrecision = kMaxCellsTimesFace / std::max(1, faceSize), byLoop = budget - 4;
+  return static_cast<int>(std::max<long long>(1, std::min(byPrecision, byLoop)));
+}
+
+int segmentRows(const ConvolutionDefinition& d, long long budget) {
+  const int k = d.largest();
+  if (k <= 1) return 1;
+  const auto fits = [&](long long rows) {
+    for (std::size_t b = 0; b < kProbeViews; ++b)
+      if (1 + bandIterations(d, b, rows) > budget) return false;
+    return true;
+  };
+  if (!fits(1))
+    throw ToolError("",
+                    "--convolution-definition " + std::to_string(k) + ": one row of " + std::to_string(k) +
+                        " sub-cells exceeds the " + std::to_string(budget) + " loop iterations one draw may run",
+                    kExitUsage);
+  long long lo = 1, hi = k;
+  while (lo < hi) {
+    const long long mid = lo + (hi - lo + 1) / 2;
+    if (fits(mid))
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return static_cast<int>(lo);
+}
+
+int segments(const ConvolutionDefinition& d, long long budget) {
+  const int rows = segmentRows(d, budget);
+  return (d.largest() + rows - 1) / rows;
 }
 
 ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees) {
   ConvolutionDefinition d;
   const std::size_t n = kProbeViews;
-  const int most = maxCellsPerSide(gl::kDefaultIterationBudget);
+  const int most = maxCellsPerSide(faceSize, gl::kDefaultIterationBudget);
   d.lobeRadius = 0;
   for (std::size_t b = 0; b < n; ++b) {
     if (b > 0 && kProbeViewDegrees[b] > maxViewDegrees) {
@@ -53,9 +89,14 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
       k = std::max(k, cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
       radius = std::max(radius, lobe.radiusByView[b + 1]);
     }
+    double floor = lobe.floorByView[b];
+    if (b + 1 < n) floor = std::min(floor, lobe.floorByView[b + 1]);
     d.capped = d.capped || k > most;
     d.cells[b] = std::min(k, most);
     d.radii[b] = radius;
+    d.testCells[b] = std::max(1, static_cast<int>(std::ceil(d.cells[b] / kCellsPerLobe - 1e-9)));
+    d.floors[b] = floor > 0 && d.cells[b] > 1 && d.testCells[b] <= kMaxTestCells ? floor : 0;
+    if (d.floors[b] == 0) d.testCells[b] = 1;
     d.lobeRadius = std::max(d.lobeRadius, radius);
   }
   return d;
@@ -86,14 +127,16 @@ long long lobeTexels(const TexelList& list, double lobeRadius) {
 
 long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget) {
   const int k = d.largest();
-  const long long worst = 1 + cellIterations(k);
-  if (worst > budget)
-    throw ToolError("",
-                    "--convolution-definition " + std::to_string(k) + ": " +
-                        std::to_string(static_cast<long long>(k) * k) + " sub-cells per texel exceed the " +
-                        std::to_string(budget) + " loop iterations one draw may run",
-                    kExitUsage);
-  if (d.everywhere() || k == 1) return budget / worst;
+  if (k == 1) return budget;
+  const int rows = segmentRows(d, budget);
+  std::array<long long, kProbeViews> cost{};
+  long long everyTexel = 0;
+  for (std::size_t b = 0; b < kProbeViews; ++b) {
+    cost[b] = bandIterations(d, b, rows);
+    everyTexel = std::max(everyTexel, cost[b]);
+  }
+  const long long worst = 1 + everyTexel;
+  if (d.everywhere()) return budget / worst;
   std::array<long long, kProbeViews> near{};
   for (std::size_t b = 0; b < kProbeViews; ++b) near[b] = d.cells[b] > 1 ? lobeTexels(list, d.radii[b]) : 0;
   // The iterations of a draw's worst invocation for `count` texels: grows with count. llvmpipe's
@@ -101,15 +144,13 @@ long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, l
   // lockstep: a sub-cell loop runs while any lane is in it, so a texel costs the most any lane
   // spends on it, and neighbouring pixels (different mirror directions, even bands) subdivide
   // different texels. The sub-cells' share is then at most the sum over the lanes of each one's,
-  // and at most every texel at the largest K.
-  const long long everyTexel = cellIterations(k);
+  // and at most every texel at the largest cost.
   const auto iterations = [&](long long count) {
     long long most = 0;
-    for (std::size_t b = 0; b < kProbeViews; ++b)
-      most = std::max(most, std::min(count, near[b]) * cellIterations(d.cells[b]));
+    for (std::size_t b = 0; b < kProbeViews; ++b) most = std::max(most, std::min(count, near[b]) * cost[b]);
     return count + std::min(count * everyTexel, kLanesPerInvocation * most);
   };
-  // The largest count within the budget, never below budget / worst (each texel subdivided at K).
+  // The largest count within the budget, never below budget / worst (each texel subdivided).
   long long lo = std::max<long long>(1, budget / worst), hi = budget;
   while (lo < hi) {
     const long long mid = lo + (hi - lo + 1) / 2;

@@ -5,8 +5,12 @@
 // kProbeViewDegrees: grazing views squeeze the lobe); a texel gets K x K
 // sub-cells where its bounding cone comes within lobeRadius of the pixel's
 // mirror direction (everywhere when lobeRadius >= pi, as for an explicit
-// --convolution-definition K), else one evaluation at its centre
-// (docs/brdf-render.md, "Convolution").
+// --convolution-definition K), else one evaluation at its centre. Where the
+// BRDF has a flat floor (floors[b] > 0) a texel within the radius is first
+// evaluated at T x T points, and only a texel where the BRDF leaves the floor
+// at one of them gets K x K. K x K may be split into segments of sub-cell rows,
+// each its own draw of the same texels, so K is not bound by one draw's loop
+// budget (docs/brdf-render.md, "Convolution").
 #include <array>
 #include <cmath>
 
@@ -21,8 +25,11 @@ struct ConvolutionDefinition {
   std::array<int, kProbeViews> cells{1, 1, 1, 1, 1, 1};
   // Radians about the mirror direction where a band's K applies; >= pi: every texel.
   std::array<double, kProbeViews> radii{4, 4, 4, 4, 4, 4};
+  // The BRDF's floor (luminance of f_r) per band, 0: no flat test; and the test's T per side.
+  std::array<double, kProbeViews> floors{};
+  std::array<int, kProbeViews> testCells{1, 1, 1, 1, 1, 1};
   double lobeRadius = 4;  // the largest of the bands' radii (reported); >= pi: every texel
-  bool capped = false;    // auto wanted more cells than one draw's loop budget allows (kMaxAutoCells)
+  bool capped = false;    // auto wanted more cells than maxCellsPerSide allows
   bool everywhere() const { return lobeRadius >= M_PI; }
   int largest() const;
   // The views up to 75 degrees (most of a sphere's pixels).
@@ -32,15 +39,33 @@ struct ConvolutionDefinition {
 // K x K on every texel (an explicit definition).
 ConvolutionDefinition uniformDefinition(int k);
 
-// The most cells per side one texel may have in a draw: 1 + (K + 1) + K (K + 1)
-// <= the loop budget (32768): 180.
-int maxCellsPerSide(long long budget);
+// The most cells per side of a texel of a cube of face size F: a sub-cell's width in face
+// coordinates, 2 / (F K), stays at least 2^-17 (64 float ulps of 1, so its centre a0 + (u + 1/2) h
+// is placed to 1/128 of it): K <= 2^18 / F (2048 at F = 128, 16384 at F = 16); and one row of
+// sub-cells fits a draw's loop budget: 1 + 2 + (K + 1) <= budget.
+inline constexpr long long kMaxCellsTimesFace = 1 << 18;
+int maxCellsPerSide(int faceSize, long long budget);
+
+// The flat test: a band whose BRDF has a floor (f_r >= floor everywhere, measured by the probe and
+// carrying at least kFloorShare of the view's int g) first evaluates a texel near the lobe at
+// T x T points, T = ceil(K / kCellsPerLobe) (spacing at most the lobe's narrow width), and keeps
+// that T x T sum where every point is within kFloorTolerance of the floor; K x K elsewhere. Only up
+// to kMaxTestCells per side (K <= 256); larger K subdivide every texel within the radius.
+inline constexpr double kFloorTolerance = 1e-5;
+inline constexpr int kMaxTestCells = 64;
+
+// Sub-cell rows per segment: the most rows S (at most the largest K) such that, in every band,
+// 1 + (test: (T + 1) + T (T + 1)) + (s + 1) + s (K + 1) <= budget, s = min(S, K).
+// ToolError (usage) when not even one row fits.
+int segmentRows(const ConvolutionDefinition& d, long long budget);
+// Segments a texel range is drawn in: ceil(K_max / S).
+int segments(const ConvolutionDefinition& d, long long budget);
 
 // Definition auto: band b takes the larger of cellsForWidth at its two bounding
 // views' narrow widths and the larger of their radii (the last band the last
 // view's), at most maxCellsPerSide cells (then `capped`: the lobe wants a finer
-// cube). Bands that begin beyond maxViewDegrees (the largest angle between a
-// visible normal and its view) keep K = 1: no pixel takes them.
+// cube), and the smaller of their floors (0 when either has none). Bands that begin beyond maxViewDegrees (the largest
+// angle between a visible normal and its view) keep K = 1: no pixel takes them.
 ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees = 90);
 
 // "0:K 45:K 75:K 85:K 88:K 89.5:K" (metadata).
@@ -50,15 +75,15 @@ std::string definitionText(const ConvolutionDefinition& d);
 // most: its 4x4 pixel block (the widest SIMD it compiles, 512 bits, is 16 float lanes).
 inline constexpr long long kLanesPerInvocation = 16;
 
-// Texels one draw of `list` may sum: every loop iteration counts against the
+// Texels one draw (one segment) of `list` may sum: every loop iteration counts against the
 // driver's limit (`budget`), the sub-cell loops' included: 1 per texel (the
-// texel loop), and for a texel of K > 1 cells per side (K + 1) (rows, with
-// the exit test) + K (K + 1) (cells). A pixel of band b subdivides at most
+// texel loop), and for a texel of K > 1 cells per side c(K) = the flat test's
+// (T + 1) + T (T + 1) (bands with a floor) + (s + 1) (rows of the segment, with
+// the exit test) + s (K + 1) (cells), s = min(S, K). A pixel of band b subdivides at most
 // lobeTexels(list, radii[b]) texels at K_b; the driver counts an invocation's
 // kLanesPerInvocation pixels together (a texel costs the most any of them spends
 // on it), so a draw of n texels runs at most
-// n + min(n c(K_max), kLanesPerInvocation max_b min(n, that) c(K_b)) iterations,
-// c(K) = (K + 1) + K (K + 1). ToolError (usage) when one texel alone exceeds the budget.
+// n + min(n max_b c(K_b), kLanesPerInvocation max_b min(n, that) c(K_b)) iterations.
 long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget);
 
 // Bound over any one pixel (any mirror direction): texels near the lobe lie

@@ -90,6 +90,8 @@ class TexelPasses {
               const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh)
       : list_(list),
         perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
+        rows_(segmentRows(definition, gl::kDefaultIterationBudget)),
+        segments_(segments(definition, gl::kDefaultIterationBudget)),
         program_(programs.get(definition)),
         table_(uploadTable(list)),
         brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
@@ -101,16 +103,22 @@ class TexelPasses {
     brdfTextures_.bind(program_);
     glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
-    std::array<GLint, kProbeViews> cells{};
-    std::array<float, kProbeViews> radii{}, bandCos{};
+    std::array<GLint, kProbeViews> cells{}, tests{};
+    std::array<float, kProbeViews> radii{}, bandCos{}, floors{};
     for (std::size_t b = 0; b < kProbeViews; ++b) {
       cells[b] = definition.cells[b];
+      tests[b] = definition.testCells[b];
+      floors[b] = static_cast<float>(definition.floors[b]);
       radii[b] = static_cast<float>(std::min(4.0, definition.radii[b]));
       bandCos[b] = static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180));
     }
     glUniform1iv(program_.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
     glUniform1fv(program_.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
     glUniform1fv(program_.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
+    glUniform1iv(program_.uniform("ibl_uTestCells"), kProbeViews, tests.data());
+    glUniform1fv(program_.uniform("ibl_uLobeFloors"), kProbeViews, floors.data());
+    rowBeginLoc_ = program_.uniform("ibl_uRowBegin");
+    rowEndLoc_ = program_.uniform("ibl_uRowEnd");
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
   }
@@ -119,7 +127,7 @@ class TexelPasses {
   // Texels one draw may sum under the loop limit.
   long long perDraw() const { return perDraw_; }
 
-  // Adds texels [begin, end) in one draw; marks: this draw counts the object pixels
+  // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
   // (exactly one draw of a run must; end == begin: a draw that does only that).
   void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
     if (end == begin) begin = size();  // the shader's loop stops at once
@@ -133,23 +141,43 @@ class TexelPasses {
     options.clear = false;
     const int count = static_cast<int>(std::max<long long>(1, end - begin));
     options.budget = count;
-    gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
-      glUniform1i(offsetLoc_, static_cast<int>(begin));
-      glUniform1i(marksLoc_, marks ? 1 : 0);
-    });
-    ++draws_;
+    for (int segment = 0; segment < segments_; ++segment) {
+      gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
+        glUniform1i(offsetLoc_, static_cast<int>(begin));
+        glUniform1i(marksLoc_, marks && segment == 0 ? 1 : 0);
+        glUniform1i(rowBeginLoc_, segment * rows_);
+        glUniform1i(rowEndLoc_, (segment + 1) * rows_);
+      });
+      ++draws_;
+    }
   }
   int draws() const { return draws_; }
 
  private:
   const TexelList& list_;
   long long perDraw_;
+  int rows_, segments_;  // sub-cell rows per segment, segments per texel range
   const gl::ShaderProgram& program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
-  GLint offsetLoc_ = -1, marksLoc_ = -1;
+  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1;
   int draws_ = 0;
 };
+
+// The shader's counts in the moments' rgb (the mode has no variance): summed over the object
+// pixels into facts, and cleared.
+void takeSubCellCounts(const Image& sum, Image& moments, ConvolutionFacts& facts) {
+  double counts[3] = {0, 0, 0};
+  for (int y = 0; y < moments.height; ++y)
+    for (int x = 0; x < moments.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        if (sum.at(x, y, 3) > 0) counts[c] += moments.at(x, y, c);
+        moments.at(x, y, c) = 0;
+      }
+  facts.subdividedTexels = static_cast<std::uint64_t>(std::llround(counts[0]));
+  facts.subCells = static_cast<std::uint64_t>(std::llround(counts[1]));
+  facts.flatTexels = static_cast<std::uint64_t>(std::llround(counts[2]));
+}
 
 NormalCone objectNormalCone(const ConvolutionContext& context, const RenderSettings& s) {
   return context.mesh ? context.meshCone : sphereNormalCone(s);
@@ -296,6 +324,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     Accumulation a;
     a.sum = target.readImage(0);
     a.moments = target.readImage(1);
+    takeSubCellCounts(a.sum, a.moments, facts);
     a.background = context.background;
     return a;
   };
@@ -337,6 +366,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     }
   }
   facts.texelsPerDraw = static_cast<int>(perDraw);
+  facts.segments = segments(plan.definition, gl::kDefaultIterationBudget);
   run.draws = passes.draws();
   glFinish();
   run.renderSeconds = secondsSince(start) - observerSeconds;

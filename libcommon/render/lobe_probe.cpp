@@ -23,6 +23,7 @@ struct ViewMeasure {
   double effectiveSolidAngle = 4 * M_PI;
   double narrowWidth = 2 * M_PI;  // 2 sqrt(pi) sqrt(smallest eigenvalue of the spread): a cap's sqrt(area)
   double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
+  double floor = 0;               // the smallest f_r (luminance) of the samples
 };
 
 // The angle at which the weights summed from the largest angle down first exceed `mass`
@@ -62,28 +63,51 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
     return glm::dvec3(x, y, std::sqrt(std::max(0.0, 1 - x * x - y * y)));
   };
   double g = 0, g2 = 0;
-  glm::dvec3 mean(0.0);
   std::vector<std::size_t> lit;
   lit.reserve(px.size() / 4);
+  double floor = HUGE_VAL;  // the smallest f_r = g / N.L the samples see
   for (std::size_t k = 0; k < px.size(); k += 4) {
     if (!(px[k] > 0)) continue;
     g += px[k];
     g2 += px[k + 1];
-    mean += static_cast<double>(px[k + 1]) * direction(k);
     lit.push_back(k);
+    // Away from the horizon, where L.z rebuilt from float L.x, L.y is accurate.
+    const double nl = direction(k).z;
+    if (nl >= 0.2) floor = std::min(floor, static_cast<double>(px[k + 1]) / px[k] / nl);
   }
   const double n = static_cast<double>(kGrid) * kGrid;
   if (!(g > 0) || !(g2 > 0)) return m;
   m.effectiveSolidAngle = (g / n) * (g / n) / (g2 / n);
-  // The spread about the g^2-weighted mean direction (the peak's, as Omega weighs it), in its tangent plane.
+  // The fast component g - floor N.L: what is left once the flat floor (a lambert term, exact at one
+  // evaluation per texel as lambert is) is taken out; its weights per sample, g' / pdf and g'^2 / pdf.
+  if (!std::isfinite(floor) || floor * M_PI < kFloorShare * (g / n)) floor = 0;
+  std::vector<std::pair<double, double>> fast;  // (g' / pdf, g'^2 / pdf) per lit sample
+  fast.reserve(lit.size());
+  double fg = 0, fg2 = 0;
+  glm::dvec3 mean(0.0);
+  for (std::size_t k : lit) {
+    const double w = px[k], gk = px[k + 1] / px[k], share = std::max(0.0, 1 - floor * direction(k).z / gk);
+    fast.emplace_back(w * share, w * share * share * gk);
+    fg += fast.back().first;
+    fg2 += fast.back().second;
+    mean += fast.back().second * direction(k);
+  }
+  m.floor = floor;
+  if (!(fg > 0) || !(fg2 > 0)) {  // flat: nothing to resolve
+    m.narrowWidth = 2 * M_PI;
+    m.radius = 0;
+    return m;
+  }
+  const double fastOmega = (fg / n) * (fg / n) / (fg2 / n);
+  // The spread about the g'^2-weighted mean direction (the peak's, as Omega weighs it), in its tangent plane.
   const glm::dvec3 axis = glm::length(mean) > 0 ? glm::normalize(mean) : glm::dvec3(0, 0, 1);
   const glm::dvec3 t1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
                                                               : glm::cross(axis, glm::dvec3(0, 1, 0)));
   const glm::dvec3 t2 = glm::cross(axis, t1);
   double s11 = 0, s12 = 0, s22 = 0;
-  for (std::size_t k : lit) {
-    const glm::dvec3 l = direction(k);
-    const double a = glm::dot(l, t1), b = glm::dot(l, t2), w = px[k + 1] / g2;
+  for (std::size_t i = 0; i < lit.size(); ++i) {
+    const glm::dvec3 l = direction(lit[i]);
+    const double a = glm::dot(l, t1), b = glm::dot(l, t2), w = fast[i].second / fg2;
     s11 += w * a * a;
     s12 += w * a * b;
     s22 += w * b * b;
@@ -91,14 +115,14 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
   const double half = 0.5 * (s11 + s22), d = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
   // A lobe of axes a >= b has Omega ~ a b: its narrow width is sqrt(Omega) sqrt(b / a), the axes from the spread.
   const double ratio = half + d > 0 ? std::max(0.0, half - d) / (half + d) : 1.0;
-  m.narrowWidth = std::sqrt(m.effectiveSolidAngle) * std::sqrt(std::sqrt(ratio));
-  // The g-weighted quantile of the angle from the mirror direction, from the far end.
+  m.narrowWidth = std::sqrt(fastOmega) * std::sqrt(std::sqrt(ratio));
+  // The g'-weighted quantile of the angle from the mirror direction, from the far end.
   const glm::dvec3 mirror(-view.x, -view.y, view.z);
   std::vector<std::pair<double, double>> angles;  // (angle, weight)
   angles.reserve(lit.size());
-  for (std::size_t k : lit)
-    angles.emplace_back(std::acos(std::clamp(glm::dot(direction(k), mirror), -1.0, 1.0)), px[k]);
-  m.radius = farQuantile(angles, kLobeMassLeftOut * g);
+  for (std::size_t i = 0; i < lit.size(); ++i)
+    angles.emplace_back(std::acos(std::clamp(glm::dot(direction(lit[i]), mirror), -1.0, 1.0)), fast[i].first);
+  m.radius = farQuantile(angles, kLobeMassLeftOut * fg);
   return m;
 }
 
@@ -137,6 +161,7 @@ void LobeProbe::measure(std::size_t v) {
   const double t = kProbeViewDegrees[v] * M_PI / 180;
   lobe_.narrowWidth[v] = 2 * M_PI;
   lobe_.radiusByView[v] = 0;
+  lobe_.floorByView[v] = HUGE_VAL;
   for (const double azimuth : {0.0, M_PI / 2}) {
     if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
     const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
@@ -152,6 +177,7 @@ void LobeProbe::measure(std::size_t v) {
       lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, m.effectiveSolidAngle);
     lobe_.narrowWidth[v] = std::min(lobe_.narrowWidth[v], m.narrowWidth);
     lobe_.radiusByView[v] = std::max(lobe_.radiusByView[v], m.radius);
+    lobe_.floorByView[v] = std::min(lobe_.floorByView[v], m.floor);
   }
   lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
 }

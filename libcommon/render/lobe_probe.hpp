@@ -4,7 +4,10 @@
 // from the BRDF's own sampleBRDF at N = +Z and the views of kProbeViewDegrees,
 // each (but 0 degrees) along both tangent axes (azimuth 0, toward +X, and 90,
 // toward +Y: an anisotropic lobe is narrowest along one of them), and
-// estimates with g = Y(f_r) N.L, per view, the effective solid angle
+// estimates with g = Y(f_r) N.L, per view, the BRDF's floor f_min (the smallest f_r the
+// samples see) and, of g's fast component g' = g - f_min N.L (what varies; the floor is a
+// lambert term, which one evaluation per texel integrates as it does lambert),
+// the effective solid angle
 // Omega = (int g)^2 / int g^2 (a cap of solid angle S gives S; lambert gives
 // 3 pi / 2), the lobe's narrow width (sqrt(Omega) sqrt(b / a), a >= b the
 // axes of the g^2-weighted spread about its peak: a grazing view squeezes the
@@ -37,6 +40,8 @@ inline constexpr std::array<double, kProbeViews> kProbeViewDegrees = {0.0, 45.0,
 
 // Share of int g (at each probe view) allowed outside the lobe radius.
 inline constexpr double kLobeMassLeftOut = 1e-3;
+// The least share of int g a floor must carry (floor x pi against int g) to be taken out.
+inline constexpr double kFloorShare = 1e-2;
 
 struct LobeWidth {
   double effectiveSolidAngle = 0;                 // sr, narrowest of the views up to 75 degrees (reported)
@@ -45,6 +50,9 @@ struct LobeWidth {
   // Radians from the mirror direction holding all but kLobeMassLeftOut of int g, per view
   // and (radius) at every view; >= pi: the lobe is not gathered about the mirror direction.
   std::array<double, kProbeViews> radiusByView{};
+  // The BRDF's floor per view: the smallest luminance of f_r the samples see (N.L >= 0.2), where
+  // it carries at least kFloorShare of int g (f_r >= floor: a lambert term), else 0.
+  std::array<double, kProbeViews> floorByView{};
   double radius = 4;
 };
 

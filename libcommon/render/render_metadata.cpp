@@ -120,6 +120,10 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     m["brdfibl:texelsSkippedHorizon"] = std::to_string(c.skippedHorizon);
     m["brdfibl:convolutionComplete"] = c.texelsVisited == c.texels ? "1" : "0";
     m["brdfibl:texelsPerDraw"] = std::to_string(c.texelsPerDraw);
+    m["brdfibl:convolutionSegments"] = std::to_string(c.segments);
+    m["brdfibl:convolutionSubdividedTexels"] = std::to_string(c.subdividedTexels);
+    m["brdfibl:convolutionSubCells"] = std::to_string(c.subCells);
+    m["brdfibl:convolutionFlatTexels"] = std::to_string(c.flatTexels);
     m["brdfibl:maxDrawMs"] = number(c.maxDrawMs);
     m["brdfibl:planSeconds"] = number(c.planSeconds);
     if (c.lobeWidth > 0) m["brdfibl:lobeWidth"] = number(c.lobeWidth);

@@ -38,6 +38,10 @@ struct ConvolutionFacts {
   std::uint64_t skippedHorizon = 0;  // below every visible normal's horizon
   std::uint64_t texelsVisited = 0;   // by the passes done
   int texelsPerDraw = 0;
+  int segments = 1;  // draws of sub-cell rows per texel range
+  // Summed over the object pixels (float-accumulated: exact to 2^24 per pixel): texels given
+  // K x K, their sub-cells, texels the flat test kept at T x T.
+  std::uint64_t subdividedTexels = 0, subCells = 0, flatTexels = 0;
   double maxDrawMs = 0;    // 0: no time target (loop limit only)
   double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
   std::string levelProbe;  // "level:relMSE ..." measured by --level auto

@@ -11,7 +11,14 @@
 // bands' lower cosines), and a texel whose bounding cone comes within that
 // radius of the pixel's mirror direction gets K x K sub-cells, each evaluated at its centre with its own
 // solid angle (the radiance is the texel's: piecewise constant); any other
-// texel, its centre alone.
+// texel, its centre alone. Where the band has a floor (ibl_uLobeFloors > 0: the BRDF's smallest
+// f_r, a lambert term), a texel within the radius is first evaluated at T x T points
+// (ibl_uTestCells): if f_r stays within IBL_FLOOR_TOLERANCE of the floor at all of them, that
+// T x T sum is the texel's, else K x K. K x K may be split in segments of sub-cell rows
+// [ibl_uRowBegin, ibl_uRowEnd), one draw each over the same texels; a texel's single
+// evaluation or T x T sum is added in the segment that begins at row 0 only.
+// Counts (libcommon/render/convolution_renderer reads and clears them; the mode has no
+// variance): moments.r the texels given K x K, .g their sub-cells, .b the texels kept at T x T.
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
 // so the accumulation's mean is the partial sum and its variance is 0.
 #include "render/lib/accumulate.glsl"
@@ -24,6 +31,10 @@ uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts t
 uniform int ibl_uLobeCells[6];     // K
 uniform float ibl_uLobeRadii[6];   // radians; >= pi: K x K on every texel
 uniform float ibl_uBandCos[5];     // cos 45, 75, 85, 88, 89.5 degrees
+uniform float ibl_uLobeFloors[6];  // luminance of f_r; 0: no flat test
+uniform int ibl_uTestCells[6];     // T
+uniform int ibl_uRowBegin;         // this segment's sub-cell rows
+uniform int ibl_uRowEnd;
 
 #ifndef IBL_CONV_CELLS
 #define IBL_CONV_CELLS 0
@@ -39,6 +50,8 @@ vec4 ibl_texelEntry(int k, int e) {
 }
 
 #if IBL_CONV_CELLS
+// libcommon/render/convolution_definition.hpp, kFloorTolerance.
+#define IBL_FLOOR_TOLERANCE 1e-5
 // CONVENTIONS' cube table: the (unnormalised) direction of face coordinates (a, b).
 vec3 ibl_faceDirection(int face, float a, float b) {
   if (face == 0) return vec3(1.0, -b, -a);
@@ -80,6 +93,9 @@ void main() {
   if (nv <= ibl_uBandCos[4]) band = 5;
   int cells = ibl_uLobeCells[band];
   float lobeRadius = ibl_uLobeRadii[band];
+  float lobeFloor = ibl_uLobeFloors[band];
+  int testCells = ibl_uTestCells[band];
+  bool firstSegment = ibl_uRowBegin == 0;
 #endif
   for (int i = 0; i < ibl_uCount; ++i) {
     int k = ibl_uTexelOffset + ibl_uFirst + i;
@@ -96,13 +112,38 @@ void main() {
     // K x K where it may hold the lobe.
     int n = cells > 1 && acos(clamp(dot(e0.xyz, mirror), -1.0, 1.0)) < lobeRadius + asin(e1.w) ? cells : 1;
     if (n == 1) {
-      if (c > 0.0) acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * e1.rgb * (c * e0.w), acc);
+      if (firstSegment && c > 0.0) acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * e1.rgb * (c * e0.w), acc);
       continue;
     }
     vec4 e2 = ibl_texelEntry(k, 2);
     int face = int(e2.x + 0.5);
+    if (lobeFloor > 0.0) {
+      // The flat test: T x T points, spaced at most the lobe's narrow width.
+      float ht = e2.w / float(testCells);
+      vec3 flatSum = vec3(0.0);
+      bool onFloor = true;
+      for (int v = 0; v < testCells; ++v)
+        for (int u = 0; u < testCells; ++u) {
+          float a = e2.y + (float(u) + 0.5) * ht, b = e2.z + (float(v) + 0.5) * ht;
+          vec3 L = normalize(ibl_uEnvToWorld * ibl_faceDirection(face, a, b));
+          float cl = dot(s.N, L);
+          if (cl <= 0.0) continue;
+          vec3 f = BRDF(L, s.V, s.N, s.X, s.Y);
+          onFloor = onFloor && abs(dot(f, vec3(0.2126, 0.7152, 0.0722)) - lobeFloor) <= IBL_FLOOR_TOLERANCE * lobeFloor;
+          flatSum += f * (cl * ibl_cellSolidAngle(a, b, ht));
+        }
+      if (onFloor) {
+        if (firstSegment) {
+          acc.sum += ibl_finite(flatSum * e1.rgb, acc);
+          acc.sumSquares.b += 1.0;
+        }
+        continue;
+      }
+    }
+    if (firstSegment) acc.sumSquares.rg += vec2(1.0, float(n * n));
     float h = e2.w / float(n);
-    for (int v = 0; v < n; ++v)
+    int rowEnd = min(n, ibl_uRowEnd);
+    for (int v = ibl_uRowBegin; v < rowEnd; ++v)
       for (int u = 0; u < n; ++u) {
         float a = e2.y + (float(u) + 0.5) * h, b = e2.z + (float(v) + 0.5) * h;
         vec3 L = normalize(ibl_uEnvToWorld * ibl_faceDirection(face, a, b));

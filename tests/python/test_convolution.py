@@ -460,7 +460,7 @@ def test_bad_convolution_options_are_one_line_and_no_output(tmp_path):
         ["--mode", "convolution", "--convolution-definition", "0"],
         ["--mode", "convolution", "--convolution-definition", "-2"],
         ["--mode", "convolution", "--convolution-definition", "fine"],
-        ["--mode", "convolution", "--convolution-definition", "400"],
+        ["--mode", "convolution", "--convolution-definition", "100000"],
         ["--mode", "convolution", "--level", "-1"],
         ["--mode", "convolution", "--level", "x"],
         ["--mode", "convolution", "--level", "40"],

@@ -52,11 +52,22 @@ TEST(ConvolutionDefinition, BandsTakeTheLargerOfTheirViews) {
   EXPECT_DOUBLE_EQ(sphere.lobeRadius, 0.4);
   lobe.narrowWidth[3] = 1e-4;  // wants 2500 cells per side
   const r::ConvolutionDefinition capped = r::autoDefinition(lobe, 32);
-  EXPECT_TRUE(capped.capped);
-  EXPECT_EQ(capped.cells[3], 180);
-  EXPECT_EQ(capped.cells[2], 180);
-  EXPECT_EQ(capped.cells[1], 4);
-  EXPECT_EQ(r::maxCellsPerSide(32768), 180);  // 1 + 181 + 180 x 181 = 32762
+  EXPECT_EQ(capped.cells[3], 2500);  // within 2^18 / 32 = 8192: not capped
+  EXPECT_FALSE(capped.capped);
+  lobe.narrowWidth[3] = 1e-5;  // wants 25000
+  const r::ConvolutionDefinition fine = r::autoDefinition(lobe, 32);
+  EXPECT_TRUE(fine.capped);
+  EXPECT_EQ(fine.cells[3], 8192);
+  EXPECT_EQ(fine.cells[2], 8192);
+  EXPECT_EQ(fine.cells[1], 4);
+  EXPECT_EQ(r::maxCellsPerSide(128, 32768), 2048);                   // 2^18 / 128
+  EXPECT_EQ(r::maxCellsPerSide(4, 32768), 32764);                    // one row of cells: 1 + 2 + (K + 1) <= 32768
+  EXPECT_EQ(r::segmentRows(r::uniformDefinition(180), 32768), 180);  // 1 + 181 + 180 x 181 = 32762
+  EXPECT_EQ(r::segments(r::uniformDefinition(180), 32768), 1);
+  EXPECT_EQ(r::segmentRows(r::uniformDefinition(181), 32768), 179);  // 1 + 180 + 179 x 182 = 32759
+  EXPECT_EQ(r::segments(r::uniformDefinition(181), 32768), 2);
+  EXPECT_EQ(r::segments(r::uniformDefinition(2000), 32768), 125);  // 16 rows of 2000
+  EXPECT_THROW(r::segmentRows(r::uniformDefinition(40000), 32768), ibl::ToolError);
   EXPECT_TRUE(r::uniformDefinition(3).everywhere());
   EXPECT_EQ(r::uniformDefinition(3).largest(), 3);
 }
@@ -126,5 +137,25 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   };
   EXPECT_LE(worst(mixed), budget);
   EXPECT_GT(worst(mixed + 1), budget);
-  EXPECT_THROW(r::texelsPerDraw(r::uniformDefinition(200), list, budget), ibl::ToolError);
+  // Above 180 a texel's K x K is split in segments of rows; a draw holds texels of one segment.
+  const long long rows = r::segmentRows(r::uniformDefinition(200), budget);
+  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(200), list, budget), budget / (1 + (rows + 1) + rows * 201));
+}
+
+TEST(ConvolutionDefinition, FlatTestOnlyWhereTheBrdfHasAFloor) {
+  r::LobeWidth lobe;
+  lobe.narrowWidth = {0.01, 0.01, 0.005, 0.005, 0.005, 0.005};
+  lobe.radiusByView = {0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
+  lobe.floorByView = {0.06, 0.06, 0.05, 0.0, 0.06, 0.06};
+  const r::ConvolutionDefinition d = r::autoDefinition(lobe, 32, 80.0);
+  EXPECT_EQ(r::definitionText(d), "0:25 45:50 75:50 85:1 88:1 89.5:1");
+  EXPECT_DOUBLE_EQ(d.floors[0], 0.06);
+  EXPECT_DOUBLE_EQ(d.floors[1], 0.05);  // the smaller of its views'
+  EXPECT_EQ(d.floors[2], 0.0);          // one view has none
+  EXPECT_EQ(d.testCells[0], 7);         // ceil(25 / 4)
+  EXPECT_EQ(d.testCells[1], 13);
+  EXPECT_EQ(d.testCells[2], 1);
+  // The test's loop counts in the draw bound: 1 + (13 + 1) + 13 x 14 + (50 + 1) + 50 x 51.
+  EXPECT_EQ(r::segmentRows(d, 2798), 50);
+  EXPECT_EQ(r::segmentRows(d, 2797), 49);
 }
