@@ -52,21 +52,24 @@ res.graze88    := 512
 # - phong-1e5: REF_ARGS (bands 0:6 45:6 75:6; object relMSE 5.0e-8 against 65536-spp
 #   brdf-is at any pass count, since draws are sized for llvmpipe's 16 lanes per loop
 #   counter; before, 4 passes lost a quarter of the lobes, see docs/pipeline.md).
-# - ggx-1e-4: mis. Its lobe wants K = 313 sub-cells per texel side at FACE=128, over
-#   the renderer's cap of 180 (convolutionDefinitionCapped): the capped convolution is
-#   off by 0.19% on average (relMSE 2.2e-6 but only 80% of pixels within 4 standard
-#   errors of mis). Uncapped from FACE=143 on.
-# - ward-1e-3, ward-1e-3x0.5: mis. ward's diffuse term (rho_d 0.2) puts the lobe
-#   radius at 2.88 rad, so every texel is subdivided: ward-1e-3 agrees (relMSE 9.4e-6,
-#   mis variance 7.7e-6) but took 60 s at 16x16, about an hour at RES=128; for
-#   ward-1e-3x0.5 the probe's narrow width comes out at 0.14 (K = 3, the specular lobe's
-#   narrow axis is ~2e-3) and the convolution is 11% off (relMSE 1.9e-3).
+# - ward-1e-3, ward-1e-3x0.5: mis, now for cost only. The lobe probe takes out ward's
+#   diffuse floor (rho_d 0.2, a lambert term that one evaluation per texel integrates), so
+#   the lobe radius is the specular lobe's (0.0049 rad instead of 2.88) and ward_xy's
+#   narrow width its narrow axis's (1.7e-3 to 4.8e-3 instead of 0.14); texels within the
+#   radius where f_r stays on the floor at T x T test points are not subdivided. Both
+#   agree at RES=16: ward-1e-3 relMSE 5.3e-6 (mis variance 4.9e-6), 100% within 4
+#   standard errors, 15.4 s; ward-1e-3x0.5 1.45e-5 (mis variance 1.42e-5), 100%, 27.6 s.
+#   But a texel of large K gets a draw of its own (the 16-lane loop bound): ward-1e-3 at
+#   RES=128 wants K = 358 beyond 85 degrees, 4 segments, ~391 k draws of ~5.4 ms (about
+#   35 min, loaded machine); ward-1e-3x0.5 took 96 s at 32x32 (about 25 min at 128).
+# - ggx-1e-4: mis, for cost only. Its lobe wants K = 1168 sub-cells per texel side at
+#   FACE=128 (the 75-85 degree band); K is no longer capped at 180 (sub-cell rows are
+#   split in segments, docs/brdf-render.md) and the convolution agrees (relMSE 2.3e-9,
+#   100% within 4 standard errors), but it runs 4.1 M draws: 397 s at 16x16, hours at 128.
 # ref.NAME of a view, when its material names none:
-# - graze88: definition auto takes the 85-degree band's K for views beyond 85 degrees,
-#   K = 1 for ggx-0.1 at FACE=128, and the convolution comes out 5.3% below mis (50% of
-#   pixels within 4 standard errors); K = 4 on every texel agrees (relMSE 5.4e-5, the
-#   mis variance 4.8e-5, 100%), in 4.5x auto's time (measured at 128x128).
-ref.graze88    := --mode convolution --convolution-definition 4
+# - graze88: REF_ARGS. Definition auto has bands at 88 and 89.5 degrees since this
+#   reference was made at definition 4: at 128x128 auto agrees with 65536-spp mis (relMSE
+#   1.2e-7, mis variance 3.0e-8, 100% within 4 standard errors; 6.1 s).
 ref.ggx-1e-4   := --mode mis --samples 65536
 ref.ward-1e-3  := --mode mis --samples 65536
 ref.ward-1e-3x0.5 := --mode mis --samples 65536
