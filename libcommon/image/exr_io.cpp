@@ -8,9 +8,9 @@
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/ImfVersion.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,12 +18,16 @@
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <vector>
 
+#include "core/backed_memory.hpp"
 #include "core/error.hpp"
+#include "core/mapped_file.hpp"
 #include "core/parallel.hpp"
 #include "core/text.hpp"
 #include "image/exr_header_check.hpp"
+#include "image/exr_scanline_decoder.hpp"
 #include "image/image_io.hpp"
 
 namespace ibl {
@@ -82,8 +86,9 @@ class MemoryStream final : public Imf::IStream {
   std::uint64_t pos_ = 0;
 };
 
-Image readOpened(Imf::InputFile& file, const std::string& name) {
-  const Imf::Header& header = file.header();
+// The image a header describes: channels R, G, B, A first, string attributes as
+// metadata, zeroed pixels whose fresh pages `threads` threads back at once.
+Image imageFor(const Imf::Header& header, const std::string& name, int threads) {
   const Imath::Box2i window = header.dataWindow();
   // In 64 bits: a window from INT_MIN to INT_MAX is representable in the header, not its width in an int.
   const std::int64_t w64 = std::int64_t(window.max.x) - window.min.x + 1,
@@ -99,37 +104,102 @@ Image readOpened(Imf::InputFile& file, const std::string& name) {
   Image image;
   image.width = w, image.height = h, image.channels = static_cast<int>(names.size());
   image.channelNames = names;
-  image.pixels.resize(static_cast<std::size_t>(w) * h * image.channels);
+  assignZeroBacked(image.pixels, static_cast<std::size_t>(w) * h * image.channels, threads);
   for (auto it = header.begin(); it != header.end(); ++it)
     if (std::strcmp(it.attribute().typeName(), "string") == 0)
       image.metadata[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
+  return image;
+}
+
+Image readOpened(Imf::InputFile& file, const std::string& name, int threads) {
+  const Imf::Header& header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  Image image = imageFor(header, name, threads);
   file.setFrameBuffer(frameBufferFor(image, window));
   file.readPixels(window.min.y, window.max.y);
   return image;
+}
+
+// The file through exr_scanline_decoder, where that decodes it; nullopt otherwise.
+// The header is OpenEXR's own (Imf::Header::readFrom and sanityCheck, as
+// Imf::InputFile reads it); whatever OpenEXR would object to is declined, for
+// Imf::InputFile to say so.
+std::optional<Image> readScanlinesFast(std::span<const char> bytes, const std::string& name, int threads) {
+  MemoryStream stream(bytes, name);
+  Imf::Header header;
+  int version = 0;
+  try {
+    char start[8];
+    stream.read(start, 8);
+    std::memcpy(&version, start + 4, 4);
+    if (!Imf::isImfMagic(start) || Imf::getVersion(version) != Imf::EXR_VERSION ||
+        !Imf::supportsFlags(Imf::getFlags(version)))
+      return std::nullopt;
+    header.readFrom(stream, version);
+    header.sanityCheck(Imf::isTiled(version));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (!exrScanlinesDecodable(header, version)) return std::nullopt;
+  Image image = imageFor(header, name, threads);
+  if (!decodeExrScanlines(bytes, header, stream.tellg(), image, threads)) return std::nullopt;
+  return image;
+}
+
+// A whole EXR file in memory: the fast decoder, else OpenEXR's reader with
+// `imfThreads` worker threads.
+Image readExrFrom(std::span<const char> bytes, const std::string& name, int threads, int imfThreads) {
+  try {
+    {
+      MemoryStream stream(bytes, name);
+      checkExrHeader(stream, bytes.size(), name);
+    }
+    if (std::optional<Image> image = readScanlinesFast(bytes, name, threads)) return std::move(*image);
+    MemoryStream stream(bytes, name);
+    Imf::InputFile file(stream, imfThreads);
+    return readOpened(file, name, threads);
+  } catch (const ToolError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
+  }
 }
 
 }  // namespace
 
 Image readExr(const std::filesystem::path& path) {
   useEveryCore();
-  try {
-    Imf::StdIFStream stream(path.c_str());
-    checkExrHeader(stream, std::filesystem::file_size(path), path.string());
-    Imf::InputFile file(stream);
-    return readOpened(file, path.string());
-  } catch (const ToolError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ToolError(path.string(), "cannot read EXR: " + firstLine(e.what()));
-  }
+  const MappedFile file(path.string(), "cannot read EXR");
+  return readExrFrom(file.bytes(), path.string(), 0, Imf::globalThreadCount());
 }
 
 Image readExrBytes(std::span<const char> bytes, const std::string& name) {
+  return readExrFrom(bytes, name, 1, 0);  // 0: no OpenEXR worker threads
+}
+
+std::optional<Image> readExrBytesFast(std::span<const char> bytes, const std::string& name, int threads) {
   try {
+    {
+      MemoryStream stream(bytes, name);
+      checkExrHeader(stream, bytes.size(), name);
+    }
+    return readScanlinesFast(bytes, name, threads);
+  } catch (const ToolError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
+  }
+}
+
+Image readExrBytesWithOpenExr(std::span<const char> bytes, const std::string& name) {
+  try {
+    {
+      MemoryStream stream(bytes, name);
+      checkExrHeader(stream, bytes.size(), name);
+    }
     MemoryStream stream(bytes, name);
-    checkExrHeader(stream, bytes.size(), name);
-    Imf::InputFile file(stream, 0);  // 0: no worker threads
-    return readOpened(file, name);
+    Imf::InputFile file(stream, 0);
+    return readOpened(file, name, 1);
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
