@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/backed_memory.hpp"
+
 namespace ibl {
 
 namespace cube {
@@ -75,7 +77,8 @@ double texelSolidAngle(int i, int j, int faceSize) {
 }  // namespace cube
 
 CubeMap::CubeMap(int size, int channelCount) : faceSize(size), channels(channelCount) {
-  for (auto& f : faces) f.assign(static_cast<std::size_t>(size) * size * channelCount, 0.0f);
+  // Fresh pages backed by every core, not by the zero fill's one thread (core/backed_memory).
+  for (auto& f : faces) assignZeroBacked(f, static_cast<std::size_t>(size) * size * channelCount, 0);
 }
 
 }  // namespace ibl
