@@ -1,6 +1,7 @@
 #include "envmap/latlong_to_cube.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,31 +49,20 @@ class MeridianIntegrator {
     return p;
   }
 
-  // acc += weight * integral over [a, b] of g(theta) sin(theta) d(theta), where g
-  // blends columns c0 and c1 with factor t (linear in theta between row centres).
-  // a and b come from locate().
-  void add(int c0, int c1, double t, const ThetaPoint& a, const ThetaPoint& b, double weight, double* acc) const {
-    switch (C_) {  // a fixed channel count lets the compiler unroll the innermost loop
-      case 1:
-        return addChannels<1>(c0, c1, t, a, b, weight, acc);
-      case 2:
-        return addChannels<2>(c0, c1, t, a, b, weight, acc);
-      case 3:
-        return addChannels<3>(c0, c1, t, a, b, weight, acc);
-      default:
-        return addChannels<4>(c0, c1, t, a, b, weight, acc);
-    }
-  }
+  // One source-row segment of a span: the integral over it is w0 g(r0) + w1 g(r1).
+  struct Segment {
+    int r0, r1;
+    double w0, w1;
+  };
 
- private:
-  template <int C>
-  void addChannels(int c0, int c1, double t, const ThetaPoint& a, const ThetaPoint& b, double weight,
-                   double* acc) const {
-    int k = a.segment;
-    const int kEnd = b.segment;
-    const std::size_t x0 = static_cast<std::size_t>(c0) * C, x1 = static_cast<std::size_t>(c1) * C;
+  // The segments of weight * integral over [a, b] of g(theta) sin(theta) d(theta),
+  // where g is linear in theta between row centres; a and b come from locate().
+  // They depend on theta alone, so every column blend (every face and quarter
+  // turn that shares the span) reuses them: apply() adds one blend's share.
+  void segments(const ThetaPoint& a, const ThetaPoint& b, double weight, std::vector<Segment>& out) const {
+    out.clear();
     ThetaPoint lo = a;
-    for (; k <= kEnd; ++k) {
+    for (int k = a.segment, kEnd = b.segment; k <= kEnd; ++k) {
       const ThetaPoint hi = k == kEnd ? b : rows_[k + 1];
       const int r0 = std::max(k, 0), r1 = std::min(k + 1, H_ - 1);
       const double dcos = lo.cos - hi.cos;
@@ -81,14 +71,36 @@ class MeridianIntegrator {
       const double c = rows_[r0].theta;
       const double moment =
           r0 != r1 ? ((hi.sin - (hi.theta - c) * hi.cos) - (lo.sin - (lo.theta - c) * lo.cos)) * invDTheta_ : 0.0;
-      // The integral is w0 g0 + w1 g1, and g0, g1 blend two columns: one weight per corner pixel.
-      const double w0 = weight * (dcos - moment), w1 = weight * moment;
-      const double w00 = w0 * (1.0 - t), w10 = w0 * t, w01 = w1 * (1.0 - t), w11 = w1 * t;
-      const float* row0 = &image_.pixels[static_cast<std::size_t>(r0) * rowFloats_];
-      const float* row1 = &image_.pixels[static_cast<std::size_t>(r1) * rowFloats_];
+      out.push_back({r0, r1, weight * (dcos - moment), weight * moment});
+      lo = hi;
+    }
+  }
+
+  // acc += the segments' integral of g blending columns c0 and c1 with factor t.
+  void apply(const std::vector<Segment>& segments, int c0, int c1, double t, double* acc) const {
+    switch (C_) {  // a fixed channel count lets the compiler unroll the innermost loop
+      case 1:
+        return applyChannels<1>(segments, c0, c1, t, acc);
+      case 2:
+        return applyChannels<2>(segments, c0, c1, t, acc);
+      case 3:
+        return applyChannels<3>(segments, c0, c1, t, acc);
+      default:
+        return applyChannels<4>(segments, c0, c1, t, acc);
+    }
+  }
+
+ private:
+  template <int C>
+  void applyChannels(const std::vector<Segment>& segments, int c0, int c1, double t, double* acc) const {
+    const std::size_t x0 = static_cast<std::size_t>(c0) * C, x1 = static_cast<std::size_t>(c1) * C;
+    for (const Segment& s : segments) {
+      // g0 and g1 blend two columns: one weight per corner pixel.
+      const double w00 = s.w0 * (1.0 - t), w10 = s.w0 * t, w01 = s.w1 * (1.0 - t), w11 = s.w1 * t;
+      const float* row0 = &image_.pixels[static_cast<std::size_t>(s.r0) * rowFloats_];
+      const float* row1 = &image_.pixels[static_cast<std::size_t>(s.r1) * rowFloats_];
       for (int ch = 0; ch < C; ++ch)
         acc[ch] += w00 * row0[x0 + ch] + w10 * row0[x1 + ch] + w01 * row1[x0 + ch] + w11 * row1[x1 + ch];
-      lo = hi;
     }
   }
 
@@ -234,6 +246,9 @@ struct Scratch {
   std::vector<double> breaks;
   std::vector<MeridianNode> nodes;
   std::vector<ThetaPoint> edges;
+  std::vector<MeridianIntegrator::Segment> segments, mirroredSegments;
+  std::array<std::vector<double>, 4> acc;  // one per face or turn sharing the nodes
+  std::vector<double> area;
 };
 
 struct Conversion {
@@ -265,40 +280,53 @@ struct Conversion {
     });
   }
 
-  // Integrates column i of a side face from nodes turned by quarterTurns x 90 degrees about +Y.
-  void applySide(int face, int i, const Scratch& s, int quarterTurns, std::vector<double>& acc,
-                 std::vector<double>& area) const {
+  // Integrates column i of `count` side faces from the same nodes, face k's turned
+  // by quarterTurns[k] x 90 degrees about +Y. The theta segments of a node and
+  // texel are computed once for all of them.
+  void applySides(const int* faces, const int* quarterTurns, int count, int i, Scratch& s) const {
     const int F = cube.faceSize, C = cube.channels;
-    acc.assign(static_cast<std::size_t>(F) * C, 0.0);
-    area.assign(F, 0.0);
+    for (int f = 0; f < count; ++f) s.acc[f].assign(static_cast<std::size_t>(F) * C, 0.0);
+    s.area.assign(F, 0.0);
     for (std::size_t k = 0; k < s.nodes.size(); ++k) {
-      const ColumnBlend blend = blendAt(s.nodes[k].phi + quarterTurns * 0.5 * kPi, dPhi, source.width);
+      ColumnBlend blends[4];
+      for (int f = 0; f < count; ++f)
+        blends[f] = blendAt(s.nodes[k].phi + quarterTurns[f] * 0.5 * kPi, dPhi, source.width);
       const double weight = s.nodes[k].weight;
       const ThetaPoint* edges = &s.edges[k * (F + 1)];
       for (int j = 0; j < F; ++j) {
         const bool down = edges[j].theta <= edges[j + 1].theta;
         const ThetaPoint& lo = down ? edges[j] : edges[j + 1];
         const ThetaPoint& hi = down ? edges[j + 1] : edges[j];
-        integrator.add(blend.c0, blend.c1, blend.t, lo, hi, weight, &acc[static_cast<std::size_t>(j) * C]);
-        area[j] += weight * (lo.cos - hi.cos);
+        integrator.segments(lo, hi, weight, s.segments);
+        for (int f = 0; f < count; ++f)
+          integrator.apply(s.segments, blends[f].c0, blends[f].c1, blends[f].t,
+                           &s.acc[f][static_cast<std::size_t>(j) * C]);
+        s.area[j] += weight * (lo.cos - hi.cos);
       }
     }
-    for (int j = 0; j < F; ++j) {
-      float* dst = cube.texel(face, i, j);
-      for (int c = 0; c < C; ++c)
-        dst[c] = area[j] > 0.0 ? static_cast<float>(acc[static_cast<std::size_t>(j) * C + c] / area[j]) : 0.0f;
-    }
+    for (int f = 0; f < count; ++f)
+      for (int j = 0; j < F; ++j) {
+        float* dst = cube.texel(faces[f], i, j);
+        for (int c = 0; c < C; ++c)
+          dst[c] =
+              s.area[j] > 0.0 ? static_cast<float>(s.acc[f][static_cast<std::size_t>(j) * C + c] / s.area[j]) : 0.0f;
+      }
   }
 
   // Column i of the four side faces. -X, -Z and +X are +Z turned by one, two and
   // three quarter turns about +Y (phi + k pi/2, theta unchanged), a whole number
   // of columns when W is a multiple of 4: they share +Z's nodes.
-  void sideColumns(int i, Scratch& s, std::vector<double>& acc, std::vector<double>& area) const {
+  void sideColumns(int i, Scratch& s) const {
     static constexpr int kTurnOrder[4] = {4, 1, 5, 0};  // +Z, -X, -Z, +X
-    const bool turns = source.width % 4 == 0;
-    for (int r = 0; r < 4; ++r) {
-      if (!turns || r == 0) sideNodes(kTurnOrder[turns ? 0 : r], i, s);
-      applySide(kTurnOrder[r], i, s, turns ? r : 0, acc, area);
+    static constexpr int kTurns[4] = {0, 1, 2, 3}, kNoTurn[1] = {0};
+    if (source.width % 4 == 0) {
+      sideNodes(kTurnOrder[0], i, s);
+      applySides(kTurnOrder, kTurns, 4, i, s);
+    } else {
+      for (int r = 0; r < 4; ++r) {
+        sideNodes(kTurnOrder[r], i, s);
+        applySides(&kTurnOrder[r], kNoTurn, 1, i, s);
+      }
     }
   }
 
@@ -347,21 +375,30 @@ struct Conversion {
     });
   }
 
-  // Integrates a polar texel from +Y's nodes turned by quarterTurns x 90 degrees
-  // about the pole (phi + k pi/2), and mirrored to -Y (theta -> pi - theta).
-  void applyPolar(int face, int i, int j, const std::vector<MeridianNode>& nodes, int quarterTurns) const {
-    const bool mirror = face == 3;
-    double acc[kMaxChannels] = {0.0, 0.0, 0.0, 0.0};
-    double area = 0.0;
-    for (const MeridianNode& n : nodes) {
-      const ColumnBlend blend = blendAt(n.phi + quarterTurns * 0.5 * kPi, dPhi, source.width);
-      const ThetaPoint& lo = mirror ? n.mirroredLo : n.lo;
-      const ThetaPoint& hi = mirror ? n.mirroredHi : n.hi;
-      integrator.add(blend.c0, blend.c1, blend.t, lo, hi, n.weight, acc);
-      area += n.weight * (lo.cos - hi.cos);
+  // Integrates the polar texels of an orbit from +Y's nodes: member r is +Y's
+  // texel orbit[r] with the nodes turned by r x 90 degrees about the pole
+  // (phi + r pi/2), and -Y's texel (orbit[r].i, F-1-orbit[r].j) with them also
+  // mirrored (theta -> pi - theta). Each node's segments are computed once for all.
+  void applyPolar(const int (*orbit)[2], int members, Scratch& s) const {
+    const int F = cube.faceSize, C = cube.channels;
+    double acc[2][4][kMaxChannels] = {};
+    double area[2] = {0.0, 0.0};
+    for (const MeridianNode& n : s.nodes) {
+      integrator.segments(n.lo, n.hi, n.weight, s.segments);
+      integrator.segments(n.mirroredLo, n.mirroredHi, n.weight, s.mirroredSegments);
+      for (int r = 0; r < members; ++r) {
+        const ColumnBlend blend = blendAt(n.phi + r * 0.5 * kPi, dPhi, source.width);
+        integrator.apply(s.segments, blend.c0, blend.c1, blend.t, acc[0][r]);
+        integrator.apply(s.mirroredSegments, blend.c0, blend.c1, blend.t, acc[1][r]);
+      }
+      area[0] += n.weight * (n.lo.cos - n.hi.cos);
+      area[1] += n.weight * (n.mirroredLo.cos - n.mirroredHi.cos);
     }
-    float* dst = cube.texel(face, i, j);
-    for (int c = 0; c < cube.channels; ++c) dst[c] = area > 0.0 ? static_cast<float>(acc[c] / area) : 0.0f;
+    for (int r = 0; r < members; ++r)
+      for (int m = 0; m < 2; ++m) {
+        float* dst = m == 0 ? cube.texel(2, orbit[r][0], orbit[r][1]) : cube.texel(3, orbit[r][0], F - 1 - orbit[r][1]);
+        for (int c = 0; c < C; ++c) dst[c] = area[m] > 0.0 ? static_cast<float>(acc[m][r][c] / area[m]) : 0.0f;
+      }
   }
 
   // Row j of the polar faces. Both faces, and the four quarter turns of each,
@@ -379,10 +416,7 @@ struct Conversion {
       for (int r = 1; r < members; ++r) first = first && (orbit[r][1] * F + orbit[r][0] > j * F + i);
       if (!first) continue;
       polarNodes(i, j, s);
-      for (int r = 0; r < members; ++r) {
-        applyPolar(2, orbit[r][0], orbit[r][1], s.nodes, r);
-        applyPolar(3, orbit[r][0], F - 1 - orbit[r][1], s.nodes, r);
-      }
+      applyPolar(orbit, members, s);
     }
   }
 };
@@ -398,11 +432,10 @@ CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
   // faces at once, sharing their geometry).
   parallelFor(static_cast<std::size_t>(2) * F, threads, [&](std::size_t begin, std::size_t end) {
     Scratch scratch;
-    std::vector<double> acc, area;
     for (std::size_t task = begin; task < end; ++task) {
       const int index = static_cast<int>(task % F);
       if (task < static_cast<std::size_t>(F))
-        conversion.sideColumns(index, scratch, acc, area);
+        conversion.sideColumns(index, scratch);
       else
         conversion.polarRow(index, scratch);
     }

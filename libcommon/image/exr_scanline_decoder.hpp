@@ -6,7 +6,7 @@
 // then half/float straight into the interleaved float image), chunks spread over
 // threads. OpenEXR 3.1's reader inflates with zlib, copies through its frame
 // buffer and keeps one line buffer per task; this took half the time of reading
-// a 2k x 1k zip map (docs/image-reading.md).
+// a 2k x 1k zip map (docs/conventions.md, "Reading EXR").
 //
 // It decodes a chunk only when it is exactly what OpenEXR would decode without a
 // question: its y and size as the layout says, data that decompresses to exactly
