@@ -1,7 +1,9 @@
 """The pipeline's report (report.md and report.html): per scene, the time each
 mode needs to reach relMSE 1e-2 and 1e-3, the efficiency ranking, the cost per
 sample of mis over env-is, the reference's own check, and flags for a mode that
-produces NaN, that is biased, or that cannot reach the BRDF's lobe.
+produces NaN, that is biased, or that cannot reach the BRDF's lobe. The markdown
+links the plots and contact sheets; the HTML embeds them (data: URIs), so it
+stands alone.
 
 Rules (docs/pipeline.md states them for users):
 - time to a target: log-log interpolation of relMSE against render seconds over
@@ -22,6 +24,7 @@ Rules (docs/pipeline.md states them for users):
   near-delta lobe, brdf-is on small bright lights).
 """
 import argparse
+import base64
 import html
 import math
 from pathlib import Path
@@ -41,15 +44,22 @@ def finite_positive(x):
     return isinstance(x, float) and math.isfinite(x) and x > 0
 
 
+def exact_or_positive(x):
+    """An error that can be used: finite and >= 0 (0 is exact, e.g. under a black map)."""
+    return isinstance(x, float) and math.isfinite(x) and x >= 0
+
+
 def time_to(rows, target):
     """(seconds, how) for relMSE to reach target; how is '', '<=', '~' or 'never'."""
     pts = sorted(((r["render_seconds"], r["relmse"]) for r in rows
-                  if finite_positive(r["render_seconds"]) and finite_positive(r["relmse"])))
+                  if finite_positive(r["render_seconds"]) and exact_or_positive(r["relmse"])))
     if not pts:
         return math.nan, "never"
     if pts[0][1] <= target:
         return pts[0][0], "<="
     for (t0, e0), (t1, e1) in zip(pts, pts[1:]):
+        if e1 == 0:  # exact from here on: log-log interpolation has no meaning, t1 bounds it
+            return t1, "<="
         if e1 <= target < e0:
             f = math.log(target / e0) / math.log(e1 / e0)
             return math.exp(math.log(t0) + f * math.log(t1 / t0)), ""
@@ -65,9 +75,15 @@ def time_to(rows, target):
 
 def efficiency(rows):
     timed = [r for r in rows if budget_kind(r["budget"]) == "time"] or ladder(rows)
-    values = sorted(1.0 / (r["relmse"] * r["render_seconds"]) for r in timed
-                    if finite_positive(r["relmse"]) and finite_positive(r["render_seconds"]))
+    # relMSE 0 (exact, e.g. every mode under a black map) is infinitely efficient.
+    values = sorted(1.0 / (r["relmse"] * r["render_seconds"]) if r["relmse"] > 0 else math.inf for r in timed
+                    if exact_or_positive(r["relmse"]) and finite_positive(r["render_seconds"]))
     return values[len(values) // 2] if values else math.nan
+
+
+def rank_of(mode, eff):
+    """1 + how many modes are strictly more efficient (tied modes share a rank)."""
+    return str(1 + sum(e > eff[mode] for e in eff.values() if not math.isnan(e)))
 
 
 def cost_per_sample(rows):
@@ -148,19 +164,22 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
     per_mode = {m: [r for r in rows if r["mode"] == m] for m in modes}
     mode_flags = {m: flags(m, per_mode[m]) for m in modes}
     eff = {m: efficiency(per_mode[m]) for m in modes}
-    ranked = sorted((m for m in modes if math.isfinite(eff[m])), key=lambda m: -eff[m])
+    ranked = sorted((m for m in modes if not math.isnan(eff[m])), key=lambda m: -eff[m])
     table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
                                                                        "s per M samples", "NaN/Inf samples", "flags"]]
     for m in modes:
         cps = cost_per_sample(per_mode[m])
         table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
-                     [f"{eff[m]:.3g}", str(ranked.index(m) + 1) if m in ranked else "-", f"{cps * 1e6:.3g}",
+                     [f"{eff[m]:.3g}", rank_of(m, eff) if m in ranked else "-", f"{cps * 1e6:.3g}",
                       f"{nan_samples(per_mode[m]):.0f}", "; ".join(mode_flags[m]) or "-"])
     notes = []
     if "mis" in modes and "env-is" in modes:
         ratio = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
         notes.append(f"Cost per sample of mis over env-is: {ratio:.2f}x.")
-    if ranked:
+    exact = [m for m in ranked if math.isinf(eff[m])]
+    if len(exact) > 1:
+        notes.append(f"Exact (relMSE 0 at equal time): {', '.join(exact)}; no ranking among them.")
+    elif ranked:
         best = ranked[0]
         notes.append(f"Most efficient: {best}" + (f"; mis at {eff['mis'] / eff[best]:.2f} of it."
                                                    if "mis" in eff and best != "mis" and math.isfinite(eff["mis"])
@@ -198,7 +217,16 @@ def markdown(sections):
     return "\n".join(lines) + "\n"
 
 
-def html_page(sections):
+def data_uri(path):
+    """A PNG as a data: URI, so report.html stands alone (it can be mailed or moved
+    without its folder); a missing image stays a link and shows as missing."""
+    path = Path(path)
+    if not path.is_file():
+        return str(path)
+    return "data:image/png;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
+
+
+def html_page(sections, base):
     e = html.escape
     out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Pipeline report</title>",
            "<style>body{font-family:sans-serif;max-width:70em;margin:auto}table{border-collapse:collapse}"
@@ -212,8 +240,9 @@ def html_page(sections):
         out.append("<tr>" + "".join(f"<th>{e(c)}</th>" for c in s["table"][0]) + "</tr>")
         out += ["<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>" for row in s["table"][1:]]
         out.append("</table>" + "".join(f"<p>{e(n)}</p>" for n in s["notes"]))
-        out.append(f"<img src='{e(s['plot'])}' alt='relMSE against time'><br>"
-                   f"<img src='{e(s['sheet'])}' alt='equal-time contact sheet'>")
+        out.append(f"<img src='{e(data_uri(base / s['plot']))}' alt='relMSE against time' title='{e(s['plot'])}'><br>"
+                   f"<img src='{e(data_uri(base / s['sheet']))}' alt='equal-time contact sheet' "
+                   f"title='{e(s['sheet'])}'>")
     out.append("</body></html>")
     return "\n".join(out) + "\n"
 
@@ -236,7 +265,8 @@ def main():
     sections = [scene_section(scene, rows, args.scenes_dir, args.plots, args.sheets)
                 for scene, rows in by_scene(read_rows(args.csv)).items()]
     write_atomically(args.md, markdown(sections))
-    write_atomically(args.html, html_page(sections))
+    # The images are embedded in the HTML (its paths are relative to the report's folder).
+    write_atomically(args.html, html_page(sections, Path(args.html).parent))
 
 
 if __name__ == "__main__":

@@ -1,9 +1,11 @@
 """Makefile.pipeline: the smoke matrix produces a consistent CSV, plots, contact
 sheets and report; its numbers are imgdiff's; Make's dependencies re-render only
 what changed; and a failed render leaves no result behind."""
+import base64
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -58,9 +60,14 @@ def test_smoke_outputs_are_complete_and_consistent(smoke):
     for scene in scenes:
         for name in [f"plots/{scene}.png", f"sheets/{scene}.png"]:
             assert (out / name).stat().st_size > 1000, name
+    # The HTML embeds every plot and sheet: each <img> holds its PNG's bytes.
     html = (out / "report.html").read_text()
-    for src in [s.split("'")[0] for s in html.split("src='")[1:]]:
-        assert (out / src).is_file(), src
+    images = re.findall(r"<img src='data:image/png;base64,([^']*)' alt='[^']*' title='([^']*)'", html)
+    assert sorted(name for _, name in images) == sorted(f"{kind}/{scene}.png" for kind in ("plots", "sheets")
+                                                         for scene in scenes), html[:2000]
+    for data, name in images:
+        assert base64.b64decode(data) == (out / name).read_bytes(), name
+    assert "<img src='" not in re.sub(r"<img src='data:", "", html)
     report = (out / "report.md").read_text()
     assert "Cost per sample of mis over env-is" in report and "time to relMSE 0.001" in report
     # Every row's budget and metadata agree, and the reference is the convolution.
@@ -129,6 +136,21 @@ def test_a_changed_tool_remakes_only_what_it_made(smoke, tmp_path):
     (shaders / "render" / "mis.frag").write_text((shaders / "render" / "mis.frag").read_text() + "\n")
     renders = [line for line in planned(make("-n", *args, f"SHADER_DIR={shaders}")) if "brdf-render" in line]
     assert len(renders) == 2 * (4 * 5 + 2), renders
+
+
+def test_only_env_is_and_mis_depend_on_the_distribution(smoke, tmp_path):
+    """What a render does not need is not its prerequisite: a newer distribution file
+    re-makes the env-is and mis renders and the references' mis checks, and no
+    uniform, brdf-is or convolution render."""
+    out, _, brdfs = copy_of_smoke(smoke, tmp_path)
+    args = ["report", *SMOKE_ARGS, f"OUT={out}", f"BRDF_DIR={brdfs}"]
+    assert not any("brdf-render" in line for line in planned(make("-n", *args)))
+    later = (out / "results.csv").stat().st_mtime + 10
+    os.utime(out / "envs" / "studio.envcdf", (later, later))
+    renders = [line for line in planned(make("-n", *args)) if "brdf-render --quiet" in line]
+    modes = sorted(line.split("--mode ")[1].split()[0] for line in renders)
+    assert modes == sorted(["env-is"] * 2 * 5 + ["mis"] * 2 * (5 + 1)), renders  # 2 scenes x (ladder + t0.2) + checks
+    assert all("--cdf" in line for line in renders), renders
 
 
 def test_changed_arguments_remake_what_they_change(smoke, tmp_path):
