@@ -3,8 +3,10 @@
 scene's reference (imgdiff's JSON), and two diagnostics computed here against the
 reference: the relative variance the renderer itself estimates (what relMSE should
 be if the mode is unbiased), the median per-pixel luminance ratio (a mode that
-cannot reach a lobe renders most pixels too dark) and the ratio of total luminance
-(a mode that reaches some light too rarely renders less of it)."""
+cannot reach a lobe renders most pixels too dark), that median weighted by the
+reference's light (a mode that cannot reach a small bright light renders the
+pixels it lights too dark) and the ratio of total luminance (a mode that reaches
+some light too rarely renders less of it)."""
 import argparse
 import csv
 import math
@@ -13,6 +15,13 @@ from pathlib import Path
 import numpy as np
 
 from pipeline_data import COLUMNS, load_json, luminance, object_mask, read_exr, split_render_name
+
+
+def weighted_median(values, weights):
+    """The value below which half of the weight lies."""
+    order = np.argsort(values)
+    cumulative = np.cumsum(weights[order])
+    return float(values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
 
 
 def reference_of(scene_dir, cache):
@@ -36,6 +45,10 @@ def row_for(exr_path, refs):
     ly, lx = luminance(y), luminance(image[mask][:, :3].astype(np.float64))
     lit = ly > 1e-6 * max(float(ly.max()) if ly.size else 0.0, 1e-30)
     median_ratio = float(np.median(lx[lit] / ly[lit])) if lit.any() else math.nan
+    # The same ratio's median weighted by the reference's light: where the light is. A small
+    # bright sun lights part of the object; a mode that misses it there keeps the plain
+    # median near 1 (the pixels the sun does not reach are right) but not this one.
+    light_median_ratio = weighted_median(lx[lit] / ly[lit], ly[lit]) if lit.any() else math.nan
     # Light it renders against the reference's (an estimator that never reaches a small
     # bright light through a lobe's tail renders less, however low its variance estimate).
     energy_ratio = float(lx.sum() / ly.sum()) if ly.sum() > 0 else math.nan
@@ -51,7 +64,7 @@ def row_for(exr_path, refs):
         "object_samples": stats["object_samples"], "mse": diff["overall"]["mse"],
         "relmse": "nan" if relmse is None else relmse, "nan_count": attrs["brdfibl:nanCount"],
         "rel_variance": f"{rel_variance:.9g}", "median_ratio": f"{median_ratio:.9g}",
-        "energy_ratio": f"{energy_ratio:.9g}",
+        "light_median_ratio": f"{light_median_ratio:.9g}", "energy_ratio": f"{energy_ratio:.9g}",
         "renderer": attrs["brdfibl:glRenderer"], "file": str(exr_path),
     } if mode == attrs["brdfibl:mode"] else None
 

@@ -9,9 +9,9 @@ import OpenImageIO as oiio
 
 COLUMNS = ["scene", "material", "brdf", "parameters", "environment", "view", "theta", "phi", "mode",
            "budget", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
-           "nan_count", "rel_variance", "median_ratio", "energy_ratio", "renderer", "file"]
+           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "renderer", "file"]
 NUMERIC = {"theta", "phi", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
-           "nan_count", "rel_variance", "median_ratio", "energy_ratio"}
+           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio"}
 # Modes whose estimate is unbiased by construction (all the Monte Carlo ones).
 MONTE_CARLO_MODES = ["uniform", "env-is", "brdf-is", "mis"]
 

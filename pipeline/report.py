@@ -19,9 +19,10 @@ Rules (docs/pipeline.md states them for users):
 - reference check: the reference is flagged when fewer than 97.5% of object
   pixels of a long mis render lie within 4 standard errors of it.
 - cannot reach the integrand's peak: at the largest rung relMSE > 0.1 and the
-  median per-pixel luminance ratio to the reference is below 0.8 (most pixels
-  miss the peak's energy, the rare hits are fireflies: uniform and env-is on a
-  near-delta lobe, brdf-is on small bright lights).
+  median per-pixel luminance ratio to the reference, plain or weighted by the
+  reference's luminance, is below 0.8 (most pixels, or most of the light, miss
+  the peak's energy, the rare hits are fireflies: uniform and env-is on a
+  near-delta lobe, uniform and brdf-is on a small bright light).
 """
 import argparse
 import base64
@@ -127,10 +128,14 @@ def flags(mode, rows):
                        f"while the variance estimate {b['rel_variance']:.3g} falls (x{var_drop:.2f}){cause}")
     if rungs:
         top = rungs[-1]
-        if top["relmse"] > 0.1 and math.isfinite(top["median_ratio"]) and top["median_ratio"] < 0.8:
+        # Most pixels too dark (a lobe missed), or most of the light (a small bright light
+        # missed where it shines): light_median_ratio weighs each pixel by its reference light.
+        dark = [f"{what} at {top[key]:.2f} of the reference"
+                for key, what in (("median_ratio", "median pixel"), ("light_median_ratio", "light-weighted median"))
+                if math.isfinite(top.get(key, math.nan)) and top[key] < 0.8]
+        if top["relmse"] > 0.1 and dark:
             out.append(f"cannot reach the integrand's peak (the lobe, or a small light): at {top['spp']:.0f} spp "
-                       f"relMSE {top['relmse']:.3g}, median pixel "
-                       f"at {top['median_ratio']:.2f} of the reference")
+                       f"relMSE {top['relmse']:.3g}, {', '.join(dark)}")
     return out
 
 

@@ -155,14 +155,27 @@ def test_only_env_is_and_mis_depend_on_the_distribution(smoke, tmp_path):
 
 def test_changed_arguments_remake_what_they_change(smoke, tmp_path):
     """Make does not see a recipe's arguments change; the recorded .args files make it:
-    RES re-renders every scene but builds no cube, FACE rebuilds the cube too, and a
-    run with the same arguments remakes nothing."""
+    RES re-renders every scene but builds no cube, FACE rebuilds the cube too, another
+    reference re-renders only the references, and a run with the same arguments
+    remakes nothing."""
     out, _, brdfs = copy_of_smoke(smoke, tmp_path)
     args = ["report", f"OUT={out}", f"BRDF_DIR={brdfs}"]
     same = dict(arg.split("=", 1) for arg in SMOKE_ARGS)
     def plan(**changed):
         return planned(make("-n", *args, *(f"{k}={v}" for k, v in {**same, **changed}.items())))
     assert not any("brdf-render" in line for line in plan())
+    # Another reference re-renders the references and every comparison, not one render
+    # (run for real: make -n does not follow a grouped target's dependents; and first,
+    # since a make -n records what it was given and each plan starts from the last).
+    renders = sorted(out.glob("scenes/*/*-*.exr"))
+    before = {p: p.stat().st_mtime_ns for p in renders}
+    errors = sorted(out.glob("scenes/*/*.json"))
+    make(*args, *(f"{k}={v}" for k, v in same.items()), "REF_DEFINITION=2")
+    assert {p: p.stat().st_mtime_ns for p in renders} == before
+    for scene in out.glob("scenes/*"):
+        assert "--convolution-definition 2" in (scene / "ref.args").read_text()
+        assert (scene / "ref.exr").stat().st_mtime_ns > max(before.values())
+    assert len(errors) == 2 * (4 * 5 + 1) and all(p.stat().st_mtime_ns > max(before.values()) for p in errors)
     res = plan(RES="24")
     renders = [line for line in res if "brdf-render --quiet" in line]
     assert len(renders) == 2 * (4 * 5 + 2) and all("--resolution 24" in line for line in renders), res

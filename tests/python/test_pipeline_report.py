@@ -10,9 +10,11 @@ sys.path.insert(0, str(SOURCE_DIR / "pipeline"))
 import report  # noqa: E402
 
 
-def row(budget, relmse, seconds, spp=16, rel_variance=None, median_ratio=1.0, energy_ratio=1.0, nan_count=0.0):
+def row(budget, relmse, seconds, spp=16, rel_variance=None, median_ratio=1.0, light_median_ratio=1.0, energy_ratio=1.0,
+        nan_count=0.0):
     return {"budget": budget, "relmse": float(relmse), "render_seconds": float(seconds), "spp": float(spp),
             "rel_variance": float(relmse if rel_variance is None else rel_variance), "median_ratio": median_ratio,
+            "light_median_ratio": light_median_ratio,
             "energy_ratio": energy_ratio, "nan_count": nan_count, "object_samples": 1000.0 * spp}
 
 
@@ -60,6 +62,9 @@ def test_the_three_flags():
     out = report.flags("uniform", dark)
     assert any(f.startswith("cannot reach the integrand's peak") for f in out), out
     assert report.flags("uniform", ladder([3.0, 2.0, 1.5, 1.0], median_ratio=0.95)) == []
+    # A small bright light missed where it shines: most pixels right, most of the light not.
+    sun = report.flags("brdf-is", ladder([3.0, 2.0, 1.5, 1.0], median_ratio=0.97, light_median_ratio=0.01))
+    assert len(sun) == 1 and "light-weighted median at 0.01" in sun[0] and "median pixel" not in sun[0], sun
     # NaN: zeroed samples over all renders are counted.
     nan = ladder([1e-1, 2.5e-2, 6.25e-3, 1.5625e-3], nan_count=3.0)
     assert report.flags("mis", nan) == ["NaN: 12 samples zeroed"]
