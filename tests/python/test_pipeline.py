@@ -169,7 +169,7 @@ def test_changed_arguments_remake_what_they_change(smoke, tmp_path):
     # since a make -n records what it was given and each plan starts from the last).
     renders = sorted(out.glob("scenes/*/*-*.exr"))
     before = {p: p.stat().st_mtime_ns for p in renders}
-    errors = sorted(out.glob("scenes/*/*.json"))
+    errors = [p for p in out.glob("scenes/*/*.json") if not p.name.endswith(".stats.json")]
     make(*args, *(f"{k}={v}" for k, v in same.items()), "REF_DEFINITION=2")
     assert {p: p.stat().st_mtime_ns for p in renders} == before
     for scene in out.glob("scenes/*"):
