@@ -1,12 +1,21 @@
 """Checks a smoke run of Makefile.pipeline: every output is there, the CSV has one
 row per render and agrees with the files, and the error of every Monte Carlo
-mode falls as its sample budget grows and from its shortest render to its longest."""
+mode falls as its sample budget grows, and with the samples each render's time bought."""
 import argparse
 import math
 import sys
 from pathlib import Path
 
 from pipeline_data import MONTE_CARLO_MODES, by_scene, read_rows
+
+
+def log_log_slope(xs, ys):
+    """Least-squares slope of log y on log x (NaN with fewer than two distinct x)."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    if len(set(lx)) < 2:
+        return math.nan
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
 
 
 def main():
@@ -46,11 +55,15 @@ def main():
             if not last["relmse"] * (last["spp"] / first["spp"]) / 4 < first["relmse"]:
                 problems.append(f"{scene}: {m}: relMSE {first['relmse']:.3g} at {first['spp']:.0f} spp -> "
                                 f"{last['relmse']:.3g} at {last['spp']:.0f} spp does not fall as 1/spp")
-            # And with time, over all its renders (ladder and equal-time budgets).
-            timed = sorted((r for r in srows if r["mode"] == m), key=lambda r: r["render_seconds"])
-            if not timed[-1]["relmse"] < timed[0]["relmse"]:
-                problems.append(f"{scene}: {m}: relMSE {timed[0]['relmse']:.3g} in {timed[0]['render_seconds']:.3g} s "
-                                f"-> {timed[-1]['relmse']:.3g} in {timed[-1]['render_seconds']:.3g} s does not fall")
+            # And with time: over all its renders, ladder and equal-time budgets, the error falls with the
+            # samples each render's time bought (log-log slope below -1/2; an unbiased mode's is -1). Render
+            # seconds themselves are not compared: a loaded machine reorders millisecond renders, and then
+            # an equal-time render buys fewer samples than a large rung.
+            timed = [r for r in srows if r["mode"] == m and r["relmse"] > 0]
+            slope = log_log_slope([r["spp"] for r in timed], [r["relmse"] for r in timed])
+            if not slope < -0.5:
+                problems.append(f"{scene}: {m}: relMSE does not fall with the samples its time bought "
+                                f"(log-log slope {slope:.3g} over {len(timed)} renders, ladder and equal-time)")
     for name in ["report.md", "report.html"]:
         text = (out / name).read_text() if (out / name).exists() else ""
         for scene in scenes:

@@ -68,3 +68,15 @@ def test_the_three_flags():
     # NaN: zeroed samples over all renders are counted.
     nan = ladder([1e-1, 2.5e-2, 6.25e-3, 1.5625e-3], nan_count=3.0)
     assert report.flags("mis", nan) == ["NaN: 12 samples zeroed"]
+
+
+def test_smoke_check_wants_the_error_to_fall_with_the_samples_time_bought():
+    import check_smoke  # noqa: E402 (pipeline/ is on the path above)
+    spp = [4, 16, 64, 256]
+    ladder_err = [1.5e-1, 4.4e-2, 6.9e-3, 1.5e-3]
+    # A loaded machine: the equal-time render bought one pass of 16 spp only; still consistent with 1/spp.
+    assert check_smoke.log_log_slope(spp + [16], ladder_err + [3.2e-2]) < -0.5
+    # An equal-time render of 7168 spp whose error did not fall (passes lost or not accumulated) is caught.
+    assert not check_smoke.log_log_slope(spp + [7168], ladder_err + [5e-2]) < -0.5
+    assert not check_smoke.log_log_slope(spp, [1e-2] * 4) < -0.5  # flat: biased or broken
+    assert math.isnan(check_smoke.log_log_slope([16, 16], [1e-2, 2e-2]))
