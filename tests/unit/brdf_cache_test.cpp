@@ -8,16 +8,16 @@
 #include "brdf/compiled_brdf.hpp"
 #include "core/error.hpp"
 
+#include "temp_files.hpp"
+
 using namespace ibl;
 using namespace ibl::brdf;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("brdfc_test_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("brdfc_test") {}
 };
 
 void write(const fs::path& p, const std::string& s) {

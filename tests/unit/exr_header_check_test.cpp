@@ -43,6 +43,8 @@
 #include "image/exr_header_walk.hpp"
 #include "image/exr_io.hpp"
 
+#include "temp_files.hpp"
+
 using namespace ibl;
 namespace fs = std::filesystem;
 
@@ -173,15 +175,10 @@ std::string refusal(const std::string& bytes) {
   return "";
 }
 
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::bytesOf;
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("brdfibl-exr-check-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("brdfibl-exr-check") {}
 };
 
 // A W x H RGB half image written by OpenEXR with `compression`, as bytes.

@@ -11,21 +11,18 @@
 #include "image/exr_io.hpp"
 #include "image/image_io.hpp"
 
+#include "temp_files.hpp"
+
 using namespace ibl;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("brdfibl-exr-read-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("brdfibl-exr-read") {}
 };
 
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::bytesOf;
 
 std::string refusal(const auto& read) {
   try {

@@ -21,21 +21,18 @@
 #include "core/error.hpp"
 #include "image/exr_io.hpp"
 
+#include "temp_files.hpp"
+
 using namespace ibl;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("brdfibl-exr-scanlines-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("brdfibl-exr-scanlines") {}
 };
 
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::bytesOf;
 
 struct Spec {
   int width = 8, height = 8, originX = 0, originY = 0;
