@@ -153,11 +153,17 @@ class ChunkDecoder {
       case Imf::ZIPS_COMPRESSION:
         if (!inflater_) inflater_.reset(libdeflate_alloc_decompressor());
         if (!inflater_) return false;
-        // No actual-size pointer: libdeflate then requires exactly `expected` bytes.
-        if (libdeflate_zlib_decompress(inflater_.get(), data, stored, inflated_, expected, nullptr) !=
-            LIBDEFLATE_SUCCESS)
-          return false;
-        break;
+        {
+          // No actual-size pointer for the output: libdeflate then requires exactly `expected` bytes.
+          // The stream must also use up the chunk exactly: libdeflate ignores bytes after it, where
+          // OpenEXR can refuse the file (a data size that overlaps the next chunk, found by fuzzing).
+          std::size_t consumed = 0;
+          if (libdeflate_zlib_decompress_ex(inflater_.get(), data, stored, inflated_, expected, &consumed, nullptr) !=
+                  LIBDEFLATE_SUCCESS ||
+              consumed != stored)
+            return false;
+          break;
+        }
       case Imf::RLE_COMPRESSION:
         if (!unRle(data, stored, inflated_, expected)) return false;
         break;
