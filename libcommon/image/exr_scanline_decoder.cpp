@@ -2,6 +2,7 @@
 
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfLineOrder.h>
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfVersion.h>
 #include <libdeflate.h>
@@ -183,6 +184,24 @@ class ChunkDecoder {
   std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> inflater_;
 };
 
+// True when every chunk starts where the one before it in the file's line order ends.
+// OpenEXR reads chunks in that order and seeks by the offset table only for the
+// first one: a file whose chunks leave gaps or overlap reads differently there
+// (an error, found by fuzzing), so it is left to OpenEXR.
+bool chunksFollowEachOther(std::span<const char> file, const char* table, std::size_t chunks, bool decreasing) {
+  std::uint64_t expectedAt = 0;
+  for (std::size_t k = 0; k < chunks; ++k) {
+    const std::size_t index = decreasing ? chunks - 1 - k : k;
+    const std::uint64_t at = le64(table + 8 * index);
+    if (at > file.size() || file.size() - at < 8) return false;
+    if (k > 0 && at != expectedAt) return false;
+    const auto dataSize = static_cast<std::int32_t>(le32(file.data() + at + 4));
+    if (dataSize <= 0) return false;
+    expectedAt = at + 8 + static_cast<std::uint64_t>(dataSize);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool exrScanlinesDecodable(const Imf::Header& header, int fileVersion) {
@@ -220,6 +239,7 @@ bool decodeExrScanlines(std::span<const char> file, const Imf::Header& header, s
   const std::size_t chunks = (static_cast<std::size_t>(layout.height) + layout.lines - 1) / layout.lines;
   if (tableOffset > file.size() || (file.size() - tableOffset) / 8 < chunks) return false;
   const char* table = file.data() + tableOffset;
+  if (!chunksFollowEachOther(file, table, chunks, header.lineOrder() == Imf::DECREASING_Y)) return false;
 
   const std::size_t workers = std::min<std::size_t>(chunks, static_cast<std::size_t>(resolveThreadCount(threads)));
   // Every worker's two buffers in one allocation, at least large_pages' threshold so that it
