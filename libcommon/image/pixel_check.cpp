@@ -22,17 +22,25 @@ constexpr std::size_t kBlock = std::size_t(1) << 18;
 struct BlockCount {
   std::size_t count = 0, first = std::numeric_limits<std::size_t>::max();
 };
+
+// body(b, k0, k1) for each block b of values [k0, k1) of n, blocks spread over every core.
+template <class Body>
+void forEachBlock(std::size_t n, Body&& body) {
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  parallelFor(blocks, blocks > 1 ? 0 : 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; ++b) body(b, b * kBlock, std::min(n, (b + 1) * kBlock));
+  });
+}
 }  // namespace
 
 InvalidPixels findInvalidPixels(const Image& image, bool allowNegative) {
-  const std::size_t n = image.pixels.size(), blocks = (n + kBlock - 1) / kBlock;
-  std::vector<BlockCount> counts(blocks);
-  parallelFor(blocks, blocks > 1 ? 0 : 1, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t b = begin; b < end; ++b)
-      for (std::size_t k = b * kBlock, last = std::min(n, k + kBlock); k < last; ++k) {
-        if (!invalid(image.pixels[k], allowNegative)) continue;
-        if (counts[b].count++ == 0) counts[b].first = k;
-      }
+  const std::size_t n = image.pixels.size();
+  std::vector<BlockCount> counts((n + kBlock - 1) / kBlock);
+  forEachBlock(n, [&](std::size_t b, std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      if (!invalid(image.pixels[k], allowNegative)) continue;
+      if (counts[b].count++ == 0) counts[b].first = k;
+    }
   });
   InvalidPixels result;
   std::size_t first = std::numeric_limits<std::size_t>::max();
@@ -55,9 +63,8 @@ std::size_t enforceValidRadiance(Image& image, const std::string& file, bool san
     throw ToolError(file, std::to_string(bad.count) + " channel values are NaN, Inf or negative (first at pixel " +
                               std::to_string(bad.firstX) + "," + std::to_string(bad.firstY) +
                               "); pass --sanitize to set them to zero");
-  const std::size_t n = image.pixels.size(), blocks = (n + kBlock - 1) / kBlock;
-  parallelFor(blocks, blocks > 1 ? 0 : 1, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin * kBlock, last = std::min(n, end * kBlock); k < last; ++k)
+  forEachBlock(image.pixels.size(), [&](std::size_t, std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k)
       if (invalid(image.pixels[k], false)) image.pixels[k] = 0.0f;
   });
   return bad.count;
