@@ -25,6 +25,10 @@ int drawSplit(const FloatRenderTarget& target, const ShaderProgram& program, int
   const FullscreenTriangle triangle;
   if (options.clear) target.clear();
   target.bind();
+  if (options.viewport) {
+    const auto& v = *options.viewport;
+    glViewport(v[0], v[1], v[2], v[3]);
+  }
   program.use();
   glEnable(GL_BLEND);
   glBlendEquation(GL_FUNC_ADD);
@@ -34,7 +38,7 @@ int drawSplit(const FloatRenderTarget& target, const ShaderProgram& program, int
     glUniform1i(countLoc, r.count);
     if (beforeDraw) beforeDraw(r);
     triangle.draw();
-    glFlush();  // hand each draw to the driver on its own: keeps single submissions short
+    if (options.flushEach) glFlush();  // hand each draw to the driver on its own: keeps single submissions short
   }
   glDisable(GL_BLEND);
   checkGlError("drawing " + program.name() + " in " + std::to_string(ranges.size()) + " passes");

@@ -4,7 +4,9 @@
 // the draws add up through GL_ONE, GL_ONE blending in the RGBA32F target.
 // This keeps every invocation under the driver's loop limit (see loop_probe)
 // and each draw short enough for a GPU watchdog.
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,11 @@ struct SplitOptions {
   std::string firstUniform = "uFirst";
   std::string countUniform = "uCount";
   bool clear = true;  // clear the target to zero first; false adds to what is there
+  // Draw into this rectangle of the target (x, y, width, height) instead of all of it.
+  std::optional<std::array<int, 4>> viewport;
+  // glFlush after each draw. Off for draws meant to run side by side: llvmpipe rasterises each
+  // flushed batch on its own, so draws into different tiles share its threads only unflushed.
+  bool flushEach = true;
 };
 
 // Draws `program` (a full-screen pass built with kFullscreenVertexShader) once

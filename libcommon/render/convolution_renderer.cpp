@@ -13,6 +13,7 @@
 #include "cli/step_timer.hpp"
 #include "core/error.hpp"
 #include "gl/errors.hpp"
+#include "gl/llvmpipe_threads.hpp"
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
@@ -95,7 +96,9 @@ class TexelPasses {
         segments_(segments(definition, gl::kDefaultIterationBudget)),
         program_(programs.get(definition)),
         table_(uploadTable(list)),
-        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
+        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)),
+        width_(settings.width),
+        height_(settings.height) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
     program_.use();
     setFrameUniforms(program_, settings, kCubeUnit);
@@ -122,6 +125,7 @@ class TexelPasses {
     rowEndLoc_ = program_.uniform("ibl_uRowEnd");
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
+    originLoc_ = program_.uniform("ibl_uPixelOrigin");
   }
 
   long long size() const { return static_cast<long long>(list_.texels.size()); }
@@ -129,8 +133,10 @@ class TexelPasses {
   long long perDraw() const { return perDraw_; }
 
   // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
-  // (exactly one draw of a run must; end == begin: a draw that does only that).
-  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
+  // (exactly one draw of a run must; end == begin: a draw that does only that). originX: draw the image
+  // into the target's columns from originX on (the level probe's copies), not over all of it.
+  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks,
+            std::optional<int> originX = std::nullopt) {
     if (end == begin) begin = size();  // the shader's loop stops at once
     program_.use();
     brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
@@ -142,6 +148,11 @@ class TexelPasses {
     options.clear = false;
     const int count = static_cast<int>(std::max<long long>(1, end - begin));
     options.budget = count;
+    if (originX) {
+      options.viewport = std::array<int, 4>{*originX, 0, width_, height_};
+      options.flushEach = false;  // the copies' draws go to llvmpipe as one batch
+    }
+    glUniform2i(originLoc_, originX.value_or(0), 0);
     for (int segment = 0; segment < segments_; ++segment) {
       gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
         glUniform1i(offsetLoc_, static_cast<int>(begin));
@@ -161,7 +172,8 @@ class TexelPasses {
   const gl::ShaderProgram& program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
-  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1;
+  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1, originLoc_ = -1;
+  int width_, height_;  // the image's pixels
   int draws_ = 0;
 };
 
@@ -192,20 +204,37 @@ double maxViewDegrees(const NormalCone& cone, const RenderSettings& s) {
   return std::min(90.0, (axis + cone.halfAngle) * 180 / M_PI);
 }
 
-// The whole sum at once (for the level probe): the object pixels' rgb.
+// The whole sum at once (for the level probe): the object pixels' rgb (alpha: the count). The
+// texels are split in `copies` consecutive parts, each drawn as its own image a llvmpipe tile
+// apart in one target and added up here: a probe image fits in one tile, which one llvmpipe
+// thread would rasterise alone.
 Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
-                  const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh) {
+                  const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh, int copies) {
   TexelPasses passes(brdf, settings, list, definition, programs, mesh);
-  gl::FloatRenderTarget target(settings.width, settings.height, 2);
+  copies = static_cast<int>(std::clamp<long long>(passes.size(), 1, copies));
+  const int stride = (settings.width + gl::kLlvmpipeTileSize - 1) / gl::kLlvmpipeTileSize * gl::kLlvmpipeTileSize;
+  gl::FloatRenderTarget target(stride * (copies - 1) + settings.width, settings.height, 2);
   target.clear();
   const long long step = passes.perDraw();
-  long long next = 0;
-  do {
-    const long long end = std::min(passes.size(), next + step);
-    passes.draw(target, next, end, next == 0);
-    next = end;
-  } while (next < passes.size());
-  return target.readImage(0);
+  for (int c = 0; c < copies; ++c) {
+    const long long begin = passes.size() * c / copies, last = passes.size() * (c + 1) / copies;
+    long long next = begin;
+    do {
+      const long long end = std::min(last, next + step);
+      passes.draw(target, next, end, c == 0 && next == begin, c * stride);
+      next = end;
+    } while (next < last);
+  }
+  const Image all = target.readImage(0);
+  Image sum(settings.width, settings.height, 4);
+  for (int y = 0; y < sum.height; ++y)
+    for (int x = 0; x < sum.width; ++x)
+      for (int ch = 0; ch < 4; ++ch) {
+        float v = 0;
+        for (int c = 0; c < copies; ++c) v += all.at(c * stride + x, y, ch);
+        sum.at(x, y, ch) = v;
+      }
+  return sum;
 }
 
 // CONVENTIONS' relMSE over the object pixels (count > 0) and RGB.
@@ -258,7 +287,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const auto definitionAt = [&](int level, const RenderSettings& at) {
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
     const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
-    plan.lobe = lobe->upTo(maxView);
+    plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
     return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
   };
   const auto level = [&](int l) -> const CubeMap& {
@@ -288,13 +317,15 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   steps.step("level 0 texel list");
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
-  const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh);
+  // llvmpipe: one part of each probe's sum per thread; a GPU spreads a small image by itself.
+  const int copies = context.llvmpipe ? gl::llvmpipeThreads() : 1;
+  const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh, copies);
   steps.step("level probe 0 (" + std::to_string(finest.texels.size()) + " texels)");
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
     const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
-    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
+    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh, copies), reference);
     steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;

@@ -17,7 +17,11 @@ namespace ibl::render {
 
 namespace {
 
-constexpr int kGrid = 256;  // samples per view: kGrid^2
+constexpr int kGrid = 256;       // samples per view: kGrid^2
+constexpr int kCoarseGrid = 64;  // samples per view of the first look: kCoarseGrid^2
+// A coarse view decides K = 1 alone only if half its narrow width still gives K = 1 (the width's
+// estimate from 64^2 stratified samples of a smooth lobe moves by a few percent, not 2x).
+constexpr double kCoarseMargin = 2;
 
 struct ViewMeasure {
   double effectiveSolidAngle = 4 * M_PI;
@@ -57,7 +61,7 @@ double farQuantileCosine(std::vector<std::pair<double, double>>& cosines, double
 }
 
 // px: the probe's RGBA (g / pdf, g^2 / pdf, L.x, L.y); view: V.
-ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
+ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view, int grid) {
   ViewMeasure m;
   const auto direction = [&](std::size_t k) {
     const double x = px[k + 2], y = px[k + 3];
@@ -76,7 +80,7 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view) {
     const double nl = direction(k).z;
     if (nl >= 0.2) floor = std::min(floor, static_cast<double>(px[k + 1]) / px[k] / nl);
   }
-  const double n = static_cast<double>(kGrid) * kGrid;
+  const double n = static_cast<double>(grid) * grid;
   if (!(g > 0) || !(g2 > 0)) return m;
   m.effectiveSolidAngle = (g / n) * (g / n) / (g2 / n);
   // The fast component g - floor N.L: what is left once the flat floor (a lambert term, exact at one
@@ -137,50 +141,76 @@ LobeProbe::LobeProbe(const brdf::CompiledBrdf& brdf) : brdf_(brdf) {
 
 LobeProbe::~LobeProbe() = default;
 
-const LobeWidth& LobeProbe::upTo(double maxViewDegrees) {
+const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
   // The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
   std::size_t needed = 1;
   while (needed < kProbeViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
-  for (std::size_t v = measured_; v < needed; ++v) measure(v);
-  measured_ = std::max(measured_, needed);
+  for (std::size_t v = 0; v < needed; ++v)
+    if (grid_[v] == 0) measure(v, faceSize > 0 ? kCoarseGrid : kGrid);
+  // A coarse view stays coarse only where K = 1 at this face size, even at half its narrow width,
+  // and in both bands it belongs to (b - 1 and b use view b): a band of K > 1 uses its views'
+  // radius and floor, which only the full probe measures well.
+  const auto wantsCells = [&](std::size_t v) {
+    return faceSize <= 0 || cellsForWidth(lobe_.narrowWidth[v] / kCoarseMargin, faceSize) > 1;
+  };
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t v = 0; v < needed; ++v) {
+      if (grid_[v] == kGrid) continue;
+      const bool neighbourFull = (v > 0 && grid_[v - 1] == kGrid && wantsCells(v - 1)) ||
+                                 (v + 1 < needed && grid_[v + 1] == kGrid && wantsCells(v + 1));
+      if (wantsCells(v) || neighbourFull) {
+        measure(v, kGrid);
+        again = true;
+      }
+    }
+  }
+  lobe_.effectiveSolidAngle = 4 * M_PI;
+  lobe_.radius = 0;
+  for (std::size_t v = 0; v < kProbeViews; ++v) {
+    if (grid_[v] == 0) continue;
+    if (kProbeViewDegrees[v] <= 75.0) lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, solidAngle_[v]);
+    lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
+  }
   lobe_.width = std::sqrt(lobe_.effectiveSolidAngle);
   return lobe_;
 }
 
-void LobeProbe::measure(std::size_t v) {
+void LobeProbe::measure(std::size_t v, int grid) {
   if (!program_) {
     program_ = std::make_unique<gl::ShaderProgram>(
         brdf::buildProgram(brdf_.displayName, brdf_.library, "render/lib/lobe_probe.frag"));
-    target_ = std::make_unique<gl::FloatRenderTarget>(kGrid, kGrid);
     textures_ = std::make_unique<brdf::UploadedBrdfTextures>(brdf::uploadBrdfTextures(brdf_.uploadTextures));
   }
+  std::unique_ptr<gl::FloatRenderTarget>& target = grid == kGrid ? target_ : coarseTarget_;
+  if (!target) target = std::make_unique<gl::FloatRenderTarget>(grid, grid);
   const gl::ShaderProgram& program = *program_;
   program.use();
   brdf::setParameterUniforms(program, brdf_.parameters);
   textures_->bind(program);
-  glUniform2i(program.uniform("ibl_uProbeGrid"), kGrid, kGrid);
+  glUniform2i(program.uniform("ibl_uProbeGrid"), grid, grid);
   const double t = kProbeViewDegrees[v] * M_PI / 180;
   lobe_.narrowWidth[v] = 2 * M_PI;
   lobe_.radiusByView[v] = 0;
   lobe_.floorByView[v] = HUGE_VAL;
+  solidAngle_[v] = 4 * M_PI;
   for (const double azimuth : {0.0, M_PI / 2}) {
     if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
     const glm::dvec3 view(std::sin(t) * std::cos(azimuth), std::sin(t) * std::sin(azimuth), std::cos(t));
     glUniform3f(program.uniform("ibl_uProbeView"), static_cast<float>(view.x), static_cast<float>(view.y),
                 static_cast<float>(view.z));
-    target_->clear();
-    target_->bind();
+    target->clear();
+    target->bind();
     program.use();
     gl::FullscreenTriangle().draw();
     gl::checkGlError("drawing the lobe probe");
-    const ViewMeasure m = measureView(target_->readRgba(), view);
-    if (kProbeViewDegrees[v] <= 75.0)
-      lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, m.effectiveSolidAngle);
+    const ViewMeasure m = measureView(target->readRgba(), view, grid);
+    solidAngle_[v] = std::min(solidAngle_[v], m.effectiveSolidAngle);
     lobe_.narrowWidth[v] = std::min(lobe_.narrowWidth[v], m.narrowWidth);
     lobe_.radiusByView[v] = std::max(lobe_.radiusByView[v], m.radius);
     lobe_.floorByView[v] = std::min(lobe_.floorByView[v], m.floor);
   }
-  lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
+  grid_[v] = grid;
 }
 
 LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {

@@ -57,22 +57,26 @@ struct LobeWidth {
 };
 
 // The probe, measured lazily: upTo(d) measures the views the bands reaching a view angle of d
-// degrees need (those up to d and the next), each view once; the rest keep narrowWidth 2 pi
+// degrees need (those up to d and the next), each view once (at most twice, see upTo); the rest keep narrowWidth 2 pi
 // and radiusByView 0. A rough lobe whose --level auto settles on a coarser level (K = 1 there)
 // never pays for the grazing views of the full-size image. Needs a current GL context.
 class LobeProbe {
  public:
   explicit LobeProbe(const brdf::CompiledBrdf& brdf);
   ~LobeProbe();
-  const LobeWidth& upTo(double maxViewDegrees);
+  // faceSize > 0: a view is first measured at 64^2 samples and only re-measured at the full 256^2
+  // where K at that face size might exceed 1 (K = 1 even at half the coarse narrow width: the
+  // view's radius and floor, unused at K = 1, stay coarse); faceSize 0: every view at 256^2.
+  const LobeWidth& upTo(double maxViewDegrees, int faceSize = 0);
 
  private:
-  void measure(std::size_t view);
+  void measure(std::size_t view, int grid);
   const brdf::CompiledBrdf& brdf_;
   LobeWidth lobe_;
-  std::size_t measured_ = 0;
+  std::array<int, kProbeViews> grid_{};  // samples per side each view was measured at; 0: not yet
+  std::array<double, kProbeViews> solidAngle_{};
   std::unique_ptr<gl::ShaderProgram> program_;
-  std::unique_ptr<gl::FloatRenderTarget> target_;
+  std::unique_ptr<gl::FloatRenderTarget> target_, coarseTarget_;
   std::unique_ptr<brdf::UploadedBrdfTextures> textures_;
 };
 

@@ -11,6 +11,9 @@ uniform ivec2 ibl_uResolution;  // target size in pixels
 uniform vec2 ibl_uHalfExtent;   // half-width, half-height of the view in world units
 uniform samplerCube ibl_uEnvCube;  // GL_NEAREST: piecewise constant per texel
 uniform mat3 ibl_uEnvToWorld;   // R = Rx(theta) Ry(phi): L'(w) = L(R^T w)
+// Where this image's pixel (0, 0) lies in the target (0 but for the convolution's level probe,
+// which draws parts of one sum side by side, a llvmpipe tile apart, to use every thread).
+uniform ivec2 ibl_uPixelOrigin;
 #ifdef IBL_CAMERA_PERSP
 uniform float ibl_uCameraDistance;
 #endif
@@ -24,9 +27,14 @@ struct ibl_Shading {
   vec3 N, X, Y, V;
 };
 
+// This fragment's position in the image, in pixels (gl_FragCoord less the image's origin).
+vec2 ibl_fragPixel() {
+  return gl_FragCoord.xy - vec2(ibl_uPixelOrigin);
+}
+
 // The point of the image plane under this fragment, in world units.
 vec2 ibl_imagePoint() {
-  return (gl_FragCoord.xy / vec2(ibl_uResolution) * 2.0 - 1.0) * ibl_uHalfExtent;
+  return (ibl_fragPixel() / vec2(ibl_uResolution) * 2.0 - 1.0) * ibl_uHalfExtent;
 }
 
 // The direction the camera looks along through this fragment (what a background pixel shows).
@@ -50,7 +58,7 @@ bool ibl_shadingPoint(out ibl_Shading s) {
   s.X = vec3(1.0, 0.0, 0.0);
   s.Y = vec3(0.0, 1.0, 0.0);
 #ifdef IBL_MESH
-  ivec2 px = ivec2(gl_FragCoord.xy);
+  ivec2 px = ivec2(ibl_fragPixel());
   vec4 p = texelFetch(ibl_uGPosition, px, 0);
   if (p.w == 0.0) return false;
 #ifdef IBL_CAMERA_PERSP
@@ -102,6 +110,7 @@ vec3 ibl_worldRadiance(vec3 w) {
 
 // Row 0 at the top, as the readback and every file: the pixel index of the RNG key.
 uint ibl_pixelIndex() {
-  uint row = uint(ibl_uResolution.y - 1 - int(gl_FragCoord.y));
-  return row * uint(ibl_uResolution.x) + uint(gl_FragCoord.x);
+  vec2 p = ibl_fragPixel();
+  uint row = uint(ibl_uResolution.y - 1 - int(p.y));
+  return row * uint(ibl_uResolution.x) + uint(p.x);
 }
