@@ -349,6 +349,24 @@ def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64, env):
     assert attrs["brdfibl:convolutionLevel"] == "0", attrs["brdfibl:levelProbe"]
 
 
+@pytest.mark.parametrize("scene", [[], ["--camera", "persp"], ["--mesh", "plane", "--mesh-tilt", "60"]])
+def test_level_probe_split_over_threads_sums_the_same(tmp_path, hdri_cube, monkeypatch, scene):
+    # On llvmpipe each level probe's sum is split in one part per thread, drawn a tile apart and
+    # added up on the CPU; one thread and three must probe the same relMSE at every level (a part
+    # drawn with the wrong pixel origin would miss the object and leave its texels out).
+    args = ["--ibl", hdri_cube, "--resolution", "24", "--mode", "convolution", "--level", "auto",
+            "--level-tolerance", "1", *scene]
+    probes = {}
+    for threads in ["1", "3"]:
+        monkeypatch.setenv("LP_NUM_THREADS", threads)
+        _, attrs = render(tmp_path, f"t{threads}", "lambert.brdf", *args)
+        probes[threads] = dict(p.split(":") for p in attrs["brdfibl:levelProbe"].split())
+    assert len(probes["1"]) >= 2 and probes["1"].keys() == probes["3"].keys(), probes
+    for level, e in probes["1"].items():
+        assert float(e) > 0
+        assert float(probes["3"][level]) == pytest.approx(float(e), rel=1e-2), (level, probes)
+
+
 def test_verbose_prints_the_planning_steps(tmp_path, hdri_cube):
     # --verbose: one line per planning step, the level probes those of brdfibl:levelProbe (and level 0),
     # the final list's texel count the metadata's; without it (and --quiet) nothing on stderr.
