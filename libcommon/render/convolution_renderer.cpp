@@ -276,8 +276,10 @@ struct Plan {
   std::string levelProbe;
 };
 
+// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them.
 Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels, ProgramCache& programs, PlanSteps& steps) {
+                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
+                     PlanSteps& steps) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   std::optional<LobeProbe> lobe;
@@ -294,12 +296,20 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
     return levels[l];
   };
+  const auto centroidsAt = [&](int l) -> const PowerCentroids* {
+    if (l == 0) return nullptr;  // level 0's texels are evaluated at their centres
+    if (centroids.empty()) centroids.push_back(levelZeroCentroids(context.cube));
+    while (static_cast<int>(centroids.size()) <= l) centroids.push_back(coarserCentroids(centroids.back()));
+    return &centroids[l];
+  };
   levels.clear();
   levels.push_back(context.cube);
+  centroids.clear();
   if (s.level >= 0) {
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
     level(s.level);
+    centroidsAt(s.level);
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
@@ -324,7 +334,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
-    const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
+    const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear, centroidsAt(l));
     const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh, copies), reference);
     steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
@@ -344,12 +354,14 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   glFinish();
   const auto start = Clock::now();
   std::vector<CubeMap> levels;
+  std::vector<PowerCentroids> centroids;
   ProgramCache programs(brdf, s);
   PlanSteps steps(s.verbose);
-  const Plan plan = planConvolution(context, brdf, s, levels, programs, steps);
+  const Plan plan = planConvolution(context, brdf, s, levels, centroids, programs, steps);
   steps.step("plan (level " + std::to_string(plan.level) + ")");
   const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
-                                           objectNormalCone(context, s), s.convolutionOrder);
+                                           objectNormalCone(context, s), s.convolutionOrder,
+                                           plan.level > 0 ? &centroids[plan.level] : nullptr);
   steps.step("texel list (" + std::to_string(list.texels.size()) + " texels, " +
              convolutionOrderName(s.convolutionOrder) + " order)");
   TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);

@@ -123,7 +123,10 @@ double texelPower(const ConvolutionTexel& t) {
 }
 
 TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
-                            ConvolutionOrder order) {
+                            ConvolutionOrder order, const PowerCentroids* centroids) {
+  if (centroids && centroids->faceSize != cube.faceSize)
+    throw ToolError("", "power centroids of face size " + std::to_string(centroids->faceSize) + " for a cube of " +
+                            std::to_string(cube.faceSize));
   TexelList list;
   const int f = list.faceSize = cube.faceSize;
   const glm::dvec3 axis = glm::normalize(cone.axis);
@@ -156,15 +159,17 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
           ++list.skippedZero;
           continue;
         }
-        const glm::dvec3 centre = cube::texelCenterDirection(face, i, j, f);
+        glm::dvec3 direction = cube::texelCenterDirection(face, i, j, f);
+        if (centroids && glm::dot(centroids->at(face, i, j), centroids->at(face, i, j)) > 0)
+          direction = glm::normalize(centroids->at(face, i, j));
         const std::size_t c00 = static_cast<std::size_t>(j) * g + i;
         // The farthest corner: acos decreases, so the smallest cosine.
         double nearest = 1;
         for (std::size_t c : {c00, c00 + 1, c00 + g, c00 + g + 1})
-          nearest = std::min(nearest, glm::dot(centre, corners[c]));
+          nearest = std::min(nearest, glm::dot(direction, corners[c]));
         const double half =
             std::acos(std::clamp(nearest, -1.0, 1.0)) + 1e-6;  // + float rounding of the shader's directions
-        const glm::dvec3 world = glm::normalize(envToWorld * centre);
+        const glm::dvec3 world = glm::normalize(envToWorld * direction);
         if (angleBetween(world, axis) >= M_PI / 2 + cone.halfAngle + half) {
           ++list.skippedHorizon;
           continue;

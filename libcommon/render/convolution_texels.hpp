@@ -11,6 +11,7 @@
 
 #include "envmap/cube.hpp"
 #include "mesh/triangle_mesh.hpp"
+#include "render/power_centroids.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -44,10 +45,10 @@ NormalCone meshNormalCone(const mesh::TriangleMesh& mesh, const RenderSettings& 
 
 // A texel as the shader reads it: three RGBA32F entries.
 struct ConvolutionTexel {
-  float world[3];    // centre direction in the world (R applied), unit
+  float world[3];    // the texel's direction in the world (R applied), unit: its centre or power centroid
   float solidAngle;  // exact (corner formula)
   float radiance[3];
-  float sinHalfAngle;  // sine of the texel's bounding-cone half-angle (centre to its farthest corner)
+  float sinHalfAngle;  // sine of the texel's bounding-cone half-angle (its direction to its farthest corner)
   float face;          // 0..5
   float a0, b0;        // the texel's lower face-coordinate corner
   float size;          // 2 / F: its width in face coordinates
@@ -62,9 +63,11 @@ struct TexelList {
 
 // Skips texels with zero radiance (in every channel) and texels whose bounding
 // cone is entirely below the horizon of every normal of `cone`:
-// angle(centre, axis) >= pi/2 + cone.halfAngle + texel half-angle.
+// angle(direction, axis) >= pi/2 + cone.halfAngle + texel half-angle. A texel's
+// direction is its centre's, or with `centroids` (of this level) its power centroid's
+// where it has one; its bounding cone is about that direction.
 TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
-                            ConvolutionOrder order);
+                            ConvolutionOrder order, const PowerCentroids* centroids = nullptr);
 
 // Power of a texel for the luminance order: Y(L) x solid angle (CONVENTIONS' luminance).
 double texelPower(const ConvolutionTexel& t);

@@ -401,6 +401,52 @@ def test_explicit_level_preserves_power(tmp_path, hdri_cube):
     assert np.max(np.abs(f[mask][:, :3] - 0.8)) < 1e-3
 
 
+def numpy_level_lambert(faces, level, normals, albedo):
+    """Level `level` as the docs state it, independently: each texel the solid-angle-weighted mean of its
+    2^level x 2^level level-0 texels, evaluated at the power centroid of their centres (luminance x solid
+    angle), with its own solid angle: sum of L (albedo / pi) max(N.d, 0) x solid angle."""
+    f, m = faces.shape[1], 2 ** level
+    omega, dirs = cube_solid_angles(f), cube_directions(f)
+    lum = faces.astype(np.float64) @ np.array([0.2126, 0.7152, 0.0722])
+    out = np.zeros(normals.shape[:-1] + (3,))
+    for face in range(6):
+        blocks = lambda x: x.reshape(f // m, m, f // m, m, *x.shape[2:]).sum(axis=(1, 3))
+        power = blocks(faces[face].astype(np.float64) * omega[..., None]).reshape(-1, 3)
+        centroid = blocks((lum[face] * omega)[..., None] * dirs[face]).reshape(-1, 3)
+        d = centroid / np.linalg.norm(centroid, axis=-1, keepdims=True)
+        out += np.maximum(normals @ d.T, 0) @ power
+    return out * albedo / np.pi
+
+
+def test_coarse_levels_evaluate_texels_at_their_power_centroid(tmp_path):
+    # A dim sky and one bright texel in the corner of its 4 x 4 block: --level 2 evaluates the block at
+    # the light's side (its power centroid), matching the oracle; at the block's centre
+    # the image would be off by ~1e-2 relative, and the level-0 image stays close.
+    f = 16
+    faces = np.full((6, f, f, 3), 0.02, np.float32)
+    faces[4, 5, 9] = 500.0  # +Z, block (1, 2) of level 2, off its centre
+    faces[0, 12, 3] = [50.0, 20.0, 5.0]
+    cube = tmp_path / "light.exr"
+    write_cube(cube, faces)
+    common = ["--mode", "convolution", "--ibl", cube, "--resolution", "16", "--param", "albedo=0.5,0.5,0.5"]
+    coarse, attrs = render(tmp_path, "l2", "lambert.brdf", *common, "--level", "2")
+    fine, _ = render(tmp_path, "l0", "lambert.brdf", *common, "--level", "0")
+    assert attrs["brdfibl:convolutionFaceSize"] == "4"
+    mask, n = sphere_normals(16, 16)
+    expected = numpy_level_lambert(faces, 2, n[mask], 0.5)
+    got = coarse[mask][:, :3]
+    assert np.max(np.abs(got - expected) / np.maximum(1e-3, expected)) < 1e-4
+    # The same level evaluated at its texels' centres: level 2's radiance as a 4-face cube, one centre each.
+    omega = cube_solid_angles(f)[..., None]
+    level2 = np.stack([(faces[k] * omega).reshape(4, 4, 4, 4, 3).sum(axis=(1, 3)) /
+                       omega.reshape(4, 4, 4, 4, 1).sum(axis=(1, 3)) for k in range(6)])
+    centred = numpy_lambert(level2, 1, n[mask], 0.5)
+    level0 = fine[mask][:, :3].astype(np.float64)
+    err = lambda x: float(np.mean((x - level0) ** 2 / (level0 ** 2 + 0.01)))
+    print("relMSE against level 0: centroid", err(got), "centre", err(centred))
+    assert err(got) < err(centred) / 10
+
+
 # ---- passes ----
 
 def test_any_pass_count_gives_the_same_image(tmp_path, hdri_cube):
