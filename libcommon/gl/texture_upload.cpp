@@ -51,15 +51,19 @@ void resetUnpack() {
 }  // namespace
 
 Texture createFloatTexture2D(int width, int height, int channels, const float* topRowFirst) {
-  const Format f = floatFormat(channels);
   const std::size_t row = static_cast<std::size_t>(width) * channels;
   std::vector<float> flipped(row * height);
   for (int y = 0; y < height; ++y)
     std::copy_n(topRowFirst + row * y, row, flipped.begin() + static_cast<std::ptrdiff_t>(row * (height - 1 - y)));
+  return createFloatTexture2DBottomRowFirst(width, height, channels, flipped.data());
+}
+
+Texture createFloatTexture2DBottomRowFirst(int width, int height, int channels, const float* bottomRowFirst) {
+  const Format f = floatFormat(channels);
   Texture tex = Texture::create();
   glBindTexture(GL_TEXTURE_2D, tex.id());
   resetUnpack();
-  glTexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.external, GL_FLOAT, flipped.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.external, GL_FLOAT, bottomRowFirst);
   setNearestClamped(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, 0);
   checkGlError("uploading a " + std::to_string(width) + "x" + std::to_string(height) + " float texture");

@@ -16,6 +16,8 @@ namespace ibl::gl {
 
 // 1 to 4 channels, stored as R32F, RG32F, RGB32F or RGBA32F, GL_NEAREST, one level.
 Texture createFloatTexture2D(int width, int height, int channels, const float* topRowFirst);
+// The same from rows in GL's order (row 0 at the bottom): uploaded as they are, no flipped copy.
+Texture createFloatTexture2DBottomRowFirst(int width, int height, int channels, const float* bottomRowFirst);
 Texture createFloatTexture2D(const Image& image);
 
 // GL_TEXTURE_CUBE_MAP, 1 to 4 channels as above, GL_NEAREST, clamped, one level.

@@ -49,14 +49,14 @@ gl::Texture uploadTable(const TexelList& list) {
   const int width = 3 * kTexelsPerRow;
   std::vector<float> data(static_cast<std::size_t>(width) * rows * 4, 0.0f);
   for (std::size_t k = 0; k < list.texels.size(); ++k) {
-    // createFloatTexture2D takes the top row first and GL's row 0 is the bottom: store row r at rows - 1 - r.
-    const std::size_t row = rows - 1 - k / kTexelsPerRow, column = 3 * (k % kTexelsPerRow);
+    // Row r of the table is GL's row r (uploaded bottom row first, as stored: no flipped copy).
+    const std::size_t row = k / kTexelsPerRow, column = 3 * (k % kTexelsPerRow);
     const ConvolutionTexel& t = list.texels[k];
     const float entries[12] = {t.world[0],    t.world[1],     t.world[2], t.solidAngle, t.radiance[0], t.radiance[1],
                                t.radiance[2], t.sinHalfAngle, t.face,     t.a0,         t.b0,          t.size};
     std::copy_n(entries, 12, data.begin() + static_cast<std::ptrdiff_t>((row * width + column) * 4));
   }
-  return gl::createFloatTexture2D(width, rows, 4, data.data());
+  return gl::createFloatTexture2DBottomRowFirst(width, rows, 4, data.data());
 }
 
 // The definition's #defines for shaders/render/convolution.frag: only whether any band
