@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <optional>
 #include <string>
@@ -269,6 +270,27 @@ class PlanSteps {
   StepTimer timer_;
 };
 
+// The --level auto probe's inputs: every level of the cube, their power centroids (level 0's only
+// to build the others: it is evaluated at texel centres) and texel lists (linear order, the probe's cone).
+struct ProbeLevels {
+  std::vector<CubeMap> levels;
+  std::vector<PowerCentroids> centroids;
+  std::vector<TexelList> lists;
+};
+
+ProbeLevels probeLevels(const CubeMap& cube, const glm::dmat3& r, const NormalCone& cone) {
+  ProbeLevels p;
+  p.levels.push_back(cube);
+  p.centroids.push_back(levelZeroCentroids(cube));
+  p.lists.push_back(convolutionTexels(cube, r, cone, ConvolutionOrder::Linear));
+  for (int l = 1; l <= coarsestLevel(cube.faceSize); ++l) {
+    p.levels.push_back(coarserLevel(p.levels.back()));
+    p.centroids.push_back(coarserCentroids(p.centroids.back()));
+    p.lists.push_back(convolutionTexels(p.levels.back(), r, cone, ConvolutionOrder::Linear, &p.centroids.back()));
+  }
+  return p;
+}
+
 struct Plan {
   int level = 0;
   ConvolutionDefinition definition;
@@ -323,10 +345,20 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  steps.step("level 0 texel list");
+  // Every level's probe list is built on a worker thread (CPU only) while this one runs the lobe
+  // probe and compiles the program (GL); the coarse levels cost about a third of level 0's.
+  std::future<ProbeLevels> built = std::async(std::launch::async, [&context, r, cone] {
+    return probeLevels(context.cube, r, cone);
+  });
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
+  programs.get(finestDefinition);
+  steps.step("program");
+  ProbeLevels probeLists = built.get();
+  levels = std::move(probeLists.levels);
+  centroids = std::move(probeLists.centroids);
+  steps.step("texel lists of levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
+  const TexelList& finest = probeLists.lists[0];
   // llvmpipe: one part of each probe's sum per thread; a GPU spreads a small image by itself.
   const int copies = context.llvmpipe ? gl::llvmpipeThreads() : 1;
   const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh, copies);
@@ -334,7 +366,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
-    const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear, centroidsAt(l));
+    const TexelList& list = probeLists.lists[l];
     const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh, copies), reference);
     steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
