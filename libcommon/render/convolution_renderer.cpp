@@ -347,9 +347,8 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const NormalCone cone = objectNormalCone(context, probe);
   // Every level's probe list is built on a worker thread (CPU only) while this one runs the lobe
   // probe and compiles the program (GL); the coarse levels cost about a third of level 0's.
-  std::future<ProbeLevels> built = std::async(std::launch::async, [&context, r, cone] {
-    return probeLevels(context.cube, r, cone);
-  });
+  std::future<ProbeLevels> built =
+      std::async(std::launch::async, [&context, r, cone] { return probeLevels(context.cube, r, cone); });
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
   programs.get(finestDefinition);
@@ -391,9 +390,9 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   PlanSteps steps(s.verbose);
   const Plan plan = planConvolution(context, brdf, s, levels, centroids, programs, steps);
   steps.step("plan (level " + std::to_string(plan.level) + ")");
-  const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
-                                           objectNormalCone(context, s), s.convolutionOrder,
-                                           plan.level > 0 ? &centroids[plan.level] : nullptr);
+  const TexelList list =
+      convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg), objectNormalCone(context, s),
+                        s.convolutionOrder, plan.level > 0 ? &centroids[plan.level] : nullptr);
   steps.step("texel list (" + std::to_string(list.texels.size()) + " texels, " +
              convolutionOrderName(s.convolutionOrder) + " order)");
   TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);

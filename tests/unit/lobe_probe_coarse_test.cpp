@@ -28,13 +28,10 @@ struct Case {
 
 TEST(LobeProbeCoarse, GivesTheFullProbesDefinitionAtEveryFaceSize) {
   test::glContext();
-  const std::vector<Case> cases = {{"lambert.brdf", {}},
-                                   {"ggx.brdf", {"alpha=0.5"}},
-                                   {"ggx.brdf", {"alpha=0.3"}},
-                                   {"ggx.brdf", {"alpha=0.1"}},
-                                   {"ggx.brdf", {"alpha=0.01"}},
-                                   {"ward_xy.brdf", {"alpha_x=0.3", "alpha_y=0.05"}}, {"ward.brdf", {"alpha=0.01"}},
-                                   {"oren_nayar.brdf", {}}};
+  const std::vector<Case> cases = {{"lambert.brdf", {}},          {"ggx.brdf", {"alpha=0.5"}},
+                                   {"ggx.brdf", {"alpha=0.3"}},   {"ggx.brdf", {"alpha=0.1"}},
+                                   {"ggx.brdf", {"alpha=0.01"}},  {"ward_xy.brdf", {"alpha_x=0.3", "alpha_y=0.05"}},
+                                   {"ward.brdf", {"alpha=0.01"}}, {"oren_nayar.brdf", {}}};
   int coarseBands = 0, fineBands = 0;
   for (const Case& c : cases) {
     const brdf::CompiledBrdf b = loadRenderBrdf(dataPath("brdfs/" + c.file).string(), c.params);
