@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "cli/step_timer.hpp"
 #include "core/error.hpp"
 #include "gl/errors.hpp"
+#include "gl/llvmpipe_threads.hpp"
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
@@ -48,14 +50,14 @@ gl::Texture uploadTable(const TexelList& list) {
   const int width = 3 * kTexelsPerRow;
   std::vector<float> data(static_cast<std::size_t>(width) * rows * 4, 0.0f);
   for (std::size_t k = 0; k < list.texels.size(); ++k) {
-    // createFloatTexture2D takes the top row first and GL's row 0 is the bottom: store row r at rows - 1 - r.
-    const std::size_t row = rows - 1 - k / kTexelsPerRow, column = 3 * (k % kTexelsPerRow);
+    // Row r of the table is GL's row r (uploaded bottom row first, as stored: no flipped copy).
+    const std::size_t row = k / kTexelsPerRow, column = 3 * (k % kTexelsPerRow);
     const ConvolutionTexel& t = list.texels[k];
     const float entries[12] = {t.world[0],    t.world[1],     t.world[2], t.solidAngle, t.radiance[0], t.radiance[1],
                                t.radiance[2], t.sinHalfAngle, t.face,     t.a0,         t.b0,          t.size};
     std::copy_n(entries, 12, data.begin() + static_cast<std::ptrdiff_t>((row * width + column) * 4));
   }
-  return gl::createFloatTexture2D(width, rows, 4, data.data());
+  return gl::createFloatTexture2DBottomRowFirst(width, rows, 4, data.data());
 }
 
 // The definition's #defines for shaders/render/convolution.frag: only whether any band
@@ -95,7 +97,9 @@ class TexelPasses {
         segments_(segments(definition, gl::kDefaultIterationBudget)),
         program_(programs.get(definition)),
         table_(uploadTable(list)),
-        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
+        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)),
+        width_(settings.width),
+        height_(settings.height) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
     program_.use();
     setFrameUniforms(program_, settings, kCubeUnit);
@@ -122,6 +126,7 @@ class TexelPasses {
     rowEndLoc_ = program_.uniform("ibl_uRowEnd");
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
+    originLoc_ = program_.uniform("ibl_uPixelOrigin");
   }
 
   long long size() const { return static_cast<long long>(list_.texels.size()); }
@@ -129,8 +134,10 @@ class TexelPasses {
   long long perDraw() const { return perDraw_; }
 
   // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
-  // (exactly one draw of a run must; end == begin: a draw that does only that).
-  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
+  // (exactly one draw of a run must; end == begin: a draw that does only that). originX: draw the image
+  // into the target's columns from originX on (the level probe's copies), not over all of it.
+  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks,
+            std::optional<int> originX = std::nullopt) {
     if (end == begin) begin = size();  // the shader's loop stops at once
     program_.use();
     brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
@@ -142,6 +149,11 @@ class TexelPasses {
     options.clear = false;
     const int count = static_cast<int>(std::max<long long>(1, end - begin));
     options.budget = count;
+    if (originX) {
+      options.viewport = std::array<int, 4>{*originX, 0, width_, height_};
+      options.flushEach = false;  // the copies' draws go to llvmpipe as one batch
+    }
+    glUniform2i(originLoc_, originX.value_or(0), 0);
     for (int segment = 0; segment < segments_; ++segment) {
       gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
         glUniform1i(offsetLoc_, static_cast<int>(begin));
@@ -161,7 +173,8 @@ class TexelPasses {
   const gl::ShaderProgram& program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
-  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1;
+  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1, originLoc_ = -1;
+  int width_, height_;  // the image's pixels
   int draws_ = 0;
 };
 
@@ -192,20 +205,37 @@ double maxViewDegrees(const NormalCone& cone, const RenderSettings& s) {
   return std::min(90.0, (axis + cone.halfAngle) * 180 / M_PI);
 }
 
-// The whole sum at once (for the level probe): the object pixels' rgb.
+// The whole sum at once (for the level probe): the object pixels' rgb (alpha: the count). The
+// texels are split in `copies` consecutive parts, each drawn as its own image a llvmpipe tile
+// apart in one target and added up here: a probe image fits in one tile, which one llvmpipe
+// thread would rasterise alone.
 Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
-                  const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh) {
+                  const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh, int copies) {
   TexelPasses passes(brdf, settings, list, definition, programs, mesh);
-  gl::FloatRenderTarget target(settings.width, settings.height, 2);
+  copies = static_cast<int>(std::clamp<long long>(passes.size(), 1, copies));
+  const int stride = (settings.width + gl::kLlvmpipeTileSize - 1) / gl::kLlvmpipeTileSize * gl::kLlvmpipeTileSize;
+  gl::FloatRenderTarget target(stride * (copies - 1) + settings.width, settings.height, 2);
   target.clear();
   const long long step = passes.perDraw();
-  long long next = 0;
-  do {
-    const long long end = std::min(passes.size(), next + step);
-    passes.draw(target, next, end, next == 0);
-    next = end;
-  } while (next < passes.size());
-  return target.readImage(0);
+  for (int c = 0; c < copies; ++c) {
+    const long long begin = passes.size() * c / copies, last = passes.size() * (c + 1) / copies;
+    long long next = begin;
+    do {
+      const long long end = std::min(last, next + step);
+      passes.draw(target, next, end, c == 0 && next == begin, c * stride);
+      next = end;
+    } while (next < last);
+  }
+  const Image all = target.readImage(0);
+  Image sum(settings.width, settings.height, 4);
+  for (int y = 0; y < sum.height; ++y)
+    for (int x = 0; x < sum.width; ++x)
+      for (int ch = 0; ch < 4; ++ch) {
+        float v = 0;
+        for (int c = 0; c < copies; ++c) v += all.at(c * stride + x, y, ch);
+        sum.at(x, y, ch) = v;
+      }
+  return sum;
 }
 
 // CONVENTIONS' relMSE over the object pixels (count > 0) and RGB.
@@ -240,6 +270,27 @@ class PlanSteps {
   StepTimer timer_;
 };
 
+// The --level auto probe's inputs: every level of the cube, their power centroids (level 0's only
+// to build the others: it is evaluated at texel centres) and texel lists (linear order, the probe's cone).
+struct ProbeLevels {
+  std::vector<CubeMap> levels;
+  std::vector<PowerCentroids> centroids;
+  std::vector<TexelList> lists;
+};
+
+ProbeLevels probeLevels(const CubeMap& cube, const glm::dmat3& r, const NormalCone& cone) {
+  ProbeLevels p;
+  p.levels.push_back(cube);
+  p.centroids.push_back(levelZeroCentroids(cube));
+  p.lists.push_back(convolutionTexels(cube, r, cone, ConvolutionOrder::Linear));
+  for (int l = 1; l <= coarsestLevel(cube.faceSize); ++l) {
+    p.levels.push_back(coarserLevel(p.levels.back()));
+    p.centroids.push_back(coarserCentroids(p.centroids.back()));
+    p.lists.push_back(convolutionTexels(p.levels.back(), r, cone, ConvolutionOrder::Linear, &p.centroids.back()));
+  }
+  return p;
+}
+
 struct Plan {
   int level = 0;
   ConvolutionDefinition definition;
@@ -247,8 +298,10 @@ struct Plan {
   std::string levelProbe;
 };
 
+// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them.
 Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels, ProgramCache& programs, PlanSteps& steps) {
+                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
+                     PlanSteps& steps) {
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   std::optional<LobeProbe> lobe;
@@ -258,19 +311,27 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const auto definitionAt = [&](int level, const RenderSettings& at) {
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
     const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
-    plan.lobe = lobe->upTo(maxView);
+    plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
     return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
   };
   const auto level = [&](int l) -> const CubeMap& {
     while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
     return levels[l];
   };
+  const auto centroidsAt = [&](int l) -> const PowerCentroids* {
+    if (l == 0) return nullptr;  // level 0's texels are evaluated at their centres
+    if (centroids.empty()) centroids.push_back(levelZeroCentroids(context.cube));
+    while (static_cast<int>(centroids.size()) <= l) centroids.push_back(coarserCentroids(centroids.back()));
+    return &centroids[l];
+  };
   levels.clear();
   levels.push_back(context.cube);
+  centroids.clear();
   if (s.level >= 0) {
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
     level(s.level);
+    centroidsAt(s.level);
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
@@ -284,17 +345,28 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  const TexelList finest = convolutionTexels(level(0), r, cone, ConvolutionOrder::Linear);
-  steps.step("level 0 texel list");
+  // Every level's probe list is built on a worker thread (CPU only) while this one runs the lobe
+  // probe and compiles the program (GL); the coarse levels cost about a third of level 0's.
+  std::future<ProbeLevels> built =
+      std::async(std::launch::async, [&context, r, cone] { return probeLevels(context.cube, r, cone); });
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
-  const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh);
+  programs.get(finestDefinition);
+  steps.step("program");
+  ProbeLevels probeLists = built.get();
+  levels = std::move(probeLists.levels);
+  centroids = std::move(probeLists.centroids);
+  steps.step("texel lists of levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
+  const TexelList& finest = probeLists.lists[0];
+  // llvmpipe: one part of each probe's sum per thread; a GPU spreads a small image by itself.
+  const int copies = context.llvmpipe ? gl::llvmpipeThreads() : 1;
+  const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh, copies);
   steps.step("level probe 0 (" + std::to_string(finest.texels.size()) + " texels)");
   char text[64];
   for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
     const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
-    const TexelList list = convolutionTexels(level(l), r, cone, ConvolutionOrder::Linear);
-    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh), reference);
+    const TexelList& list = probeLists.lists[l];
+    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh, copies), reference);
     steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
     std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
     plan.levelProbe += text;
@@ -313,12 +385,14 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   glFinish();
   const auto start = Clock::now();
   std::vector<CubeMap> levels;
+  std::vector<PowerCentroids> centroids;
   ProgramCache programs(brdf, s);
   PlanSteps steps(s.verbose);
-  const Plan plan = planConvolution(context, brdf, s, levels, programs, steps);
+  const Plan plan = planConvolution(context, brdf, s, levels, centroids, programs, steps);
   steps.step("plan (level " + std::to_string(plan.level) + ")");
-  const TexelList list = convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg),
-                                           objectNormalCone(context, s), s.convolutionOrder);
+  const TexelList list =
+      convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg), objectNormalCone(context, s),
+                        s.convolutionOrder, plan.level > 0 ? &centroids[plan.level] : nullptr);
   steps.step("texel list (" + std::to_string(list.texels.size()) + " texels, " +
              convolutionOrderName(s.convolutionOrder) + " order)");
   TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);

@@ -349,6 +349,24 @@ def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64, env):
     assert attrs["brdfibl:convolutionLevel"] == "0", attrs["brdfibl:levelProbe"]
 
 
+@pytest.mark.parametrize("scene", [[], ["--camera", "persp"], ["--mesh", "plane", "--mesh-tilt", "60"]])
+def test_level_probe_split_over_threads_sums_the_same(tmp_path, hdri_cube, monkeypatch, scene):
+    # On llvmpipe each level probe's sum is split in one part per thread, drawn a tile apart and
+    # added up on the CPU; one thread and three must probe the same relMSE at every level (a part
+    # drawn with the wrong pixel origin would miss the object and leave its texels out).
+    args = ["--ibl", hdri_cube, "--resolution", "24", "--mode", "convolution", "--level", "auto",
+            "--level-tolerance", "1", *scene]
+    probes = {}
+    for threads in ["1", "3"]:
+        monkeypatch.setenv("LP_NUM_THREADS", threads)
+        _, attrs = render(tmp_path, f"t{threads}", "lambert.brdf", *args)
+        probes[threads] = dict(p.split(":") for p in attrs["brdfibl:levelProbe"].split())
+    assert len(probes["1"]) >= 2 and probes["1"].keys() == probes["3"].keys(), probes
+    for level, e in probes["1"].items():
+        assert float(e) > 0
+        assert float(probes["3"][level]) == pytest.approx(float(e), rel=1e-2), (level, probes)
+
+
 def test_verbose_prints_the_planning_steps(tmp_path, hdri_cube):
     # --verbose: one line per planning step, the level probes those of brdfibl:levelProbe (and level 0),
     # the final list's texel count the metadata's; without it (and --quiet) nothing on stderr.
@@ -381,6 +399,52 @@ def test_explicit_level_preserves_power(tmp_path, hdri_cube):
     # centre per texel integrates the cosine to ~1e-4 there.
     assert attrs["brdfibl:convolutionFaceSize"] == "4"
     assert np.max(np.abs(f[mask][:, :3] - 0.8)) < 1e-3
+
+
+def numpy_level_lambert(faces, level, normals, albedo):
+    """Level `level` as the docs state it, independently: each texel the solid-angle-weighted mean of its
+    2^level x 2^level level-0 texels, evaluated at the power centroid of their centres (luminance x solid
+    angle), with its own solid angle: sum of L (albedo / pi) max(N.d, 0) x solid angle."""
+    f, m = faces.shape[1], 2 ** level
+    omega, dirs = cube_solid_angles(f), cube_directions(f)
+    lum = faces.astype(np.float64) @ np.array([0.2126, 0.7152, 0.0722])
+    out = np.zeros(normals.shape[:-1] + (3,))
+    for face in range(6):
+        blocks = lambda x: x.reshape(f // m, m, f // m, m, *x.shape[2:]).sum(axis=(1, 3))
+        power = blocks(faces[face].astype(np.float64) * omega[..., None]).reshape(-1, 3)
+        centroid = blocks((lum[face] * omega)[..., None] * dirs[face]).reshape(-1, 3)
+        d = centroid / np.linalg.norm(centroid, axis=-1, keepdims=True)
+        out += np.maximum(normals @ d.T, 0) @ power
+    return out * albedo / np.pi
+
+
+def test_coarse_levels_evaluate_texels_at_their_power_centroid(tmp_path):
+    # A dim sky and one bright texel in the corner of its 4 x 4 block: --level 2 evaluates the block at
+    # the light's side (its power centroid), matching the oracle; at the block's centre
+    # the image would be off by ~1e-2 relative, and the level-0 image stays close.
+    f = 16
+    faces = np.full((6, f, f, 3), 0.02, np.float32)
+    faces[4, 5, 9] = 500.0  # +Z, block (1, 2) of level 2, off its centre
+    faces[0, 12, 3] = [50.0, 20.0, 5.0]
+    cube = tmp_path / "light.exr"
+    write_cube(cube, faces)
+    common = ["--mode", "convolution", "--ibl", cube, "--resolution", "16", "--param", "albedo=0.5,0.5,0.5"]
+    coarse, attrs = render(tmp_path, "l2", "lambert.brdf", *common, "--level", "2")
+    fine, _ = render(tmp_path, "l0", "lambert.brdf", *common, "--level", "0")
+    assert attrs["brdfibl:convolutionFaceSize"] == "4"
+    mask, n = sphere_normals(16, 16)
+    expected = numpy_level_lambert(faces, 2, n[mask], 0.5)
+    got = coarse[mask][:, :3]
+    assert np.max(np.abs(got - expected) / np.maximum(1e-3, expected)) < 1e-4
+    # The same level evaluated at its texels' centres: level 2's radiance as a 4-face cube, one centre each.
+    omega = cube_solid_angles(f)[..., None]
+    level2 = np.stack([(faces[k] * omega).reshape(4, 4, 4, 4, 3).sum(axis=(1, 3)) /
+                       omega.reshape(4, 4, 4, 4, 1).sum(axis=(1, 3)) for k in range(6)])
+    centred = numpy_lambert(level2, 1, n[mask], 0.5)
+    level0 = fine[mask][:, :3].astype(np.float64)
+    err = lambda x: float(np.mean((x - level0) ** 2 / (level0 ** 2 + 0.01)))
+    print("relMSE against level 0: centroid", err(got), "centre", err(centred))
+    assert err(got) < err(centred) / 10
 
 
 # ---- passes ----
