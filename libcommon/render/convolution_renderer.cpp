@@ -13,10 +13,13 @@
 #include "cli/step_timer.hpp"
 #include "core/error.hpp"
 #include "gl/errors.hpp"
+#include "gl/fullscreen.hpp"
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
 #include "render/convolution_definition.hpp"
+#include "render/convolution_draw_plan.hpp"
+#include "render/convolution_pixels.hpp"
 #include "render/convolution_texels.hpp"
 #include "render/env_rotation.hpp"
 #include "render/lobe_probe.hpp"
@@ -31,7 +34,11 @@ using Clock = std::chrono::steady_clock;
 constexpr int kCubeUnit = 0;
 constexpr int kTableUnit = 2;
 constexpr int kGBufferUnit = 3;  // 3, 4, 5
-constexpr int kRowShift = 11;    // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
+constexpr int kCursorUnit = 6;
+// --passes auto under the block plan: passes of at least this many texels (each pass restarts
+// every block's walk at its first texel, so a pass costs at least one draw).
+constexpr long long kBlockPlanPassTexels = 8192;
+constexpr int kRowShift = 11;  // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
 constexpr int kTexelsPerRow = 1 << kRowShift;
 
 double secondsSince(Clock::time_point t) {
@@ -60,9 +67,33 @@ gl::Texture uploadTable(const TexelList& list) {
 
 // The definition's #defines for shaders/render/convolution.frag: only whether any band
 // subdivides (K itself is a uniform), so definitions that differ in K share a program.
-std::string definitionDefines(const ConvolutionDefinition& d) {
-  return std::string("#define IBL_CONV_CELLS ") + (d.largest() > 1 ? "1" : "0") + "\n#define IBL_CONV_ROW_SHIFT " +
-         std::to_string(kRowShift) + "\n";
+std::string definitionDefines(const ConvolutionDefinition& d, bool cursors) {
+  std::string defines = std::string("#define IBL_CONV_CELLS ") + (d.largest() > 1 ? "1" : "0") +
+                        "\n#define IBL_CONV_ROW_SHIFT " + std::to_string(kRowShift) + "\n";
+  if (cursors)
+    defines += "#define IBL_CONV_CURSORS 1\n#define IBL_LANE_BLOCK_W " + std::to_string(kLaneBlockWidth) +
+               "\n#define IBL_LANE_BLOCK_H " + std::to_string(kLaneBlockHeight) + "\n";
+  return defines;
+}
+
+// The block plan applies where some band subdivides and the CPU knows every pixel's mirror
+// direction (the sphere; a mesh's G-buffer is not read back).
+std::optional<ConvolutionDrawPlan> blockPlan(const ConvolutionDefinition& d, const TexelList& list,
+                                             const RenderSettings& s, const MeshGBuffer* mesh) {
+  if (!s.convolutionBlockPlan || d.largest() <= 1 || mesh) return std::nullopt;
+  return ConvolutionDrawPlan::build(d, list, sphereShadingPixels(s), s.width, s.height);
+}
+
+// One RGBA32I texel per lane block: its cursors for the next draw.
+gl::Texture createCursorTexture(int width, int height) {
+  gl::Texture tex = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_2D, tex.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32I, width, height, 0, GL_RGBA_INTEGER, GL_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  gl::checkGlError("creating the convolution's cursor texture");
+  return tex;
 }
 
 // The mode's programs of one run by their definition's #defines: the level
@@ -71,8 +102,8 @@ std::string definitionDefines(const ConvolutionDefinition& d) {
 class ProgramCache {
  public:
   ProgramCache(const brdf::CompiledBrdf& brdf, const RenderSettings& settings) : brdf_(brdf), settings_(settings) {}
-  const gl::ShaderProgram& get(const ConvolutionDefinition& d) {
-    const std::string defines = definitionDefines(d);
+  const gl::ShaderProgram& get(const ConvolutionDefinition& d, bool cursors) {
+    const std::string defines = definitionDefines(d, cursors);
     auto it = programs_.find(defines);
     if (it == programs_.end()) it = programs_.emplace(defines, buildModeProgram(brdf_, settings_, defines)).first;
     return it->second;
@@ -92,11 +123,24 @@ class TexelPasses {
       : list_(list),
         perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
         rows_(segmentRows(definition, gl::kDefaultIterationBudget)),
-        segments_(segments(definition, gl::kDefaultIterationBudget)),
-        program_(programs.get(definition)),
+        segments_(render::segments(definition, gl::kDefaultIterationBudget)),
+        plan_(blockPlan(definition, list, settings, mesh)),
+        program_(programs.get(definition, plan_.has_value())),
         table_(uploadTable(list)),
         brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
     if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
+    budget_ = settings.convolutionLoopBudget;
+    if (plan_) {
+      cursors_ = createCursorTexture(plan_->blocksWide(), plan_->blocksHigh());
+      const int k = definition.largest();
+      int test = 0;
+      for (std::size_t b = 0; b < kProbeViews; ++b)
+        if (definition.floors[b] > 0) test = std::max(test, definition.testCells[b]);
+      // A lone texel of the largest K: rows per draw, and the draws its rows take.
+      const long long rows = std::max<long long>(
+          1, (settings.convolutionLoopBudget - 3 - (test > 0 ? (test + 1) + test * (test + 1LL) : 0)) / (k + 2));
+      segments_ = static_cast<int>((k + rows - 1) / rows);
+    }
     program_.use();
     setFrameUniforms(program_, settings, kCubeUnit);
     if (mesh) mesh->bind(program_, kGBufferUnit);
@@ -122,6 +166,7 @@ class TexelPasses {
     rowEndLoc_ = program_.uniform("ibl_uRowEnd");
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
+    if (plan_) glUniform1i(program_.uniform("ibl_uCursors"), kCursorUnit);
   }
 
   long long size() const { return static_cast<long long>(list_.texels.size()); }
@@ -131,11 +176,13 @@ class TexelPasses {
   // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
   // (exactly one draw of a run must; end == begin: a draw that does only that).
   void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks) {
+    if (plan_) {
+      startRange(begin, end);
+      while (drawNext(target, budget(), marks)) marks = false;
+      return;
+    }
     if (end == begin) begin = size();  // the shader's loop stops at once
-    program_.use();
-    brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
-    glActiveTexture(GL_TEXTURE0 + kTableUnit);
-    glBindTexture(GL_TEXTURE_2D, table_.id());
+    bindTables();
     gl::SplitOptions options;
     options.firstUniform = "ibl_uFirst";
     options.countUniform = "ibl_uCount";
@@ -154,10 +201,56 @@ class TexelPasses {
   }
   int draws() const { return draws_; }
 
+  // The block plan (render/convolution_draw_plan), when it applies: every lane block walks
+  // [begin, end) on its own, one draw at a time, each block within `budget` iterations.
+  bool planned() const { return plan_.has_value(); }
+  long long budget() const { return budget_; }
+  void setBudget(long long iterations) { budget_ = iterations; }
+  void startRange(long long begin, long long end) { plan_->startRange(begin, end); }
+  // The next draw of the range; false (and no draw, unless `marks`) when every block is done.
+  bool drawNext(const gl::FloatRenderTarget& target, long long budget, bool marks) {
+    const bool any = plan_->nextDraw(budget, cursorData_);
+    if (!any && !marks) return false;
+    bindTables();
+    glActiveTexture(GL_TEXTURE0 + kCursorUnit);
+    glBindTexture(GL_TEXTURE_2D, cursors_.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, plan_->blocksWide(), plan_->blocksHigh(), GL_RGBA_INTEGER, GL_INT,
+                    cursorData_.data());
+    glUniform1i(marksLoc_, marks ? 1 : 0);
+    target.bind();
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    triangle_.draw();
+    glFlush();
+    glDisable(GL_BLEND);
+    gl::checkGlError("drawing the convolution");
+    ++draws_;
+    return any;
+  }
+  // The block plan's facts: the widest texel range a block took in one draw; near texels.
+  long long widestDraw() const { return plan_ ? plan_->widestDraw() : perDraw_; }
+  long long nearTexels() const { return plan_ ? plan_->nearCount() : 0; }
+  int segments() const { return segments_; }
+
  private:
+  void bindTables() {
+    program_.use();
+    brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
+    glActiveTexture(GL_TEXTURE0 + kTableUnit);
+    glBindTexture(GL_TEXTURE_2D, table_.id());
+  }
+
   const TexelList& list_;
   long long perDraw_;
   int rows_, segments_;  // sub-cell rows per segment, segments per texel range
+  std::optional<ConvolutionDrawPlan> plan_;
+  long long budget_ = gl::kDefaultIterationBudget;
+  gl::Texture cursors_;
+  std::vector<int> cursorData_;
+  gl::FullscreenTriangle triangle_;
   const gl::ShaderProgram& program_;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
@@ -355,31 +448,54 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     a.background = context.background;
     return a;
   };
-  // With a draw-time target the first draw is a short probe, timed, that sizes the others.
+  // With a draw-time target the first draw is a short probe, timed, that sizes the others
+  // (the bound's plan: texels per draw; the block plan: iterations per block per draw).
   bool timing = facts.maxDrawMs > 0;
   const long long probeTexels = std::max<long long>(1, byLoop / 32);
+  const long long fullBudget = passes.budget(), probeBudget = std::max<long long>(1, fullBudget / 32);
+  const auto timed = [&](auto&& drawIt) {
+    glFinish();
+    const auto t0 = Clock::now();
+    drawIt();
+    glFinish();
+    timing = false;
+    return std::max(1e-3, secondsSince(t0) * 1e3);
+  };
+  // Block plan, --passes auto: passes of kBlockPlanPassTexels texels at least.
+  const long long planPassTexels = std::max(byLoop, kBlockPlanPassTexels);
   double observerSeconds = 0;
   long long next = 0;
   bool marked = false;  // the draw that marks the object pixels has run
   for (int pass = 0; s.passesAuto ? (next < total || !marked) : pass < s.passes; ++pass) {
-    const long long passEnd =
-        s.passesAuto ? std::min(total, next + (timing ? probeTexels : perDraw)) : total * (pass + 1) / s.passes;
-    while (next < passEnd || !marked) {
-      const long long end = std::min(passEnd, next + (timing ? probeTexels : perDraw));
-      if (timing) {
-        glFinish();
-        const auto t0 = Clock::now();
-        passes.draw(target, next, end, !marked);
-        glFinish();
-        const double ms = std::max(1e-3, secondsSince(t0) * 1e3);
-        perDraw = static_cast<long long>(
-            std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, static_cast<double>(byLoop)));
-        timing = false;
-      } else {
-        passes.draw(target, next, end, !marked);
+    if (passes.planned()) {
+      const long long passEnd = s.passesAuto ? std::min(total, next + planPassTexels) : total * (pass + 1) / s.passes;
+      passes.startRange(next, passEnd);
+      for (bool more = true; more;) {
+        if (timing) {
+          const double ms = timed([&] { more = passes.drawNext(target, probeBudget, !marked); });
+          passes.setBudget(static_cast<long long>(
+              std::clamp<double>(std::floor(probeBudget * facts.maxDrawMs / ms), 1, static_cast<double>(fullBudget))));
+        } else {
+          more = passes.drawNext(target, passes.budget(), !marked);
+        }
+        marked = true;
       }
-      next = end;
-      marked = true;
+      next = passEnd;
+    } else {
+      const long long passEnd =
+          s.passesAuto ? std::min(total, next + (timing ? probeTexels : perDraw)) : total * (pass + 1) / s.passes;
+      while (next < passEnd || !marked) {
+        const long long end = std::min(passEnd, next + (timing ? probeTexels : perDraw));
+        if (timing) {
+          const double ms = timed([&] { passes.draw(target, next, end, !marked); });
+          perDraw = static_cast<long long>(
+              std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, static_cast<double>(byLoop)));
+        } else {
+          passes.draw(target, next, end, !marked);
+        }
+        next = end;
+        marked = true;
+      }
     }
     run.passesDone = pass + 1;
     facts.texelsVisited = static_cast<std::uint64_t>(next);
@@ -392,9 +508,12 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
       if (!more) break;
     }
   }
-  facts.texelsPerDraw = static_cast<int>(perDraw);
-  facts.segments = segments(plan.definition, gl::kDefaultIterationBudget);
+  facts.texelsPerDraw = static_cast<int>(passes.planned() ? passes.widestDraw() : perDraw);
+  facts.segments = passes.segments();
+  facts.drawPlan = passes.planned() ? "blocks" : "bound";
+  facts.nearTexels = static_cast<std::uint64_t>(passes.nearTexels());
   run.draws = passes.draws();
+  facts.draws = run.draws;
   glFinish();
   run.renderSeconds = secondsSince(start) - observerSeconds;
   run.accumulation = read();

@@ -121,6 +121,9 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     m["brdfibl:convolutionComplete"] = c.texelsVisited == c.texels ? "1" : "0";
     m["brdfibl:texelsPerDraw"] = std::to_string(c.texelsPerDraw);
     m["brdfibl:convolutionSegments"] = std::to_string(c.segments);
+    m["brdfibl:convolutionDrawPlan"] = c.drawPlan;
+    m["brdfibl:convolutionDraws"] = std::to_string(c.draws);
+    if (c.drawPlan == "blocks") m["brdfibl:convolutionNearTexels"] = std::to_string(c.nearTexels);
     m["brdfibl:convolutionSubdividedTexels"] = std::to_string(c.subdividedTexels);
     m["brdfibl:convolutionSubCells"] = std::to_string(c.subCells);
     m["brdfibl:convolutionFlatTexels"] = std::to_string(c.flatTexels);

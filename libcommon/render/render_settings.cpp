@@ -197,6 +197,11 @@ void validate(const RenderSettings& s) {
                       kExitUsage);
     if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
       throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
+    if (s.convolutionLoopBudget < 1024 || s.convolutionLoopBudget > 65535)
+      throw ToolError("",
+                      "--convolution-loop-budget must be 1024 to 65535 (llvmpipe's limit), got " +
+                          std::to_string(s.convolutionLoopBudget),
+                      kExitUsage);
   }
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
   if (!(s.fovDeg > 0 && s.fovDeg < 180))

@@ -38,7 +38,10 @@ struct ConvolutionFacts {
   std::uint64_t skippedHorizon = 0;  // below every visible normal's horizon
   std::uint64_t texelsVisited = 0;   // by the passes done
   int texelsPerDraw = 0;
-  int segments = 1;  // draws of sub-cell rows per texel range
+  int segments = 1;                // draws of sub-cell rows per texel range (block plan: a lone texel of the largest K)
+  std::string drawPlan = "bound";  // "blocks": each lane block's own range per draw (convolution_draw_plan)
+  int draws = 0;                   // of the final passes (the level probes' not counted)
+  std::uint64_t nearTexels = 0;    // block plan: texels subdivided by some lane, summed over the blocks
   // Summed over the object pixels (float-accumulated: exact to 2^24 per pixel): texels given
   // K x K, their sub-cells, texels the flat test kept at T x T.
   std::uint64_t subdividedTexels = 0, subCells = 0, flatTexels = 0;

@@ -17,6 +17,10 @@
 // T x T sum is the texel's, else K x K. K x K may be split in segments of sub-cell rows
 // [ibl_uRowBegin, ibl_uRowEnd), one draw each over the same texels; a texel's single
 // evaluation or T x T sum is added in the segment that begins at row 0 only.
+// IBL_CONV_CURSORS (with IBL_CONV_CELLS; libcommon/render/convolution_draw_plan): each aligned
+// IBL_LANE_BLOCK_W x IBL_LANE_BLOCK_H block of pixels (llvmpipe's lanes under one loop counter)
+// reads its own range from ibl_uCursors: texel .x from sub-cell row .y up to texel .z row .w
+// (rows [0, .w) of texel .z; none when .w = 0), in place of the uniforms' texel and row range.
 // Counts (libcommon/render/convolution_renderer reads and clears them; the mode has no
 // variance): moments.r the texels given K x K, .g their sub-cells, .b the texels kept at T x T.
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
@@ -35,9 +39,15 @@ uniform float ibl_uLobeFloors[6];  // luminance of f_r; 0: no flat test
 uniform int ibl_uTestCells[6];     // T
 uniform int ibl_uRowBegin;         // this segment's sub-cell rows
 uniform int ibl_uRowEnd;
+#if IBL_CONV_CURSORS
+uniform isampler2D ibl_uCursors;
+#endif
 
 #ifndef IBL_CONV_CELLS
 #define IBL_CONV_CELLS 0
+#endif
+#ifndef IBL_CONV_CURSORS
+#define IBL_CONV_CURSORS 0
 #endif
 // 2^IBL_CONV_ROW_SHIFT texels per row of ibl_uTexels (3 entries each): a constant shift and mask,
 // not a per-lane integer division by a uniform, which llvmpipe runs lane by lane (~25% of a lambert).
@@ -95,10 +105,20 @@ void main() {
   float lobeRadius = ibl_uLobeRadii[band];
   float lobeFloor = ibl_uLobeFloors[band];
   int testCells = ibl_uTestCells[band];
-  bool firstSegment = ibl_uRowBegin == 0;
 #endif
+#if IBL_CONV_CURSORS
+  ivec4 cursor = texelFetch(ibl_uCursors, ivec2(gl_FragCoord.xy) / ivec2(IBL_LANE_BLOCK_W, IBL_LANE_BLOCK_H), 0);
+  int lastTexel = cursor.w > 0 ? cursor.z : cursor.z - 1;
+  for (int k = cursor.x; k <= lastTexel; ++k) {
+    int rowBegin = k == cursor.x ? cursor.y : 0;
+    int rowEndDraw = k == cursor.z ? cursor.w : 0x7fffffff;
+#else
   for (int i = 0; i < ibl_uCount; ++i) {
     int k = ibl_uTexelOffset + ibl_uFirst + i;
+#if IBL_CONV_CELLS
+    int rowBegin = ibl_uRowBegin, rowEndDraw = ibl_uRowEnd;
+#endif
+#endif
     if (k >= ibl_uTexelCount) break;
     vec4 e0 = ibl_texelEntry(k, 0);
     float c = dot(s.N, e0.xyz);
@@ -107,6 +127,7 @@ void main() {
     vec3 L = ibl_texelEntry(k, 1).rgb;
     acc.sum += ibl_finite(BRDF(e0.xyz, s.V, s.N, s.X, s.Y) * L * (c * e0.w), acc);
 #else
+    bool firstSegment = rowBegin == 0;
     vec4 e1 = ibl_texelEntry(k, 1);
     if (c <= -e1.w) continue;  // the whole texel is below this pixel's horizon
     // K x K where it may hold the lobe.
@@ -142,8 +163,8 @@ void main() {
     }
     if (firstSegment) acc.sumSquares.rg += vec2(1.0, float(n * n));
     float h = e2.w / float(n);
-    int rowEnd = min(n, ibl_uRowEnd);
-    for (int v = ibl_uRowBegin; v < rowEnd; ++v)
+    int rowEnd = min(n, rowEndDraw);
+    for (int v = rowBegin; v < rowEnd; ++v)
       for (int u = 0; u < n; ++u) {
         float a = e2.y + (float(u) + 0.5) * h, b = e2.z + (float(v) + 0.5) * h;
         vec3 L = normalize(ibl_uEnvToWorld * ibl_faceDirection(face, a, b));

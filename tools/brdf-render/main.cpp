@@ -70,6 +70,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-draw-ms", s.maxDrawMs,
                  "convolution: target duration of one draw (default 100 on a GPU; none on llvmpipe, where the "
                  "loop limit sizes draws)");
+  std::string drawPlan = "blocks";
+  app.add_option("--convolution-draw-plan", drawPlan,
+                 "convolution: blocks (each llvmpipe lane block's own texel range per draw, sized by its real "
+                 "cost) or bound (texel ranges sized by the worst case)")
+      ->check(CLI::IsMember({"blocks", "bound"}))
+      ->capture_default_str();
+  app.add_option("--convolution-loop-budget", s.convolutionLoopBudget,
+                 "convolution, block plan: loop iterations per lane block per draw (llvmpipe stops at 65535)")
+      ->capture_default_str();
   app.add_option("--theta", s.thetaDeg, "environment rotation about world +X, degrees")->capture_default_str();
   app.add_option("--phi", s.phiDeg, "environment rotation about world +Y, degrees")->capture_default_str();
   app.add_option("--export", exportPath,
@@ -140,14 +149,15 @@ int main(int argc, char** argv) {
     s.mode = r::parseMode(mode);
     r::parsePasses(passes.empty() ? (s.mode == r::Mode::Convolution ? "auto" : "1") : passes, s);
     if (s.mode != r::Mode::Convolution) {
-      for (const char* option :
-           {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance", "--max-draw-ms"})
+      for (const char* option : {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance",
+                                 "--max-draw-ms", "--convolution-draw-plan", "--convolution-loop-budget"})
         if (app.count(option) > 0)
           throw ibl::ToolError("", std::string(option) + " is for the convolution mode", ibl::kExitUsage);
     }
     s.convolutionDefinition = r::parseConvolutionDefinition(definition);
     s.convolutionOrder = r::parseConvolutionOrder(order);
     s.level = r::parseLevel(level);
+    s.convolutionBlockPlan = drawPlan == "blocks";
     s.heuristic = r::parseHeuristic(heuristic);
     s.misSampling = r::parseMisSampling(misSampling);
     r::parseMisEnvFraction(misEnvFraction, s);
