@@ -9,9 +9,26 @@ namespace ibl::render {
 
 namespace {
 
+// llvmpipe's counter, measured (tests/unit/gl_lane_probe_test): a loop runs one pass per
+// iteration some lane is in and one more with every lane out (its exit), each pass costing 1
+// plus the loops in its body, and a loop in a pass no lane takes (or behind an if or continue
+// no lane takes) still runs its exit pass: 1 plus that of the loops in it. The texel loop's body
+// holds two loops of one inner loop each (the flat test's, the sub-cell rows'): 2 each unused.
+constexpr long long kUnusedNest = 2;
+// A texel no lane subdivides, and the texel loop's exit pass.
+constexpr long long kFarTexelIterations = 1 + 2 * kUnusedNest;
+
 long long testIterations(int t) {
-  return t > 0 ? (t + 1) + static_cast<long long>(t) * (t + 1) : 0;
+  return t > 0 ? static_cast<long long>(t) * (t + 2) + 2 : kUnusedNest;
 }
+
+}  // namespace
+
+long long farTexelIterations() {
+  return kFarTexelIterations;
+}
+
+namespace {
 
 // Directions bucketed by the cube face of their major axis and a G x G grid on it, so a
 // block asks only the buckets near its lanes' mirror directions for texels.
@@ -95,17 +112,17 @@ Lane laneOf(const ShadingPixel& p, const ConvolutionDefinition& d) {
 }  // namespace
 
 long long nearTexelIterations(const NearTexel& t, int rows) {
-  return 1 + testIterations(t.testCells) + 1 + static_cast<long long>(std::max(0, rows)) * (t.cells + 2);
+  return 1 + testIterations(t.testCells) + 2 + static_cast<long long>(std::max(0, rows)) * (t.cells + 2);
 }
 
 long long drawIterations(const std::vector<NearTexel>& near, Cursor from, Cursor to) {
-  long long total = 1;  // the texel loop's exit test
+  long long total = kFarTexelIterations;  // the texel loop's exit pass
   const long long last = to.row > 0 ? to.texel : to.texel - 1;
   auto it = std::lower_bound(near.begin(), near.end(), from.texel,
                              [](const NearTexel& t, long long k) { return t.index < k; });
   for (long long k = from.texel; k <= last; ++k) {
     if (it == near.end() || it->index != k) {
-      ++total;
+      total += kFarTexelIterations;
       continue;
     }
     const int begin = k == from.texel ? from.row : 0;
@@ -117,17 +134,17 @@ long long drawIterations(const std::vector<NearTexel>& near, Cursor from, Cursor
 }
 
 Cursor advance(const std::vector<NearTexel>& near, Cursor from, Cursor end, long long budget) {
-  long long left = budget - 1;  // the texel loop's exit test
+  long long left = budget - kFarTexelIterations;  // the texel loop's exit pass
   Cursor at = from;
   auto it =
       std::lower_bound(near.begin(), near.end(), at.texel, [](const NearTexel& t, long long k) { return t.index < k; });
   while (at.texel < end.texel) {
     const long long nextNear = it == near.end() ? std::numeric_limits<long long>::max() : it->index;
     const long long stop = std::min(nextNear, end.texel);
-    if (at.texel < stop) {  // texels near no lane: 1 each
-      const long long take = std::min(stop - at.texel, std::max(0LL, left));
+    if (at.texel < stop) {  // texels near no lane
+      const long long take = std::min(stop - at.texel, std::max(0LL, left) / kFarTexelIterations);
       at.texel += take;
-      left -= take;
+      left -= take * kFarTexelIterations;
       if (at.texel < stop) break;
       continue;
     }
@@ -139,7 +156,7 @@ Cursor advance(const std::vector<NearTexel>& near, Cursor from, Cursor end, long
       ++it;
       continue;
     }
-    const long long rows = (left - 2 - testIterations(t.testCells)) / (t.cells + 2);
+    const long long rows = (left - 3 - testIterations(t.testCells)) / (t.cells + 2);
     if (rows >= 1) at.row += static_cast<int>(rows);
     break;
   }

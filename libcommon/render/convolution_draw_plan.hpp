@@ -38,10 +38,15 @@ struct NearTexel {
   int testCells = 0;
 };
 
-// Loop iterations a block spends on one texel whose rows [0, cells) it visits rows [r0, r1) of
-// (r1 - r0 rows, the flat test, the texel step): 1 + ((T + 1) + T (T + 1)) + (R + 1) + R (K + 1).
-// A loop of n iterations costs n + 1 (its exit test, measured).
+// Loop iterations a block spends on one texel it visits rows [r0, r1) of (R = r1 - r0 rows):
+// 1 (its pass of the texel loop) + the flat test's (T (T + 2) + 2; 2 when no lane runs it) +
+// the rows' R (K + 2) + 2. llvmpipe's count, measured (tests/unit/gl_lane_probe_test): a loop
+// costs one pass per iteration plus an exit pass, each pass 1 plus the loops in its body, and a
+// loop no lane enters still costs its exit pass (and its inner loops').
 long long nearTexelIterations(const NearTexel& t, int rows);
+// A texel no lane of the block subdivides: 1 + the two unused loops' 2 each (5); the texel
+// loop's exit pass costs the same.
+long long farTexelIterations();
 
 // A block's position in the list: texel `texel` from sub-cell row `row`.
 struct Cursor {

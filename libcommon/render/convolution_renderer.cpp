@@ -137,8 +137,9 @@ class TexelPasses {
       for (std::size_t b = 0; b < kProbeViews; ++b)
         if (definition.floors[b] > 0) test = std::max(test, definition.testCells[b]);
       // A lone texel of the largest K: rows per draw, and the draws its rows take.
+      const NearTexel lone{0, k, test};
       const long long rows = std::max<long long>(
-          1, (settings.convolutionLoopBudget - 3 - (test > 0 ? (test + 1) + test * (test + 1LL) : 0)) / (k + 2));
+          1, (settings.convolutionLoopBudget - farTexelIterations() - nearTexelIterations(lone, 0)) / (k + 2));
       segments_ = static_cast<int>((k + rows - 1) / rows);
     }
     program_.use();

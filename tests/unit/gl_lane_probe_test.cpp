@@ -92,3 +92,47 @@ TEST(GlLaneProbe, OneCounterPerAlignedBlockCountingTheBusiestLane) {
       }
   }
 }
+
+// How the counter counts nested loops (measured, shaders/test/nested_probe.frag): a loop runs
+// one pass per iteration some lane is in plus one exit pass with every lane out, each pass
+// costing 1 plus the loops in its body; a loop that no lane enters (its pass's lanes all out,
+// behind a continue or a false if) still runs its exit pass, 1 plus its own inner loops' exit
+// passes. ConvolutionDrawPlan's costs (nearTexelIterations, farTexelIterations) are this rule
+// applied to shaders/render/convolution.frag's texel loop.
+TEST(GlLaneProbe, NestedLoopsCostTheirPassesAndTheirUnusedLoopsExits) {
+  test::glContext();
+  if (!isLlvmpipe()) GTEST_SKIP() << "the loop limit is llvmpipe's";
+  const gl::ShaderProgram program = gl::loadProgram(gl::kFullscreenVertexShader, "test/nested_probe.frag");
+  const gl::FloatRenderTarget target(1, 1);
+  const gl::FullscreenTriangle triangle;
+  struct Case {
+    int outer, middle, inner, guard, guarded, skip;
+  };
+  const auto predicted = [](const Case& c) {
+    const long long middleExit = 1 + 1, guardedExit = 1;  // exit passes: the middle one's holds the inner's
+    const long long middle = c.middle * (1 + (c.inner + 1LL)) + middleExit;
+    const long long guarded = c.guard ? c.guarded + 1 : guardedExit;
+    const long long taken = (c.outer + (c.skip ? 1 : 0)) / (c.skip ? 2 : 1);  // even v when odd ones continue
+    return taken * (1 + middle + guarded) + (c.outer - taken) * (1 + middleExit + guardedExit) +
+           (1 + middleExit + guardedExit);
+  };
+  for (const Case& c :
+       {Case{0, 0, 0, 0, 0, 0}, Case{1, 0, 0, 0, 0, 0}, Case{10, 0, 0, 0, 0, 0}, Case{10, 1, 0, 0, 0, 0},
+        Case{10, 1, 1, 0, 0, 0}, Case{10, 3, 5, 0, 0, 0}, Case{10, 0, 0, 1, 0, 0}, Case{10, 0, 0, 1, 5, 0},
+        Case{10, 0, 0, 0, 5, 0}, Case{10, 3, 5, 1, 5, 1}, Case{40, 30, 40, 1, 7, 1}}) {
+    target.clear();
+    program.use();
+    glUniform1i(program.requireUniform("uOuter"), c.outer);
+    glUniform1i(program.requireUniform("uMiddle"), c.middle);
+    glUniform1i(program.requireUniform("uInner"), c.inner);
+    glUniform1i(program.requireUniform("uGuard"), c.guard);
+    glUniform1i(program.requireUniform("uGuarded"), c.guarded);
+    glUniform1i(program.requireUniform("uSkip"), c.skip);
+    glUniform1i(program.requireUniform("uSecond"), 65535);
+    triangle.draw();
+    const auto rgba = target.readRgba();
+    EXPECT_EQ(65535 - static_cast<long long>(rgba[1]), predicted(c))
+        << "outer " << c.outer << " middle " << c.middle << " inner " << c.inner << " guard " << c.guard << " guarded "
+        << c.guarded << " skip " << c.skip;
+  }
+}

@@ -1,0 +1,90 @@
+"""brdf-render --mode convolution, the block draw plan (libcommon/render/convolution_draw_plan):
+each llvmpipe lane block (4x2 pixels under one loop counter) walks the texel list on its own,
+sized by what its lanes really subdivide. It must give the bound plan's image (the same sums)
+in far fewer draws, and lose nothing at the driver's own limit. Small images and cubes."""
+import numpy as np
+import pytest
+
+from conftest import SOURCE_DIR, read_exr, run
+
+BRDFS = SOURCE_DIR / "brdfs"
+ENVMAPS = SOURCE_DIR / "envmaps"
+
+
+def render(tmp_path, name, *args):
+    out = tmp_path / name
+    run("brdf-render", BRDFS / "ggx.brdf", "--quiet", "--export", f"{out}.exr", "--background", "transparent",
+        *args)
+    return read_exr(f"{out}.exr")
+
+
+@pytest.fixture(scope="module")
+def sun32(tmp_path_factory):
+    cube = tmp_path_factory.mktemp("sun32") / "sky-sun32.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
+    return cube
+
+
+def near_delta(cube):
+    # GGX alpha 1e-3 on a 32-face sun map at 8x8: bands 0:58 45:.. up to K ~ 180, one texel of
+    # K^2 > 32768 iterations in the grazing bands, so the bound plan gives such texels draws
+    # of their own in every segment.
+    return ["--mode", "convolution", "--ibl", cube, "--resolution", "8", "--param", "alpha=0.001",
+            "--convolution-definition", "auto"]
+
+
+def object_max_rel(x, ref):
+    mask = ref[..., 3] > 0
+    return float(np.max(np.abs(x[mask][:, :3] - ref[mask][:, :3]) / np.maximum(ref[mask][:, :3], 1e-6)))
+
+
+def test_block_plan_matches_the_bound_plan_in_far_fewer_draws(tmp_path, sun32):
+    blocks, a = render(tmp_path, "blocks", *near_delta(sun32))
+    bound, b = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
+    assert a["brdfibl:convolutionDrawPlan"] == "blocks" and b["brdfibl:convolutionDrawPlan"] == "bound"
+    assert int(a["brdfibl:convolutionDefinition"]) > 100  # a near-delta lobe: what the plan is for
+    draws_blocks, draws_bound = int(a["brdfibl:convolutionDraws"]), int(b["brdfibl:convolutionDraws"])
+    print(f"draws: blocks {draws_blocks}, bound {draws_bound}; near texels {a['brdfibl:convolutionNearTexels']}")
+    assert draws_bound > 100 * draws_blocks
+    # The same sums in another grouping: float summation error (the bound of the pass-count test).
+    n = int(a["brdfibl:texelsVisited"])
+    assert n == int(b["brdfibl:texelsVisited"])
+    assert a["brdfibl:convolutionSubCells"] == b["brdfibl:convolutionSubCells"]
+    diff = object_max_rel(blocks, bound)
+    print(f"largest relative difference {diff:.3g}")
+    assert diff < 2 * n * 2.0 ** -24
+
+
+def test_block_plan_at_the_drivers_own_limit_loses_nothing(tmp_path, sun32):
+    # The default budget is half of llvmpipe's 65535 (a margin); at 65535 itself the busiest
+    # block of a draw runs right up to the driver's limit, so a plan that counted its
+    # iterations short would lose the rest of them silently and the image would come out low
+    # (measured with each near texel's cost counted at half: relative error 0.5 and more).
+    exact, a = render(tmp_path, "exact", *near_delta(sun32), "--convolution-loop-budget", "65535")
+    bound, _ = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
+    default_draws = int(render(tmp_path, "default", *near_delta(sun32))[1]["brdfibl:convolutionDraws"])
+    assert int(a["brdfibl:convolutionDraws"]) < default_draws  # fuller draws: the budget is used
+    n = int(a["brdfibl:texelsVisited"])
+    diff = object_max_rel(exact, bound)
+    print(f"draws at 65535: {a['brdfibl:convolutionDraws']} (default {default_draws}); difference {diff:.3g}")
+    assert diff < 2 * n * 2.0 ** -24
+
+
+def test_block_plan_keeps_pass_counts_and_the_draw_time_target(tmp_path, sun32):
+    # Passes are texel ranges; with a draw-time target the first draw is timed and sizes the rest.
+    ref, _ = render(tmp_path, "ref", *near_delta(sun32))
+    passes, p = render(tmp_path, "passes", *near_delta(sun32), "--passes", "7")
+    timed, t = render(tmp_path, "timed", *near_delta(sun32), "--max-draw-ms", "2")
+    assert p["brdfibl:passes"] == "7" and p["brdfibl:convolutionDrawPlan"] == "blocks"
+    assert float(t["brdfibl:maxDrawMs"]) == 2 and t["brdfibl:convolutionDrawPlan"] == "blocks"
+    n = int(p["brdfibl:texelsVisited"])
+    for x in (passes, timed):
+        assert object_max_rel(x, ref) < 2 * n * 2.0 ** -24
+
+
+def test_loop_budget_is_checked(tmp_path, sun32):
+    out = tmp_path / "bad"
+    r = run("brdf-render", BRDFS / "ggx.brdf", "--quiet", "--export", f"{out}.exr", *near_delta(sun32),
+            "--convolution-loop-budget", "70000", check=False)
+    assert r.returncode != 0 and "--convolution-loop-budget" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not out.with_suffix(".exr").exists()
