@@ -33,6 +33,13 @@ def near_delta(cube):
             "--convolution-definition", "auto"]
 
 
+def summation_bound(budget, *attrs):
+    """The largest relative difference float summation allows between two renders of the same terms:
+    a draw adds at most `budget` terms to one float in the shader, the draws add up by blending,
+    so each image is within (budget + draws) 2^-24 of the exact sum."""
+    return sum(budget + int(a["brdfibl:convolutionDraws"]) for a in attrs) * 2.0 ** -24
+
+
 def object_max_rel(x, ref):
     mask = ref[..., 3] > 0
     return float(np.max(np.abs(x[mask][:, :3] - ref[mask][:, :3]) / np.maximum(ref[mask][:, :3], 1e-6)))
@@ -46,13 +53,12 @@ def test_block_plan_matches_the_bound_plan_in_far_fewer_draws(tmp_path, sun32):
     draws_blocks, draws_bound = int(a["brdfibl:convolutionDraws"]), int(b["brdfibl:convolutionDraws"])
     print(f"draws: blocks {draws_blocks}, bound {draws_bound}; near texels {a['brdfibl:convolutionNearTexels']}")
     assert draws_bound > 100 * draws_blocks
-    # The same sums in another grouping: float summation error (the bound of the pass-count test).
-    n = int(a["brdfibl:texelsVisited"])
-    assert n == int(b["brdfibl:texelsVisited"])
+    # The same sums in another grouping: float summation error.
+    assert a["brdfibl:texelsVisited"] == b["brdfibl:texelsVisited"]
     assert a["brdfibl:convolutionSubCells"] == b["brdfibl:convolutionSubCells"]
     diff = object_max_rel(blocks, bound)
     print(f"largest relative difference {diff:.3g}")
-    assert diff < 2 * n * 2.0 ** -24
+    assert diff < summation_bound(32768, a, b)
 
 
 def test_block_plan_at_the_drivers_own_limit_loses_nothing(tmp_path, sun32):
@@ -61,25 +67,24 @@ def test_block_plan_at_the_drivers_own_limit_loses_nothing(tmp_path, sun32):
     # iterations short would lose the rest of them silently and the image would come out low
     # (measured with each near texel's cost counted at half: relative error 0.5 and more).
     exact, a = render(tmp_path, "exact", *near_delta(sun32), "--convolution-loop-budget", "65535")
-    bound, _ = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
+    bound, b = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
     default_draws = int(render(tmp_path, "default", *near_delta(sun32))[1]["brdfibl:convolutionDraws"])
     assert int(a["brdfibl:convolutionDraws"]) < default_draws  # fuller draws: the budget is used
-    n = int(a["brdfibl:texelsVisited"])
     diff = object_max_rel(exact, bound)
     print(f"draws at 65535: {a['brdfibl:convolutionDraws']} (default {default_draws}); difference {diff:.3g}")
-    assert diff < 2 * n * 2.0 ** -24
+    assert diff < summation_bound(65535, a, b)
 
 
 def test_block_plan_keeps_pass_counts_and_the_draw_time_target(tmp_path, sun32):
     # Passes are texel ranges; with a draw-time target the first draw is timed and sizes the rest.
-    ref, _ = render(tmp_path, "ref", *near_delta(sun32))
+    ref, r = render(tmp_path, "ref", *near_delta(sun32))
     passes, p = render(tmp_path, "passes", *near_delta(sun32), "--passes", "7")
     timed, t = render(tmp_path, "timed", *near_delta(sun32), "--max-draw-ms", "2")
     assert p["brdfibl:passes"] == "7" and p["brdfibl:convolutionDrawPlan"] == "blocks"
     assert float(t["brdfibl:maxDrawMs"]) == 2 and t["brdfibl:convolutionDrawPlan"] == "blocks"
-    n = int(p["brdfibl:texelsVisited"])
-    for x in (passes, timed):
-        assert object_max_rel(x, ref) < 2 * n * 2.0 ** -24
+    assert int(t["brdfibl:convolutionDraws"]) > int(r["brdfibl:convolutionDraws"])  # 2 ms draws are smaller
+    for x, attrs in ((passes, p), (timed, t)):
+        assert object_max_rel(x, ref) < summation_bound(32768, attrs, r)
 
 
 def test_loop_budget_is_checked(tmp_path, sun32):

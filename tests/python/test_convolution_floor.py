@@ -119,10 +119,14 @@ def test_a_definition_above_one_draws_budget_agrees_with_mis(tmp_path, sparse16)
     # single-texel lights (docs/brdf-render.md, "Not done").
     assert e < 3 * rel_var + 1e-6
     # Draw sizes: one pass against tiny passes gives the same image (the loop limit never cut a segment).
-    small, _ = render(tmp_path, "small", "ggx.brdf", *common, "--mode", "convolution", "--passes", "300")
-    n = int(attrs["brdfibl:texelsVisited"])
+    # The same terms summed in other groupings: a draw adds at most 32768 of them to one float in the
+    # shader and the draws add up by blending, so each image is within (32768 + draws) 2^-24 of the exact
+    # sum (relative; measured 1.2e-4 under the block plan, 0 under the bound's plan, whose draws are the
+    # same at any pass count).
+    small, s_attrs = render(tmp_path, "small", "ggx.brdf", *common, "--mode", "convolution", "--passes", "300")
+    draws = int(attrs["brdfibl:convolutionDraws"]) + int(s_attrs["brdfibl:convolutionDraws"])
     diff = np.max(np.abs(small[mask][:, :3] - conv[mask][:, :3]) / np.maximum(conv[mask][:, :3], 1e-6))
-    assert diff < 2 * n * 2.0 ** -24, diff
+    assert diff < (2 * 32768 + draws) * 2.0 ** -24, diff
 
 
 def test_segments_sum_every_sub_cell(tmp_path):
