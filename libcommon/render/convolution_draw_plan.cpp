@@ -193,7 +193,7 @@ std::optional<ConvolutionDrawPlan> ConvolutionDrawPlan::build(const ConvolutionD
     double angle;
   };
   std::vector<Query> queries(blocks);
-  long long tests = 0;
+  long long tests = 0, candidatesAll = 0, blocksWithLanes = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     if (lanes[b].empty()) continue;
     glm::dvec3 sum(0);
@@ -207,8 +207,13 @@ std::optional<ConvolutionDrawPlan> ConvolutionDrawPlan::build(const ConvolutionD
     buckets.forEachNear(queries[b].axis, queries[b].angle,
                         [&](const std::vector<int>& m) { candidates += static_cast<long long>(m.size()); });
     tests += candidates * static_cast<long long>(lanes[b].size());
+    candidatesAll += candidates;
+    ++blocksWithLanes;
     if (tests > maxLaneTests) return std::nullopt;
   }
+  // Most texels near most blocks (a wide lobe radius): the bound's worst case is nearly the real
+  // cost there, and the near lists would cost more to build than they save.
+  if (candidatesAll > kMaxNearShare * blocksWithLanes * static_cast<double>(list.texels.size())) return std::nullopt;
   // Per band: cos and sin of radius + margin, for cos(radius + margin + alpha) without a trig call.
   std::array<double, kProbeViews> cosR{}, sinR{}, reachR{};
   for (std::size_t b = 0; b < kProbeViews; ++b) {
