@@ -52,27 +52,20 @@ res.graze88    := 512
 # - phong-1e5: REF_ARGS (bands 0:6 45:6 75:6; object relMSE 5.0e-8 against 65536-spp
 #   brdf-is at any pass count, since draws are sized for llvmpipe's 16 lanes per loop
 #   counter; before, 4 passes lost a quarter of the lobes, see docs/pipeline.md).
-# - ward-1e-3, ward-1e-3x0.5: mis, now for cost only. The lobe probe takes out ward's
-#   diffuse floor (rho_d 0.2, a lambert term that one evaluation per texel integrates), so
-#   the lobe radius is the specular lobe's (0.0049 rad instead of 2.88) and ward_xy's
-#   narrow width its narrow axis's (1.7e-3 to 4.8e-3 instead of 0.14); texels within the
-#   radius where f_r stays on the floor at T x T test points are not subdivided. Both
-#   agree at RES=16: ward-1e-3 relMSE 5.3e-6 (mis variance 4.9e-6), 100% within 4
-#   standard errors, 15.4 s; ward-1e-3x0.5 1.45e-5 (mis variance 1.42e-5), 100%, 27.6 s.
-#   But a texel of large K gets a draw of its own (the 16-lane loop bound): ward-1e-3 at
-#   RES=128 wants K = 358 beyond 85 degrees, 4 segments, ~391 k draws of ~5.4 ms (about
-#   35 min, loaded machine); ward-1e-3x0.5 took 96 s at 32x32 (about 25 min at 128).
-# - ggx-1e-4: mis, for cost only. Its lobe wants K = 1168 sub-cells per texel side at
-#   FACE=128 (the 75-85 degree band); K is no longer capped at 180 (sub-cell rows are
-#   split in segments, docs/brdf-render.md) and the convolution agrees (relMSE 2.3e-9,
-#   100% within 4 standard errors), but it runs 4.1 M draws: 397 s at 16x16, hours at 128.
+# - ggx-1e-4, ward-1e-3, ward-1e-3x0.5: REF_ARGS since the block draw plan
+#   (docs/brdf-render.md, "Passes and draws": each llvmpipe lane block walks the texel list on
+#   its own, so a texel of large K is split into sub-cell rows only where it is near). At
+#   RES=128, FACE=128 sky-sun (loaded machine), against 65536-spp mis of another seed:
+#   ggx-1e-4 5548 draws, 589 s (bands 0:145 45:396 75:1168 85:2048, capped), relMSE 5.5e-7
+#   (mis variance 3.8e-7), 99.3% of pixels within 4 standard errors (the rest at 41-45
+#   degrees, 0.1% low: the 1/4-width rule at the sun's edge); ward-1e-3 177 draws, 31.7 s
+#   (0:18 45:49 75:144 85:358), relMSE 8.1e-6 (7.8e-6), 99.99%; ward-1e-3x0.5 (its radius,
+#   1.72 rad, keeps the bound's plan) 5461 draws, 327 s, relMSE 1.8e-5 (1.7e-5), 100%.
+#   Before: 4.1 M draws (hours), ~391 k (~35 min) and an estimated 25 min, so mis.
 # ref.NAME of a view, when its material names none:
 # - graze88: REF_ARGS. Definition auto has bands at 88 and 89.5 degrees since this
 #   reference was made at definition 4: at 128x128 auto agrees with 65536-spp mis (relMSE
 #   1.2e-7, mis variance 3.0e-8, 100% within 4 standard errors; 6.1 s).
-ref.ggx-1e-4   := --mode mis --samples 65536
-ref.ward-1e-3  := --mode mis --samples 65536
-ref.ward-1e-3x0.5 := --mode mis --samples 65536
 
 # Scene sets. The default set: every default material under every default map.
 DEFAULT_MATERIALS := lambert blinn-phong ward-aniso ggx-0.3 ggx-0.05 disney
