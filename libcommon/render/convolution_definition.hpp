@@ -72,7 +72,8 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
 std::string definitionText(const ConvolutionDefinition& d);
 
 // Pixels one llvmpipe fragment-shader invocation runs in lockstep under one loop counter, at
-// most: its 4x4 pixel block (the widest SIMD it compiles, 512 bits, is 16 float lanes).
+// most: its 4x4 pixel block (measured since: an aligned 4x2 block of 8, kLaneBlockWidth/Height in
+// convolution_draw_plan; this bound, used where the block plan is not, keeps 16 as a margin).
 inline constexpr long long kLanesPerInvocation = 16;
 
 // Texels one draw (one segment) of `list` may sum: every loop iteration counts against the
