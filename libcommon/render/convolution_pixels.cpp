@@ -49,4 +49,24 @@ std::vector<ShadingPixel> sphereShadingPixels(const RenderSettings& s) {
   return pixels;
 }
 
+std::vector<ShadingPixel> meshShadingPixels(const std::vector<float>& positions, const std::vector<float>& normals,
+                                            int width, int height, const RenderSettings& s) {
+  std::vector<ShadingPixel> pixels;
+  const double d = cameraDistance(s);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
+      if (positions[i + 3] == 0) continue;
+      const glm::dvec3 p(positions[i], positions[i + 1], positions[i + 2]);
+      const glm::dvec3 v = s.camera == Camera::Persp ? glm::normalize(glm::dvec3(0, 0, d) - p) : glm::dvec3(0, 0, 1);
+      glm::dvec3 n(normals[i], normals[i + 1], normals[i + 2]);
+      if (!(glm::length(n) > 0)) continue;  // the shader's N would be NaN: every test false, no sub-cells
+      n = glm::normalize(n);
+      const double nv = glm::dot(n, v);
+      if (nv < 1e-3) n = glm::normalize(n + (1e-3 - nv) * v);
+      pixels.push_back(pixelOf(x, y, n, v));
+    }
+  return pixels;
+}
+
 }  // namespace ibl::render

@@ -20,5 +20,10 @@ struct ShadingPixel {
 
 // The unit sphere's pixels under the settings' camera (not a mesh).
 std::vector<ShadingPixel> sphereShadingPixels(const RenderSettings& settings);
+// A mesh's pixels from its G-buffer (render/mesh_gbuffer: positions and normals, RGBA, row 0 the
+// bottom): N normalised and bent toward V where N.V < 1e-3, V = +Z (ortho) or toward the camera
+// (persp), as frame.glsl does.
+std::vector<ShadingPixel> meshShadingPixels(const std::vector<float>& positions, const std::vector<float>& normals,
+                                            int width, int height, const RenderSettings& settings);
 
 }  // namespace ibl::render

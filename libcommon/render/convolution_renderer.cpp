@@ -76,12 +76,17 @@ std::string definitionDefines(const ConvolutionDefinition& d, bool cursors) {
   return defines;
 }
 
-// The block plan applies where some band subdivides and the CPU knows every pixel's mirror
-// direction (the sphere; a mesh's G-buffer is not read back).
-std::optional<ConvolutionDrawPlan> blockPlan(const ConvolutionDefinition& d, const TexelList& list,
-                                             const RenderSettings& s, const MeshGBuffer* mesh) {
-  if (!s.convolutionBlockPlan || d.largest() <= 1 || mesh) return std::nullopt;
-  return ConvolutionDrawPlan::build(d, list, sphereShadingPixels(s), s.width, s.height);
+// Rasterises a mesh at this pass set's size (the level probe's is smaller), then the block plan
+// where some band subdivides: every pixel's mirror direction from the sphere's formulas or the
+// mesh's G-buffer, read back once.
+std::optional<ConvolutionDrawPlan> rasteriseAndPlan(const ConvolutionDefinition& d, const TexelList& list,
+                                                    const RenderSettings& s, MeshGBuffer* mesh) {
+  if (mesh) mesh->rasterise(s);
+  if (!s.convolutionBlockPlan || d.largest() <= 1) return std::nullopt;
+  const std::vector<ShadingPixel> pixels =
+      mesh ? meshShadingPixels(mesh->readPositions(), mesh->readNormals(), mesh->width(), mesh->height(), s)
+           : sphereShadingPixels(s);
+  return ConvolutionDrawPlan::build(d, list, pixels, s.width, s.height);
 }
 
 // One RGBA32I texel per lane block: its cursors for the next draw.
@@ -124,11 +129,10 @@ class TexelPasses {
         perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
         rows_(segmentRows(definition, gl::kDefaultIterationBudget)),
         segments_(render::segments(definition, gl::kDefaultIterationBudget)),
-        plan_(blockPlan(definition, list, settings, mesh)),
+        plan_(rasteriseAndPlan(definition, list, settings, mesh)),
         program_(programs.get(definition, plan_.has_value())),
         table_(uploadTable(list)),
         brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
-    if (mesh) mesh->rasterise(settings);  // at this pass set's size (the level probe's is smaller)
     budget_ = settings.convolutionLoopBudget;
     if (plan_) {
       cursors_ = createCursorTexture(plan_->blocksWide(), plan_->blocksHigh());

@@ -108,6 +108,17 @@ void MeshGBuffer::rasterise(const RenderSettings& settings) {
   gl::checkGlError("rasterising the mesh's G-buffer");
 }
 
+std::vector<float> MeshGBuffer::read(int texture) const {
+  std::vector<float> data(static_cast<std::size_t>(width_) * height_ * 4);
+  glBindTexture(GL_TEXTURE_2D, textures_[texture].id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, data.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  gl::checkGlError("reading the mesh's G-buffer");
+  return data;
+}
+
 void MeshGBuffer::bind(const gl::ShaderProgram& program, int firstUnit) const {
   for (int k = 0; k < 3; ++k) {
     glActiveTexture(GL_TEXTURE0 + firstUnit + k);

@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // A mesh on the GPU and its G-buffer: the triangles uploaded once, rasterised
 // per render (depth-tested, through the run's camera) into three RGBA32F
 // textures, position, normal and tangent (shaders/render/lib/gbuffer.frag),
@@ -18,8 +19,15 @@ class MeshGBuffer {
   void rasterise(const RenderSettings& settings);
   // Binds the three textures to units firstUnit.. and sets the program's samplers (program in use).
   void bind(const gl::ShaderProgram& program, int firstUnit) const;
+  // The last rasterisation's positions (xyz, covered) and normals (xyz, 0), RGBA per pixel,
+  // window row 0 (the bottom) first: what ibl_shadingPoint reads at gl_FragCoord.
+  std::vector<float> readPositions() const { return read(0); }
+  std::vector<float> readNormals() const { return read(1); }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
+  std::vector<float> read(int texture) const;
   gl::VertexArray vao_;
   gl::Buffer vertices_;
   int vertexCount_ = 0;

@@ -43,7 +43,7 @@ struct RenderSettings {
   int level = 0;                 // cube level (0 = finest); -1 = auto
   double levelTolerance = 1e-5;  // relMSE bound for --level auto
   double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
-  // Draws sized per llvmpipe lane block (render/convolution_draw_plan) where K > 1 on the sphere;
+  // Draws sized per llvmpipe lane block (render/convolution_draw_plan) where some K > 1;
   // false (--convolution-draw-plan bound): the worst-case bound over every texel of a draw.
   bool convolutionBlockPlan = true;
   int convolutionLoopBudget = 32768;  // the block plan's loop iterations per block per draw

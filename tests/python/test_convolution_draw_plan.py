@@ -25,11 +25,11 @@ def sun32(tmp_path_factory):
     return cube
 
 
-def near_delta(cube):
+def near_delta(cube, res=8):
     # GGX alpha 1e-3 on a 32-face sun map at 8x8: bands 0:58 45:.. up to K ~ 180, one texel of
     # K^2 > 32768 iterations in the grazing bands, so the bound plan gives such texels draws
     # of their own in every segment.
-    return ["--mode", "convolution", "--ibl", cube, "--resolution", "8", "--param", "alpha=0.001",
+    return ["--mode", "convolution", "--ibl", cube, "--resolution", str(res), "--param", "alpha=0.001",
             "--convolution-definition", "auto"]
 
 
@@ -93,3 +93,16 @@ def test_loop_budget_is_checked(tmp_path, sun32):
             "--convolution-loop-budget", "70000", check=False)
     assert r.returncode != 0 and "--convolution-loop-budget" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not out.with_suffix(".exr").exists()
+
+
+def test_block_plan_reads_a_meshs_normals(tmp_path, sun32):
+    # A plane mesh: the plan takes each pixel's normal from the G-buffer (read back once). At 16x16,
+    # tilt 60: 6 draws against the bound's 3188, the same image (measured relMSE 1e-11; under persp,
+    # where V varies per pixel, 14 draws in 0.9 s against 4.1 M draws in 312 s).
+    args = [*near_delta(sun32, 16), "--mesh", "plane", "--mesh-tilt", "60"]
+    blocks, a = render(tmp_path, "blocks", *args)
+    bound, b = render(tmp_path, "bound", *args, "--convolution-draw-plan", "bound")
+    assert a["brdfibl:convolutionDrawPlan"] == "blocks" and int(a["brdfibl:convolutionDefinition"]) > 1
+    assert int(b["brdfibl:convolutionDraws"]) > 100 * int(a["brdfibl:convolutionDraws"])
+    assert a["brdfibl:convolutionSubCells"] == b["brdfibl:convolutionSubCells"]
+    assert object_max_rel(blocks, bound) < summation_bound(32768, a, b)
