@@ -185,6 +185,17 @@ std::optional<ConvolutionDrawPlan> ConvolutionDrawPlan::build(const ConvolutionD
   double maxHalfAngle = 0;
   for (const ConvolutionTexel& t : list.texels)
     maxHalfAngle = std::max(maxHalfAngle, std::asin(std::min(1.0, static_cast<double>(t.sinHalfAngle))));
+  // Most texels near each lane (a wide lobe radius): the bound's worst case is nearly the real cost
+  // there, and the near lists would cost more to build than they save. A lane's share of the
+  // sphere within its radius (+ the largest texel half-angle), averaged over the lanes.
+  double share = 0;
+  long long laneCount = 0;
+  for (const auto& block : lanes)
+    for (const Lane& l : block) {
+      share += (1 - std::cos(std::min(M_PI, l.radius + maxHalfAngle + kRadiusMargin))) / 2;
+      ++laneCount;
+    }
+  if (laneCount > 0 && share / static_cast<double>(laneCount) > kMaxNearShare) return std::nullopt;
   // Per block: the cap about its lanes' mean mirror direction that holds every texel some lane may
   // subdivide; first only counted, so a lobe too wide for the plan costs no lane tests.
   const DirectionBuckets buckets(list);
@@ -193,7 +204,7 @@ std::optional<ConvolutionDrawPlan> ConvolutionDrawPlan::build(const ConvolutionD
     double angle;
   };
   std::vector<Query> queries(blocks);
-  long long tests = 0, candidatesAll = 0, blocksWithLanes = 0;
+  long long tests = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     if (lanes[b].empty()) continue;
     glm::dvec3 sum(0);
@@ -207,13 +218,8 @@ std::optional<ConvolutionDrawPlan> ConvolutionDrawPlan::build(const ConvolutionD
     buckets.forEachNear(queries[b].axis, queries[b].angle,
                         [&](const std::vector<int>& m) { candidates += static_cast<long long>(m.size()); });
     tests += candidates * static_cast<long long>(lanes[b].size());
-    candidatesAll += candidates;
-    ++blocksWithLanes;
     if (tests > maxLaneTests) return std::nullopt;
   }
-  // Most texels near most blocks (a wide lobe radius): the bound's worst case is nearly the real
-  // cost there, and the near lists would cost more to build than they save.
-  if (candidatesAll > kMaxNearShare * blocksWithLanes * static_cast<double>(list.texels.size())) return std::nullopt;
   // Per band: cos and sin of radius + margin, for cos(radius + margin + alpha) without a trig call.
   std::array<double, kProbeViews> cosR{}, sinR{}, reachR{};
   for (std::size_t b = 0; b < kProbeViews; ++b) {

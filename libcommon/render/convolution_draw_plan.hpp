@@ -28,9 +28,10 @@ inline constexpr int kLaneBlockHeight = 2;
 // 1e-4 of the double one for test angles above 5e-3 (the smallest texel half-angle at F = 2048
 // is 4.9e-4, where it is within 8e-4).
 inline constexpr double kRadiusMargin = 2e-3;
-// The plan is not built when the blocks' candidate texels (those the direction buckets cannot
-// rule out) are more than this share of blocks x texels: ward_xy 1e-3 x 0.5 (radius 1.72 rad)
-// at 16x16 has ~60% near, and building its lists took 0.9 s of a 17 s render for no fewer iterations.
+// The plan is not built when the lanes' caps (lobe radius + the largest texel half-angle) cover on
+// average more than this share of the sphere: ward_xy 1e-3 x 0.5 (radius 1.72 rad) at 16x16 has
+// ~60% of blocks x texels near, and building its lists took 0.9 s of a 17 s render for no fewer
+// iterations.
 inline constexpr double kMaxNearShare = 0.25;
 // N.V within this of a band's lower cosine: the pixel may be in either band.
 inline constexpr double kBandMargin = 1e-5;
