@@ -1,5 +1,7 @@
 #include "render/convolution_definition.hpp"
 
+#include "render/convolution_draw_plan.hpp"
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -48,7 +50,7 @@ int segmentRows(const ConvolutionDefinition& d, long long budget) {
   if (k <= 1) return 1;
   const auto fits = [&](long long rows) {
     for (std::size_t b = 0; b < kProbeViews; ++b)
-      if (1 + bandIterations(d, b, rows) > budget) return false;
+      if (farTexelIterations() + bandIterations(d, b, rows) > budget) return false;
     return true;
   };
   if (!fits(1))
@@ -135,8 +137,11 @@ long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, l
     cost[b] = bandIterations(d, b, rows);
     everyTexel = std::max(everyTexel, cost[b]);
   }
-  const long long worst = 1 + everyTexel;
-  if (d.everywhere()) return budget / worst;
+  // A texel no lane subdivides still costs the sub-cell loops' exit passes (farTexelIterations,
+  // measured: tests/unit/gl_lane_probe_test), and so does the texel loop's own exit.
+  const long long far = farTexelIterations();
+  const long long worst = far + everyTexel;
+  if (d.everywhere()) return std::max<long long>(1, (budget - far) / worst);
   std::array<long long, kProbeViews> near{};
   for (std::size_t b = 0; b < kProbeViews; ++b) near[b] = d.cells[b] > 1 ? lobeTexels(list, d.radii[b]) : 0;
   // The iterations of a draw's worst invocation for `count` texels: grows with count. llvmpipe's
@@ -148,10 +153,10 @@ long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, l
   const auto iterations = [&](long long count) {
     long long most = 0;
     for (std::size_t b = 0; b < kProbeViews; ++b) most = std::max(most, std::min(count, near[b]) * cost[b]);
-    return count + std::min(count * everyTexel, kLanesPerInvocation * most);
+    return far * (count + 1) + std::min(count * everyTexel, kLanesPerInvocation * most);
   };
   // The largest count within the budget, never below budget / worst (each texel subdivided).
-  long long lo = std::max<long long>(1, budget / worst), hi = budget;
+  long long lo = std::max<long long>(1, (budget - far) / worst), hi = budget;
   while (lo < hi) {
     const long long mid = lo + (hi - lo + 1) / 2;
     if (iterations(mid) <= budget)

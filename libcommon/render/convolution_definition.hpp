@@ -72,18 +72,20 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
 std::string definitionText(const ConvolutionDefinition& d);
 
 // Pixels one llvmpipe fragment-shader invocation runs in lockstep under one loop counter, at
-// most: its 4x4 pixel block (the widest SIMD it compiles, 512 bits, is 16 float lanes).
+// most: its 4x4 pixel block (measured since: an aligned 4x2 block of 8, kLaneBlockWidth/Height in
+// convolution_draw_plan; this bound, used where the block plan is not, keeps 16 as a margin).
 inline constexpr long long kLanesPerInvocation = 16;
 
 // Texels one draw (one segment) of `list` may sum: every loop iteration counts against the
-// driver's limit (`budget`), the sub-cell loops' included: 1 per texel (the
-// texel loop), and for a texel of K > 1 cells per side c(K) = the flat test's
+// driver's limit (`budget`), the sub-cell loops' included: f = farTexelIterations() per texel
+// (the texel loop's pass and the exit passes of the loops a texel skips, measured; f more for the
+// texel loop's exit), and for a texel of K > 1 cells per side c(K) = the flat test's
 // (T + 1) + T (T + 1) (bands with a floor) + (s + 1) (rows of the segment, with
 // the exit test) + s (K + 1) (cells), s = min(S, K). A pixel of band b subdivides at most
 // lobeTexels(list, radii[b]) texels at K_b; the driver counts an invocation's
 // kLanesPerInvocation pixels together (a texel costs the most any of them spends
 // on it), so a draw of n texels runs at most
-// n + min(n max_b c(K_b), kLanesPerInvocation max_b min(n, that) c(K_b)) iterations.
+// f (n + 1) + min(n max_b c(K_b), kLanesPerInvocation max_b min(n, that) c(K_b)) iterations.
 long long texelsPerDraw(const ConvolutionDefinition& d, const TexelList& list, long long budget);
 
 // Bound over any one pixel (any mirror direction): texels near the lobe lie

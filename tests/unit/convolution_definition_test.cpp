@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "envmap/cube.hpp"
 #include "render/convolution_definition.hpp"
+#include "render/convolution_draw_plan.hpp"
 
 namespace r = ibl::render;
 
@@ -102,9 +103,12 @@ TEST(ConvolutionDefinition, LobeTexelBoundHoldsForAnyMirrorDirection) {
 TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   const r::TexelList list = fullList(32);
   const long long budget = 32768;
-  // Uniform K: per texel 1 + (K + 1) + K (K + 1).
+  // A texel costs farTexelIterations() (llvmpipe counts the exit passes of the sub-cell loops no lane
+  // enters) and the texel loop's exit as much; uniform K: per texel far + (K + 1) + K (K + 1).
+  const long long far = r::farTexelIterations();
+  EXPECT_EQ(far, 5);
   EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(1), list, budget), budget);
-  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(4), list, budget), budget / (1 + 5 + 20));
+  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(4), list, budget), (budget - far) / (far + 5 + 20));
   // Lobe-local: the sub-cells of an invocation's 16 lanes together (each lane's near texels may
   // differ), at most every texel at K; never fewer texels than uniform K.
   const long long lanes = r::kLanesPerInvocation;
@@ -112,19 +116,19 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   d.lobeRadius = 0.1;
   d.radii.fill(0.1);
   const long long near = r::lobeTexels(list, d.lobeRadius);
-  const auto lobe = [&](long long n) { return n + std::min(n * 25, lanes * std::min(n, near) * 25); };
+  const auto lobe = [&](long long n) { return far * (n + 1) + std::min(n * 25, lanes * std::min(n, near) * 25); };
   const long long count = r::texelsPerDraw(d, list, budget);
   EXPECT_LE(lobe(count), budget);
   EXPECT_GT(lobe(count + 1), budget);
-  EXPECT_GE(count, budget / 26);
+  EXPECT_GE(count, (budget - far) / (far + 25));
   // A narrower lobe: more texels than uniform K.
   r::ConvolutionDefinition narrow = d;
   narrow.lobeRadius = 0.01;
   narrow.radii.fill(0.01);
   const long long few = r::lobeTexels(list, narrow.lobeRadius);
   const long long narrowCount = r::texelsPerDraw(narrow, list, budget);
-  EXPECT_LE(narrowCount + lanes * std::min(narrowCount, few) * 25, budget);
-  EXPECT_GT(narrowCount, budget / 26);
+  EXPECT_LE(far * (narrowCount + 1) + lanes * std::min(narrowCount, few) * 25, budget);
+  EXPECT_GT(narrowCount, (budget - far) / (far + 25));
   // Per band: a band of fewer cells but a wider radius may be the worst pixel.
   r::ConvolutionDefinition bands = d;
   bands.cells = {2, 2, 2, 4, 4, 4};
@@ -133,13 +137,14 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
   const long long wide = r::lobeTexels(list, 0.5);
   const long long mixed = r::texelsPerDraw(bands, list, budget);
   const auto worst = [&](long long n) {
-    return n + std::min(n * 25, lanes * std::max(std::min(n, wide) * 9, std::min(n, near) * 25));
+    return far * (n + 1) + std::min(n * 25, lanes * std::max(std::min(n, wide) * 9, std::min(n, near) * 25));
   };
   EXPECT_LE(worst(mixed), budget);
   EXPECT_GT(worst(mixed + 1), budget);
   // Above 180 a texel's K x K is split in segments of rows; a draw holds texels of one segment.
   const long long rows = r::segmentRows(r::uniformDefinition(200), budget);
-  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(200), list, budget), budget / (1 + (rows + 1) + rows * 201));
+  EXPECT_EQ(r::texelsPerDraw(r::uniformDefinition(200), list, budget),
+            (budget - far) / (far + (rows + 1) + rows * 201));
 }
 
 TEST(ConvolutionDefinition, FlatTestOnlyWhereTheBrdfHasAFloor) {
@@ -155,7 +160,8 @@ TEST(ConvolutionDefinition, FlatTestOnlyWhereTheBrdfHasAFloor) {
   EXPECT_EQ(d.testCells[0], 7);         // ceil(25 / 4)
   EXPECT_EQ(d.testCells[1], 13);
   EXPECT_EQ(d.testCells[2], 1);
-  // The test's loop counts in the draw bound: 1 + (13 + 1) + 13 x 14 + (50 + 1) + 50 x 51.
-  EXPECT_EQ(r::segmentRows(d, 2798), 50);
-  EXPECT_EQ(r::segmentRows(d, 2797), 49);
+  // The test's loop counts in the draw bound: 5 (a texel's passes, farTexelIterations) + (13 + 1) +
+  // 13 x 14 + (50 + 1) + 50 x 51.
+  EXPECT_EQ(r::segmentRows(d, 2802), 50);
+  EXPECT_EQ(r::segmentRows(d, 2801), 49);
 }
