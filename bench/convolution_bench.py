@@ -45,7 +45,7 @@ def print_row(f, label, full, fast, reached, who):
     texels = int(full["brdfibl:texelsVisited"])
     k = int(full["brdfibl:convolutionDefinition"])
     rate = full["rate"] / 1e6  # object pixels x texels x K^2 per second
-    rs = f"{reached:9.2f} {reached / s:6.2f}" if reached is not None else f"{'never':>9} {'-':>6}"
+    rs = f"{reached:9.3f} {reached / s:6.3f}" if reached is not None else f"{'never':>9} {'-':>6}"
     print(f"{who:<4} {f:>5} {label:<10} {k:>2} {s:8.2f} {texels:>8} {rate:8.0f} | {fast['brdfibl:convolutionLevel']:>8} "
           f"{int(fast['brdfibl:texelsVisited']):>8} {rs} {float(fast['brdfibl:renderSeconds']):7.2f} "
           f"{float(fast['brdfibl:planSeconds']):6.2f} {full['brdfibl:convolutionDefinitionByView']}", flush=True)
