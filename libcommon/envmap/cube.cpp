@@ -74,6 +74,14 @@ double texelSolidAngle(int i, int j, int faceSize) {
   return areaElement(x0, y0) - areaElement(x0, y1) - areaElement(x1, y0) + areaElement(x1, y1);
 }
 
+FaceSolidAngles::FaceSolidAngles(int faceSize) : corners_(static_cast<std::size_t>(faceSize) + 1) {
+  terms_.resize(corners_ * corners_);
+  for (std::size_t j = 0; j < corners_; ++j)
+    for (std::size_t i = 0; i < corners_; ++i)
+      terms_[j * corners_ + i] =
+          areaElement(2.0 * static_cast<double>(i) / faceSize - 1.0, 2.0 * static_cast<double>(j) / faceSize - 1.0);
+}
+
 }  // namespace cube
 
 CubeMap::CubeMap(int size, int channelCount) : faceSize(size), channels(channelCount) {

@@ -43,6 +43,22 @@ Texel texelOf(const glm::dvec3& d, int faceSize);
 // Exact solid angle of texel (i, j) of a face of size F (area-element corner formula).
 double texelSolidAngle(int i, int j, int faceSize);
 
+// The same solid angles for every texel of face size F from one table of the corner formula's
+// (F + 1)^2 terms, shared by the six faces (a 256-face cube has 393216 texels): at(i, j) equals
+// texelSolidAngle(i, j, F) to the bit.
+class FaceSolidAngles {
+ public:
+  explicit FaceSolidAngles(int faceSize);
+  double at(int i, int j) const {
+    const std::size_t c = static_cast<std::size_t>(j) * corners_ + i;
+    return terms_[c] - terms_[c + corners_] - terms_[c + 1] + terms_[c + corners_ + 1];
+  }
+
+ private:
+  std::size_t corners_;  // per side: F + 1
+  std::vector<double> terms_;
+};
+
 }  // namespace cube
 
 // Six square faces of size F, each stored as a row-major image (row 0 at the top), RGB float.

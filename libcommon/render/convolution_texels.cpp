@@ -130,18 +130,13 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
   TexelList list;
   const int f = list.faceSize = cube.faceSize;
   const glm::dvec3 axis = glm::normalize(cone.axis);
-  // Per-corner tables (a 256-face cube has 393216 texels): the corner formula's terms, shared by
-  // every face, and each face's unit corner directions; the same expressions as
-  // cube::texelSolidAngle and cube::faceDirection, so the same values.
+  // Per-corner tables (a 256-face cube has 393216 texels): the solid angles' corner terms, shared
+  // by every face, and each face's unit corner directions (the same expression as
+  // cube::faceDirection, so the same values).
   const int g = f + 1;
   const auto coord = [f](int i) { return 2.0 * i / f - 1.0; };
-  std::vector<double> area(static_cast<std::size_t>(g) * g);
-  for (int j = 0; j < g; ++j)
-    for (int i = 0; i < g; ++i) {
-      const double x = coord(i), y = coord(j);
-      area[static_cast<std::size_t>(j) * g + i] = std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));
-    }
-  std::vector<glm::dvec3> corners(area.size());
+  const cube::FaceSolidAngles solidAngles(f);
+  std::vector<glm::dvec3> corners(static_cast<std::size_t>(g) * g);
   list.texels.reserve(static_cast<std::size_t>(cube::kFaces) * f * f);
   for (int face = 0; face < cube::kFaces; ++face) {
     for (int j = 0; j < g; ++j)
@@ -175,7 +170,7 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
           continue;
         }
         for (int c = 0; c < 3; ++c) t.world[c] = static_cast<float>(world[c]);
-        t.solidAngle = static_cast<float>(area[c00] - area[c00 + g] - area[c00 + 1] + area[c00 + g + 1]);
+        t.solidAngle = static_cast<float>(solidAngles.at(i, j));
         t.sinHalfAngle = static_cast<float>(std::sin(std::min(half, M_PI / 2)));
         t.face = static_cast<float>(face);
         t.a0 = static_cast<float>(coord(i));

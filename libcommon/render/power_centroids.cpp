@@ -10,25 +10,15 @@ PowerCentroids levelZeroCentroids(const CubeMap& cube) {
   PowerCentroids out;
   const int f = out.faceSize = cube.faceSize;
   out.sums.assign(static_cast<std::size_t>(cube::kFaces) * f * f, glm::dvec3(0.0));
-  // Solid angles from a per-corner table, as convolutionTexels computes them.
-  const int g = f + 1;
-  const auto coord = [f](int i) { return 2.0 * i / f - 1.0; };
-  std::vector<double> area(static_cast<std::size_t>(g) * g);
-  for (int j = 0; j < g; ++j)
-    for (int i = 0; i < g; ++i) {
-      const double x = coord(i), y = coord(j);
-      area[static_cast<std::size_t>(j) * g + i] = std::atan2(x * y, std::sqrt(x * x + y * y + 1.0));
-    }
+  const cube::FaceSolidAngles solidAngles(f);
   for (int face = 0; face < cube::kFaces; ++face)
     for (int j = 0; j < f; ++j)
       for (int i = 0; i < f; ++i) {
         const float* t = cube.texel(face, i, j);
         const double y = cube.channels >= 3 ? 0.2126 * t[0] + 0.7152 * t[1] + 0.0722 * t[2] : t[0];
         if (!(y > 0)) continue;
-        const std::size_t c00 = static_cast<std::size_t>(j) * g + i;
-        const double solidAngle = area[c00] - area[c00 + g] - area[c00 + 1] + area[c00 + g + 1];
         out.sums[(static_cast<std::size_t>(face) * f + j) * f + i] =
-            y * solidAngle * cube::texelCenterDirection(face, i, j, f);
+            y * solidAngles.at(i, j) * cube::texelCenterDirection(face, i, j, f);
       }
   return out;
 }

@@ -109,6 +109,15 @@ TEST(Cube, SolidAnglesSumToFourPi) {
   EXPECT_NEAR(cube::texelSolidAngle(0, 0, 1), 4 * kPi / 6, 1e-12);
 }
 
+TEST(Cube, FaceSolidAngleTableEqualsThePerTexelFormula) {
+  for (int F : {1, 2, 5, 64, 257}) {
+    const cube::FaceSolidAngles table(F);
+    for (int j = 0; j < F; ++j)
+      for (int i = 0; i < F; ++i)
+        ASSERT_EQ(table.at(i, j), cube::texelSolidAngle(i, j, F)) << F << " " << i << " " << j;
+  }
+}
+
 TEST(Cube, SolidAngleMatchesNumericalIntegral) {
   // A corner texel and a centre texel of F = 5, against a fine midpoint rule of dA/(1+x^2+y^2)^1.5.
   const int F = 5, N = 400;
