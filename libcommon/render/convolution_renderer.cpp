@@ -78,13 +78,19 @@ std::string definitionDefines(const ConvolutionDefinition& d, bool cursors) {
   return defines;
 }
 
+// Whether a pass set of this definition tries the block plan: some band subdivides, and the
+// settings allow it (ConvolutionDrawPlan::build may still fall back to the bound).
+bool triesBlockPlan(const ConvolutionDefinition& d, const RenderSettings& s) {
+  return s.convolutionBlockPlan && d.largest() > 1;
+}
+
 // Rasterises a mesh at this pass set's size (the level probe's is smaller), then the block plan
 // where some band subdivides: every pixel's mirror direction from the sphere's formulas or the
 // mesh's G-buffer, read back once.
 std::optional<ConvolutionDrawPlan> rasteriseAndPlan(const ConvolutionDefinition& d, const TexelList& list,
                                                     const RenderSettings& s, MeshGBuffer* mesh) {
   if (mesh) mesh->rasterise(s);
-  if (!s.convolutionBlockPlan || d.largest() <= 1) return std::nullopt;
+  if (!triesBlockPlan(d, s)) return std::nullopt;
   const std::vector<ShadingPixel> pixels =
       mesh ? meshShadingPixels(mesh->readPositions(), mesh->readNormals(), mesh->width(), mesh->height(), s)
            : sphereShadingPixels(s);
@@ -371,24 +377,32 @@ class PlanSteps {
   StepTimer timer_;
 };
 
-// The --level auto probe's inputs: every level of the cube, their power centroids (level 0's only
-// to build the others: it is evaluated at texel centres) and texel lists (linear order, the probe's cone).
+// The --level auto probe's inputs: every level of the cube, their power centroids (buildLevels)
+// and texel lists (linear order, the probe's cone).
 struct ProbeLevels {
   std::vector<CubeMap> levels;
   std::vector<PowerCentroids> centroids;
   std::vector<TexelList> lists;
 };
 
+// Levels 0 to `upTo` of the cube and, when upTo >= 1, their power centroids (level 0's only to
+// build the others: it is evaluated at texel centres).
+void buildLevels(const CubeMap& cube, int upTo, std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids) {
+  levels.assign(1, cube);
+  centroids.clear();
+  if (upTo >= 1) centroids.push_back(levelZeroCentroids(cube));
+  for (int l = 1; l <= upTo; ++l) {
+    levels.push_back(coarserLevel(levels.back()));
+    centroids.push_back(coarserCentroids(centroids.back()));
+  }
+}
+
 ProbeLevels probeLevels(const CubeMap& cube, const glm::dmat3& r, const NormalCone& cone) {
   ProbeLevels p;
-  p.levels.push_back(cube);
-  p.centroids.push_back(levelZeroCentroids(cube));
-  p.lists.push_back(convolutionTexels(cube, r, cone, ConvolutionOrder::Linear));
-  for (int l = 1; l <= coarsestLevel(cube.faceSize); ++l) {
-    p.levels.push_back(coarserLevel(p.levels.back()));
-    p.centroids.push_back(coarserCentroids(p.centroids.back()));
-    p.lists.push_back(convolutionTexels(p.levels.back(), r, cone, ConvolutionOrder::Linear, &p.centroids.back()));
-  }
+  buildLevels(cube, coarsestLevel(cube.faceSize), p.levels, p.centroids);
+  for (std::size_t l = 0; l < p.levels.size(); ++l)
+    p.lists.push_back(
+        convolutionTexels(p.levels[l], r, cone, ConvolutionOrder::Linear, l > 0 ? &p.centroids[l] : nullptr));
   return p;
 }
 
@@ -399,7 +413,8 @@ struct Plan {
   std::string levelProbe;
 };
 
-// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them.
+// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them
+// (buildLevels).
 Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
                      std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
                      PlanSteps& steps) {
@@ -415,24 +430,10 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
     return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
   };
-  const auto level = [&](int l) -> const CubeMap& {
-    while (static_cast<int>(levels.size()) <= l) levels.push_back(coarserLevel(levels.back()));
-    return levels[l];
-  };
-  const auto centroidsAt = [&](int l) -> const PowerCentroids* {
-    if (l == 0) return nullptr;  // level 0's texels are evaluated at their centres
-    if (centroids.empty()) centroids.push_back(levelZeroCentroids(context.cube));
-    while (static_cast<int>(centroids.size()) <= l) centroids.push_back(coarserCentroids(centroids.back()));
-    return &centroids[l];
-  };
-  levels.clear();
-  levels.push_back(context.cube);
-  centroids.clear();
   if (s.level >= 0) {
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
     plan.level = s.level;
-    level(s.level);
-    centroidsAt(s.level);
+    buildLevels(context.cube, s.level, levels, centroids);
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
@@ -453,7 +454,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
   // The program the level-0 probe most likely draws with (the block plan may still fall back).
-  programs.get(finestDefinition, s.convolutionBlockPlan && finestDefinition.largest() > 1);
+  programs.get(finestDefinition, triesBlockPlan(finestDefinition, s));
   steps.step("program");
   ProbeLevels probeLists = built.get();
   levels = std::move(probeLists.levels);

@@ -56,16 +56,22 @@ def mis_render(tmp_path, brdf, common, samples):
     return read_exr(f"{out}.exr")[0], read_exr(f"{out}.variance.exr")[0]
 
 
+def auto_against_mis(tmp_path, brdf, common, res, samples):
+    """The convolution at definition auto, a mis render of `samples` spp of the same scene, and their
+    agreement: (convolution, its attributes, mis, its variance, mask, relMSE, mis variance, share within)."""
+    conv, attrs = render(tmp_path, "auto", brdf, *common, "--mode", "convolution")
+    mis, var = mis_render(tmp_path, brdf, common, samples)
+    mask, _ = sphere_normals(res, res)
+    return (conv, attrs, mis, var, mask, *agreement(conv, mis, var, mask))
+
+
 def test_a_diffuse_floor_is_not_subdivided(tmp_path, sparse32):
     # ward.brdf alpha 1e-3 with its diffuse term (rho_d 0.2): the lobe radius came from all of
     # int g, so the floor put it at 2.88 rad and every texel got K x K. With the floor taken out the
     # radius is the specular lobe's, and far fewer sub-cells are evaluated than K^2 per texel.
     res = 12
     common = ["--ibl", sparse32, "--resolution", str(res), "--param", "alpha=0.001", "--param", "anisotropy=0"]
-    conv, attrs = render(tmp_path, "auto", "ward.brdf", *common, "--mode", "convolution")
-    mis, var = mis_render(tmp_path, "ward.brdf", common, 16384)
-    mask, _ = sphere_normals(res, res)
-    e, rel_var, within = agreement(conv, mis, var, mask)
+    _, attrs, _, _, mask, e, rel_var, within = auto_against_mis(tmp_path, "ward.brdf", common, res, 16384)
     k = int(attrs["brdfibl:convolutionDefinition"])
     texels = int(attrs["brdfibl:convolutionTexels"])
     cells = int(attrs["brdfibl:convolutionSubCells"])
@@ -84,10 +90,7 @@ def test_the_narrow_axis_of_an_anisotropic_ward_is_resolved(tmp_path, sparse32):
     # flat test keeps texels off the lobe's ridge at T x T.
     res = 8
     common = ["--ibl", sparse32, "--resolution", str(res), "--param", "alpha_x=0.001", "--param", "alpha_y=0.5"]
-    conv, attrs = render(tmp_path, "auto", "ward_xy.brdf", *common, "--mode", "convolution")
-    mis, var = mis_render(tmp_path, "ward_xy.brdf", common, 65536)
-    mask, _ = sphere_normals(res, res)
-    e, rel_var, within = agreement(conv, mis, var, mask)
+    _, attrs, mis, var, mask, e, rel_var, within = auto_against_mis(tmp_path, "ward_xy.brdf", common, res, 65536)
     one, _ = render(tmp_path, "k3", "ward_xy.brdf", *common, "--mode", "convolution", "--convolution-definition",
                     "12")  # the old rule's K here (3 at 128 faces)
     e_old, _, within_old = agreement(one, mis, var, mask)
@@ -104,13 +107,10 @@ def test_a_definition_above_one_draws_budget_agrees_with_mis(tmp_path, sparse16)
     # its sub-cell rows are split into segments, each a draw over the same texels.
     res = 8
     common = ["--ibl", sparse16, "--resolution", str(res), "--param", "alpha=0.001"]
-    conv, attrs = render(tmp_path, "auto", "ggx.brdf", *common, "--mode", "convolution")
+    conv, attrs, _, _, mask, e, rel_var, within = auto_against_mis(tmp_path, "ggx.brdf", common, res, 65536)
     k = int(attrs["brdfibl:convolutionDefinition"])
     assert k > 180 and int(attrs["brdfibl:convolutionSegments"]) > 1
     assert "brdfibl:convolutionDefinitionCapped" not in attrs
-    mis, var = mis_render(tmp_path, "ggx.brdf", common, 65536)
-    mask, _ = sphere_normals(res, res)
-    e, rel_var, within = agreement(conv, mis, var, mask)
     print(f"K {attrs['brdfibl:convolutionDefinitionByView']}, {attrs['brdfibl:convolutionSegments']} segments: "
           f"relMSE {e:.3g} (mis variance {rel_var:.3g}), {100 * within:.1f}% within 4 sigma")
     # relMSE within the mis image's variance (measured 4.3e-5 against 1.9e-5; a segment lost would be
