@@ -91,7 +91,7 @@ ImageMetrics computeMetrics(const Image& test, const Image& reference, const Met
         const double d = x[c] - y[c];
         rowSums[c].sq += d * d;
         rowSums[c].abs += std::abs(d);
-        rowSums[c].rel += d * d / (y[c] * y[c] + 0.01);
+        rowSums[c].rel += d * d / (y[c] * y[c] + kRelMseEpsilon);
         track(channelMax[c], std::abs(d), px, py, c);
         track(overallMax, std::abs(d), px, py, c);
         if (y[c] > referenceMax) referenceMax = y[c];

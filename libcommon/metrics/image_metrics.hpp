@@ -22,6 +22,9 @@
 
 namespace ibl {
 
+// relMSE's term in the denominator: a reference value below sqrt(0.01) = 0.1 counts as 0.1.
+inline constexpr double kRelMseEpsilon = 0.01;
+
 struct MetricOptions {
   bool maskByReferenceAlpha = false;  // compare only where the reference's alpha != 0
   std::optional<double> peak;         // PSNR peak; default: the reference's max compared value

@@ -19,6 +19,7 @@
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
+#include "metrics/image_metrics.hpp"
 #include "render/convolution_definition.hpp"
 #include "render/convolution_draw_plan.hpp"
 #include "render/convolution_pixels.hpp"
@@ -26,6 +27,7 @@
 #include "render/env_rotation.hpp"
 #include "render/lobe_probe.hpp"
 #include "render/render_program.hpp"
+#include "render/texel_cut.hpp"
 
 namespace ibl::render {
 
@@ -317,7 +319,16 @@ double maxViewDegrees(const NormalCone& cone, const RenderSettings& s) {
 // thread would rasterise alone.
 Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
                   const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh, int copies) {
-  TexelPasses passes(brdf, settings, list, definition, programs, mesh);
+  // The parts interleaved (part c: every copies-th texel from c on), so each holds light from all
+  // over the cube and the threads finish together; consecutive ranges of a linear list are faces.
+  TexelList dealt;
+  if (copies > 1) {
+    dealt.faceSize = list.faceSize;
+    dealt.texels.reserve(list.texels.size());
+    for (int c = 0; c < copies; ++c)
+      for (std::size_t k = c; k < list.texels.size(); k += copies) dealt.texels.push_back(list.texels[k]);
+  }
+  TexelPasses passes(brdf, settings, copies > 1 ? dealt : list, definition, programs, mesh);
   // The block plan's cursors address the blocks of one image: it keeps one copy.
   copies = passes.planned() ? 1 : static_cast<int>(std::clamp<long long>(passes.size(), 1, copies));
   const int stride = (settings.width + gl::kLlvmpipeTileSize - 1) / gl::kLlvmpipeTileSize * gl::kLlvmpipeTileSize;
@@ -354,7 +365,7 @@ double objectRelMse(const Image& x, const Image& ref) {
       if (ref.at(i, y, 3) <= 0) continue;
       for (int c = 0; c < 3; ++c) {
         const double d = x.at(i, y, c) - ref.at(i, y, c);
-        sum += d * d / (ref.at(i, y, c) * ref.at(i, y, c) + 0.01);
+        sum += d * d / (ref.at(i, y, c) * ref.at(i, y, c) + kRelMseEpsilon);
         ++n;
       }
     }
@@ -377,16 +388,8 @@ class PlanSteps {
   StepTimer timer_;
 };
 
-// The --level auto probe's inputs: every level of the cube, their power centroids (buildLevels)
-// and texel lists (linear order, the probe's cone).
-struct ProbeLevels {
-  std::vector<CubeMap> levels;
-  std::vector<PowerCentroids> centroids;
-  std::vector<TexelList> lists;
-};
-
-// Levels 0 to `upTo` of the cube and, when upTo >= 1, their power centroids (level 0's only to
-// build the others: it is evaluated at texel centres).
+// Levels 0 to `upTo` of the cube and, when upTo >= 1, their power centroids (level 0's are its
+// texels' own: a cut's level-0 texels are evaluated at their centres).
 void buildLevels(const CubeMap& cube, int upTo, std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids) {
   levels.assign(1, cube);
   centroids.clear();
@@ -397,17 +400,49 @@ void buildLevels(const CubeMap& cube, int upTo, std::vector<CubeMap>& levels, st
   }
 }
 
+// The --level auto probe's inputs, built on a worker thread: every level of the cube and their
+// power centroids (buildLevels) and level 0's texel list (linear order, the probe's cone).
+struct ProbeLevels {
+  std::vector<CubeMap> levels;
+  std::vector<PowerCentroids> centroids;
+  TexelList finest;
+};
+
 ProbeLevels probeLevels(const CubeMap& cube, const glm::dmat3& r, const NormalCone& cone) {
   ProbeLevels p;
   buildLevels(cube, coarsestLevel(cube.faceSize), p.levels, p.centroids);
-  for (std::size_t l = 0; l < p.levels.size(); ++l)
-    p.lists.push_back(
-        convolutionTexels(p.levels[l], r, cone, ConvolutionOrder::Linear, l > 0 ? &p.centroids[l] : nullptr));
+  p.finest = convolutionTexels(p.levels[0], r, cone, ConvolutionOrder::Linear);
   return p;
 }
 
+// The summed spread the cut of level `level` may keep (half steps between levels: the geometric
+// mean of the two levels', or their mean where one is 0).
+double cutBudget(const TexelCuts& cuts, double level) {
+  const int lo = static_cast<int>(std::floor(level)), hi = std::min(lo + 1, cuts.regionLevel());
+  const double a = cuts.uniformSpread(lo), b = cuts.uniformSpread(hi), t = level - lo;
+  if (t == 0) return a;
+  return a > 0 && b > 0 ? std::exp((1 - t) * std::log(a) + t * std::log(b)) : (1 - t) * a + t * b;
+}
+
+// "2:312 3:280" texels of the cut per cube level.
+std::string cutText(const std::vector<CutTexel>& cut) {
+  std::map<int, std::size_t> perLevel;
+  for (const CutTexel& t : cut) ++perLevel[t.level];
+  std::string text;
+  for (const auto& [level, n] : perLevel)
+    text += (text.empty() ? "" : " ") + std::to_string(level) + ":" + std::to_string(n);
+  return text;
+}
+
+std::string levelText(double level) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", level);
+  return text;
+}
+
 struct Plan {
-  int level = 0;
+  double level = 0;  // --level N; auto: the cut's level (its summed spread that level's)
+  std::optional<std::vector<CutTexel>> cut;
   ConvolutionDefinition definition;
   LobeWidth lobe;  // measured under definition auto
   std::string levelProbe;
@@ -421,7 +456,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   Plan plan;
   const bool autoK = s.convolutionDefinition == 0;
   std::optional<LobeProbe> lobe;
-  if (autoK) lobe.emplace(brdf);
+  if (autoK || s.level < 0) lobe.emplace(brdf);  // level auto: the cuts' widths
   // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are
   // fewer), and the lobe probe measures only the views those bands need, when first needed.
   const auto definitionAt = [&](int level, const RenderSettings& at) {
@@ -437,18 +472,20 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
-  // --level auto: the coarsest level whose probe render stays within tolerance / 2 of the finest's,
-  // searched upward, with a render of kLevelProbeSize pixels on the longer side. Under definition
-  // auto, coarser levels are tried at K = 1: sub-cells there integrate the lobe over a texel whose
-  // radiance is already averaged, and measured no closer to level 0 (docs).
+  // --level auto: a cut of the texel quadtree (render/texel_cut) in place of level 0 where the
+  // probe render (kLevelProbeSize pixels on the longer side) of the cut stays within tolerance /
+  // kLevelProbeMargin of level 0's; the coarsest such cut of the half-step levels 1, 1.5, ..., coarsest, by
+  // bisection (a coarser cut is taken to be no closer; each cut kept was measured within). Under
+  // definition auto the cuts are tried (and rendered) at K = 1: sub-cells there integrate the lobe
+  // over a texel whose radiance is already averaged, and measured no closer to level 0 (docs).
   RenderSettings probe = s;
   const double scale = static_cast<double>(kLevelProbeSize) / std::max(s.width, s.height);
   probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  // Every level's probe list is built on a worker thread (CPU only) while this one runs the lobe
-  // probe and compiles the program (GL); the coarse levels cost about a third of level 0's.
+  // The levels, their centroids and level 0's probe list are built on a worker
+  // thread (CPU only) while this one runs the lobe probe and compiles the program (GL).
   std::future<ProbeLevels> built =
       std::async(std::launch::async, [&context, r, cone] { return probeLevels(context.cube, r, cone); });
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
@@ -459,25 +496,87 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   ProbeLevels probeLists = built.get();
   levels = std::move(probeLists.levels);
   centroids = std::move(probeLists.centroids);
-  steps.step("texel lists of levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
-  const TexelList& finest = probeLists.lists[0];
+  steps.step("levels 0-" + std::to_string(levels.size() - 1) + " and level 0's texel list (worker thread)");
+  const TexelList& finest = probeLists.finest;
   // llvmpipe: one part of each probe's sum per thread; a GPU spreads a small image by itself.
   const int copies = context.llvmpipe ? gl::llvmpipeThreads() : 1;
   const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh, copies);
   steps.step("level probe 0 (" + std::to_string(finest.texels.size()) + " texels)");
-  char text[64];
-  for (int l = 1; l <= coarsestLevel(context.cube.faceSize); ++l) {
-    const ConvolutionDefinition d = autoK ? uniformDefinition(1) : definitionAt(l, s);
-    const TexelList& list = probeLists.lists[l];
-    const double e = objectRelMse(convolveAll(brdf, probe, list, d, programs, context.mesh, copies), reference);
-    steps.step("level probe " + std::to_string(l) + " (" + std::to_string(list.texels.size()) + " texels)");
-    std::snprintf(text, sizeof text, "%s%d:%.3g", plan.levelProbe.empty() ? "" : " ", l, e);
-    plan.levelProbe += text;
-    if (e > s.levelTolerance / 2) break;
-    plan.level = l;
-    plan.definition = d;
+  if (levels.size() == 1) {  // a cube of one level
+    plan.definition = definitionAt(0, s);
+    return plan;
   }
-  if (plan.level == 0) plan.definition = definitionAt(0, s);  // the full image's bands
+  // The cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than
+  // the lobe (unmeasured, with a definition given: level 0, the texel's own power).
+  // The lobe's narrow width at every view the image reaches (a weight only: coarse is enough).
+  const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
+  steps.step("lobe widths");
+  int region = 0;
+  while (region + 1 < static_cast<int>(levels.size()) && M_PI / 2 / levels[region + 1].faceSize <= widths.width)
+    ++region;
+  // The view of the pixels that reflect toward a world direction at angle psi from V is psi / 2 (persp:
+  // V within the camera's angular radius of +Z, the largest view taken); the lobe's narrow width there
+  // by linear interpolation between the probe's views.
+  const double spreadV = s.camera == Camera::Persp ? std::asin(1.0 / cameraDistance(s)) : 0.0;
+  const auto weight = [&](const glm::dvec3& direction) {
+    const glm::dvec3 world = r * direction;
+    const double view = std::min(90.0, (std::acos(std::clamp(world.z, -1.0, 1.0)) + spreadV) / 2 * 180 / M_PI);
+    std::size_t b = 1;
+    while (b + 1 < kProbeViews && kProbeViewDegrees[b] < view) ++b;
+    const double t =
+        std::clamp((view - kProbeViewDegrees[b - 1]) / (kProbeViewDegrees[b] - kProbeViewDegrees[b - 1]), 0.0, 1.0);
+    const double w = (1 - t) * widths.narrowWidth[b - 1] + t * widths.narrowWidth[b];
+    return std::max(1.0, std::pow(widths.narrowWidth[0] / w, 2));
+  };
+  // The radiance below which a region counts as floor: relMSE's sqrt(epsilon) in pixel values
+  // over the lobe's albedo A, its directional albedo per view averaged over a sphere's image (the
+  // share of its pixels whose view lies in each band, cos^2 of the band's lower view less the upper's).
+  double albedo = 0;
+  for (std::size_t b = 0; b < kProbeViews; ++b) {
+    const double lower = std::cos(kProbeViewDegrees[b] * M_PI / 180);
+    const double upper = b + 1 < kProbeViews ? std::cos(kProbeViewDegrees[b + 1] * M_PI / 180) : 0.0;
+    albedo += (lower * lower - upper * upper) * widths.albedoByView[b];
+  }
+  const double floorRadiance = albedo > 0 ? std::sqrt(kRelMseEpsilon) / albedo : 0;
+  const TexelCuts cuts(levels, centroids, region, floorRadiance, weight);
+  steps.step("spreads");
+  const ConvolutionDefinition cutDefinition = autoK ? uniformDefinition(1) : definitionAt(1, s);
+  // Probes the cut of half-step level 2 n / 2 (n = 2 .. 2 coarsest); keeps it when within.
+  const auto within = [&](int n) {
+    const double level = n / 2.0;
+    std::vector<CutTexel> cut = cuts.cut(cutBudget(cuts, level));
+    const TexelList list = convolutionTexels(levels, centroids, cut, r, cone, ConvolutionOrder::Linear);
+    const double e =
+        objectRelMse(convolveAll(brdf, probe, list, cutDefinition, programs, context.mesh, copies), reference);
+    steps.step("level probe " + levelText(level) + " (" + std::to_string(list.texels.size()) + " texels)");
+    char text[64];
+    std::snprintf(text, sizeof text, "%s%s:%.3g", plan.levelProbe.empty() ? "" : " ", levelText(level).c_str(), e);
+    plan.levelProbe += text;
+    if (e > s.levelTolerance / kLevelProbeMargin) return false;
+    plan.level = level;
+    plan.cut = std::move(cut);
+    plan.definition = cutDefinition;
+    return true;
+  };
+  // The walk starts at the region level less 2 (where rough lobes measured their cut), goes by
+  // whole levels toward the answer, then tries the half step between the last cut within and the
+  // first over; where level 1 is over, or the lobe is narrower than a level-1 texel (region 0),
+  // the render stays at level 0. In half steps n = 2 level:
+  const int top = 2 * cuts.regionLevel();
+  const int start = std::clamp(2 * (region - 2), 2, top);
+  int good = 0, bad = 0;  // the finest cut over and the coarsest within (0: level 0 itself)
+  if (top == 0) {
+  } else if (within(start)) {
+    good = start;
+    while (good + 2 <= top && within(good + 2)) good += 2;
+    bad = good + 2;  // past the region level: never probed
+  } else {
+    bad = start;
+    while (bad - 2 >= 2 && !within(bad - 2)) bad -= 2;
+    good = bad - 2 >= 2 ? bad - 2 : 0;
+  }
+  if (good >= 2 && bad <= top) within(good + 1);
+  if (!plan.cut) plan.definition = definitionAt(0, s);  // level 0: the full image's bands
   return plan;
 }
 
@@ -492,10 +591,13 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   ProgramCache programs(brdf, s);
   PlanSteps steps(s.verbose);
   const Plan plan = planConvolution(context, brdf, s, levels, centroids, programs, steps);
-  steps.step("plan (level " + std::to_string(plan.level) + ")");
+  steps.step("plan (level " + levelText(plan.level) + ")");
+  const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
+  const int level = static_cast<int>(plan.level);
   const TexelList list =
-      convolutionTexels(levels[plan.level], envToWorld(s.thetaDeg, s.phiDeg), objectNormalCone(context, s),
-                        s.convolutionOrder, plan.level > 0 ? &centroids[plan.level] : nullptr);
+      plan.cut ? convolutionTexels(levels, centroids, *plan.cut, r, objectNormalCone(context, s), s.convolutionOrder)
+               : convolutionTexels(levels[level], r, objectNormalCone(context, s), s.convolutionOrder,
+                                   level > 0 ? &centroids[level] : nullptr);
   steps.step("texel list (" + std::to_string(list.texels.size()) + " texels, " +
              convolutionOrderName(s.convolutionOrder) + " order)");
   TexelPasses passes(brdf, s, list, plan.definition, programs, context.mesh);
@@ -506,6 +608,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   RenderRun run;
   ConvolutionFacts& facts = run.convolution;
   facts.level = plan.level;
+  facts.cut = plan.cut ? cutText(*plan.cut) : "";
   facts.faceSize = list.faceSize;
   facts.definition = plan.definition.largest();
   facts.definitionByView = definitionText(plan.definition);

@@ -26,5 +26,8 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
 
 // Size of the --level auto probe render (its longer side, pixels).
 inline constexpr int kLevelProbeSize = 16;
+// A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin
+// for what the probe's pixels do not sample (the image's relMSE measured up to 3.6x the probe's).
+inline constexpr double kLevelProbeMargin = 4;
 
 }  // namespace ibl::render

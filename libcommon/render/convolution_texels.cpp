@@ -1,6 +1,7 @@
 #include "render/convolution_texels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -16,6 +17,16 @@ double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
 
 float channel(const CubeMap& cube, int face, int i, int j, int c) {
   return cube.texel(face, i, j)[cube.channels >= 3 ? c : 0];
+}
+
+// Face coordinate of corner i of a face of size F: 2 i / F - 1.
+double faceCoordinate(int i, int faceSize) {
+  return 2.0 * i / faceSize - 1.0;
+}
+
+// The unit direction of texel corner (i, j) of a face of size F (i, j in 0..F).
+glm::dvec3 cornerDirection(int face, int i, int j, int faceSize) {
+  return glm::normalize(cube::faceDirection(face, faceCoordinate(i, faceSize), faceCoordinate(j, faceSize)));
 }
 
 }  // namespace
@@ -122,6 +133,60 @@ double texelPower(const ConvolutionTexel& t) {
   return (0.2126 * t.radiance[0] + 0.7152 * t.radiance[1] + 0.0722 * t.radiance[2]) * t.solidAngle;
 }
 
+namespace {
+
+// Texel (face, i, j) of `cube` (corners: its four corner directions, unit) appended to the list
+// as the shader reads it, or counted as skipped (convolutionTexels).
+void appendTexel(const CubeMap& cube, int face, int i, int j, double solidAngle,
+                 const std::array<glm::dvec3, 4>& corners, const PowerCentroids* centroids,
+                 const glm::dmat3& envToWorld, const NormalCone& cone, TexelList& list) {
+  const int f = cube.faceSize;
+  ConvolutionTexel t{};
+  bool zero = true;
+  for (int c = 0; c < 3; ++c) {
+    t.radiance[c] = channel(cube, face, i, j, c);
+    zero = zero && t.radiance[c] == 0.0f;
+  }
+  if (zero) {
+    ++list.skippedZero;
+    return;
+  }
+  glm::dvec3 direction = cube::texelCenterDirection(face, i, j, f);
+  if (centroids && glm::dot(centroids->at(face, i, j), centroids->at(face, i, j)) > 0)
+    direction = glm::normalize(centroids->at(face, i, j));
+  // The farthest corner: acos decreases, so the smallest cosine.
+  double nearest = 1;
+  for (const glm::dvec3& corner : corners) nearest = std::min(nearest, glm::dot(direction, corner));
+  const double half = std::acos(std::clamp(nearest, -1.0, 1.0)) + 1e-6;  // + float rounding of the shader's directions
+  const glm::dvec3 world = glm::normalize(envToWorld * direction);
+  if (angleBetween(world, glm::normalize(cone.axis)) >= M_PI / 2 + cone.halfAngle + half) {
+    ++list.skippedHorizon;
+    return;
+  }
+  for (int c = 0; c < 3; ++c) t.world[c] = static_cast<float>(world[c]);
+  t.solidAngle = static_cast<float>(solidAngle);
+  t.sinHalfAngle = static_cast<float>(std::sin(std::min(half, M_PI / 2)));
+  t.face = static_cast<float>(face);
+  t.a0 = static_cast<float>(faceCoordinate(i, f));
+  t.b0 = static_cast<float>(faceCoordinate(j, f));
+  t.size = static_cast<float>(2.0 / f);
+  list.texels.push_back(t);
+}
+
+void sortByDecreasingPower(TexelList& list) {
+  // Ties keep storage order, so the order is deterministic: one sort of (-power, index) keys,
+  // the stable sort's order without its indirect comparisons.
+  std::vector<std::pair<double, std::uint32_t>> keys(list.texels.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {-texelPower(list.texels[k]), static_cast<std::uint32_t>(k)};
+  std::sort(keys.begin(), keys.end());
+  std::vector<ConvolutionTexel> sorted;
+  sorted.reserve(keys.size());
+  for (const auto& key : keys) sorted.push_back(list.texels[key.second]);
+  list.texels = std::move(sorted);
+}
+
+}  // namespace
+
 TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
                             ConvolutionOrder order, const PowerCentroids* centroids) {
   if (centroids && centroids->faceSize != cube.faceSize)
@@ -129,68 +194,44 @@ TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, c
                             std::to_string(cube.faceSize));
   TexelList list;
   const int f = list.faceSize = cube.faceSize;
-  const glm::dvec3 axis = glm::normalize(cone.axis);
   // Per-corner tables (a 256-face cube has 393216 texels): the solid angles' corner terms, shared
-  // by every face, and each face's unit corner directions (the same expression as
-  // cube::faceDirection, so the same values).
+  // by every face, and each face's unit corner directions (the same expression as texelCorners,
+  // so the same values).
   const int g = f + 1;
-  const auto coord = [f](int i) { return 2.0 * i / f - 1.0; };
   const cube::FaceSolidAngles solidAngles(f);
   std::vector<glm::dvec3> corners(static_cast<std::size_t>(g) * g);
   list.texels.reserve(static_cast<std::size_t>(cube::kFaces) * f * f);
   for (int face = 0; face < cube::kFaces; ++face) {
     for (int j = 0; j < g; ++j)
-      for (int i = 0; i < g; ++i)
-        corners[static_cast<std::size_t>(j) * g + i] = glm::normalize(cube::faceDirection(face, coord(i), coord(j)));
+      for (int i = 0; i < g; ++i) corners[static_cast<std::size_t>(j) * g + i] = cornerDirection(face, i, j, f);
     for (int j = 0; j < f; ++j)
       for (int i = 0; i < f; ++i) {
-        ConvolutionTexel t{};
-        bool zero = true;
-        for (int c = 0; c < 3; ++c) {
-          t.radiance[c] = channel(cube, face, i, j, c);
-          zero = zero && t.radiance[c] == 0.0f;
-        }
-        if (zero) {
-          ++list.skippedZero;
-          continue;
-        }
-        glm::dvec3 direction = cube::texelCenterDirection(face, i, j, f);
-        if (centroids && glm::dot(centroids->at(face, i, j), centroids->at(face, i, j)) > 0)
-          direction = glm::normalize(centroids->at(face, i, j));
         const std::size_t c00 = static_cast<std::size_t>(j) * g + i;
-        // The farthest corner: acos decreases, so the smallest cosine.
-        double nearest = 1;
-        for (std::size_t c : {c00, c00 + 1, c00 + g, c00 + g + 1})
-          nearest = std::min(nearest, glm::dot(direction, corners[c]));
-        const double half =
-            std::acos(std::clamp(nearest, -1.0, 1.0)) + 1e-6;  // + float rounding of the shader's directions
-        const glm::dvec3 world = glm::normalize(envToWorld * direction);
-        if (angleBetween(world, axis) >= M_PI / 2 + cone.halfAngle + half) {
-          ++list.skippedHorizon;
-          continue;
-        }
-        for (int c = 0; c < 3; ++c) t.world[c] = static_cast<float>(world[c]);
-        t.solidAngle = static_cast<float>(solidAngles.at(i, j));
-        t.sinHalfAngle = static_cast<float>(std::sin(std::min(half, M_PI / 2)));
-        t.face = static_cast<float>(face);
-        t.a0 = static_cast<float>(coord(i));
-        t.b0 = static_cast<float>(coord(j));
-        t.size = static_cast<float>(2.0 / f);
-        list.texels.push_back(t);
+        appendTexel(cube, face, i, j, solidAngles.at(i, j),
+                    {corners[c00], corners[c00 + 1], corners[c00 + g], corners[c00 + g + 1]}, centroids, envToWorld,
+                    cone, list);
       }
   }
-  if (order == ConvolutionOrder::Luminance) {
-    // Decreasing power; ties keep storage order, so the order is deterministic: one sort of
-    // (-power, index) keys, the stable sort's order without its indirect comparisons.
-    std::vector<std::pair<double, std::uint32_t>> keys(list.texels.size());
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      keys[k] = {-texelPower(list.texels[k]), static_cast<std::uint32_t>(k)};
-    std::sort(keys.begin(), keys.end());
-    std::vector<ConvolutionTexel> sorted;
-    sorted.reserve(keys.size());
-    for (const auto& key : keys) sorted.push_back(list.texels[key.second]);
-    list.texels = std::move(sorted);
+  if (order == ConvolutionOrder::Luminance) sortByDecreasingPower(list);
+  return list;
+}
+
+TexelList convolutionTexels(const std::vector<CubeMap>& levels, const std::vector<PowerCentroids>& centroids,
+                            const std::vector<CutTexel>& cut, const glm::dmat3& envToWorld, const NormalCone& cone,
+                            ConvolutionOrder order) {
+  TexelList list;
+  list.faceSize = 0;
+  list.texels.reserve(cut.size());
+  for (const CutTexel& c : cut) {
+    const CubeMap& cube = levels.at(c.level);
+    const int f = cube.faceSize;
+    list.faceSize = std::max(list.faceSize, f);
+    appendTexel(cube, c.face, c.i, c.j, cube::texelSolidAngle(c.i, c.j, f),
+                {cornerDirection(c.face, c.i, c.j, f), cornerDirection(c.face, c.i + 1, c.j, f),
+                 cornerDirection(c.face, c.i, c.j + 1, f), cornerDirection(c.face, c.i + 1, c.j + 1, f)},
+                c.level > 0 ? &centroids.at(c.level) : nullptr, envToWorld, cone, list);
   }
+  if (order == ConvolutionOrder::Luminance) sortByDecreasingPower(list);
   return list;
 }
 

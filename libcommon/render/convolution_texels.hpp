@@ -13,6 +13,7 @@
 #include "mesh/triangle_mesh.hpp"
 #include "render/power_centroids.hpp"
 #include "render/render_settings.hpp"
+#include "render/texel_cut.hpp"
 
 namespace ibl::render {
 
@@ -68,6 +69,13 @@ struct TexelList {
 // where it has one; its bounding cone is about that direction.
 TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
                             ConvolutionOrder order, const PowerCentroids* centroids = nullptr);
+
+// The same for a cut (render/texel_cut) of levels[0..] with their power centroids: each texel
+// of the cut at its level's radiance, solid angle and corners, at its power centroid (level 0:
+// its centre). faceSize: the finest face size the cut holds.
+TexelList convolutionTexels(const std::vector<CubeMap>& levels, const std::vector<PowerCentroids>& centroids,
+                            const std::vector<CutTexel>& cut, const glm::dmat3& envToWorld, const NormalCone& cone,
+                            ConvolutionOrder order);
 
 // Power of a texel for the luminance order: Y(L) x solid angle (CONVENTIONS' luminance).
 double texelPower(const ConvolutionTexel& t);

@@ -28,6 +28,7 @@ struct ViewMeasure {
   double narrowWidth = 2 * M_PI;  // 2 sqrt(pi) sqrt(smallest eigenvalue of the spread): a cap's sqrt(area)
   double radius = 4;              // all but kLobeMassLeftOut of int g lies within it of the mirror direction
   double floor = 0;               // the smallest f_r (luminance) of the samples
+  double albedo = 0;              // int g: the directional albedo (luminance)
 };
 
 // The cosine of the angle at which the weights summed from the largest angle (the smallest
@@ -82,6 +83,7 @@ ViewMeasure measureView(const std::vector<float>& px, const glm::dvec3& view, in
   }
   const double n = static_cast<double>(grid) * grid;
   if (!(g > 0) || !(g2 > 0)) return m;
+  m.albedo = g / n;
   m.effectiveSolidAngle = (g / n) * (g / n) / (g2 / n);
   // The fast component g - floor N.L: what is left once the flat floor (a lambert term, exact at one
   // evaluation per texel as lambert is) is taken out; its weights per sample, g' / pdf and g'^2 / pdf.
@@ -141,10 +143,26 @@ LobeProbe::LobeProbe(const brdf::CompiledBrdf& brdf) : brdf_(brdf) {
 
 LobeProbe::~LobeProbe() = default;
 
-const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
-  // The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
+namespace {
+
+// The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
+std::size_t viewsNeeded(double maxViewDegrees) {
   std::size_t needed = 1;
   while (needed < kProbeViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
+  return needed;
+}
+
+}  // namespace
+
+const LobeWidth& LobeProbe::coarseUpTo(double maxViewDegrees) {
+  const std::size_t needed = viewsNeeded(maxViewDegrees);
+  for (std::size_t v = 0; v < needed; ++v)
+    if (grid_[v] == 0) measure(v, kCoarseGrid);
+  return summarise();
+}
+
+const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
+  const std::size_t needed = viewsNeeded(maxViewDegrees);
   for (std::size_t v = 0; v < needed; ++v)
     if (grid_[v] == 0) measure(v, faceSize > 0 ? kCoarseGrid : kGrid);
   // A coarse view stays coarse only where K = 1 at this face size, even at half its narrow width,
@@ -165,6 +183,10 @@ const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
       }
     }
   }
+  return summarise();
+}
+
+const LobeWidth& LobeProbe::summarise() {
   lobe_.effectiveSolidAngle = 4 * M_PI;
   lobe_.radius = 0;
   for (std::size_t v = 0; v < kProbeViews; ++v) {
@@ -193,6 +215,7 @@ void LobeProbe::measure(std::size_t v, int grid) {
   lobe_.narrowWidth[v] = 2 * M_PI;
   lobe_.radiusByView[v] = 0;
   lobe_.floorByView[v] = HUGE_VAL;
+  lobe_.albedoByView[v] = 0;
   solidAngle_[v] = 4 * M_PI;
   for (const double azimuth : {0.0, M_PI / 2}) {
     if (v == 0 && azimuth > 0) continue;  // the normal view has no azimuth
@@ -209,6 +232,7 @@ void LobeProbe::measure(std::size_t v, int grid) {
     lobe_.narrowWidth[v] = std::min(lobe_.narrowWidth[v], m.narrowWidth);
     lobe_.radiusByView[v] = std::max(lobe_.radiusByView[v], m.radius);
     lobe_.floorByView[v] = std::min(lobe_.floorByView[v], m.floor);
+    lobe_.albedoByView[v] = std::max(lobe_.albedoByView[v], m.albedo);
   }
   grid_[v] = grid;
 }

@@ -53,6 +53,8 @@ struct LobeWidth {
   // The BRDF's floor per view: the smallest luminance of f_r the samples see (N.L >= 0.2), where
   // it carries at least kFloorShare of int g (f_r >= floor: a lambert term), else 0.
   std::array<double, kProbeViews> floorByView{};
+  // The directional albedo per view, int g (luminance; the larger of the two azimuths).
+  std::array<double, kProbeViews> albedoByView{};
   double radius = 4;
 };
 
@@ -68,9 +70,13 @@ class LobeProbe {
   // where K at that face size might exceed 1 (K = 1 even at half the coarse narrow width: the
   // view's radius and floor, unused at K = 1, stay coarse); faceSize 0: every view at 256^2.
   const LobeWidth& upTo(double maxViewDegrees, int faceSize = 0);
+  // The views those bands need, each measured at 64^2 at least (the cuts of --level auto weigh
+  // texels by the widths; K is upTo's).
+  const LobeWidth& coarseUpTo(double maxViewDegrees);
 
  private:
   void measure(std::size_t view, int grid);
+  const LobeWidth& summarise();  // the figures over the views measured
   const brdf::CompiledBrdf& brdf_;
   LobeWidth lobe_;
   std::array<int, kProbeViews> grid_{};  // samples per side each view was measured at; 0: not yet

@@ -111,7 +111,8 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     if (c.definitionCapped) m["brdfibl:convolutionDefinitionCapped"] = "1";
     m["brdfibl:convolutionLobeRadius"] = c.lobeRadius >= M_PI ? "all" : number(c.lobeRadius);
     m["brdfibl:convolutionOrder"] = convolutionOrderName(s.convolutionOrder);
-    m["brdfibl:convolutionLevel"] = std::to_string(c.level);
+    m["brdfibl:convolutionLevel"] = number(c.level);
+    if (!c.cut.empty()) m["brdfibl:convolutionCut"] = c.cut;
     m["brdfibl:convolutionLevelRequest"] = s.level < 0 ? "auto" : std::to_string(s.level);
     m["brdfibl:convolutionFaceSize"] = std::to_string(c.faceSize);
     m["brdfibl:convolutionTexels"] = std::to_string(c.texels);

@@ -28,7 +28,7 @@ std::string statsJson(const std::vector<RenderStats>& stats) {
       char c[256];
       std::snprintf(c, sizeof c,
                     ", \"convolution_texels\": %lld, \"texels_visited\": %lld, \"convolution_definition\": %d, "
-                    "\"convolution_level\": %d",
+                    "\"convolution_level\": %g",
                     s.texels, s.texelsVisited, s.definition, s.level);
       convolution = c;
     }

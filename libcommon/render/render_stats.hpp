@@ -17,7 +17,8 @@ struct RenderStats {
   unsigned long long nanCount = 0;
   // Convolution only (texels < 0: another mode, left out of the JSON).
   long long texels = -1, texelsVisited = 0;
-  int definition = 1, level = 0;
+  int definition = 1;
+  double level = 0;  // --level auto: the cut's (half steps)
 };
 
 std::string statsJson(const std::vector<RenderStats>& stats);

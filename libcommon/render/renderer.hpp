@@ -26,8 +26,9 @@ namespace ibl::render {
 
 // What the convolution mode did (docs/brdf-render.md, "Convolution").
 struct ConvolutionFacts {
-  int level = 0;                     // cube level convolved (0 = the map's own)
-  int faceSize = 0;                  // of that level
+  double level = 0;                  // cube level convolved (0 = the map's own); auto: the cut's
+  std::string cut;                   // auto: "level:texels ..." of the cut (render/texel_cut); "" for one level
+  int faceSize = 0;                  // of that level (a cut: its finest)
   int definition = 1;                // K: K x K sub-cells per texel (the largest, near the lobe)
   std::string definitionByView;      // K per band of view angles ("0:K 45:K 75:K 85:K")
   bool definitionCapped = false;     // auto wanted more cells than one draw allows
@@ -47,7 +48,7 @@ struct ConvolutionFacts {
   std::uint64_t subdividedTexels = 0, subCells = 0, flatTexels = 0;
   double maxDrawMs = 0;    // 0: no time target (loop limit only)
   double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
-  std::string levelProbe;  // "level:relMSE ..." measured by --level auto
+  std::string levelProbe;  // "level:relMSE ..." of the cuts --level auto probed
 };
 
 // What the mis mode did about its allocation (docs/brdf-render.md, "MIS allocation").

@@ -329,14 +329,14 @@ def test_level_auto_coarsens_a_rough_brdf_within_tolerance(tmp_path, cubes64, en
         fine, fa = render(tmp_path, "fine", brdf, *common, *params, "--level", "0")
         coarse, ca = render(tmp_path, "coarse", brdf, *common, *params, "--level", "auto", "--level-tolerance",
                             str(tol))
-        level = int(ca["brdfibl:convolutionLevel"])
+        level = ca["brdfibl:convolutionLevel"]
         e = rel_mse(coarse, fine, mask)
         probe = dict(p.split(":") for p in ca["brdfibl:levelProbe"].split())
-        print(env, brdf, params, "level", level, ca["brdfibl:levelProbe"], "relMSE", e,
-              "full/probe", e / float(probe[str(level)]) if level else None)
+        print(env, brdf, params, "level", level, ca.get("brdfibl:convolutionCut"), ca["brdfibl:levelProbe"],
+              "relMSE", e, "full/probe", e / float(probe[level]) if level != "0" else None)
         assert e <= tol
-        assert level >= 1, ca["brdfibl:levelProbe"]
-        assert float(probe[str(level)]) <= tol / 2
+        assert float(level) >= 1, ca["brdfibl:levelProbe"]
+        assert float(probe[level]) <= tol / 4
         assert int(ca["brdfibl:texelsVisited"]) < int(fa["brdfibl:texelsVisited"]) / 3
 
 
@@ -378,8 +378,8 @@ def test_verbose_prints_the_planning_steps(tmp_path, hdri_cube):
     _, attrs = read_exr(out)
     steps = re.findall(r"^brdf-render: +[0-9.]+ s  convolution: (.*)  \(cpu [0-9.]+ s\)$", proc.stderr, re.M)
     assert "lobe probe" in steps, proc.stderr
-    probed = [int(m.group(1)) for m in map(re.compile(r"level probe (\d+) \(\d+ texels\)").fullmatch, steps) if m]
-    assert probed == [0] + [int(p.split(":")[0]) for p in attrs["brdfibl:levelProbe"].split()], proc.stderr
+    probed = [m.group(1) for m in map(re.compile(r"level probe ([0-9.]+) \(\d+ texels\)").fullmatch, steps) if m]
+    assert probed == ["0"] + [p.split(":")[0] for p in attrs["brdfibl:levelProbe"].split()], proc.stderr
     listed = [m for m in map(re.compile(r"texel list \((\d+) texels, luminance order\)").fullmatch, steps) if m]
     assert [int(m.group(1)) for m in listed] == [int(attrs["brdfibl:convolutionTexels"])], proc.stderr
     assert run("brdf-render", *args, "--quiet").stderr == ""
