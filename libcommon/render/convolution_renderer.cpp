@@ -400,18 +400,16 @@ void buildLevels(const CubeMap& cube, int upTo, std::vector<CubeMap>& levels, st
   }
 }
 
-// The --level auto probe's inputs, built on a worker thread: every level of the cube and their
-// power centroids (buildLevels) and level 0's texel list (linear order, the probe's cone).
+// The --level auto probe's inputs, built on worker threads: every level of the cube and their
+// power centroids (buildLevels), and level 0's texel list (linear order, the probe's cone).
 struct ProbeLevels {
   std::vector<CubeMap> levels;
   std::vector<PowerCentroids> centroids;
-  TexelList finest;
 };
 
-ProbeLevels probeLevels(const CubeMap& cube, const glm::dmat3& r, const NormalCone& cone) {
+ProbeLevels probeLevels(const CubeMap& cube) {
   ProbeLevels p;
   buildLevels(cube, coarsestLevel(cube.faceSize), p.levels, p.centroids);
-  p.finest = convolutionTexels(p.levels[0], r, cone, ConvolutionOrder::Linear);
   return p;
 }
 
@@ -484,36 +482,50 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
-  // The levels, their centroids and level 0's probe list are built on a worker
-  // thread (CPU only) while this one runs the lobe probe and compiles the program (GL).
-  std::future<ProbeLevels> built =
-      std::async(std::launch::async, [&context, r, cone] { return probeLevels(context.cube, r, cone); });
+  // Level 0's probe list, and the levels with their centroids (needed after the level-0 probe),
+  // are built on worker threads (CPU only) while this one runs the lobe probe, compiles the
+  // program and has llvmpipe compile its shader variant (GL).
+  std::future<TexelList> finestList = std::async(std::launch::async, [&context, r, cone] {
+    return convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
+  });
+  std::future<ProbeLevels> built = std::async(std::launch::async, [&context] { return probeLevels(context.cube); });
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");
-  // The program the level-0 probe most likely draws with (the block plan may still fall back).
-  programs.get(finestDefinition, triesBlockPlan(finestDefinition, s));
+  // The lobe's narrow width at every view the image reaches (a weight only: coarse is enough), and
+  // the cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than the
+  // lobe. Region 0 (or a cube of one level): no cut to try, level 0 without a probe.
+  const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
+  int region = 0;
+  while (region < coarsestLevel(context.cube.faceSize) &&
+         M_PI / 2 / (context.cube.faceSize >> (region + 1)) <= widths.width)
+    ++region;
+  steps.step("lobe widths (region level " + std::to_string(region) + ")");
+  if (region == 0) {
+    buildLevels(context.cube, 0, levels, centroids);
+    plan.definition = definitionAt(0, s);
+    return plan;
+  }
+  // The program the level-0 probe most likely draws with (the block plan may still fall back),
+  // and llvmpipe's variant of it, which it compiles at the first draw: a draw of one black texel.
+  const bool blockPlan = triesBlockPlan(finestDefinition, s);
+  programs.get(finestDefinition, blockPlan);
+  if (!blockPlan) {
+    TexelList black;
+    black.faceSize = context.cube.faceSize;
+    black.texels.push_back(ConvolutionTexel{{0, 0, 1}, 0, {0, 0, 0}, 0, 0, -1, -1, 2});
+    convolveAll(brdf, probe, black, finestDefinition, programs, context.mesh, 1);
+  }
   steps.step("program");
-  ProbeLevels probeLists = built.get();
-  levels = std::move(probeLists.levels);
-  centroids = std::move(probeLists.centroids);
-  steps.step("levels 0-" + std::to_string(levels.size() - 1) + " and level 0's texel list (worker thread)");
-  const TexelList& finest = probeLists.finest;
+  const TexelList finest = finestList.get();
+  steps.step("level 0's texel list (worker thread)");
   // llvmpipe: one part of each probe's sum per thread; a GPU spreads a small image by itself.
   const int copies = context.llvmpipe ? gl::llvmpipeThreads() : 1;
   const Image reference = convolveAll(brdf, probe, finest, finestDefinition, programs, context.mesh, copies);
   steps.step("level probe 0 (" + std::to_string(finest.texels.size()) + " texels)");
-  if (levels.size() == 1) {  // a cube of one level
-    plan.definition = definitionAt(0, s);
-    return plan;
-  }
-  // The cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than
-  // the lobe (unmeasured, with a definition given: level 0, the texel's own power).
-  // The lobe's narrow width at every view the image reaches (a weight only: coarse is enough).
-  const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
-  steps.step("lobe widths");
-  int region = 0;
-  while (region + 1 < static_cast<int>(levels.size()) && M_PI / 2 / levels[region + 1].faceSize <= widths.width)
-    ++region;
+  ProbeLevels probeLists = built.get();
+  levels = std::move(probeLists.levels);
+  centroids = std::move(probeLists.centroids);
+  steps.step("levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
   // The view of the pixels that reflect toward a world direction at angle psi from V is psi / 2 (persp:
   // V within the camera's angular radius of +Z, the largest view taken); the lobe's narrow width there
   // by linear interpolation between the probe's views.

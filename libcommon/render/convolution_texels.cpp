@@ -36,14 +36,16 @@ CubeMap coarserLevel(const CubeMap& finer) {
     throw ToolError("", "a cube of face size " + std::to_string(finer.faceSize) + " has no coarser level");
   const int f = finer.faceSize / 2;
   CubeMap out(f, finer.channels);
+  const cube::FaceSolidAngles solidAngles(finer.faceSize);  // texelSolidAngle's values, from one table
+  std::vector<double> sum(finer.channels);
   for (int face = 0; face < cube::kFaces; ++face)
     for (int j = 0; j < f; ++j)
       for (int i = 0; i < f; ++i) {
         double total = 0;
-        std::vector<double> sum(finer.channels, 0.0);
+        std::fill(sum.begin(), sum.end(), 0.0);
         for (int dj = 0; dj < 2; ++dj)
           for (int di = 0; di < 2; ++di) {
-            const double w = cube::texelSolidAngle(2 * i + di, 2 * j + dj, finer.faceSize);
+            const double w = solidAngles.at(2 * i + di, 2 * j + dj);
             total += w;
             const float* t = finer.texel(face, 2 * i + di, 2 * j + dj);
             for (int c = 0; c < finer.channels; ++c) sum[c] += w * t[c];
