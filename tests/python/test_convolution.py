@@ -340,6 +340,25 @@ def test_level_auto_coarsens_a_rough_brdf_within_tolerance(tmp_path, cubes64, en
         assert int(ca["brdfibl:texelsVisited"]) < int(fa["brdfibl:texelsVisited"]) / 3
 
 
+@pytest.mark.parametrize("scene", [["--camera", "persp"], ["--mesh", "plane", "--mesh-tilt", "60"],
+                                   ["--theta", "40", "--phi", "70"]])
+def test_level_auto_cut_stays_within_tolerance_off_the_ortho_sphere(tmp_path, cubes64, scene):
+    # The cut's weight maps each direction to the view that reflects toward it with V = +Z
+    # (persp: within the camera's angular radius); a perspective camera, a tilted plane and a
+    # rotated map must stay within the tolerance too, at a cut coarser than level 0.
+    if "courtyard" not in cubes64:
+        pytest.skip("blender-data not installed")
+    common = ["--ibl", cubes64["courtyard"], "--resolution", "48", "--mode", "convolution", "--background",
+              "transparent", *scene]
+    for brdf, params in LEVEL_CASES[:2]:
+        fine, fa = render(tmp_path, "fine", brdf, *common, *params, "--level", "0")
+        coarse, ca = render(tmp_path, "coarse", brdf, *common, *params, "--level", "auto", "--level-tolerance", "1e-4")
+        e = rel_mse(coarse, fine, fine[..., 3] > 0)
+        print(scene, brdf, ca["brdfibl:convolutionLevel"], ca["brdfibl:levelProbe"], "relMSE", e)
+        assert float(ca["brdfibl:convolutionLevel"]) >= 2 and e <= 1e-4
+        assert int(ca["brdfibl:texelsVisited"]) < int(fa["brdfibl:texelsVisited"]) / 10
+
+
 @pytest.mark.parametrize("env", ["courtyard", "sky-sun"])
 def test_level_auto_keeps_a_near_mirror_at_the_finest(tmp_path, cubes64, env):
     if env not in cubes64:
