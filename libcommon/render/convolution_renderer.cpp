@@ -476,22 +476,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   // bisection (a coarser cut is taken to be no closer; each cut kept was measured within). Under
   // definition auto the cuts are tried (and rendered) at K = 1: sub-cells there integrate the lobe
   // over a texel whose radiance is already averaged, and measured no closer to level 0 (docs).
-  RenderSettings probe = s;
-  const double scale = static_cast<double>(kLevelProbeSize) / std::max(s.width, s.height);
-  probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
-  probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
-  const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
-  const NormalCone cone = objectNormalCone(context, probe);
-  // Level 0's probe list, and the levels with their centroids (needed after the level-0 probe),
-  // are built on worker threads (CPU only) while this one runs the lobe probe, compiles the
-  // program and has llvmpipe compile its shader variant (GL).
-  std::future<TexelList> finestList = std::async(std::launch::async, [&context, r, cone] {
-    return convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
-  });
-  std::future<ProbeLevels> built = std::async(std::launch::async, [&context] { return probeLevels(context.cube); });
-  const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
-  steps.step(autoK ? "lobe probe" : "definition");
-  // The lobe's narrow width at every view the image reaches (a weight only: coarse is enough), and
+  // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), and
   // the cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than the
   // lobe. Region 0 (or a cube of one level): no cut to try, level 0 without a probe.
   const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
@@ -499,7 +484,34 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   while (region < coarsestLevel(context.cube.faceSize) &&
          M_PI / 2 / (context.cube.faceSize >> (region + 1)) <= widths.width)
     ++region;
-  steps.step("lobe widths (region level " + std::to_string(region) + ")");
+  // The probe render: kLevelProbeSize pixels on the longer side at least, and enough that
+  // neighbouring pixels' mirror directions lie at most 1 / kProbeSamplesPerLobe of the lobe's width
+  // apart (twice their normals' angle, ~2 x 2 halfExtent / pixels near the object's centre); a
+  // narrower lobe than kMaxLevelProbeSize pixels resolve stays at level 0 without a probe.
+  const double halfExtent = kHalfHeight * std::max(1.0, static_cast<double>(s.width) / s.height);
+  const int probeSize = std::max(
+      kLevelProbeSize, static_cast<int>(std::ceil(kProbeSamplesPerLobe * 4 * halfExtent / widths.width - 1e-9)));
+  steps.step("lobe widths (region level " + std::to_string(region) + ", probe " + std::to_string(probeSize) + ")");
+  if (probeSize > kMaxLevelProbeSize) region = 0;
+  RenderSettings probe = s;
+  const double scale = static_cast<double>(probeSize) / std::max(s.width, s.height);
+  probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
+  probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
+  const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
+  const NormalCone cone = objectNormalCone(context, probe);
+  // Level 0's probe list, and the levels with their centroids (needed after the level-0 probe),
+  // are built on worker threads (CPU only) while this one finishes the lobe probe, compiles the
+  // program and has llvmpipe compile its shader variant (GL).
+  std::future<TexelList> finestList;
+  std::future<ProbeLevels> built;
+  if (region > 0) {
+    finestList = std::async(std::launch::async, [&context, r, cone] {
+      return convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
+    });
+    built = std::async(std::launch::async, [&context] { return probeLevels(context.cube); });
+  }
+  const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
+  steps.step(autoK ? "lobe probe" : "definition");
   if (region == 0) {
     buildLevels(context.cube, 0, levels, centroids);
     plan.definition = definitionAt(0, s);

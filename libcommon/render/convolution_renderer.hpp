@@ -24,8 +24,12 @@ struct ConvolutionContext {
 RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf,
                             const RenderSettings& settings, const PassObserver& observer);
 
-// Size of the --level auto probe render (its longer side, pixels).
+// Size of the --level auto probe render (its longer side, pixels): at least kLevelProbeSize, and
+// kProbeSamplesPerLobe pixels' mirror directions per lobe width (a narrow lobe's error varies
+// between the pixels of a coarser probe); past kMaxLevelProbeSize the render stays at level 0.
 inline constexpr int kLevelProbeSize = 16;
+inline constexpr double kProbeSamplesPerLobe = 2.4;
+inline constexpr int kMaxLevelProbeSize = 64;
 // A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin
 // for what the probe's pixels do not sample (the image's relMSE measured up to 3.6x the probe's).
 inline constexpr double kLevelProbeMargin = 4;
