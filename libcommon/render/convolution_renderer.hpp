@@ -24,10 +24,10 @@ struct ConvolutionContext {
 RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf,
                             const RenderSettings& settings, const PassObserver& observer);
 
-// Size of the --level auto probe render (its longer side, pixels): at least kLevelProbeSize, and
-// kProbeSamplesPerLobe pixels' mirror directions per lobe width (a narrow lobe's error varies
-// between the pixels of a coarser probe); past kMaxLevelProbeSize the render stays at level 0.
-inline constexpr int kLevelProbeSize = 16;
+// Size of the --level auto probe render (its longer side, pixels): kProbeSamplesPerLobe pixels'
+// mirror directions per lobe width (a narrow lobe's error varies between the pixels of a coarser
+// probe), kLevelProbeSize at least; past kMaxLevelProbeSize the render stays at level 0.
+inline constexpr int kLevelProbeSize = 8;
 inline constexpr double kProbeSamplesPerLobe = 2.4;
 inline constexpr int kMaxLevelProbeSize = 64;
 // A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin

@@ -407,13 +407,13 @@ def test_verbose_prints_the_planning_steps(tmp_path, hdri_cube):
 
 def test_level_probe_grows_with_a_narrower_lobe(tmp_path, cubes64):
     # The probe's pixels must sample a narrow lobe's error: ceil(2.4 x 4 x 1.1 / width) pixels a
-    # side, 16 at least (GGX 0.3's 0.67 rad gives 16, 0.15's 0.35 rad 30), and past 64 none.
+    # side, 8 at least (GGX 0.3's 0.67 rad gives 16, 0.15's 0.35 rad 30), and past 64 none.
     import math
     import re
     if "courtyard" not in cubes64:
         pytest.skip("blender-data not installed")
     sizes = {}
-    for alpha in ["0.3", "0.15", "0.02"]:
+    for alpha in ["0.6", "0.3", "0.15", "0.02"]:
         out = tmp_path / f"a{alpha}.exr"
         proc = run("brdf-render", BRDFS / "ggx.brdf", "--param", f"alpha={alpha}", "--ibl", cubes64["courtyard"],
                    "--resolution", "128", "--mode", "convolution", "--level", "auto", "--level-tolerance", "1e-4",
@@ -424,10 +424,10 @@ def test_level_probe_grows_with_a_narrower_lobe(tmp_path, cubes64):
         sizes[alpha] = int(m.group(2))
         width = float(attrs["brdfibl:lobeWidth"])  # K = 1 lobes: the same coarse measurement the size came from
         if alpha != "0.02":
-            assert sizes[alpha] == max(16, math.ceil(2.4 * 4 * 1.1 / width - 1e-9)), (alpha, width, proc.stderr)
+            assert sizes[alpha] == max(8, math.ceil(2.4 * 4 * 1.1 / width - 1e-9)), (alpha, width, proc.stderr)
         probed = re.findall(r"level probe 0 \(", proc.stderr)
         assert len(probed) == (1 if sizes[alpha] <= 64 and int(m.group(1)) > 0 else 0), proc.stderr
-    assert sizes["0.3"] == 16 and sizes["0.15"] > 16 and sizes["0.02"] > 64, sizes
+    assert sizes["0.6"] < 16 and sizes["0.3"] == 16 and sizes["0.15"] > 16 and sizes["0.02"] > 64, sizes
 
 
 def test_explicit_level_preserves_power(tmp_path, hdri_cube):
