@@ -68,7 +68,7 @@ with tempfile.TemporaryDirectory() as t:
                               "--stats", str(tmp / "stats.json"), build=b)
                 full["rate"] = json.loads((tmp / "stats.json").read_text())[0]["object_samples_per_second"]
                 log = tmp / "log.csv"
-                # --level-tolerance at the target: the coarsest level whose probe stays within target / 2.
+                # --level-tolerance at the target: the coarsest cut whose probe stays within target / 4.
                 fast = render(tmp, cube, "fast", brdf, params, "--level", "auto", "--convolution-order",
                               "luminance", "--level-tolerance", str(target), "--passes", "64", "--reference",
                               str(tmp / "full.exr"), "--error-log", str(log), build=b)

@@ -470,12 +470,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
-  // --level auto: a cut of the texel quadtree (render/texel_cut) in place of level 0 where the
-  // probe render (kLevelProbeSize pixels on the longer side) of the cut stays within tolerance /
-  // kLevelProbeMargin of level 0's; the coarsest such cut of the half-step levels 1, 1.5, ..., coarsest, by
-  // bisection (a coarser cut is taken to be no closer; each cut kept was measured within). Under
-  // definition auto the cuts are tried (and rendered) at K = 1: sub-cells there integrate the lobe
-  // over a texel whose radiance is already averaged, and measured no closer to level 0 (docs).
+  // --level auto: a cut of the texel quadtree (render/texel_cut) in place of level 0, the coarsest
+  // of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
+  // kLevelProbeMargin of level 0's (the walk below). Under definition auto the cuts are tried
+  // (and rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is
+  // already averaged, and measured no closer to level 0 (docs).
   // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), and
   // the cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than the
   // lobe. Region 0 (or a cube of one level): no cut to try, level 0 without a probe.
@@ -484,11 +483,14 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   while (region < coarsestLevel(context.cube.faceSize) &&
          M_PI / 2 / (context.cube.faceSize >> (region + 1)) <= widths.width)
     ++region;
-  // The probe render: kLevelProbeSize pixels on the longer side at least, and enough that
-  // neighbouring pixels' mirror directions lie at most 1 / kProbeSamplesPerLobe of the lobe's width
-  // apart (twice their normals' angle, ~2 x 2 halfExtent / pixels near the object's centre); a
-  // narrower lobe than kMaxLevelProbeSize pixels resolve stays at level 0 without a probe.
-  const double halfExtent = kHalfHeight * std::max(1.0, static_cast<double>(s.width) / s.height);
+  // The probe render: enough pixels on the longer side that neighbouring pixels' mirror directions
+  // lie at most 1 / kProbeSamplesPerLobe of the lobe's width apart (twice their normals' angle,
+  // ~2 x 2 halfExtent / pixels near the object's centre), kLevelProbeSize at least; a lobe
+  // narrower than kMaxLevelProbeSize pixels resolve stays at level 0 without a probe.
+  // A perspective camera's mirror directions change faster across the image (V turns with the
+  // pixel, and the visible cap ends where the views are grazing): twice the pixels (docs).
+  const double halfExtent = kHalfHeight * std::max(1.0, static_cast<double>(s.width) / s.height) *
+                            (s.camera == Camera::Persp ? kPerspProbeFactor : 1.0);
   const int probeSize = std::max(
       kLevelProbeSize, static_cast<int>(std::ceil(kProbeSamplesPerLobe * 4 * halfExtent / widths.width - 1e-9)));
   steps.step("lobe widths (region level " + std::to_string(region) + ", probe " + std::to_string(probeSize) + ")");
@@ -564,8 +566,8 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const double floorRadiance = albedo > 0 ? std::sqrt(kRelMseEpsilon) / albedo : 0;
   const TexelCuts cuts(levels, centroids, region, floorRadiance, weight);
   steps.step("spreads");
-  const ConvolutionDefinition cutDefinition = autoK ? uniformDefinition(1) : definitionAt(1, s);
-  // Probes the cut of half-step level 2 n / 2 (n = 2 .. 2 coarsest); keeps it when within.
+  const ConvolutionDefinition cutDefinition = uniformDefinition(autoK ? 1 : s.convolutionDefinition);
+  // Probes the cut of half-step level n / 2 (n = 2 .. 2 region); keeps it when within.
   const auto within = [&](int n) {
     const double level = n / 2.0;
     std::vector<CutTexel> cut = cuts.cut(cutBudget(cuts, level));
@@ -584,13 +586,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   };
   // The walk starts at the region level less 2 (where rough lobes measured their cut), goes by
   // whole levels toward the answer, then tries the half step between the last cut within and the
-  // first over; where level 1 is over, or the lobe is narrower than a level-1 texel (region 0),
-  // the render stays at level 0. In half steps n = 2 level:
+  // first over; where level 1 is over the render stays at level 0. In half steps n = 2 level:
   const int top = 2 * cuts.regionLevel();
   const int start = std::clamp(2 * (region - 2), 2, top);
-  int good = 0, bad = 0;  // the finest cut over and the coarsest within (0: level 0 itself)
-  if (top == 0) {
-  } else if (within(start)) {
+  int good = 0, bad = 0;  // the coarsest cut within (0: level 0 itself) and the finest over
+  if (within(start)) {
     good = start;
     while (good + 2 <= top && within(good + 2)) good += 2;
     bad = good + 2;  // past the region level: never probed

@@ -29,6 +29,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
 // probe), kLevelProbeSize at least; past kMaxLevelProbeSize the render stays at level 0.
 inline constexpr int kLevelProbeSize = 8;
 inline constexpr double kProbeSamplesPerLobe = 2.4;
+inline constexpr double kPerspProbeFactor = 2;  // a perspective camera's probe: this many times the pixels a side
 inline constexpr int kMaxLevelProbeSize = 64;
 // A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin
 // for what the probe's pixels do not sample (the image's relMSE measured up to 3.6x the probe's).
