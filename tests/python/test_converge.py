@@ -5,6 +5,7 @@ import os
 import shutil
 import signal
 import subprocess
+import tempfile
 import time
 from pathlib import Path
 
@@ -131,22 +132,42 @@ def xvfb():
     if not shutil.which("Xvfb"):
         pytest.fail("Xvfb missing (scripts/install-deps.sh installs xvfb)")
     read, write = os.pipe()
+    log = tempfile.TemporaryFile(mode="w+")  # Xvfb's own messages, for a capture that fails
     server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "160x120x24", "-nolisten", "tcp"],
-                              pass_fds=[write], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                              pass_fds=[write], stdout=subprocess.DEVNULL, stderr=log)
     os.close(write)
     with os.fdopen(read) as f:
         number = f.readline().strip()
     assert number, "Xvfb did not start"
-    yield {**os.environ, "DISPLAY": f":{number}"}
+    env = {**os.environ, "DISPLAY": f":{number}"}
+    XVFB_SERVERS[env["DISPLAY"]] = (server, log)
+    yield env
+    del XVFB_SERVERS[env["DISPLAY"]]
     server.terminate()
     server.wait()
+    log.close()
+
+
+# The xvfb fixture's servers by DISPLAY: (process, its log), so a failed capture can say whether
+# the X server itself went away (seen once in CI, under load: "unable to open X server").
+XVFB_SERVERS = {}
 
 
 def screen_pixels(env, tmp_path):
     assert shutil.which("import"), "ImageMagick's import is missing (scripts/install-deps.sh installs imagemagick)"
     shot = tmp_path / "screen.png"
-    subprocess.run(["import", "-window", "root", str(shot)], env=env, check=True, timeout=scaled(60))
-    return rgb(shot)
+    for attempt in range(3):
+        proc = subprocess.run(["import", "-window", "root", str(shot)], env=env, capture_output=True, text=True,
+                              timeout=scaled(60))
+        if proc.returncode == 0:
+            return rgb(shot)
+        time.sleep(0.2)
+    server, log = XVFB_SERVERS.get(env["DISPLAY"], (None, None))
+    state = "not ours" if server is None else f"Xvfb exit code {server.poll()}"
+    if log:
+        log.seek(0)
+        state += ", its log: " + log.read()[-500:]
+    raise AssertionError(f"import failed 3 times: {proc.stderr.strip()} ({state})")
 
 
 def find(screen, image):
