@@ -400,18 +400,12 @@ void buildLevels(const CubeMap& cube, int upTo, std::vector<CubeMap>& levels, st
   }
 }
 
-// The --level auto probe's inputs, built on worker threads: every level of the cube and their
-// power centroids (buildLevels), and level 0's texel list (linear order, the probe's cone).
+// The cube's levels 0 to the cuts' region level and their power centroids (buildLevels), built
+// on a worker thread for --level auto.
 struct ProbeLevels {
   std::vector<CubeMap> levels;
   std::vector<PowerCentroids> centroids;
 };
-
-ProbeLevels probeLevels(const CubeMap& cube) {
-  ProbeLevels p;
-  buildLevels(cube, coarsestLevel(cube.faceSize), p.levels, p.centroids);
-  return p;
-}
 
 // The summed spread the cut of level `level` may keep (half steps between levels: the geometric
 // mean of the two levels', or their mean where one is 0).
@@ -510,7 +504,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     finestList = std::async(std::launch::async, [&context, r, cone] {
       return convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
     });
-    built = std::async(std::launch::async, [&context] { return probeLevels(context.cube); });
+    built = std::async(std::launch::async, [&context, region] {
+      ProbeLevels p;
+      buildLevels(context.cube, region, p.levels, p.centroids);
+      return p;
+    });
   }
   const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
   steps.step(autoK ? "lobe probe" : "definition");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "envmap/env_weighting.hpp"
 
 namespace ibl::render {
 
@@ -14,8 +15,7 @@ PowerCentroids levelZeroCentroids(const CubeMap& cube) {
   for (int face = 0; face < cube::kFaces; ++face)
     for (int j = 0; j < f; ++j)
       for (int i = 0; i < f; ++i) {
-        const float* t = cube.texel(face, i, j);
-        const double y = cube.channels >= 3 ? 0.2126 * t[0] + 0.7152 * t[1] + 0.0722 * t[2] : t[0];
+        const double y = texelMeasure(cube.texel(face, i, j), cube.channels, EnvWeighting::Luminance);
         if (!(y > 0)) continue;
         out.sums[(static_cast<std::size_t>(face) * f + j) * f + i] =
             y * solidAngles.at(i, j) * cube::texelCenterDirection(face, i, j, f);

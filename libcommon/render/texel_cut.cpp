@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "envmap/env_weighting.hpp"
 
 namespace ibl::render {
 
@@ -13,21 +14,22 @@ TexelCuts::TexelCuts(const std::vector<CubeMap>& levels, const std::vector<Power
                      double floorRadiance, const std::function<double(const glm::dvec3&)>& weight) {
   if (levels.empty() || centroids.size() != levels.size())
     throw ToolError("", "internal: a texel cut needs the power centroids of every level it may use");
-  std::vector<std::vector<double>> powers;
-  for (const CubeMap& cube : levels) {
+  const int region = std::clamp(regionLevel, 0, static_cast<int>(levels.size()) - 1);
+  // Each level's texel powers (luminance x solid angle), levels 1 to the region's (level 0's spread is 0).
+  std::vector<std::vector<double>> powers(region + 1);
+  for (int l = 0; l <= region; ++l) {
+    const CubeMap& cube = levels[l];
     const int f = faceSizes_.emplace_back(cube.faceSize);
+    if (l == 0) continue;
     const cube::FaceSolidAngles solidAngles(f);
-    std::vector<double>& p = powers.emplace_back(static_cast<std::size_t>(cube::kFaces) * f * f, 0.0);
+    powers[l].assign(static_cast<std::size_t>(cube::kFaces) * f * f, 0.0);
     for (int face = 0; face < cube::kFaces; ++face)
       for (int j = 0; j < f; ++j)
         for (int i = 0; i < f; ++i) {
-          const float* t = cube.texel(face, i, j);
-          const double y = cube.channels >= 3 ? 0.2126 * t[0] + 0.7152 * t[1] + 0.0722 * t[2] : t[0];
-          if (y > 0) p[(static_cast<std::size_t>(face) * f + j) * f + i] = y * solidAngles.at(i, j);
+          const double y = texelMeasure(cube.texel(face, i, j), cube.channels, EnvWeighting::Luminance);
+          if (y > 0) powers[l][(static_cast<std::size_t>(face) * f + j) * f + i] = y * solidAngles.at(i, j);
         }
   }
-  const int region = std::clamp(regionLevel, 0, static_cast<int>(levels.size()) - 1);
-  faceSizes_.resize(region + 1);
   for (std::size_t l = 0; l <= static_cast<std::size_t>(region); ++l) {
     const int f = faceSizes_[l];
     if (centroids[l].faceSize != f) throw ToolError("", "internal: power centroids of another face size");
