@@ -27,10 +27,10 @@ struct RenderSettings {
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
   // mis: the share of the samples drawn from the environment (the rest from the
-  // BRDF); misEnvFractionAuto: chosen per BRDF by a short probe (render/mis_allocation).
+  // BRDF); misEnvFractionAuto: chosen per BRDF by a short probe (render/montecarlo/mis_allocation).
   double misEnvFraction = 0.5;
   bool misEnvFractionAuto = false;
-  // env-is and mis: entries M of each draw's environment sample list (render/env_sample_list);
+  // env-is and mis: entries M of each draw's environment sample list (render/montecarlo/env_sample_list);
   // 16384 (512 KB, cache-resident; draws of at most 256 samples) by default, bench/render_ceiling.sh.
   int envListSize = 16384;
   Background background = Background::Env;
@@ -43,7 +43,7 @@ struct RenderSettings {
   int level = 0;                 // cube level (0 = finest); -1 = auto
   double levelTolerance = 1e-5;  // relMSE bound for --level auto
   double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
-  // Draws sized per llvmpipe lane block (render/convolution_draw_plan) where some K > 1;
+  // Draws sized per llvmpipe lane block (render/convolution/convolution_draw_plan) where some K > 1;
   // false (--convolution-draw-plan bound): the worst-case bound over every texel of a draw.
   bool convolutionBlockPlan = true;
   int convolutionLoopBudget = 32768;  // the block plan's loop iterations per block per draw

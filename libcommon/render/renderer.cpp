@@ -10,8 +10,8 @@
 #include "gl/render_target.hpp"
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
-#include "render/convolution_renderer.hpp"
-#include "render/mis_allocation.hpp"
+#include "render/convolution/convolution_renderer.hpp"
+#include "render/montecarlo/mis_allocation.hpp"
 #include "render/radiance_cube.hpp"
 #include "render/render_program.hpp"
 

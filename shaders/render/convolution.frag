@@ -1,11 +1,11 @@
 // Mode convolution: the sum over the cube texels of L_texel f_r max(N.L, 0)
 // x solid angle, no randomness (docs/brdf-render.md, "Convolution").
-// The texels come from libcommon/render/convolution_texels: only those of
+// The texels come from libcommon/render/convolution/convolution_texels: only those of
 // non-zero radiance above some visible normal's horizon, in visiting order,
 // three RGBA32F entries each (world centre + solid angle; radiance + sine of
 // the bounding-cone half-angle; face, lower corner a0 b0, width in face
 // coordinates). This draw sums texels [ibl_uTexelOffset + ibl_uFirst, + ibl_uCount).
-// Sub-cells (libcommon/render/convolution_definition): IBL_CONV_CELLS (generated
+// Sub-cells (libcommon/render/convolution/convolution_definition): IBL_CONV_CELLS (generated
 // #define) is 1 when some band's definition is above 1; a pixel takes K from ibl_uLobeCells and
 // a radius from ibl_uLobeRadii by the band of its view angle (ibl_uBandCos: the
 // bands' lower cosines), and a texel whose bounding cone comes within that
@@ -17,11 +17,11 @@
 // T x T sum is the texel's, else K x K. K x K may be split in segments of sub-cell rows
 // [ibl_uRowBegin, ibl_uRowEnd), one draw each over the same texels; a texel's single
 // evaluation or T x T sum is added in the segment that begins at row 0 only.
-// IBL_CONV_CURSORS (with IBL_CONV_CELLS; libcommon/render/convolution_draw_plan): each aligned
+// IBL_CONV_CURSORS (with IBL_CONV_CELLS; libcommon/render/convolution/convolution_draw_plan): each aligned
 // IBL_LANE_BLOCK_W x IBL_LANE_BLOCK_H block of pixels (llvmpipe's lanes under one loop counter)
 // reads its own range from ibl_uCursors: texel .x from sub-cell row .y up to texel .z row .w
 // (rows [0, .w) of texel .z; none when .w = 0), in place of the uniforms' texel and row range.
-// Counts (libcommon/render/convolution_renderer reads and clears them; the mode has no
+// Counts (libcommon/render/convolution/convolution_renderer reads and clears them; the mode has no
 // variance): moments.r the texels given K x K, .g their sub-cells, .b the texels kept at T x T.
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
 // so the accumulation's mean is the partial sum and its variance is 0.
@@ -31,7 +31,7 @@ uniform int ibl_uTexelOffset;
 uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
 uniform int ibl_uMarks;         // 1 in exactly one draw of the run: it counts the pixel
 // Per band of views [0, 45), [45, 75), [75, 85), [85, 88), [88, 89.5), [89.5, 90] degrees from N
-// (libcommon/render/lobe_probe.hpp, kProbeViewDegrees):
+// (libcommon/render/convolution/lobe_probe.hpp, kProbeViewDegrees):
 uniform int ibl_uLobeCells[6];     // K
 uniform float ibl_uLobeRadii[6];   // radians; >= pi: K x K on every texel
 uniform float ibl_uBandCos[5];     // cos 45, 75, 85, 88, 89.5 degrees
@@ -60,7 +60,7 @@ vec4 ibl_texelEntry(int k, int e) {
 }
 
 #if IBL_CONV_CELLS
-// libcommon/render/convolution_definition.hpp, kFloorTolerance.
+// libcommon/render/convolution/convolution_definition.hpp, kFloorTolerance.
 #define IBL_FLOOR_TOLERANCE 1e-5
 // CONVENTIONS' cube table: the (unnormalised) direction of face coordinates (a, b).
 vec3 ibl_faceDirection(int face, float a, float b) {

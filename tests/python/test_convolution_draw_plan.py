@@ -1,4 +1,4 @@
-"""brdf-render --mode convolution, the block draw plan (libcommon/render/convolution_draw_plan):
+"""brdf-render --mode convolution, the block draw plan (libcommon/render/convolution/convolution_draw_plan):
 each llvmpipe lane block (4x2 pixels under one loop counter) walks the texel list on its own,
 sized by what its lanes really subdivide. It must give the bound plan's image (the same sums)
 in far fewer draws, and lose nothing at the driver's own limit. Small images and cubes."""

@@ -7,8 +7,8 @@
 
 #include "core/error.hpp"
 #include "envmap/cube.hpp"
-#include "render/convolution_definition.hpp"
-#include "render/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_definition.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
 
 namespace r = ibl::render;
 

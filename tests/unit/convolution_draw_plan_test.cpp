@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "envmap/cube.hpp"
-#include "render/convolution_draw_plan.hpp"
-#include "render/convolution_pixels.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_pixels.hpp"
 
 namespace r = ibl::render;
 

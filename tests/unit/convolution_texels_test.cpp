@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/convolution_texels.hpp"
-#include "render/lobe_probe.hpp"
+#include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/lobe_probe.hpp"
 #include "render/render_settings.hpp"
 
 namespace r = ibl::render;

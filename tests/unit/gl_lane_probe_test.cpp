@@ -1,5 +1,5 @@
 // Which pixels llvmpipe runs under one loop counter, and how that counter counts: the
-// convolution's draw plan (libcommon/render/convolution_draw_plan) rests on both.
+// convolution's draw plan (libcommon/render/convolution/convolution_draw_plan) rests on both.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -9,7 +9,7 @@
 #include "gl/program.hpp"
 #include "gl/render_target.hpp"
 #include "gl_test_context.hpp"
-#include "render/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
 
 using namespace ibl;
 

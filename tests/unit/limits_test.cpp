@@ -7,8 +7,8 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/limits.hpp"
-#include "render/convergence.hpp"
-#include "render/render_limits.hpp"
+#include "render/session/convergence.hpp"
+#include "render/session/render_limits.hpp"
 
 using namespace ibl;
 

@@ -11,8 +11,8 @@
 #include "core/data_paths.hpp"
 #include "gl_test_context.hpp"
 #include "render/brdf_loading.hpp"
-#include "render/convolution_definition.hpp"
-#include "render/lobe_probe.hpp"
+#include "render/convolution/convolution_definition.hpp"
+#include "render/convolution/lobe_probe.hpp"
 
 using namespace ibl;
 using namespace ibl::render;

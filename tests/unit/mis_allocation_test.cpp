@@ -1,11 +1,11 @@
 // --mis-env-fraction: parsing, the per-pass counts, the probe's settings and its
-// choice (libcommon/render/mis_allocation), on the CPU.
+// choice (libcommon/render/montecarlo/mis_allocation), on the CPU.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/mis_allocation.hpp"
+#include "render/montecarlo/mis_allocation.hpp"
 #include "render/render_settings.hpp"
 
 namespace r = ibl::render;

@@ -7,10 +7,10 @@
 #include "core/error.hpp"
 #include "render/accumulation.hpp"
 #include "render/env_rotation.hpp"
-#include "render/legacy_arguments.hpp"
-#include "render/progress_bar.hpp"
-#include "render/render_output.hpp"
 #include "render/render_settings.hpp"
+#include "render/session/legacy_arguments.hpp"
+#include "render/session/progress_bar.hpp"
+#include "render/session/render_output.hpp"
 
 namespace r = ibl::render;
 

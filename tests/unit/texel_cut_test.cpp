@@ -1,4 +1,4 @@
-// The texel cut of --level auto (render/texel_cut): a cut is a partition of the level-0 texels
+// The texel cut of --level auto (render/convolution/texel_cut): a cut is a partition of the level-0 texels
 // whose summed spread meets its budget, a smaller budget never coarsens it, it is fine where the
 // light is spread and bright and coarse where it is dim or one point, and the per-direction
 // weight refines where it is larger; its texel list keeps the map's power.
@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "render/convolution_texels.hpp"
-#include "render/power_centroids.hpp"
-#include "render/texel_cut.hpp"
+#include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/power_centroids.hpp"
+#include "render/convolution/texel_cut.hpp"
 
 namespace r = ibl::render;
 using ibl::CubeMap;

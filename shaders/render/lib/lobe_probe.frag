@@ -1,5 +1,5 @@
 // The lobe probe of the convolution's definition auto
-// (libcommon/render/lobe_probe.cpp): one sampleBRDF draw per fragment on a
+// (libcommon/render/convolution/lobe_probe.cpp): one sampleBRDF draw per fragment on a
 // stratified grid, N = +Z, X = +X, Y = +Y, V = ibl_uProbeView. With g = Y(f_r) N.L,
 // each fragment writes (g / pdf, g^2 / pdf, L.x, L.y), L.z > 0 where g > 0:
 // the means of the first two estimate the integrals of g and of g^2, whose ratio

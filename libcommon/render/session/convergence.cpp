@@ -1,12 +1,12 @@
-#include "render/convergence.hpp"
+#include "render/session/convergence.hpp"
 
 #include <system_error>
 
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
 #include "image/image_io.hpp"
-#include "render/preview_window.hpp"
-#include "render/render_output.hpp"
+#include "render/session/preview_window.hpp"
+#include "render/session/render_output.hpp"
 
 namespace ibl::render {
 

@@ -1,4 +1,4 @@
-#include "render/lobe_probe.hpp"
+#include "render/convolution/lobe_probe.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/progress_bar.hpp"
+#include "render/session/progress_bar.hpp"
 
 #include <unistd.h>
 

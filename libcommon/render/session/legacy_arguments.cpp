@@ -1,4 +1,4 @@
-#include "render/legacy_arguments.hpp"
+#include "render/session/legacy_arguments.hpp"
 
 #include <map>
 

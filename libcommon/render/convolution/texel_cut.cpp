@@ -1,4 +1,4 @@
-#include "render/texel_cut.hpp"
+#include "render/convolution/texel_cut.hpp"
 
 #include <algorithm>
 #include <cmath>

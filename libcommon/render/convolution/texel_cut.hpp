@@ -27,7 +27,7 @@
 #include <glm/glm.hpp>
 
 #include "envmap/cube.hpp"
-#include "render/power_centroids.hpp"
+#include "render/convolution/power_centroids.hpp"
 
 namespace ibl::render {
 

@@ -1,11 +1,11 @@
-#include "render/render_metadata.hpp"
+#include "render/session/render_metadata.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "render/mis_allocation.hpp"
+#include "render/montecarlo/mis_allocation.hpp"
 
 namespace ibl::render {
 

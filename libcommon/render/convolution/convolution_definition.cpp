@@ -1,6 +1,6 @@
-#include "render/convolution_definition.hpp"
+#include "render/convolution/convolution_definition.hpp"
 
-#include "render/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "render/render_limits.hpp"
+#include "render/session/render_limits.hpp"
 
 #include <algorithm>
 #include <string>

@@ -11,9 +11,9 @@
 
 #include "envmap/cube.hpp"
 #include "mesh/triangle_mesh.hpp"
-#include "render/power_centroids.hpp"
+#include "render/convolution/power_centroids.hpp"
+#include "render/convolution/texel_cut.hpp"
 #include "render/render_settings.hpp"
-#include "render/texel_cut.hpp"
 
 namespace ibl::render {
 
@@ -70,7 +70,7 @@ struct TexelList {
 TexelList convolutionTexels(const CubeMap& cube, const glm::dmat3& envToWorld, const NormalCone& cone,
                             ConvolutionOrder order, const PowerCentroids* centroids = nullptr);
 
-// The same for a cut (render/texel_cut) of levels[0..] with their power centroids: each texel
+// The same for a cut (render/convolution/texel_cut) of levels[0..] with their power centroids: each texel
 // of the cut at its level's radiance, solid angle and corners, at its power centroid (level 0:
 // its centre). faceSize: the finest face size the cut holds.
 TexelList convolutionTexels(const std::vector<CubeMap>& levels, const std::vector<PowerCentroids>& centroids,

@@ -1,4 +1,4 @@
-#include "render/power_centroids.hpp"
+#include "render/convolution/power_centroids.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "render/preview_window.hpp"
+#include "render/session/preview_window.hpp"
 
 #include <algorithm>
 #include <cstdlib>

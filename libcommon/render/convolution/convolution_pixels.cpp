@@ -1,4 +1,4 @@
-#include "render/convolution_pixels.hpp"
+#include "render/convolution/convolution_pixels.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/convolution_texels.hpp"
+#include "render/convolution/convolution_texels.hpp"
 
 #include <algorithm>
 #include <array>

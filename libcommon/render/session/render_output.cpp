@@ -1,4 +1,4 @@
-#include "render/render_output.hpp"
+#include "render/session/render_output.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/render_environment.hpp"
+#include "render/session/render_environment.hpp"
 
 #include "envmap/env_distribution_file.hpp"
 

@@ -1,4 +1,4 @@
-#include "render/render_stats.hpp"
+#include "render/session/render_stats.hpp"
 
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "render/convolution_renderer.hpp"
+#include "render/convolution/convolution_renderer.hpp"
 
 #include <algorithm>
 #include <array>
@@ -20,14 +20,14 @@
 #include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
 #include "metrics/image_metrics.hpp"
-#include "render/convolution_definition.hpp"
-#include "render/convolution_draw_plan.hpp"
-#include "render/convolution_pixels.hpp"
-#include "render/convolution_texels.hpp"
+#include "render/convolution/convolution_definition.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_pixels.hpp"
+#include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/lobe_probe.hpp"
+#include "render/convolution/texel_cut.hpp"
 #include "render/env_rotation.hpp"
-#include "render/lobe_probe.hpp"
 #include "render/render_program.hpp"
-#include "render/texel_cut.hpp"
 
 namespace ibl::render {
 
@@ -228,7 +228,7 @@ class TexelPasses {
   }
   int draws() const { return draws_; }
 
-  // The block plan (render/convolution_draw_plan), when it applies: every lane block walks
+  // The block plan (render/convolution/convolution_draw_plan), when it applies: every lane block walks
   // [begin, end) on its own, one draw at a time, each block within `budget` iterations.
   bool planned() const { return plan_.has_value(); }
   long long budget() const { return budget_; }
@@ -464,7 +464,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = definitionAt(s.level, s);
     return plan;
   }
-  // --level auto: a cut of the texel quadtree (render/texel_cut) in place of level 0, the coarsest
+  // --level auto: a cut of the texel quadtree (render/convolution/texel_cut) in place of level 0, the coarsest
   // of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
   // kLevelProbeMargin of level 0's (the walk below). Under definition auto the cuts are tried
   // (and rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is

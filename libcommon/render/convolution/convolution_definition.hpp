@@ -14,8 +14,8 @@
 #include <array>
 #include <cmath>
 
-#include "render/convolution_texels.hpp"
-#include "render/lobe_probe.hpp"
+#include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/lobe_probe.hpp"
 
 namespace ibl::render {
 

@@ -14,7 +14,7 @@
 
 #include "image/image.hpp"
 #include "render/accumulation.hpp"
-#include "render/renderer.hpp"
+#include "render/render_run.hpp"
 
 namespace ibl::render {
 

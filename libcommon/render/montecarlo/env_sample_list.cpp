@@ -1,4 +1,4 @@
-#include "render/env_sample_list.hpp"
+#include "render/montecarlo/env_sample_list.hpp"
 
 #include <algorithm>
 #include <bit>

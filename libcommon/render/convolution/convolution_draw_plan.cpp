@@ -1,4 +1,4 @@
-#include "render/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_draw_plan.hpp"
 
 #include <algorithm>
 #include <array>

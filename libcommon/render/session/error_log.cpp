@@ -1,4 +1,4 @@
-#include "render/error_log.hpp"
+#include "render/session/error_log.hpp"
 
 #include <cstdio>
 #include <fstream>

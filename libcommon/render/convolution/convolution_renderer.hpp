@@ -7,9 +7,9 @@
 #include "brdf/compiled_brdf.hpp"
 #include "envmap/cube.hpp"
 #include "image/image.hpp"
-#include "render/convolution_texels.hpp"
+#include "render/convolution/convolution_texels.hpp"
 #include "render/mesh_gbuffer.hpp"
-#include "render/renderer.hpp"
+#include "render/render_run.hpp"
 
 namespace ibl::render {
 

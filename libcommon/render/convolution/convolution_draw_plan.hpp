@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "render/convolution_definition.hpp"
-#include "render/convolution_pixels.hpp"
-#include "render/convolution_texels.hpp"
+#include "render/convolution/convolution_definition.hpp"
+#include "render/convolution/convolution_pixels.hpp"
+#include "render/convolution/convolution_texels.hpp"
 
 namespace ibl::render {
 

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "brdf/compiled_brdf.hpp"
+#include "render/render_run.hpp"
 #include "render/render_settings.hpp"
-#include "render/renderer.hpp"
 
 namespace ibl::render {
 

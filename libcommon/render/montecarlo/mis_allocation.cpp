@@ -1,4 +1,4 @@
-#include "render/mis_allocation.hpp"
+#include "render/montecarlo/mis_allocation.hpp"
 
 #include <algorithm>
 #include <cmath>
