@@ -29,12 +29,7 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
   const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
   if (!refusal.empty()) throw ToolError("", refusal);
   std::vector<gl::SourceChunk> library = brdf.library;
-  std::string defines = cameraDefines(settings);
-  if (settings.mode == Mode::Mis) {
-    if (settings.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
-    if (settings.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
-  }
-  defines += modeDefines;
+  const std::string defines = cameraDefines(settings) + modeDefines;
   if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
   return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
 }

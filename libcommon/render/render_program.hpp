@@ -1,6 +1,6 @@
 #pragma once
 // A render mode's program for one BRDF: the BRDF library, the mode's defines
-// (MIS heuristic and sampling) and shaders/render/<mode>.frag, plus the
+// (its unit's: MIS heuristic and sampling, convolution sub-cells) and shaders/render/<mode>.frag, plus the
 // uniforms every mode shares (camera, environment, rotation).
 #include <string>
 
@@ -14,7 +14,7 @@ namespace ibl::render {
 inline constexpr double kHalfHeight = 1.1;
 
 // ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
-// modeDefines: more #define lines of the mode (the convolution's sub-cell definition).
+// modeDefines: more #define lines of the mode (its unit's).
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
                                    const std::string& modeDefines = {});
 

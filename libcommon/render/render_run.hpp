@@ -35,6 +35,9 @@ struct ConvolutionFacts {
   double maxDrawMs = 0;    // 0: no time target (loop limit only)
   double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
   std::string levelProbe;  // "level:relMSE ..." of the cuts --level auto probed
+
+  // The mode's spp, deterministic: integrand evaluations per pixel, texels visited x K^2.
+  long long spp() const { return static_cast<long long>(texelsVisited) * definition * definition; }
 };
 
 // What the mis mode did about its allocation (docs/brdf-render.md, "MIS allocation").
@@ -62,5 +65,25 @@ struct PassProgress {
   std::function<Accumulation()> read;
 };
 using PassObserver = std::function<bool(const PassProgress&)>;
+
+// The record of a run the metadata and the stats are written from: the inputs' facts, the
+// image's counts and, once the run is finished, the mode's own facts.
+struct RunFacts {
+  std::string environment;  // the map's path
+  std::uint64_t environmentHash = 0;
+  std::string cdf;  // "" when built in memory or unused
+  double renderSeconds = 0;
+  double totalSeconds = 0;
+  std::uint64_t nanCount = 0;
+  std::uint64_t sanitizedTexels = 0;
+  std::string glRenderer;
+  ConvolutionFacts convolution;  // convolution mode only
+  MisFacts mis;                  // mis mode only
+  bool misKnown = false;         // mis holds the run's facts (a checkpoint's image does not know them yet)
+  // Meshes only: triangles drawn, where the normals and tangents came from.
+  std::size_t meshTriangles = 0;
+  bool meshNormalsComputed = false;
+  bool meshTangentsFromUvs = false;
+};
 
 }  // namespace ibl::render

@@ -86,9 +86,6 @@ Background parseBackground(const std::string& name) {
   return parseNamed<Background>("background", name, backgroundNames());
 }
 
-std::string cameraName(Camera c) {
-  return cameraNames()[static_cast<int>(c)];
-}
 Camera parseCamera(const std::string& name) {
   return parseNamed<Camera>("camera", name, cameraNames());
 }
@@ -159,10 +156,6 @@ bool usesMesh(const RenderSettings& settings) {
   return settings.mesh != "sphere";
 }
 
-bool usesEnvDistribution(Mode mode) {
-  return mode == Mode::EnvIs || mode == Mode::Mis;
-}
-
 std::string modeShaderFile(Mode mode) {
   return "render/" + modeName(mode) + ".frag";
 }
@@ -186,23 +179,6 @@ std::array<double, 3> parseDirection(const std::string& option, const std::strin
 void validate(const RenderSettings& s) {
   if (s.samples < 1) throw ToolError("", "--samples must be at least 1, got " + std::to_string(s.samples), kExitUsage);
   if (s.passes < 1) throw ToolError("", "--passes must be at least 1, got " + std::to_string(s.passes), kExitUsage);
-  if (s.passesAuto && s.mode != Mode::Convolution)
-    throw ToolError("", "--passes auto is for the convolution mode; give a number of passes", kExitUsage);
-  if (s.mode == Mode::Convolution) {
-    if (s.convolutionDefinition < 0)
-      throw ToolError("", "--convolution-definition must be auto or at least 1", kExitUsage);
-    if (s.level < -1) throw ToolError("", "--level must be auto or at least 0", kExitUsage);
-    if (!(s.levelTolerance > 0))
-      throw ToolError("", "--level-tolerance must be a positive relMSE, got " + std::to_string(s.levelTolerance),
-                      kExitUsage);
-    if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
-      throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
-    if (s.convolutionLoopBudget < 1024 || s.convolutionLoopBudget > 65535)
-      throw ToolError("",
-                      "--convolution-loop-budget must be 1024 to 65535 (llvmpipe's limit), got " +
-                          std::to_string(s.convolutionLoopBudget),
-                      kExitUsage);
-  }
   if (s.width < 1 || s.height < 1) throw ToolError("", "the image must be at least 1x1", kExitUsage);
   if (!(s.fovDeg > 0 && s.fovDeg < 180))
     throw ToolError("", "--fov must be between 0 and 180 degrees, got " + std::to_string(s.fovDeg), kExitUsage);

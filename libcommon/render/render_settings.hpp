@@ -68,7 +68,6 @@ std::string misSamplingName(MisSampling s);
 MisSampling parseMisSampling(const std::string& name);
 std::string backgroundName(Background b);
 Background parseBackground(const std::string& name);
-std::string cameraName(Camera c);
 std::string convolutionOrderName(ConvolutionOrder o);
 ConvolutionOrder parseConvolutionOrder(const std::string& name);
 // "auto" (0) or a positive integer K; ToolError otherwise.
@@ -90,8 +89,6 @@ void parseResolution(const std::string& text, int& width, int& height);
 // Whether the object is a mesh (drawn through a G-buffer) rather than the analytic sphere.
 bool usesMesh(const RenderSettings& settings);
 
-// Whether the mode samples the environment's distribution (needs a table).
-bool usesEnvDistribution(Mode mode);
 // The shader file under shaders/ of a mode: render/<name>.frag.
 std::string modeShaderFile(Mode mode);
 
@@ -99,7 +96,8 @@ std::string modeShaderFile(Mode mode);
 std::array<double, 3> parseDirection(const std::string& option, const std::string& text);
 
 // ToolError when samples or passes are below 1, the image is empty or the fov is outside (0, 180),
-// or the directional light has a zero direction or a negative or non-finite irradiance.
+// or the directional light has a zero direction or a negative or non-finite irradiance. What
+// one mode refuses besides is its unit's (render/modes, RenderMode::validate).
 void validate(const RenderSettings& settings);
 
 }  // namespace ibl::render

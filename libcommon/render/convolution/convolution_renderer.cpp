@@ -27,7 +27,9 @@
 #include "render/convolution/lobe_probe.hpp"
 #include "render/convolution/texel_cut.hpp"
 #include "render/env_rotation.hpp"
+#include "render/pass_clock.hpp"
 #include "render/render_program.hpp"
+#include "render/texture_units.hpp"
 
 namespace ibl::render {
 
@@ -35,10 +37,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kCubeUnit = 0;
-constexpr int kTableUnit = 2;
-constexpr int kGBufferUnit = 3;  // 3, 4, 5
-constexpr int kCursorUnit = 6;
 // --passes auto under the block plan: passes of at least this many texels (each pass restarts
 // every block's walk at its first texel, so a pass costs at least one draw).
 constexpr long long kBlockPlanPassTexels = 8192;
@@ -73,7 +71,8 @@ gl::Texture uploadTable(const TexelList& list) {
 // subdivides (K itself is a uniform), so definitions that differ in K share a program.
 std::string definitionDefines(const ConvolutionDefinition& d, bool cursors) {
   std::string defines = std::string("#define IBL_CONV_CELLS ") + (d.largest() > 1 ? "1" : "0") +
-                        "\n#define IBL_CONV_ROW_SHIFT " + std::to_string(kRowShift) + "\n";
+                        "\n#define IBL_CONV_ROW_SHIFT " + std::to_string(kRowShift) + "\n#define IBL_CONV_VIEWS " +
+                        std::to_string(kProbeViews) + "\n";
   if (cursors)
     defines += "#define IBL_CONV_CURSORS 1\n#define IBL_LANE_BLOCK_W " + std::to_string(kLaneBlockWidth) +
                "\n#define IBL_LANE_BLOCK_H " + std::to_string(kLaneBlockHeight) + "\n";
@@ -163,7 +162,7 @@ class TexelPasses {
     if (mesh) mesh->bind(program_, kGBufferUnit);
     brdf::setParameterUniforms(program_, brdf.parameters);
     brdfTextures_.bind(program_);
-    glUniform1i(program_.uniform("ibl_uTexels"), kTableUnit);
+    glUniform1i(program_.uniform("ibl_uTexels"), kConvolutionTableUnit);
     glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
     std::array<GLint, kProbeViews> cells{}, tests{};
     std::array<float, kProbeViews> radii{}, bandCos{}, floors{};
@@ -184,7 +183,7 @@ class TexelPasses {
     offsetLoc_ = program_.uniform("ibl_uTexelOffset");
     marksLoc_ = program_.uniform("ibl_uMarks");
     originLoc_ = program_.uniform("ibl_uPixelOrigin");
-    if (plan_) glUniform1i(program_.uniform("ibl_uCursors"), kCursorUnit);
+    if (plan_) glUniform1i(program_.uniform("ibl_uCursors"), kConvolutionCursorUnit);
   }
 
   long long size() const { return static_cast<long long>(list_.texels.size()); }
@@ -239,7 +238,7 @@ class TexelPasses {
     const bool any = plan_->nextDraw(budget, cursorData_);
     if (!any && !marks) return false;
     bindTables();
-    glActiveTexture(GL_TEXTURE0 + kCursorUnit);
+    glActiveTexture(GL_TEXTURE0 + kConvolutionCursorUnit);
     glBindTexture(GL_TEXTURE_2D, cursors_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
@@ -266,7 +265,7 @@ class TexelPasses {
   void bindTables() {
     program_.use();
     brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
-    glActiveTexture(GL_TEXTURE0 + kTableUnit);
+    glActiveTexture(GL_TEXTURE0 + kConvolutionTableUnit);
     glBindTexture(GL_TEXTURE_2D, table_.id());
   }
 
@@ -606,8 +605,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
 
 RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
                             const PassObserver& observer) {
-  glFinish();
-  const auto start = Clock::now();
+  PassClock clock;  // the plan is part of the render seconds
   std::vector<CubeMap> levels;
   std::vector<PowerCentroids> centroids;
   ProgramCache programs(brdf, s);
@@ -644,11 +642,9 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.maxDrawMs = s.maxDrawMs > 0 ? s.maxDrawMs : (context.llvmpipe ? 0.0 : 100.0);
   const long long byLoop = passes.perDraw();
   long long perDraw = byLoop;
-  glFinish();
-  facts.planSeconds = secondsSince(start);
+  facts.planSeconds = clock.seconds();
 
   const long long total = passes.size();
-  const long long subPerTexel = static_cast<long long>(plan.definition.largest()) * plan.definition.largest();
   const auto read = [&] {
     Accumulation a;
     a.sum = target.readImage(0);
@@ -672,7 +668,6 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   };
   // Block plan, --passes auto: passes of kBlockPlanPassTexels texels at least.
   const long long planPassTexels = std::max(byLoop, kBlockPlanPassTexels);
-  double observerSeconds = 0;
   long long next = 0;
   bool marked = false;  // the draw that marks the object pixels has run
   for (int pass = 0; s.passesAuto ? (next < total || !marked) : pass < s.passes; ++pass) {
@@ -708,14 +703,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     }
     run.passesDone = pass + 1;
     facts.texelsVisited = static_cast<std::uint64_t>(next);
-    if (observer) {
-      glFinish();
-      const auto now = Clock::now();
-      const double seconds = std::chrono::duration<double>(now - start).count() - observerSeconds;
-      const bool more = observer({run.passesDone, next * subPerTexel, seconds, read});
-      observerSeconds += secondsSince(now);
-      if (!more) break;
-    }
+    if (!clock.observe(observer, run.passesDone, facts.spp(), 0, read)) break;
   }
   facts.texelsPerDraw = static_cast<int>(passes.planned() ? passes.widestDraw() : perDraw);
   facts.segments = passes.segments();
@@ -723,8 +711,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.nearTexels = static_cast<std::uint64_t>(passes.nearTexels());
   run.draws = passes.draws();
   facts.draws = run.draws;
-  glFinish();
-  run.renderSeconds = secondsSince(start) - observerSeconds;
+  run.renderSeconds = clock.seconds();
   run.accumulation = read();
   return run;
 }

@@ -9,6 +9,7 @@
 // entries: independent and identically distributed.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "gl/env_sampling.hpp"
@@ -48,6 +49,18 @@ class EnvSampleList {
   int widthBits_;
   gl::ShaderProgram program_;
   gl::FloatRenderTarget target_;
+};
+
+// The list of one size, made at first use and kept while the size asked for is the same.
+class EnvSampleListCache {
+ public:
+  const EnvSampleList& get(int size) {
+    if (!list_ || list_->size() != size) list_.emplace(size);
+    return *list_;
+  }
+
+ private:
+  std::optional<EnvSampleList> list_;
 };
 
 }  // namespace ibl::render

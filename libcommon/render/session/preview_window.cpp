@@ -1,4 +1,5 @@
 #include "render/session/preview_window.hpp"
+#include "render/texture_units.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -12,7 +13,7 @@ namespace ibl::render {
 namespace {
 
 // A unit no render program uses, so the preview's texture never replaces the environment's.
-constexpr int kPreviewUnit = 15;
+
 constexpr int kMaxWindowSide = 1024;
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/limits.hpp"
+#include "render/modes/render_mode.hpp"
 
 namespace ibl::render {
 
@@ -13,7 +14,7 @@ void checkRenderLimits(const RenderSettings& s) {
   l::check(l::kImageSide, static_cast<std::uint64_t>(std::max(s.width, s.height)), "--resolution " + size);
   l::check(l::kRenderPixels, static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height),
            "--resolution " + size);
-  const std::uint64_t perPass = s.mode == Mode::Directional ? 1 : static_cast<std::uint64_t>(std::max(s.samples, 0));
+  const std::uint64_t perPass = static_cast<std::uint64_t>(std::max(renderMode(s.mode).samplesPerPass(s), 0));
   l::check(l::kSamplesPerPass, perPass, "--samples " + std::to_string(s.samples));
   l::check(l::kPasses, static_cast<std::uint64_t>(std::max(s.passes, 0)), "--passes " + std::to_string(s.passes));
   l::check(l::kSamplesPerPixel, perPass * static_cast<std::uint64_t>(std::max(s.passes, 0)),

@@ -1,22 +1,14 @@
 #include "render/session/render_metadata.hpp"
 
 #include <charconv>
-#include <cmath>
 #include <cstdio>
-#include <sstream>
 
-#include "render/montecarlo/mis_allocation.hpp"
+#include "render/metadata_text.hpp"
+#include "render/modes/render_mode.hpp"
 
 namespace ibl::render {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(9);
-  s << v;
-  return s.str();
-}
 
 // The shortest text that reads back as the same float.
 std::string shortest(float v) {
@@ -40,12 +32,17 @@ std::string hex64(std::uint64_t value) {
 
 std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf, const RenderSettings& s,
                                                   const RunFacts& f) {
-  std::map<std::string, std::string> m;
+  const RenderMode& mode = renderMode(s.mode);
+  const auto number = metadataNumber;
+  Metadata m;
   m["brdfibl:tool"] = "brdf-render";
-  m["brdfibl:mode"] = modeName(s.mode);
-  m["brdfibl:spp"] = std::to_string(static_cast<long long>(s.mode == Mode::Directional ? 1 : s.samples) * s.passes);
-  m["brdfibl:samplesPerPass"] = std::to_string(s.samples);
+  m["brdfibl:mode"] = mode.name();
+  m["brdfibl:spp"] = std::to_string(mode.spp(s, f));
   m["brdfibl:passes"] = std::to_string(s.passes);
+  if (mode.takesSamples()) {
+    m["brdfibl:samplesPerPass"] = std::to_string(s.samples);
+    m["brdfibl:seed"] = std::to_string(s.seed);
+  }
   m["brdfibl:renderSeconds"] = number(f.renderSeconds);
   m["brdfibl:totalSeconds"] = number(f.totalSeconds);
   m["brdfibl:brdf"] = brdf.sourcePath;
@@ -53,16 +50,11 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   std::string params;
   for (const auto& p : brdf.parameters) params += (params.empty() ? "" : " ") + p.name + "=" + parameterValue(p);
   m["brdfibl:parameters"] = params;
-  if (s.mode != Mode::Directional) {
+  if (mode.usesEnvironment()) {
     m["brdfibl:environment"] = f.environment;
     m["brdfibl:environmentHash"] = hex64(f.environmentHash);
     if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
     m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
-  }
-  if (s.mode == Mode::Directional) {
-    const auto& d = s.lightDirection;
-    m["brdfibl:lightDirection"] = number(d[0]) + "," + number(d[1]) + "," + number(d[2]);
-    m["brdfibl:lightIrradiance"] = number(s.lightIrradiance);
   }
   m["brdfibl:mesh"] = s.mesh;
   if (usesMesh(s)) {
@@ -73,71 +65,12 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   }
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
-  m["brdfibl:seed"] = std::to_string(s.seed);
-  if (usesEnvDistribution(s.mode)) {
-    // Environment samples come from a fresh list of M per draw (docs/brdf-render.md).
-    m["brdfibl:envSampling"] = "list";
-    m["brdfibl:envListSize"] = std::to_string(s.envListSize);
-  }
-  if (s.mode == Mode::Mis) {
-    m["brdfibl:misHeuristic"] = heuristicName(s.heuristic);
-    m["brdfibl:misSampling"] = misSamplingName(s.misSampling);
-    m["brdfibl:misAllocation"] = s.misEnvFractionAuto ? "auto" : "fixed";
-    // Fixed: the settings say F. Auto: the probe's choice, known to the finished run only.
-    const bool fractionKnown = !s.misEnvFractionAuto || f.misKnown;
-    RenderSettings used = s;
-    if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
-    m["brdfibl:misEnvFraction"] = fractionKnown ? number(used.misEnvFraction) : "auto";
-    if (s.misSampling == MisSampling::TwoSample && fractionKnown)
-      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
-    if (f.misKnown && !f.mis.probe.empty()) {
-      m["brdfibl:misProbe"] = f.mis.probe;
-      m["brdfibl:misCostModel"] = kMisSampleCost.report();
-      m["brdfibl:misProbeSeconds"] = number(f.mis.probeSeconds);
-    }
-  }
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
-  if (s.mode == Mode::Convolution) {
-    // Deterministic: spp counts the integrand evaluations per pixel (texels visited x K^2).
-    const ConvolutionFacts& c = f.convolution;
-    const auto k2 = static_cast<unsigned long long>(c.definition) * c.definition;
-    m["brdfibl:spp"] = std::to_string(c.texelsVisited * k2);
-    m.erase("brdfibl:samplesPerPass");
-    m.erase("brdfibl:seed");
-    m["brdfibl:convolutionDefinition"] = std::to_string(c.definition);
-    m["brdfibl:convolutionDefinitionByView"] = c.definitionByView;
-    if (c.definitionCapped) m["brdfibl:convolutionDefinitionCapped"] = "1";
-    m["brdfibl:convolutionLobeRadius"] = c.lobeRadius >= M_PI ? "all" : number(c.lobeRadius);
-    m["brdfibl:convolutionOrder"] = convolutionOrderName(s.convolutionOrder);
-    m["brdfibl:convolutionLevel"] = number(c.level);
-    if (!c.cut.empty()) m["brdfibl:convolutionCut"] = c.cut;
-    m["brdfibl:convolutionLevelRequest"] = s.level < 0 ? "auto" : std::to_string(s.level);
-    m["brdfibl:convolutionFaceSize"] = std::to_string(c.faceSize);
-    m["brdfibl:convolutionTexels"] = std::to_string(c.texels);
-    m["brdfibl:texelsVisited"] = std::to_string(c.texelsVisited);
-    m["brdfibl:texelsSkippedZero"] = std::to_string(c.skippedZero);
-    m["brdfibl:texelsSkippedHorizon"] = std::to_string(c.skippedHorizon);
-    m["brdfibl:convolutionComplete"] = c.texelsVisited == c.texels ? "1" : "0";
-    m["brdfibl:texelsPerDraw"] = std::to_string(c.texelsPerDraw);
-    m["brdfibl:convolutionSegments"] = std::to_string(c.segments);
-    m["brdfibl:convolutionDrawPlan"] = c.drawPlan;
-    m["brdfibl:convolutionDraws"] = std::to_string(c.draws);
-    if (c.drawPlan == "blocks") m["brdfibl:convolutionNearTexels"] = std::to_string(c.nearTexels);
-    m["brdfibl:convolutionSubdividedTexels"] = std::to_string(c.subdividedTexels);
-    m["brdfibl:convolutionSubCells"] = std::to_string(c.subCells);
-    m["brdfibl:convolutionFlatTexels"] = std::to_string(c.flatTexels);
-    m["brdfibl:maxDrawMs"] = number(c.maxDrawMs);
-    m["brdfibl:planSeconds"] = number(c.planSeconds);
-    if (c.lobeWidth > 0) m["brdfibl:lobeWidth"] = number(c.lobeWidth);
-    if (s.level < 0) {
-      m["brdfibl:levelTolerance"] = number(s.levelTolerance);
-      m["brdfibl:levelProbe"] = c.levelProbe;
-    }
-  }
   m["brdfibl:camera"] =
       s.camera == Camera::Ortho ? "ortho halfHeight=1.1" : "persp fov=" + number(s.fovDeg) + " halfHeight=1.1";
+  mode.writeMetadata(m, s, f);
   return m;
 }
 

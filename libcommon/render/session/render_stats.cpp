@@ -9,7 +9,20 @@
 
 namespace ibl::render {
 
-namespace {}  // namespace
+RenderStats renderStats(const RenderMode& mode, const RenderSettings& done, const RunFacts& facts, int draws,
+                        const Resolved& image, std::string brdf, std::string output, double totalSeconds) {
+  RenderStats s{std::move(brdf), std::move(output), mode.name(), mode.spp(done, facts), done.passes, draws,
+                facts.renderSeconds, totalSeconds, image.objectPixels, image.samples, image.nanCount};
+  if (!mode.takesSamples()) {
+    const ConvolutionFacts& c = facts.convolution;
+    s.objectSamples = static_cast<double>(image.objectPixels) * static_cast<double>(s.spp);
+    s.texels = static_cast<long long>(c.texels);
+    s.texelsVisited = static_cast<long long>(c.texelsVisited);
+    s.definition = c.definition;
+    s.level = c.level;
+  }
+  return s;
+}
 
 std::string statsJson(const std::vector<RenderStats>& stats) {
   std::string out = "[";

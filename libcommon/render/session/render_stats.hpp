@@ -1,8 +1,13 @@
 #pragma once
 // --stats FILE.json: one object per rendered BRDF, in a JSON array, written atomically.
+// done: the settings with passes = the passes done.
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "render/accumulation.hpp"
+#include "render/modes/render_mode.hpp"
+#include "render/render_run.hpp"
 
 namespace ibl::render {
 
@@ -20,6 +25,11 @@ struct RenderStats {
   int definition = 1;
   double level = 0;  // --level auto: the cut's (half steps)
 };
+
+// One render's stats from its run record: the mode's spp and, for the convolution's exact sum,
+// its texel counts (every object pixel then evaluates spp sub-cells).
+RenderStats renderStats(const RenderMode& mode, const RenderSettings& done, const RunFacts& facts, int draws,
+                        const Resolved& image, std::string brdf, std::string output, double totalSeconds);
 
 std::string statsJson(const std::vector<RenderStats>& stats);
 void writeStats(const std::filesystem::path& path, const std::vector<RenderStats>& stats);

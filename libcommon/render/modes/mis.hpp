@@ -1,0 +1,27 @@
+#pragma once
+// One mode unit: mis, multiple importance sampling of the environment and the
+// BRDF (shaders/render/mis.frag): two-sample (n_env = ceil(F N) of each pass's
+// N, then the BRDF's) or one-sample, balance or power heuristic, F fixed or
+// chosen per BRDF by a short probe (render/montecarlo/mis_allocation). Needs
+// the environment's distribution and a BRDF with pdfBRDF.
+#include "render/modes/monte_carlo_mode.hpp"
+
+namespace ibl::render {
+
+class MisMode final : public MonteCarloMode {
+ public:
+  Mode id() const override { return Mode::Mis; }
+  bool usesEnvDistribution() const override { return true; }
+  void addOptions(CLI::App& app, RenderSettings& settings, ModeOptionText& text) const override;
+  void readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const override;
+  void writeMetadata(Metadata& metadata, const RenderSettings& settings, const RunFacts& facts) const override;
+
+ protected:
+  std::string defines(const RenderSettings& settings) const override;
+  void bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& settings) const override;
+  int attachments(const RenderSettings& settings) const override;
+  void prepare(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf, const MonteCarloInputs& inputs,
+               RenderSettings& settings, RenderRun& run) const override;
+};
+
+}  // namespace ibl::render

@@ -1,0 +1,35 @@
+#include "render/modes/monte_carlo_mode.hpp"
+
+#include "brdf/brdf_textures.hpp"
+#include "render/background_pass.hpp"
+#include "render/render_program.hpp"
+
+namespace ibl::render {
+
+void MonteCarloMode::bindInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                const RenderSettings& settings, const MonteCarloInputs& inputs) const {
+  bindMonteCarloInputs(program, brdf, settings, inputs);
+  bindModeUniforms(program, settings);
+}
+
+RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
+                                 const PassObserver& observer) const {
+  RenderSettings settings = requested;
+  const MonteCarloInputs inputs{in.envTable, usesEnvDistribution() ? &in.envList : nullptr, in.mesh};
+  // The mode's program and the BRDF's own textures, from here to the last pass (the probe uses them too).
+  const gl::ShaderProgram program = buildModeProgram(brdf, settings, defines(settings));
+  const brdf::UploadedBrdfTextures brdfTextures = brdf::uploadBrdfTextures(brdf.uploadTextures);
+  program.use();
+  brdfTextures.bind(program);
+  RenderRun prepared;
+  prepare(program, brdf, inputs, settings, prepared);
+  const Image background = drawBackground(settings, in.mesh);
+  gl::FloatRenderTarget target(settings.width, settings.height, attachments(settings));
+  bindInputs(program, brdf, settings, inputs);
+  RenderRun run = runMonteCarloPasses(target, program, settings, samplesPerPass(settings), inputs, background,
+                                      prepared.mis.probeSeconds, observer);
+  run.mis = prepared.mis;
+  return run;
+}
+
+}  // namespace ibl::render

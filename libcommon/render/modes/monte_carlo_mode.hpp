@@ -1,0 +1,35 @@
+#pragma once
+// What the Monte Carlo modes share (uniform, env-is, brdf-is, mis, directional):
+// the mode's program, the background, the target and the pass loop of
+// render/montecarlo/monte_carlo_passes. A mode adds its #defines, its uniforms
+// and, before the passes, its own preparation (mis's allocation probe).
+#include <string>
+
+#include "gl/program.hpp"
+#include "render/modes/render_mode.hpp"
+#include "render/montecarlo/monte_carlo_passes.hpp"
+
+namespace ibl::render {
+
+class MonteCarloMode : public RenderMode {
+ public:
+  RenderRun render(const ModeInputs& inputs, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                   const PassObserver& observer) const override;
+
+ protected:
+  // More #define lines for the mode's shader.
+  virtual std::string defines(const RenderSettings&) const { return {}; }
+  // The mode's uniforms after the shared ones (program in use).
+  virtual void bindModeUniforms(const gl::ShaderProgram&, const RenderSettings&) const {}
+  // Accumulation targets: sum and moments, or more (two-sample mis).
+  virtual int attachments(const RenderSettings&) const { return 2; }
+  // Before the mesh's rasterisation and the passes, inside the render seconds: may change the
+  // settings the passes use and say what it did in run (its seconds in run.mis.probeSeconds).
+  virtual void prepare(const gl::ShaderProgram&, const brdf::CompiledBrdf&, const MonteCarloInputs&, RenderSettings&,
+                       RenderRun&) const {}
+  // Everything the program reads but the pass number: shared inputs, then the mode's.
+  void bindInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                  const MonteCarloInputs& inputs) const;
+};
+
+}  // namespace ibl::render

@@ -1,0 +1,86 @@
+#include "render/montecarlo/monte_carlo_passes.hpp"
+
+#include <algorithm>
+
+#include "brdf/assembly.hpp"
+#include "gl/split_passes.hpp"
+#include "render/pass_clock.hpp"
+#include "render/render_program.hpp"
+#include "render/texture_units.hpp"
+
+namespace ibl::render {
+
+void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                          const RenderSettings& settings, const MonteCarloInputs& inputs) {
+  program.use();
+  setFrameUniforms(program, settings, kCubeUnit);
+  if (inputs.mesh) inputs.mesh->bind(program, kGBufferUnit);
+  brdf::setParameterUniforms(program, brdf.parameters);
+  glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
+  if (inputs.envList) {
+    // The modes take their environment samples from the list; the table is bound only for a
+    // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
+    if (program.uniform("ibl_uEnvTable") >= 0) inputs.envTable->bind(program, kEnvTableUnit);
+    inputs.envTable->setShapeUniforms(program);
+    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit);
+  }
+}
+
+int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs) {
+  gl::SplitOptions options;
+  options.firstUniform = "ibl_uFirst";
+  options.countUniform = "ibl_uCount";
+  options.clear = clear;
+  const EnvSampleList* list = inputs.envList ? &inputs.envList->get(settings.envListSize) : nullptr;
+  // A pixel takes at most one list entry per iteration: draws of at most M iterations
+  // never take an entry twice.
+  if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw());
+  const GLint passLoc = program.uniform("ibl_uPass");
+  return gl::drawSplit(target, program, iterations, options, [&](const gl::IterationRange& r) {
+    if (list) {
+      // A fresh list for every draw, keyed by (seed, pass, draw), then back to the draw's state.
+      list->draw(*inputs.envTable, kCubeUnit, kEnvTableUnit, settings, pass, static_cast<std::uint32_t>(r.first));
+      target.bind();
+      program.use();
+      glEnable(GL_BLEND);
+    }
+    glUniform1ui(passLoc, pass);
+  });
+}
+
+Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background) {
+  Accumulation a;
+  a.sum = target.readImage(0);
+  a.moments = target.readImage(1);
+  a.background = std::move(background);
+  if (target.attachments() == 4) {
+    a.envSum = target.readImage(2);
+    a.brdfSquares = target.readImage(3);
+  }
+  return a;
+}
+
+RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program,
+                              const RenderSettings& settings, int samplesPerPass, const MonteCarloInputs& inputs,
+                              const Image& background, double extraSeconds, const PassObserver& observer) {
+  RenderRun run;
+  const auto read = [&] { return readAccumulation(target, background); };
+  PassClock clock;
+  for (int pass = 0; pass < settings.passes; ++pass) {
+    run.draws +=
+        drawSamples(target, program, samplesPerPass, settings, static_cast<std::uint32_t>(pass), pass == 0, inputs);
+    run.passesDone = pass + 1;
+    if (observer) {
+      const bool more = clock.observe(observer, run.passesDone, static_cast<long long>(samplesPerPass) * run.passesDone,
+                                      extraSeconds, read);
+      program.use();  // the observer may have drawn or read
+      if (!more) break;
+    }
+  }
+  run.renderSeconds = clock.seconds() + extraSeconds;
+  run.accumulation = read();
+  return run;
+}
+
+}  // namespace ibl::render

@@ -1,0 +1,51 @@
+#pragma once
+// The Monte Carlo modes' passes (uniform, env-is, brdf-is, mis, directional):
+// each pass draws its samples per pixel in draws under the loop limit, added
+// into the accumulation targets (shaders/render/lib/accumulate.glsl); env-is
+// and mis take their environment samples from a fresh list per draw.
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "brdf/compiled_brdf.hpp"
+#include "gl/env_sampling.hpp"
+#include "gl/program.hpp"
+#include "gl/render_target.hpp"
+#include "image/image.hpp"
+#include "render/accumulation.hpp"
+#include "render/mesh_gbuffer.hpp"
+#include "render/montecarlo/env_sample_list.hpp"
+#include "render/render_run.hpp"
+#include "render/render_settings.hpp"
+
+namespace ibl::render {
+
+// What the passes read besides the program: the environment table and the list cache (env-is,
+// mis; null otherwise) and the mesh (null for the analytic sphere).
+struct MonteCarloInputs {
+  const gl::EnvSamplingTextures* envTable = nullptr;
+  EnvSampleListCache* envList = nullptr;
+  MeshGBuffer* mesh = nullptr;
+};
+
+// Everything a Monte Carlo program reads but the pass number and the mode's own uniforms: frame,
+// mesh, BRDF parameters, seed, environment table and list. Leaves the program in use.
+void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                          const RenderSettings& settings, const MonteCarloInputs& inputs);
+
+// One pass's iterations into target by gl::drawSplit, with ibl_uPass = pass; with a list, a
+// fresh one before each draw, whose iterations are at most the list's share. Returns the draws.
+int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs);
+
+// The sums a Monte Carlo target holds: sum and moments, and with four attachments (two-sample
+// mis) each technique's own sum and squares.
+Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background);
+
+// settings.passes passes of samplesPerPass iterations each into target (cleared by the first),
+// observed after each; extraSeconds (the mis probe's) count into the render seconds.
+RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program,
+                              const RenderSettings& settings, int samplesPerPass, const MonteCarloInputs& inputs,
+                              const Image& background, double extraSeconds, const PassObserver& observer);
+
+}  // namespace ibl::render

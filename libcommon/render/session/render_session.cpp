@@ -1,0 +1,246 @@
+#include "render/session/render_session.hpp"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/tool_main.hpp"
+#include "core/data_paths.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "mesh/scene_mesh.hpp"
+#include "render/brdf_loading.hpp"
+#include "render/session/progress_bar.hpp"
+#include "render/session/render_limits.hpp"
+#include "render/session/render_metadata.hpp"
+#include "render/session/render_output.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+std::vector<std::filesystem::path> exportPaths(const SessionOptions& o, const std::vector<brdf::CompiledBrdf>& brdfs) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> exports;
+  for (const auto& b : brdfs) {
+    const std::string stem = fs::path(b.displayName).stem().string();
+    fs::path e = o.exportPath.empty() ? fs::path(stem)
+                 : brdfs.size() == 1  ? fs::path(o.exportPath)
+                                      : fs::path(o.exportPath + "-" + stem);
+    exportFiles(e);  // refuses a bad extension before any work
+    exports.push_back(e);
+  }
+  return exports;
+}
+
+std::vector<brdf::CompiledBrdf> loadBrdfs(const std::vector<std::string>& paths, const SessionOptions& o) {
+  const measured::MeasuredOptions measured{measured::parseMeasuredSampling(o.measuredSampling), o.measuredCache};
+  std::vector<brdf::CompiledBrdf> loaded;
+  for (const auto& b : paths) loaded.push_back(loadRenderBrdf(b, o.params, measured, o.quiet));
+  return loaded;
+}
+
+// The mesh before the environment: a malformed OBJ fails fast.
+std::optional<mesh::TriangleMesh> loadMesh(const RenderSettings& s) {
+  if (!usesMesh(s)) return std::nullopt;
+  return mesh::loadSceneMesh(s.mesh, s.meshTiltDeg);
+}
+
+}  // namespace
+
+void addSessionOptions(CLI::App& app, SessionOptions& o) {
+  RenderSettings& s = o.settings;
+  app.add_option("--mode", o.mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
+  app.add_option("--ibl", o.ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
+  app.add_option("--cdf", o.cdf, "an envcdf distribution of that map (built in memory when absent)");
+  app.add_option("--resolution", o.resolution, "N or WxH")->capture_default_str();
+  app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
+  app.add_option("--passes", o.passes,
+                 "passes, each adding --samples samples per pixel (default 1); convolution: N or auto (the "
+                 "default: one timed draw per pass)");
+  app.add_option("--theta", s.thetaDeg, "environment rotation about world +X, degrees")->capture_default_str();
+  app.add_option("--phi", s.phiDeg, "environment rotation about world +Y, degrees")->capture_default_str();
+  app.add_option("--export", o.exportPath,
+                 "output path: without extension writes PATH.exr and PATH.png (default: the BRDF's name; "
+                 "with several BRDFs PATH-<name>)");
+  app.add_option("--param", o.params, "override a parameter: name=value (float, 0/1, or r,g,b)")->take_all();
+  app.add_option("--camera", o.camera, "ortho or persp (from +Z toward -Z)")->capture_default_str();
+  app.add_option("--fov", s.fovDeg, "persp: vertical field of view in degrees")->capture_default_str();
+  app.add_option("--mesh", s.mesh, "sphere (analytic), plane (built in) or FILE.obj, fitted into the unit sphere")
+      ->capture_default_str();
+  app.add_option("--mesh-tilt", s.meshTiltDeg,
+                 "rotate the mesh by DEG about world +X (the plane's normal then makes DEG with the view)");
+  app.add_option("--background", o.background, "env, black or transparent")->capture_default_str();
+  app.add_option("--exposure", o.exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
+  app.add_option("--seed", s.seed, "random seed")->capture_default_str();
+  addModeOptions(app, s, o.modeText);
+  app.add_flag("--variance", o.variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
+  app.add_flag("--sanitize", o.sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
+  app.add_option("--time-budget", o.timeBudget, "stop after the pass that crosses this many render seconds");
+  app.add_option("--reference", o.reference, "a reference EXR for --error-log");
+  app.add_option("--error-log", o.errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
+      ->needs(app.get_option("--reference"));
+  app.add_option("--error-log-schedule", o.errorLogSchedule,
+                 "every pass, or geometric: passes 1, 2, 4, 8... and the last")
+      ->check(CLI::IsMember({"every", "geometric"}))
+      ->capture_default_str();
+  app.add_option("--stats", o.statsPath, "write a JSON summary of each render");
+  app.add_flag("--quiet", o.quiet, "print nothing but errors (no progress bar either)");
+  app.add_flag("--verbose", s.verbose, "convolution: print each planning step's wall and CPU seconds to stderr");
+  app.add_option("--measured-sampling", o.measuredSampling,
+                 "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
+      ->capture_default_str();
+  app.add_option("--measured-sampling-cache", o.measuredCache,
+                 "tabulated: the cache file (default FILE.binary.sampling)");
+  app.add_option("--checkpoint-every", o.converge.checkpointEvery,
+                 "write the image so far to PATH.checkpoint.exr every N passes (marked incomplete)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--preview", o.converge.preview, "show the image after each pass in a window (needs a display)");
+  app.add_flag("--preview-hold", o.converge.previewHold, "keep the preview window open until it is closed")
+      ->needs(app.get_option("--preview"));
+}
+
+void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdfCount) {
+  RenderSettings& s = o.settings;
+  s.mode = parseMode(o.mode);
+  const RenderMode& mode = renderMode(s.mode);
+  parsePasses(o.passes.empty() ? mode.defaultPasses() : o.passes, s);
+  readModeOptions(app, o.modeText, s);
+  s.background = parseBackground(o.background);
+  s.camera = parseCamera(o.camera);
+  parseResolution(o.resolution, s.width, s.height);
+  validate(s);
+  mode.validate(s);
+  checkRenderLimits(s);
+  if (!o.cdf.empty() && !mode.usesEnvDistribution())
+    throw ToolError(o.cdf, "the " + o.mode + " mode does not use an environment distribution", kExitUsage);
+  if (o.timeBudget < 0) throw ToolError("", "--time-budget must not be negative", kExitUsage);
+  if (!o.reference.empty() && o.errorLog.empty())
+    throw ToolError(o.reference, "--reference is for --error-log: give both", kExitUsage);
+  if (!o.errorLog.empty() && brdfCount > 1) throw ToolError(o.errorLog, "--error-log takes one BRDF", kExitUsage);
+  if (o.converge.preview) requirePreviewDisplay();
+}
+
+RenderSession::RenderSession(std::string tool, const SessionOptions& o, const std::vector<std::string>& brdfPaths,
+                             std::chrono::steady_clock::time_point start)
+    : tool_(std::move(tool)),
+      options_(o),
+      settings_(o.settings),
+      mode_(renderMode(o.settings.mode)),
+      start_(start),
+      log_(o.errorLog.empty() ? std::nullopt : std::optional<ErrorLog>(std::in_place, o.reference)),
+      brdfs_(loadBrdfs(brdfPaths, o)),
+      exports_(exportPaths(o, brdfs_)),
+      mesh_(loadMesh(o.settings)),
+      iblPath_(o.ibl.empty() ? dataPath("envmaps/sky-sun.exr") : std::filesystem::path(o.ibl)),
+      env_(loadRenderEnvironment(iblPath_, o.cdf, o.mode, o.sanitize)),
+      context_(o.converge.preview ? openPreviewContext(o.settings.width, o.settings.height, tool_) : gl::Context()) {
+  if (env_.input.sanitizedValues > 0 && !o.quiet)
+    reportNote(tool_, iblPath_.string() + ": " + std::to_string(env_.input.sanitizedValues) +
+                          " NaN, Inf or negative values set to 0 (--sanitize)");
+  if (o.converge.preview) preview_.emplace(*context_.window());
+  renderer_.emplace(env_.input.cube, env_.distribution ? &*env_.distribution : nullptr);
+  renderer_->setGlRenderer(context_.info().renderer);
+  if (mesh_) renderer_->setMesh(*mesh_, settings_);
+}
+
+RunFacts RenderSession::factsOf(const Resolved& out, double renderSeconds, const RenderRun* finished) const {
+  RunFacts facts;
+  if (mesh_) {
+    facts.meshTriangles = mesh_->triangles();
+    facts.meshNormalsComputed = mesh_->normalsComputed;
+    facts.meshTangentsFromUvs = mesh_->tangentsFromUvs;
+  }
+  facts.environment = iblPath_.string();
+  facts.environmentHash = env_.hash;
+  facts.cdf = options_.cdf;
+  facts.renderSeconds = renderSeconds;
+  facts.nanCount = out.nanCount;
+  facts.sanitizedTexels = env_.input.sanitizedValues;
+  facts.glRenderer = context_.info().renderer;
+  if (finished) {
+    facts.convolution = finished->convolution;
+    facts.mis = finished->mis;
+    facts.misKnown = true;
+  }
+  facts.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return facts;
+}
+
+int RenderSession::render(std::size_t k) {
+  const SessionOptions& o = options_;
+  const RenderSettings& s = settings_;
+  const brdf::CompiledBrdf& brdf = brdfs_[k];
+  const std::filesystem::path& exportPath = exports_[k];
+  // The convolution's pass count is known only once planned (auto): 0, the bar shows passes done.
+  const int passesPlanned = s.passesAuto ? 0 : s.passes;
+  ProgressBar bar(!o.quiet, exportPath.filename().string(), passesPlanned,
+                  mode_.takesSamples() ? mode_.samplesPerPass(s) : 1);
+  // The output image of the accumulation after some passes: the final one, a checkpoint's, an interrupted one's.
+  double totalSeconds = 0;
+  const auto resolveRun = [&](const Accumulation& a, int passesDone, double renderSeconds, const RenderRun* finished) {
+    RenderSettings done = s;
+    done.passes = passesDone;
+    Resolved out = resolve(a, s.background);
+    const RunFacts facts = factsOf(out, renderSeconds, finished);
+    totalSeconds = facts.totalSeconds;
+    out.colour.metadata = renderMetadata(brdf, done, facts);
+    if (brdf.measured) out.colour.metadata["brdfibl:measuredSampling"] = o.measuredSampling;
+    if (o.timeBudget > 0) out.colour.metadata["brdfibl:timeBudget"] = std::to_string(o.timeBudget);
+    return out;
+  };
+  ConvergenceWatch watch(
+      o.converge, exportPath, passesPlanned, s.background, o.exposure,
+      [&](const Accumulation& a, int passesDone, double seconds) {
+        return resolveRun(a, passesDone, seconds, nullptr).colour;
+      },
+      preview_ ? &*preview_ : nullptr);
+  // Always observed: SIGINT/SIGTERM are polled after each pass.
+  const PassObserver observer = [&](const PassProgress& p) {
+    bar.update(p.passesDone, p.seconds);
+    const bool overBudget = o.timeBudget > 0 && p.seconds >= o.timeBudget;
+    const bool last = (!s.passesAuto && p.passesDone == s.passes) || overBudget;
+    const bool due = o.errorLogSchedule == "every" || last || (p.passesDone & (p.passesDone - 1)) == 0;
+    if (log_ && due) {
+      const Resolved now = resolve(p.read(), s.background);
+      log_->record(p.passesDone, p.spp, p.seconds, now.colour, now.nanCount);
+    }
+    return watch.afterPass(p) && !overBudget;
+  };
+  const RenderRun run = renderer_->render(brdf, s, observer);
+  Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run);
+  if (const int signal = pendingInterrupt()) {
+    watch.writeInterrupted(out.colour, signal);
+    reportError(tool_, watch.checkpoint().string(),
+                std::string("interrupted by ") + interruptName(signal) + " after pass " +
+                    std::to_string(run.passesDone) + " of " +
+                    (passesPlanned > 0 ? std::to_string(passesPlanned) : std::string("auto")) +
+                    ": the image so far is written here, marked incomplete; no final output");
+    return interruptExitCode(signal);
+  }
+  markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
+  writeRenderOutputs(exportPath, out.colour, o.variance ? &out.variance : nullptr, o.exposure);
+  watch.finished();
+  if (log_) log_->write(o.errorLog);
+  RenderSettings done = s;
+  done.passes = run.passesDone;
+  const RenderStats stat = renderStats(mode_, done, factsOf(out, run.renderSeconds, &run), run.draws, out,
+                                       brdf.sourcePath, exportPath.string(), totalSeconds);
+  stats_.push_back(stat);
+  if (!o.quiet) {
+    const double sps = run.renderSeconds > 0 ? stat.objectSamples / run.renderSeconds : 0;
+    std::cerr << tool_ << ": " << exportPath.string() << ": " << mode_.name() << ", " << stat.spp << " spp, "
+              << run.renderSeconds << " s render, " << sps / 1e6 << " M object samples/s, " << out.nanCount << " NaN\n";
+  }
+  return 0;
+}
+
+void RenderSession::finish() {
+  if (!options_.statsPath.empty()) writeStats(options_.statsPath, stats_);
+  if (preview_ && options_.converge.previewHold) {
+    reportNote(tool_, "preview: close the window (or press Ctrl-C) to exit");
+    preview_->hold();
+  }
+}
+
+}  // namespace ibl::render
