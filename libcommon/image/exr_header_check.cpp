@@ -85,10 +85,6 @@ std::string times(std::uint64_t a, std::uint64_t b) {
 
 }  // namespace
 
-std::uint64_t exrMaxExpansion(int compression) {
-  return compression >= 0 && compression < kCompressionCount ? kCompressions[compression].maxExpansion : 0;
-}
-
 std::uint64_t exrChunkCount(const ExrPartHeader& part, bool tiled) {
   const std::int64_t w = widthOf(part.dataWindow), h = heightOf(part.dataWindow);
   if (!tiled) {

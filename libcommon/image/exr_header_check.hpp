@@ -33,10 +33,6 @@ void checkExrChunkTable(Imf::IStream& stream, const ExrHeaders& headers, std::ui
 // The bounds alone, on headers already walked.
 void checkExrAllocations(const ExrHeaders& headers, std::uint64_t fileBytes, const std::string& name);
 
-// The largest ratio of decoded to stored bytes a compression method (OpenEXR's
-// numbering, 0 none to 9 dwab) can reach; 0 for an unknown method.
-std::uint64_t exrMaxExpansion(int compression);
-
 // The number of chunks (scan-line blocks or tiles over every level) OpenEXR counts for a part.
 std::uint64_t exrChunkCount(const ExrPartHeader& part, bool tiled);
 

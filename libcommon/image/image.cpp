@@ -15,10 +15,6 @@ int Image::alphaChannel() const {
   return -1;
 }
 
-bool Image::hasAlpha() const {
-  return alphaChannel() >= 0;
-}
-
 std::vector<std::string> defaultChannelNames(int channels) {
   switch (channels) {
     case 1:

@@ -25,7 +25,6 @@ struct Image {
   float& at(int x, int y, int c) { return pixels[index(x, y, c)]; }
   float at(int x, int y, int c) const { return pixels[index(x, y, c)]; }
   std::size_t pixelCount() const { return static_cast<std::size_t>(width) * height; }
-  bool hasAlpha() const;
   int alphaChannel() const;  // -1 when none
 };
 

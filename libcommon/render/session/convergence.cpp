@@ -52,7 +52,6 @@ bool ConvergenceWatch::afterPass(const PassProgress& p) {
       Image colour = imageOf_(now, p.passesDone, p.seconds);
       markIncomplete(colour.metadata, passesPlanned_, "checkpoint");
       writeImage(checkpoint_, colour);
-      ++checkpoints_;
     }
     if (preview_) preview_->show(toneMapped(resolve(now, background_).colour, exposureEv_));
   }

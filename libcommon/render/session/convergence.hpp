@@ -53,7 +53,6 @@ class ConvergenceWatch {
   void finished() const;
 
   const std::filesystem::path& checkpoint() const { return checkpoint_; }
-  int checkpointsWritten() const { return checkpoints_; }
 
  private:
   ConvergenceOptions options_;
@@ -63,7 +62,6 @@ class ConvergenceWatch {
   double exposureEv_;
   ImageOf imageOf_;
   PreviewWindow* preview_;
-  int checkpoints_ = 0;
 };
 
 }  // namespace ibl::render
