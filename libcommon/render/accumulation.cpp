@@ -1,6 +1,8 @@
 #include "render/accumulation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace {
 
@@ -31,6 +33,14 @@ Resolved resolve(const Accumulation& a, Background background) {
         r.samples += n;
         const bool twoKinds = !a.envSum.pixels.empty();
         const double nEnv = twoKinds ? a.envSum.at(x, y, 3) : n;
+        // The samples are finite (NaN/Inf ones are zeroed and counted), so a non-finite sum is
+        // an overflow: the variance is then unknown, never the 0 or NaN the formula would give.
+        bool overflow = false;
+        for (int c = 0; c < 3; ++c) {
+          overflow |= !std::isfinite(a.sum.at(x, y, c)) || !std::isfinite(a.moments.at(x, y, c));
+          if (twoKinds) overflow |= !std::isfinite(a.envSum.at(x, y, c)) || !std::isfinite(a.brdfSquares.at(x, y, c));
+        }
+        r.overflowPixels += overflow;
         for (int c = 0; c < 3; ++c) {
           const double sum = a.sum.at(x, y, c);
           r.colour.at(x, y, c) = static_cast<float>(sum / n);
@@ -43,7 +53,7 @@ Resolved resolve(const Accumulation& a, Background background) {
           } else {
             var = sampleVariance(sum, a.moments.at(x, y, c), n) / n;
           }
-          r.variance.at(x, y, c) = static_cast<float>(var);
+          r.variance.at(x, y, c) = overflow ? std::numeric_limits<float>::infinity() : static_cast<float>(var);
         }
         r.colour.at(x, y, 3) = 1;
       } else {

@@ -27,6 +27,9 @@ struct Resolved {
   Image colour;    // RGBA: the estimate on the object, the background elsewhere (alpha 0 if transparent)
   Image variance;  // RGB: variance of each object pixel's mean (0 elsewhere)
   std::uint64_t nanCount = 0;
+  // Object pixels whose float sums overflowed (a sample value above about 1.8e19 squares past
+  // FLT_MAX): their variance is +Inf (and their colour, if the sum itself overflowed).
+  std::uint64_t overflowPixels = 0;
   std::uint64_t objectPixels = 0;
   double samples = 0;  // over all object pixels
 };

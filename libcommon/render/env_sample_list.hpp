@@ -43,6 +43,12 @@ class EnvSampleList {
   // on program (in use). A program without the lookup is left alone.
   void bind(const gl::ShaderProgram& program, int firstUnit) const;
 
+  // The list last drawn, entry k at GL pixel (k mod width, k / width), so image row height - 1 - k / width: (world
+  // direction, pdfEnv) and (radiance, 0). For tests and debugging; reads the GPU back.
+  Image readDirectionPdf() const { return target_.readImage(0); }
+  Image readRadiance() const { return target_.readImage(1); }
+  int width() const { return 1 << widthBits_; }
+
  private:
   int size_;
   int widthBits_;

@@ -89,7 +89,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
     m["brdfibl:misEnvFraction"] = fractionKnown ? number(used.misEnvFraction) : "auto";
     if (s.misSampling == MisSampling::TwoSample && fractionKnown)
-      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
+      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
     if (f.misKnown && !f.mis.probe.empty()) {
       m["brdfibl:misProbe"] = f.mis.probe;
       m["brdfibl:misCostModel"] = kMisSampleCost.report();
@@ -97,6 +97,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     }
   }
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
+  m["brdfibl:overflowPixels"] = std::to_string(f.overflowPixels);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
   if (s.mode == Mode::Convolution) {

@@ -13,10 +13,12 @@ namespace ibl::render {
 struct RunFacts {
   std::string environment;  // the map's path
   std::uint64_t environmentHash = 0;
-  std::string cdf;  // "" when built in memory or unused
+  std::string cdf;                   // "" when built in memory or unused
+  bool envTableCompensated = false;  // the table is MIS-compensated (misEnvSamples' rule)
   double renderSeconds = 0;
   double totalSeconds = 0;
   std::uint64_t nanCount = 0;
+  std::uint64_t overflowPixels = 0;  // Resolved::overflowPixels
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
   ConvolutionFacts convolution;  // convolution mode only

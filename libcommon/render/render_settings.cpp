@@ -137,10 +137,28 @@ void parseMisEnvFraction(const std::string& text, RenderSettings& s) {
   s.misEnvFractionAuto = false;
 }
 
-int misEnvSamples(const RenderSettings& s) {
+int misEnvSamples(const RenderSettings& s, bool compensatedTable) {
   // The small slack keeps F N that is an integer in floating point (0.25 x 4) from rounding up.
   const double n = std::ceil(s.misEnvFraction * s.samples - 1e-9);
-  return static_cast<int>(std::clamp(n, 0.0, static_cast<double>(s.samples)));
+  const int env = static_cast<int>(std::clamp(n, 0.0, static_cast<double>(s.samples)));
+  if (compensatedTable && env == s.samples && s.samples > 1 && s.misEnvFraction < 1) return s.samples - 1;
+  return env;
+}
+
+void checkMisAllocation(const RenderSettings& s, bool compensatedTable) {
+  if (s.mode != Mode::Mis || !compensatedTable) return;
+  const std::string why =
+      "mis with a MIS-compensated environment table (envcdf build --mis-compensation) needs BRDF samples in every "
+      "pass, since only they reach the texels under the map's mean: ";
+  const bool allEnv = !s.misEnvFractionAuto && s.misEnvFraction >= 1;
+  if (allEnv)
+    throw ToolError("", why + "--mis-env-fraction 1 draws none; give F < 1 or an uncompensated table", kExitUsage);
+  if (s.misSampling == MisSampling::TwoSample && s.samples == 1 && (s.misEnvFractionAuto || s.misEnvFraction > 0))
+    throw ToolError("",
+                    why +
+                        "two-sample mis with --samples 1 draws none; give --samples 2 or more, or --mis-sampling "
+                        "one-sample",
+                    kExitUsage);
 }
 
 void parseResolution(const std::string& text, int& width, int& height) {

@@ -82,7 +82,14 @@ Camera parseCamera(const std::string& name);
 // "auto" or a fraction in [0, 1] into settings.misEnvFraction / misEnvFractionAuto; ToolError otherwise.
 void parseMisEnvFraction(const std::string& text, RenderSettings& settings);
 // Two-sample mis: environment samples of a pass of N, ceil(F N) (F = 1/2: ceil(N/2)).
-int misEnvSamples(const RenderSettings& settings);
+// compensatedTable: the environment table is MIS-compensated (envcdf build --mis-compensation),
+// so texels under the map's mean have probability 0 and only BRDF samples reach them; every
+// pass then keeps at least one BRDF sample: ceil(F N) is lowered to N - 1 for 0 < F < 1.
+int misEnvSamples(const RenderSettings& settings, bool compensatedTable);
+// ToolError (kExitUsage) for a mis allocation that would leave a compensated table's texels
+// under the mean unreachable in some pass: two-sample with F = 1 or with one sample per pass
+// (F > 0 or auto), one-sample with F = 1. Nothing for other modes or uncompensated tables.
+void checkMisAllocation(const RenderSettings& settings, bool compensatedTable);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);

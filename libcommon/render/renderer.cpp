@@ -48,6 +48,7 @@ glm::vec3 directionalLightDirection(const RenderSettings& settings) {
 Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist)
     : cube_(uploadRadianceCube(cube, dist)), cubeMap_(cube) {
   if (dist) envTable_.emplace(*dist);
+  envTableCompensated_ = dist && dist->info.misCompensated;
 }
 
 void Renderer::setMesh(const mesh::TriangleMesh& mesh, const RenderSettings& settings) {
@@ -79,7 +80,7 @@ void Renderer::bindModeInputs(const gl::ShaderProgram& program, const brdf::Comp
     // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample).
     double envShare = settings.misEnvFraction;
     if (settings.misSampling == MisSampling::TwoSample) {
-      const int envSamples = misEnvSamples(settings);
+      const int envSamples = misEnvSamples(settings, envTableCompensated_);
       glUniform1i(program.uniform("ibl_uEnvSamples"), envSamples);
       envShare = static_cast<double>(envSamples) / settings.samples;
     }
@@ -135,6 +136,7 @@ MisChoice Renderer::probeMisEnvFraction(const gl::ShaderProgram& program, const 
 RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
                            const PassObserver& observer) const {
   validate(requested);
+  checkMisAllocation(requested, envTableCompensated_);
   if (usesEnvDistribution(requested.mode) && !envTable_)
     throw ToolError("", "the " + modeName(requested.mode) + " mode needs an environment distribution");
   if (usesMesh(requested) && !mesh_) throw ToolError(requested.mesh, "no mesh was loaded for this render");

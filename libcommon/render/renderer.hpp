@@ -112,6 +112,7 @@ class Renderer {
   CubeMap cubeMap_;  // the convolution reads its texels on the CPU
   std::string glRenderer_;
   std::optional<gl::EnvSamplingTextures> envTable_;
+  bool envTableCompensated_ = false;  // mis keeps a BRDF sample in every pass (misEnvSamples)
   mutable std::optional<EnvSampleList> envList_;
   mutable std::optional<MeshGBuffer> mesh_;  // its G-buffer is redrawn by every render
   NormalCone meshCone_;

@@ -2,7 +2,8 @@
 // One draw's environment sample list (docs/brdf-render.md, "Environment sample lists"):
 // texel (x, y) of the uWidth-wide list target is entry k = y * uWidth + x, an independent
 // draw from envcdf's distribution with the key (k, pass, draw, seed ^ "envl"), blocks 0 and 1
-// as every environment sample. Written: (world direction, pdfEnv) and (radiance, 0), so a
+// as every environment sample. Radiance and pdf are the drawn texel's own (read at its
+// centre). Written: (world direction, pdfEnv) and (radiance, 0), so a
 // render shader needs neither the alias table nor the cube for an environment sample.
 #include "common/random.glsl"
 #include "env/env_sampling.glsl"
@@ -20,8 +21,13 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
   uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
-  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
-  vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
-  ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, ibl_pdfEnvOfTexel(t.a, d));
+  ivec3 texel;
+  vec2 ab;
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)), texel, ab);
+  // The radiance and probability of the texel drawn, never of a neighbour the sampled point
+  // rounds onto (the uniform fallback has no texel: its pdf is constant).
+  vec4 t = textureLod(ibl_uEnvCube, ibl_uEnvUniform ? d : ibl_envTexelCentre(texel), 0.0);
+  float pdf = ibl_uEnvUniform ? ibl_kEnvInvFourPi : ibl_envTexelDensity(t.a, ab);
+  ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, pdf);
   ibl_outRadiance = vec4(t.rgb, 0.0);
 }

@@ -139,13 +139,27 @@ ibl_EnvSample ibl_sampleEnv(uvec4 bits, vec2 u) {
 }
 
 // The renderer's fast path: the direction of ibl_sampleEnv without its pdf, so without the
-// alias cell's fetch; the pdf then comes with the radiance (ibl_pdfEnvOfTexel).
-vec3 ibl_sampleEnvDirection(uvec4 bits, vec2 u) {
-  if (ibl_uEnvUniform) return ibl_envUniformDirection(u);
+// alias cell's fetch; t receives the texel drawn and ab the direction's face coordinates, so
+// the caller reads that texel's radiance and probability (ibl_envTexelCentre) and its density
+// (ibl_envTexelDensity). Under the uniform fallback t is (0, 0, -1).
+vec3 ibl_sampleEnvDirection(uvec4 bits, vec2 u, out ivec3 t, out vec2 ab) {
+  if (ibl_uEnvUniform) {
+    t = ivec3(0, 0, -1);
+    ab = vec2(0.0);
+    return ibl_envUniformDirection(u);
+  }
   uvec4 cell;
   bool kept;
+  t = ibl_envPickTexel(bits, cell, kept);
+  return ibl_envTexelDirection(t, u, ab);
+}
+
+// The direction of texel t's centre. A cube lookup there selects t itself under any sub-texel
+// addressing precision (the centre is half a texel from every edge), where a lookup at a point
+// sampled near an edge may round onto the neighbour and read its radiance and probability.
+vec3 ibl_envTexelCentre(ivec3 t) {
   vec2 ab;
-  return ibl_envTexelDirection(ibl_envPickTexel(bits, cell, kept), u, ab);
+  return ibl_envTexelDirection(t, vec2(0.5), ab);
 }
 
 // ibl_pdfEnv(d) for unit d, given the probability of the texel the cube lookup picks for d:

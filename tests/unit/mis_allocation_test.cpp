@@ -33,8 +33,40 @@ TEST(MisAllocation, EnvSamplesAreTheCeilingOfFTimesN) {
   for (const auto& c : cases) {
     s.misEnvFraction = c.f;
     s.samples = c.n;
-    EXPECT_EQ(r::misEnvSamples(s), c.env) << c.f << " of " << c.n;
+    EXPECT_EQ(r::misEnvSamples(s, false), c.env) << c.f << " of " << c.n;
   }
+}
+
+TEST(MisAllocation, ACompensatedTableKeepsABrdfSampleInEveryPass) {
+  // Its texels under the mean have probability 0: a pass without a BRDF sample misses them.
+  r::RenderSettings s;
+  const struct {
+    double f;
+    int n, env;
+  } cases[] = {{15.0 / 16, 8, 7}, {0.9, 2, 1}, {0.5, 3, 2}, {0.5, 2, 1}, {0.0, 1, 0}, {15.0 / 16, 32, 30}};
+  for (const auto& c : cases) {
+    s.misEnvFraction = c.f;
+    s.samples = c.n;
+    EXPECT_EQ(r::misEnvSamples(s, true), c.env) << c.f << " of " << c.n;
+    EXPECT_NO_THROW(r::checkMisAllocation(s, true)) << c.f << " of " << c.n;
+  }
+  // Refused: every sample of a pass from the table.
+  s.samples = 8;
+  s.misEnvFraction = 1;
+  EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
+  s.misSampling = r::MisSampling::OneSample;
+  EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
+  s.misEnvFraction = 15.0 / 16;
+  s.samples = 1;
+  EXPECT_NO_THROW(r::checkMisAllocation(s, true));  // one-sample: a BRDF sample with probability 1/16
+  s.misSampling = r::MisSampling::TwoSample;
+  EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
+  s.misEnvFractionAuto = true;
+  EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
+  // Uncompensated tables and other modes are left alone.
+  EXPECT_NO_THROW(r::checkMisAllocation(s, false));
+  s.mode = r::Mode::EnvIs;
+  EXPECT_NO_THROW(r::checkMisAllocation(s, true));
 }
 
 TEST(MisAllocation, ProbeIsSmallTwoSampleAndOnItsOwnSeed) {
@@ -56,8 +88,8 @@ TEST(MisAllocation, ProbeIsSmallTwoSampleAndOnItsOwnSeed) {
   for (double f : r::misProbeFractions()) {
     r::RenderSettings q = p;
     q.misEnvFraction = f;
-    EXPECT_GE(r::misEnvSamples(q), 2) << f;
-    EXPECT_GE(q.samples - r::misEnvSamples(q), 2) << f;
+    EXPECT_GE(r::misEnvSamples(q, false), 2) << f;
+    EXPECT_GE(q.samples - r::misEnvSamples(q, false), 2) << f;
   }
   s.width = s.height = 16;  // small images stay as they are
   EXPECT_EQ(r::misProbeSettings(s).width, 16);

@@ -235,8 +235,10 @@ int main(int argc, char** argv) {
         facts.environment = iblPath.string();
         facts.environmentHash = env.hash;
         facts.cdf = cdf;
+        facts.envTableCompensated = env.distribution && env.distribution->info.misCompensated;
         facts.renderSeconds = renderSeconds;
         facts.nanCount = out.nanCount;
+        facts.overflowPixels = out.overflowPixels;
         facts.sanitizedTexels = env.input.sanitizedValues;
         facts.glRenderer = context.info().renderer;
         if (finished) {
@@ -281,6 +283,10 @@ int main(int argc, char** argv) {
         return ibl::interruptExitCode(signal);
       }
       r::markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
+      if (out.overflowPixels > 0)
+        ibl::reportNote(tool, exports[k].string() + ": " + std::to_string(out.overflowPixels) +
+                                  " pixels overflowed float accumulation (sample values above ~1.8e19): their "
+                                  "variance is Inf (brdfibl:overflowPixels)");
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       watch.finished();
       if (log) log->write(errorLog);
