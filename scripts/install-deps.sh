@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's packages, everything the build, the tests and the
 # pipeline need. Idempotent: packages already present are not touched.
+# slurm-wlm, munge and parallel (about 6 MB, 20 s) are for the pipeline's
+# cluster test (tests/python/test_pipeline_cluster.py), which runs a private
+# Slurm and GNU parallel's sem; their services are not started here.
 set -euo pipefail
 
 packages=(
@@ -12,6 +15,7 @@ packages=(
   python3 python3-openimageio python3-numpy python3-matplotlib python3-pytest
   imagemagick-6.q16hdri imagemagick libmagickcore-6.q16hdri-6-extra fonts-dejavu-core
   blender-data xvfb xauth
+  slurm-wlm munge parallel
 )
 
 missing=()

@@ -30,4 +30,7 @@ foreach(test_file ${python_tests})
   add_test(NAME ${name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${test_file})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT ${test_timeout})
 endforeach()
+# Three smoke runs of the pipeline (local, through Slurm, through sem) and a cancelled render.
+math(EXPR cluster_timeout "2 * ${test_timeout}")
+set_tests_properties(python_pipeline_cluster PROPERTIES TIMEOUT ${cluster_timeout})
 add_subdirectory(fuzz)
