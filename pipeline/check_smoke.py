@@ -64,6 +64,9 @@ def main():
             if not slope < -0.5:
                 problems.append(f"{scene}: {m}: relMSE does not fall with the samples its time bought "
                                 f"(log-log slope {slope:.3g} over {len(timed)} renders, ladder and equal-time)")
+    summary = (out / "summary.txt").read_text().splitlines() if (out / "summary.txt").exists() else []
+    if len(summary) != 3:
+        problems.append(f"summary.txt: {len(summary)} lines instead of 3")
     for name in ["report.md", "report.html"]:
         text = (out / name).read_text() if (out / name).exists() else ""
         for scene in scenes:

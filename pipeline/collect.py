@@ -6,7 +6,9 @@ be if the mode is unbiased), the median per-pixel luminance ratio (a mode that
 cannot reach a lobe renders most pixels too dark), that median weighted by the
 reference's light (a mode that cannot reach a small bright light renders the
 pixels it lights too dark) and the ratio of total luminance (a mode that reaches
-some light too rarely renders less of it)."""
+some light too rarely renders less of it). Each row's modelled_seconds is the time
+axis of the plots and the report: its samples times its mode's least cost per
+sample over the scene's renders of that mode (render_seconds keeps the raw clock)."""
 import argparse
 import csv
 import math
@@ -14,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline_data import COLUMNS, load_json, luminance, object_mask, read_exr, split_render_name
+from pipeline_data import COLUMNS, by_scene, load_json, luminance, modelled_seconds, object_mask, read_exr, split_render_name
 
 
 def weighted_median(values, weights):
@@ -82,6 +84,11 @@ def main():
         if row is None:
             raise SystemExit(f"collect.py: {path}: its metadata names another mode than its file name")
         rows.append(row)
+    for scene_rows in by_scene(rows).values():
+        numbers = [{**r, "render_seconds": float(r["render_seconds"]), "object_samples": float(r["object_samples"])}
+                   for r in scene_rows]
+        for r, seconds in zip(scene_rows, modelled_seconds(numbers)):
+            r["modelled_seconds"] = f"{seconds:.9g}"
     with open(args.out, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
         writer.writeheader()

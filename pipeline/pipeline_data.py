@@ -9,9 +9,10 @@ import OpenImageIO as oiio
 
 COLUMNS = ["scene", "material", "brdf", "parameters", "environment", "view", "theta", "phi", "mode",
            "budget", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
-           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "renderer", "file"]
+           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "modelled_seconds",
+           "renderer", "file"]
 NUMERIC = {"theta", "phi", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
-           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio"}
+           "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "modelled_seconds"}
 # Modes whose estimate is unbiased by construction (all the Monte Carlo ones).
 MONTE_CARLO_MODES = ["uniform", "env-is", "brdf-is", "mis"]
 
@@ -36,6 +37,28 @@ def split_render_name(stem):
 
 def budget_kind(budget):
     return "spp" if budget.startswith("spp") else "time"
+
+
+def cost_per_sample(rows):
+    """Render seconds per object sample of one mode of one scene: the least over all
+    its renders (ladder and equal-time). A render's clock only ever adds to the mode's
+    own cost (a loaded machine, a descheduled thread, a small render's fixed cost),
+    so the least is the closest to it, as the minimum of repeats is; a sum was not
+    robust: one 4-spp render that waited 1 s for a core outweighed the rest."""
+    costs = [r["render_seconds"] / r["object_samples"] for r in rows
+             if r["object_samples"] > 0 and r["render_seconds"] > 0]
+    return min(costs) if costs else float("nan")
+
+
+def modelled_seconds(rows):
+    """Each render's time on the robust axis: its object samples times its mode's least
+    cost per sample (rows of one scene; the raw seconds stay in render_seconds).
+    Monotone in the samples, where a loaded machine reorders millisecond renders."""
+    modes = {}
+    for r in rows:
+        modes.setdefault(r["mode"], []).append(r)
+    cost = {m: cost_per_sample(mode_rows) for m, mode_rows in modes.items()}
+    return [r["object_samples"] * cost[r["mode"]] for r in rows]
 
 
 def read_rows(csv_path):

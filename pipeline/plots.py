@@ -1,5 +1,8 @@
-"""Log-log plots of relMSE against render seconds, one PNG per scene with a line
-per mode (the sample-budget ladder) and hollow markers for the equal-time renders."""
+"""Log-log plots of relMSE against seconds, one PNG per scene with a line per mode
+(the sample-budget ladder) and hollow markers for the equal-time renders. The
+seconds are the robust axis (modelled_seconds: a render's samples times its mode's
+least cost per sample over its renders), so a line never runs back in time the way
+millisecond renders' clock readings do on a loaded machine."""
 import argparse
 from pathlib import Path
 
@@ -20,15 +23,15 @@ def plot_scene(scene, rows, out):
         ladder = sorted((r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "spp"),
                         key=lambda r: r["spp"])  # rungs in budget order: tiny renders' times are noisy
         timed = [r for r in rows if r["mode"] == mode and budget_kind(r["budget"]) == "time"]
-        ok = [r for r in ladder if r["relmse"] > 0 and r["render_seconds"] > 0]
+        ok = [r for r in ladder if r["relmse"] > 0 and r["modelled_seconds"] > 0]
         if ok:
-            ax.plot([r["render_seconds"] for r in ok], [r["relmse"] for r in ok], "o-", color=colour, label=mode)
-        ok = [r for r in timed if r["relmse"] > 0 and r["render_seconds"] > 0]
+            ax.plot([r["modelled_seconds"] for r in ok], [r["relmse"] for r in ok], "o-", color=colour, label=mode)
+        ok = [r for r in timed if r["relmse"] > 0 and r["modelled_seconds"] > 0]
         if ok:
-            ax.plot([r["render_seconds"] for r in ok], [r["relmse"] for r in ok], "s", mfc="none", color=colour)
+            ax.plot([r["modelled_seconds"] for r in ok], [r["relmse"] for r in ok], "s", mfc="none", color=colour)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("render seconds")
+    ax.set_xlabel("seconds (samples x the mode's least cost per sample)")
     ax.set_ylabel("relMSE vs reference")
     ax.set_title(scene, fontsize=10)
     ax.grid(True, which="both", alpha=0.3)

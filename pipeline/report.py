@@ -1,15 +1,21 @@
-"""The pipeline's report (report.md and report.html): per scene, the time each
-mode needs to reach relMSE 1e-2 and 1e-3, the efficiency ranking, the cost per
+"""The pipeline's report (report.md, report.html and a three-line summary.txt). It
+opens with one table of scenes x modes, each cell the mode's efficiency relative
+to the scene's best (colour-coded in the HTML, the winner marked), then the flags
+grouped by kind; then per scene: the time each mode needs to reach relMSE 1e-2
+and 1e-3, the efficiency ranking, the cost per
 sample of mis over env-is, the reference's own check, and flags for a mode that
 produces NaN, that is biased, or that cannot reach the BRDF's lobe. The markdown
 links the plots and contact sheets; the HTML embeds them (data: URIs), so it
 stands alone.
 
 Rules (docs/pipeline.md states them for users):
-- time to a target: log-log interpolation of relMSE against render seconds over
+- seconds: a render's samples times its mode's least cost per sample over all
+  its renders, ladder and equal-time (modelled_seconds in the CSV; the raw
+  render_seconds are milliseconds of noise at small sizes, and go back and forth).
+- time to a target: log-log interpolation of relMSE against those seconds over
   all of a mode's renders; beyond the last render, extrapolated along the slope
   of its last three ladder rungs when that slope is falling (marked ~).
-- efficiency: 1 / (relMSE x render seconds), the median over the mode's
+- efficiency: 1 / (relMSE x seconds), the median over the mode's
   equal-time renders (the ladder's when there are none); ranked best first.
 - biased or under-sampled: over the last three rungs of the sample ladder, relMSE
   falls by less than a factor 1.5 per 4x samples while the renderer's own variance
@@ -28,11 +34,14 @@ import argparse
 import base64
 import html
 import math
+import re
+import statistics
 from pathlib import Path
 
 import numpy as np
 
-from pipeline_data import MONTE_CARLO_MODES, budget_kind, by_scene, load_json, object_mask, read_exr, read_rows
+from pipeline_data import (MONTE_CARLO_MODES, budget_kind, by_scene, cost_per_sample, load_json, object_mask,
+                           read_exr, read_rows)
 
 TARGETS = [1e-2, 1e-3]
 
@@ -52,8 +61,8 @@ def exact_or_positive(x):
 
 def time_to(rows, target):
     """(seconds, how) for relMSE to reach target; how is '', '<=', '~' or 'never'."""
-    pts = sorted(((r["render_seconds"], r["relmse"]) for r in rows
-                  if finite_positive(r["render_seconds"]) and exact_or_positive(r["relmse"])))
+    pts = sorted(((r["modelled_seconds"], r["relmse"]) for r in rows
+                  if finite_positive(r["modelled_seconds"]) and exact_or_positive(r["relmse"])))
     if not pts:
         return math.nan, "never"
     if pts[0][1] <= target:
@@ -64,10 +73,10 @@ def time_to(rows, target):
         if e1 <= target < e0:
             f = math.log(target / e0) / math.log(e1 / e0)
             return math.exp(math.log(t0) + f * math.log(t1 / t0)), ""
-    rungs = [r for r in ladder(rows) if finite_positive(r["relmse"]) and finite_positive(r["render_seconds"])][-3:]
+    rungs = [r for r in ladder(rows) if finite_positive(r["relmse"]) and finite_positive(r["modelled_seconds"])][-3:]
     if len(rungs) >= 2:
         slope = (math.log(rungs[-1]["relmse"] / rungs[0]["relmse"]) /
-                 math.log(rungs[-1]["render_seconds"] / rungs[0]["render_seconds"]))
+                 math.log(rungs[-1]["modelled_seconds"] / rungs[0]["modelled_seconds"]))
         if slope < -0.1:
             t_end, e_end = pts[-1]
             return t_end * (target / e_end) ** (1.0 / slope), "~"
@@ -77,20 +86,14 @@ def time_to(rows, target):
 def efficiency(rows):
     timed = [r for r in rows if budget_kind(r["budget"]) == "time"] or ladder(rows)
     # relMSE 0 (exact, e.g. every mode under a black map) is infinitely efficient.
-    values = sorted(1.0 / (r["relmse"] * r["render_seconds"]) if r["relmse"] > 0 else math.inf for r in timed
-                    if exact_or_positive(r["relmse"]) and finite_positive(r["render_seconds"]))
+    values = sorted(1.0 / (r["relmse"] * r["modelled_seconds"]) if r["relmse"] > 0 else math.inf for r in timed
+                    if exact_or_positive(r["relmse"]) and finite_positive(r["modelled_seconds"]))
     return values[len(values) // 2] if values else math.nan
 
 
 def rank_of(mode, eff):
     """1 + how many modes are strictly more efficient (tied modes share a rank)."""
     return str(1 + sum(e > eff[mode] for e in eff.values() if not math.isnan(e)))
-
-
-def cost_per_sample(rows):
-    rungs = ladder(rows)
-    samples = sum(r["object_samples"] for r in rungs)
-    return sum(r["render_seconds"] for r in rungs) / samples if samples > 0 else math.nan
 
 
 def nan_samples(rows):
@@ -171,16 +174,17 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
     eff = {m: efficiency(per_mode[m]) for m in modes}
     ranked = sorted((m for m in modes if not math.isnan(eff[m])), key=lambda m: -eff[m])
     table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
-                                                                       "s per M samples", "NaN/Inf samples", "flags"]]
+                                                                       "least s per M samples", "NaN/Inf samples", "flags"]]
     for m in modes:
         cps = cost_per_sample(per_mode[m])
         table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
                      [f"{eff[m]:.3g}", rank_of(m, eff) if m in ranked else "-", f"{cps * 1e6:.3g}",
                       f"{nan_samples(per_mode[m]):.0f}", "; ".join(mode_flags[m]) or "-"])
     notes = []
+    mis_over_env_is = math.nan
     if "mis" in modes and "env-is" in modes:
-        ratio = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
-        notes.append(f"Cost per sample of mis over env-is: {ratio:.2f}x.")
+        mis_over_env_is = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
+        notes.append(f"Cost per sample of mis over env-is: {mis_over_env_is:.2f}x.")
     exact = [m for m in ranked if math.isinf(eff[m])]
     if len(exact) > 1:
         notes.append(f"Exact (relMSE 0 at equal time): {', '.join(exact)}; no ranking among them.")
@@ -204,22 +208,149 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
             f"view `{first['view']}`, theta {first['theta']:g}, phi {first['phi']:g}; renderer {first['renderer']}.")
     return {"scene": scene, "what": what, "table": table, "notes": notes,
             "plot": f"{plots}/{scene}.png", "sheet": f"{sheets}/{scene}.png",
-            "flags": reference_flags + [(m, f) for m in modes for f in mode_flags[m]]}
+            "flags": reference_flags + [(m, f) for m in modes for f in mode_flags[m]],
+            "modes": modes, "efficiency": eff, "checked": check.exists(), "ranked": ranked,
+            "mis_over_env_is": mis_over_env_is}
+
+
+# Flag kinds, in the order the report lists them: (heading, how its flag texts begin,
+# whether that beginning, up to its first ': ', is the heading again and is left out
+# under it).
+FLAG_KINDS = [("NaN or Inf samples", "NaN:", True), ("not deterministic", "differs from its reference", False),
+              ("biased or under-sampled", "biased or under-sampled", True),
+              ("cannot reach the integrand's peak (the lobe, or a small light)", "cannot reach the integrand's peak",
+               True),
+              ("reference disagrees with its mis check", "only ", False)]
+REFERENCE_KIND = FLAG_KINDS[-1][0]
+
+
+def flag_kind(mode, text):
+    """(kind, the text less what the kind's heading says)."""
+    for kind, start, repeats in FLAG_KINDS:
+        if text.startswith(start) and (mode == "reference") == (kind == REFERENCE_KIND):
+            return kind, text.split(": ", 1)[1] if repeats and ": " in text else text
+    raise ValueError(f"report.py: a flag of no known kind: {text}")
+
+
+def flags_by_kind(sections):
+    """[(kind, [(scene, mode, detail), ...]), ...] in FLAG_KINDS order, kinds with none left out."""
+    flagged = [(*flag_kind(m, f), s["scene"], m) for s in sections for m, f in s["flags"]]
+    return [(kind, [(scene, m, detail) for k, detail, scene, m in flagged if k == kind])
+            for kind, _, _ in FLAG_KINDS if any(k == kind for k, *_ in flagged)]
+
+
+def all_modes(sections):
+    order = MONTE_CARLO_MODES
+    return sorted({m for s in sections for m in s["modes"]}, key=lambda m: order.index(m) if m in order else len(order))
+
+
+def winner(section):
+    """The scene's most efficient mode, 'exact' when several tie at relMSE 0, None without any."""
+    ranked, eff = section["ranked"], section["efficiency"]
+    if not ranked:
+        return None
+    return "exact" if sum(math.isinf(eff[m]) for m in ranked) > 1 else ranked[0]
+
+
+def relative_efficiency(section, mode):
+    """The mode's efficiency over the scene's best (1 for the best, and for each of several exact modes)."""
+    eff = section["efficiency"].get(mode, math.nan)
+    best = section["efficiency"][section["ranked"][0]] if section["ranked"] else math.nan
+    if math.isnan(eff) or math.isnan(best):
+        return math.nan
+    if math.isinf(best):
+        return 1.0 if math.isinf(eff) else 0.0
+    return eff / best
+
+
+def overview_cells(sections):
+    """Per scene, per mode of all_modes: (text, relative efficiency, is the winner, is flagged)."""
+    modes = all_modes(sections)
+    table = []
+    for s in sections:
+        flagged = {m for m, _ in s["flags"]}
+        win = winner(s)
+        cells = []
+        for m in modes:
+            rel = relative_efficiency(s, m)
+            exact = math.isinf(s["efficiency"].get(m, math.nan))
+            text = "-" if math.isnan(rel) else ("exact" if exact else f"{rel:.2f}" if rel >= 0.01 else f"{rel:.1g}")
+            cells.append((text, rel, m == win or (win == "exact" and exact), m in flagged))
+        table.append((s["scene"], cells))
+    return modes, table
+
+
+OVERVIEW_CAPTION = ("Each cell: the mode's efficiency, 1 / (relMSE x seconds) over its equal-time renders, "
+                    "relative to the scene's most efficient mode (1.00, marked \u2605); \u2691: the mode is "
+                    "flagged below. Seconds are a render's samples times the mode's least cost per sample "
+                    "over its renders, ladder and equal-time, as a minimum of repeats (the robust time axis "
+                    "of every plot and time here; the raw clock is `render_seconds` in results.csv).")
+TIME_AXIS_CAPTION = ("x: seconds = samples x the mode's least cost per sample over its renders "
+                     "(a minimum of repeats: robust to the clock's noise; raw seconds in results.csv); "
+                     "line: the sample ladder, hollow squares: the equal-time renders.")
+
+
+def summary_lines(sections):
+    """Three lines: who won how many scenes, the flags by kind, the references' checks."""
+    wins = {}
+    for s in sections:
+        w = winner(s)
+        if w is not None:
+            wins[w] = wins.get(w, 0) + 1
+    n = len(sections)
+    won = ", ".join(f"{m} on {k}" for m, k in sorted(wins.items(), key=lambda kv: -kv[1])) or "none ranked"
+    kinds = flags_by_kind(sections)
+    count = sum(len(items) for _, items in kinds)
+    counts = "; ".join(f"{kind.split(' (')[0]} {len(items)}" for kind, items in kinds)  # headings less their notes
+    flag_line = (f"Flags: {count} ({counts})."
+                 if count else "Flags: none.")
+    checked = sum(s["checked"] for s in sections)
+    bad_refs = sum(len(items) for kind, items in kinds if kind == REFERENCE_KIND)
+    ratios = sorted(s["mis_over_env_is"] for s in sections if math.isfinite(s["mis_over_env_is"]))
+    cost = f"; mis costs {statistics.median(ratios):.2f}x env-is per sample (median)" if ratios else ""
+    return [f"Most efficient mode of {n} scene{'s' if n != 1 else ''}: {won}.", flag_line,
+            f"References: {checked - bad_refs} of {checked} agree with their long mis checks{cost}."]
 
 
 def markdown(sections):
     lines = ["# Pipeline report", ""]
-    flagged = [(s["scene"], m, f) for s in sections for m, f in s["flags"]]
-    lines.append("## Flags")
-    lines += [f"- {scene}: **{m}**: {f}" for scene, m, f in flagged] or ["- none"]
+    modes, table = overview_cells(sections)
+    lines.append("| scene | " + " | ".join(modes) + " |")
+    lines.append("|---|" + "---|" * len(modes))
+    for scene, cells in table:
+        lines.append(f"| [{scene}](#{scene}) | " + " | ".join(
+            (f"**\u2605 {text}**" if win else text) + (" \u2691" if flagged else "")
+            for text, _, win, flagged in cells) + " |")
+    lines += ["", OVERVIEW_CAPTION, ""] + summary_lines(sections)
+    lines += ["", "## Flags"]
+    kinds = flags_by_kind(sections)
+    for kind, items in kinds:
+        lines += ["", f"### {kind} ({len(items)})", ""] + [f"- {scene}: **{m}**: {f}" for scene, m, f in items]
+    if not kinds:
+        lines += ["", "None."]
     for s in sections:
         lines += ["", f"## {s['scene']}", "", s["what"], ""]
         lines.append("| " + " | ".join(s["table"][0]) + " |")
         lines.append("|" + "---|" * len(s["table"][0]))
         lines += ["| " + " | ".join(row) + " |" for row in s["table"][1:]]
-        lines += [""] + s["notes"] + ["", f"![relMSE against time]({s['plot']})", "",
+        lines += [""] + s["notes"] + ["", f"![relMSE against time]({s['plot']})", "", TIME_AXIS_CAPTION, "",
                                       f"![equal-time contact sheet]({s['sheet']})"]
     return "\n".join(lines) + "\n"
+
+
+def inline(text):
+    """Markdown's inline code and bold of a report line, as HTML (the rest escaped)."""
+    out = html.escape(text, quote=False)
+    out = re.sub(r"`([^`]+)`", r"<code>\1</code>", out)
+    return re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", out)
+
+
+def cell_colour(rel):
+    """Green at the scene's best, through yellow, to red at a hundredth of it and below (log scale)."""
+    if math.isnan(rel):
+        return "#eee"
+    hue = 120 * (1 - min(1.0, -math.log10(max(rel, 1e-300)) / 2))
+    return f"hsl({hue:.0f},70%,78%)"
 
 
 def data_uri(path):
@@ -235,17 +366,35 @@ def html_page(sections, base):
     e = html.escape
     out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Pipeline report</title>",
            "<style>body{font-family:sans-serif;max-width:70em;margin:auto}table{border-collapse:collapse}"
-           "td,th{border:1px solid #999;padding:2px 6px}.flag{color:#b00}</style></head><body>",
-           "<h1>Pipeline report</h1><h2>Flags</h2><ul>"]
-    flagged = [(s["scene"], m, f) for s in sections for m, f in s["flags"]]
-    out += [f"<li class='flag'>{e(scene)}: <b>{e(m)}</b>: {e(f)}</li>" for scene, m, f in flagged] or ["<li>none</li>"]
-    out.append("</ul>")
+           "td,th{border:1px solid #999;padding:2px 6px}.flag{color:#b00}td.rel{text-align:right}"
+           "td.win{font-weight:bold;outline:2px solid #060}code{background:#f2f2f2;padding:0 2px}"
+           ".caption{font-size:90%;color:#444}</style></head><body>",
+           "<h1>Pipeline report</h1>"]
+    modes, table = overview_cells(sections)
+    out.append("<table id='overview'><tr><th>scene</th>" + "".join(f"<th>{e(m)}</th>" for m in modes) + "</tr>")
+    for scene, cells in table:
+        out.append(f"<tr><td><a href='#{e(scene)}'>{e(scene)}</a></td>" + "".join(
+            f"<td class='rel{' win' if win else ''}' style='background:{cell_colour(rel)}'>"
+            f"{'&#9733; ' if win else ''}{e(text)}{' &#9873;' if flagged else ''}</td>"
+            for text, rel, win, flagged in cells) + "</tr>")
+    out.append(f"</table><p class='caption'>{inline(OVERVIEW_CAPTION)}</p>")
+    out.append("<p id='summary'>" + "<br>".join(inline(line) for line in summary_lines(sections)) + "</p>")
+    out.append("<h2>Flags</h2>")
+    kinds = flags_by_kind(sections)
+    for kind, items in kinds:
+        out.append(f"<h3>{e(kind)} ({len(items)})</h3><ul>")
+        out += [f"<li class='flag'><a href='#{e(scene)}'>{e(scene)}</a>: <b>{e(m)}</b>: {inline(f)}</li>"
+                for scene, m, f in items]
+        out.append("</ul>")
+    if not kinds:
+        out.append("<p>None.</p>")
     for s in sections:
-        out.append(f"<h2 id='{e(s['scene'])}'>{e(s['scene'])}</h2><p>{e(s['what'])}</p><table>")
+        out.append(f"<h2 id='{e(s['scene'])}'>{e(s['scene'])}</h2><p>{inline(s['what'])}</p><table>")
         out.append("<tr>" + "".join(f"<th>{e(c)}</th>" for c in s["table"][0]) + "</tr>")
-        out += ["<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>" for row in s["table"][1:]]
-        out.append("</table>" + "".join(f"<p>{e(n)}</p>" for n in s["notes"]))
+        out += ["<tr>" + "".join(f"<td>{inline(c)}</td>" for c in row) + "</tr>" for row in s["table"][1:]]
+        out.append("</table>" + "".join(f"<p>{inline(n)}</p>" for n in s["notes"]))
         out.append(f"<img src='{e(data_uri(base / s['plot']))}' alt='relMSE against time' title='{e(s['plot'])}'><br>"
+                   f"<span class='caption'>{inline(TIME_AXIS_CAPTION)}</span><br>"
                    f"<img src='{e(data_uri(base / s['sheet']))}' alt='equal-time contact sheet' "
                    f"title='{e(s['sheet'])}'>")
     out.append("</body></html>")
@@ -266,12 +415,14 @@ def main():
     parser.add_argument("--sheets", required=True, help="the contact sheets' folder, relative to the report")
     parser.add_argument("--md", required=True)
     parser.add_argument("--html", required=True)
+    parser.add_argument("--summary", required=True, help="the three-line summary (text)")
     args = parser.parse_args()
     sections = [scene_section(scene, rows, args.scenes_dir, args.plots, args.sheets)
                 for scene, rows in by_scene(read_rows(args.csv)).items()]
     write_atomically(args.md, markdown(sections))
     # The images are embedded in the HTML (its paths are relative to the report's folder).
     write_atomically(args.html, html_page(sections, Path(args.html).parent))
+    write_atomically(args.summary, "\n".join(summary_lines(sections)) + "\n")
 
 
 if __name__ == "__main__":

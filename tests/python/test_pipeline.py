@@ -42,8 +42,8 @@ def smoke(tmp_path_factory):
     brdfs = root / "brdfs"
     shutil.copytree(SOURCE_DIR / "brdfs", brdfs)
     out = root / "out"
-    make("smoke", f"OUT={out}", f"BRDF_DIR={brdfs}", "-j2")
-    return {"root": root, "brdfs": brdfs, "out": out / "smoke"}
+    proc = make("smoke", f"OUT={out}", f"BRDF_DIR={brdfs}", "-j2")
+    return {"root": root, "brdfs": brdfs, "out": out / "smoke", "stdout": proc.stdout}
 
 
 def rows_of(smoke):
@@ -70,6 +70,18 @@ def test_smoke_outputs_are_complete_and_consistent(smoke):
     assert "<img src='" not in re.sub(r"<img src='data:", "", html)
     report = (out / "report.md").read_text()
     assert "Cost per sample of mis over env-is" in report and "time to relMSE 0.001" in report
+    # It opens with the scenes x modes table; its inline code is HTML code; the run
+    # ends by saying where the report is, then its three-line summary.
+    assert html.index("<table id='overview'>") < html.index("<h2>Flags</h2>") < html.index("<table>")
+    assert "BRDF <code>lambert.brdf</code>" in html and "`" not in re.sub(r"<img [^>]*>", "", html)
+    summary = (out / "summary.txt").read_text().splitlines()
+    assert len(summary) == 3 and summary[0].startswith("Most efficient mode of 2 scenes: "), summary
+    tail = smoke["stdout"].splitlines()
+    report_line = next(i for i, line in enumerate(tail) if line.startswith("Report: "))
+    assert tail[report_line] == f"Report: {out / 'report.html'} (and report.md beside it)"
+    assert tail[report_line + 1:report_line + 4] == summary
+    # The CSV keeps the raw clock beside the robust time axis of the plots and the report.
+    assert all(float(r["render_seconds"]) > 0 and float(r["modelled_seconds"]) > 0 for r in rows)
     # Every row's budget and metadata agree, and the reference is the convolution.
     for r in rows:
         assert r["renderer"], r

@@ -1,18 +1,23 @@
 """pipeline/report.py's rules on rows made up here (no renders): time to a target,
 efficiency and rank, the three flags, including an exact scene (relMSE 0, the
-black map) that must read as reached, not as never."""
+black map) that must read as reached, not as never; the robust time axis; and the
+report's layout: the overview table first, flags grouped by kind, inline code as
+HTML code, the three-line summary."""
 import math
+import re
 import sys
 
 from conftest import SOURCE_DIR
 
 sys.path.insert(0, str(SOURCE_DIR / "pipeline"))
+import pipeline_data  # noqa: E402
 import report  # noqa: E402
 
 
 def row(budget, relmse, seconds, spp=16, rel_variance=None, median_ratio=1.0, light_median_ratio=1.0, energy_ratio=1.0,
         nan_count=0.0):
-    return {"budget": budget, "relmse": float(relmse), "render_seconds": float(seconds), "spp": float(spp),
+    return {"budget": budget, "relmse": float(relmse), "render_seconds": float(seconds),
+            "modelled_seconds": float(seconds), "spp": float(spp),
             "rel_variance": float(relmse if rel_variance is None else rel_variance), "median_ratio": median_ratio,
             "light_median_ratio": light_median_ratio,
             "energy_ratio": energy_ratio, "nan_count": nan_count, "object_samples": 1000.0 * spp}
@@ -80,3 +85,92 @@ def test_smoke_check_wants_the_error_to_fall_with_the_samples_time_bought():
     assert not check_smoke.log_log_slope(spp + [7168], ladder_err + [5e-2]) < -0.5
     assert not check_smoke.log_log_slope(spp, [1e-2] * 4) < -0.5  # flat: biased or broken
     assert math.isnan(check_smoke.log_log_slope([16, 16], [1e-2, 2e-2]))
+
+
+def test_the_time_axis_is_samples_times_the_least_cost_per_sample():
+    """Millisecond renders whose clock went back and forth (a loaded machine: a 4-spp
+    render that waited 1 s for a core) get a time that grows with their samples: the
+    mode's least seconds per sample over its renders, as the minimum of repeats."""
+    rows = [{**r, "mode": "mis"} for r in ladder([1e-1, 2.5e-2, 6.25e-3, 1.5625e-3], seconds=[1.0, 0.002, 0.009, 0.03])]
+    rows.append({**row("t0p2", 2e-3, 0.2, spp=2000), "mode": "mis"})
+    rows.append({**row("spp4", 0.1, 5.0, spp=4), "mode": "uniform"})  # another mode's cost is its own
+    seconds = pipeline_data.modelled_seconds(rows)
+    cost = 0.2 / (1000.0 * 2000)
+    assert math.isclose(seconds[-1], 5.0)
+    rows, seconds = rows[:-1], seconds[:-1]
+    assert all(math.isclose(s, r["object_samples"] * cost) for s, r in zip(seconds, rows))
+    assert seconds[:4] == sorted(seconds[:4]) and seconds[0] < seconds[1]  # the raw clock had 0.004 > 0.002
+    # The report's times follow that axis, not the raw clock.
+    timed = [{**r, "modelled_seconds": s} for r, s in zip(rows, seconds)]
+    t, how = report.time_to(timed, 1e-2)
+    assert how == "" and 16 * 1000 * cost < t < 64 * 1000 * cost
+    assert math.isclose(report.efficiency(timed), 1 / (2e-3 * 2000 * 1000 * cost))
+
+
+def scene_rows(scene, best, others):
+    """One scene's rows: `best` converges as 1/spp, each of `others` (mode: factor) that many times worse."""
+    out = []
+    for mode, factor in {best: 1.0, **others}.items():
+        for r in ladder([f * factor for f in (1e-1, 2.5e-2, 6.25e-3, 1.5625e-3)]) + [row("t0p5", 1e-2 * factor, 0.5)]:
+            out.append({**r, "scene": scene, "mode": mode, "brdf": "ggx.brdf", "parameters": "alpha=0.3",
+                        "environment": scene.split("@")[1], "view": "front", "theta": 0.0, "phi": 0.0,
+                        "renderer": "llvmpipe"})
+    return out
+
+
+def sections(tmp_path):
+    rows = scene_rows("ggx@sky@front", "mis", {"env-is": 2.0, "uniform": 50.0})
+    rows += scene_rows("lambert@sky@front", "env-is", {"mis": 4.0, "uniform": 1e3})
+    # A flag of two kinds: NaN samples, and a peak that uniform cannot reach.
+    for r in rows:
+        if r["mode"] == "uniform" and r["scene"] == "lambert@sky@front":
+            r.update(relmse=r["relmse"] * 1e3, median_ratio=0.05)
+        if r["mode"] == "env-is" and r["scene"] == "ggx@sky@front":
+            r["nan_count"] = 2.0
+    return [report.scene_section(scene, scene_rows_, tmp_path, "plots", "sheets")
+            for scene, scene_rows_ in pipeline_data.by_scene(rows).items()]
+
+
+def test_the_report_opens_with_the_scenes_by_modes_table(tmp_path):
+    secs = sections(tmp_path)
+    md = report.markdown(secs)
+    first_table = md[md.index("| scene |"):].split("\n\n")[0].splitlines()
+    assert md.index("| scene |") < md.index("## Flags") < md.index("## ggx@sky@front")
+    assert first_table[0] == "| scene | uniform | env-is | mis |"
+    ggx = next(line for line in first_table if "ggx@sky@front" in line)
+    # env-is twice as noisy at equal time: half as efficient; mis the winner, env-is flagged (NaN).
+    assert ggx.split(" | ")[1:] == ["0.02", "0.50 \u2691", "**\u2605 1.00** |"], ggx
+    lam = next(line for line in first_table if "lambert@sky@front" in line)
+    assert "**\u2605 1.00**" in lam.split(" | ")[2] and "\u2691" in lam.split(" | ")[1], lam
+    page = report.html_page(secs, tmp_path)
+    tables = re.findall(r"<table[^>]*>.*?</table>", page, re.S)
+    assert "id='overview'" in tables[0] and page.index("<table") < page.index("<h2>Flags</h2>")
+    winners = re.findall(r"<td class='rel win' style='background:hsl\((\d+),[^']*'>&#9733; 1.00</td>", tables[0])
+    assert winners == ["120", "120"], tables[0]  # green, and marked
+    # Red far below the best, written as a power of ten rather than as 0.00.
+    assert "<td class='rel' style='background:hsl(0,70%,78%)'>1e-06 &#9873;</td>" in tables[0], tables[0]
+
+
+def test_flags_are_grouped_by_kind_and_the_summary_has_three_lines(tmp_path):
+    secs = sections(tmp_path)
+    kinds = report.flags_by_kind(secs)
+    assert [(kind, [(scene, m) for scene, m, _ in items]) for kind, items in kinds] == [
+        ("NaN or Inf samples", [("ggx@sky@front", "env-is")]),
+        ("cannot reach the integrand's peak (the lobe, or a small light)", [("lambert@sky@front", "uniform")])]
+    md = report.markdown(secs)
+    # Under its heading, a flag says what the heading does not: the NaN count, the figures.
+    assert "### NaN or Inf samples (1)\n\n- ggx@sky@front: **env-is**: 10 samples zeroed\n" in md, md
+    assert re.search(r"### cannot reach the integrand's peak \(the lobe, or a small light\) \(1\)\n\n"
+                     r"- lambert@sky@front: \*\*uniform\*\*: at 256 spp relMSE 1\.56e\+03, median pixel at 0\.05", md), md
+    assert report.summary_lines(secs) == [
+        "Most efficient mode of 2 scenes: mis on 1, env-is on 1.",
+        "Flags: 2 (NaN or Inf samples 1; cannot reach the integrand's peak 1).",
+        "References: 0 of 0 agree with their long mis checks; mis costs 1.00x env-is per sample (median)."]
+
+
+def test_the_html_renders_inline_code(tmp_path):
+    page = report.html_page(sections(tmp_path), tmp_path)
+    assert "BRDF <code>ggx.brdf</code> (alpha=0.3), environment <code>sky</code>" in page
+    body = re.sub(r"<img [^>]*>", "", page)
+    assert "`" not in body, [line for line in body.splitlines() if "`" in line]
+    assert report.inline("a `x<y` and **b**") == "a <code>x&lt;y</code> and <b>b</b>"
