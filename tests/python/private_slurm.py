@@ -21,9 +21,17 @@ DAEMONS = ["munged", "slurmctld", "slurmd"]
 CLIENTS = ["srun", "sinfo", "squeue", "scancel"]
 
 
+# The daemons are in /usr/sbin, which a user's PATH often lacks.
+SEARCH_PATH = os.pathsep.join([os.environ.get("PATH", ""), "/usr/sbin", "/sbin"])
+
+
+def program(name):
+    return shutil.which(name, path=SEARCH_PATH)
+
+
 def missing_programs():
-    """The programs this needs that are not on PATH (empty: it can run)."""
-    return [p for p in DAEMONS + CLIENTS if shutil.which(p) is None]
+    """The programs this needs that are not installed (empty: it can run)."""
+    return [p for p in DAEMONS + CLIENTS if program(p) is None]
 
 
 def free_port():
@@ -86,7 +94,7 @@ class PrivateSlurm:
 
     def spawn(self, name, argv):
         log = open(self.root / f"{name}.out", "w")
-        self.procs.append((name, subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, env=self.env,
+        self.procs.append((name, subprocess.Popen([program(argv[0])] + argv[1:], stdout=log, stderr=subprocess.STDOUT, env=self.env,
                                                   stdin=subprocess.DEVNULL)))
         log.close()
 
@@ -101,7 +109,7 @@ class PrivateSlurm:
             time.sleep(0.2)
 
     def node_state(self):
-        proc = subprocess.run(["sinfo", "-h", "-n", "node0", "-o", "%T"], capture_output=True, text=True,
+        proc = subprocess.run([program("sinfo"), "-h", "-n", "node0", "-o", "%T"], capture_output=True, text=True,
                               env=self.env, timeout=30)
         return proc.stdout.strip().rstrip("*") if proc.returncode == 0 else ""
 
