@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "core/large_page_allocator.hpp"
+#include "envmap/reconstruction.hpp"
 
 namespace ibl {
 
@@ -66,6 +67,8 @@ struct CubeMap {
   int faceSize = 0;
   int channels = 3;
   std::array<PixelBuffer, cube::kFaces> faces;  // large ones on huge pages
+  // What the texels average of the lat-long map they came from (brdfibl:reconstruction).
+  Reconstruction reconstruction = Reconstruction::Bilinear;
 
   CubeMap() = default;
   CubeMap(int size, int channelCount);

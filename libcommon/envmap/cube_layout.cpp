@@ -77,9 +77,18 @@ void readFace(const Image& image, FacePlacement p, CubeMap& cube, int face) {
     }
 }
 
-void stampMetadata(Image& image, CubeLayout layout) {
+void stampMetadata(Image& image, const CubeMap& cube, CubeLayout layout) {
   image.metadata[cubemeta::kLayout] = layoutName(layout);
   image.metadata[cubemeta::kFaceOrder] = cubemeta::kFaceOrderValue;
+  image.metadata[kReconstructionKey] = reconstructionName(cube.reconstruction);
+}
+
+// A file without the attribute predates the choice: its texels are bilinear.
+Reconstruction reconstructionOf(const Image& image, const fs::path& path) {
+  auto it = image.metadata.find(kReconstructionKey);
+  if (it == image.metadata.end()) return Reconstruction::Bilinear;
+  if (auto r = parseReconstruction(it->second)) return *r;
+  throw ToolError(path.string(), kReconstructionKey + " metadata says '" + it->second + "', expected bilinear or box");
 }
 
 void checkMetadata(const Image& image, const fs::path& path, CubeLayout expected) {
@@ -101,14 +110,14 @@ Image packCube(const CubeMap& cube, CubeLayout layout) {
   const glm::ivec2 cells = layoutCells(layout);
   Image image(cells.x * cube.faceSize, cells.y * cube.faceSize, cube.channels);
   for (int f = 0; f < cube::kFaces; ++f) copyFace(cube, f, image, facePlacement(layout, f));
-  stampMetadata(image, layout);
+  stampMetadata(image, cube, layout);
   return image;
 }
 
 Image faceImage(const CubeMap& cube, int face) {
   Image image(cube.faceSize, cube.faceSize, cube.channels);
   copyFace(cube, face, image, {0, 0, false});
-  stampMetadata(image, CubeLayout::Faces);
+  stampMetadata(image, cube, CubeLayout::Faces);
   image.metadata[cubemeta::kFace] = cube::faceNames()[face];
   return image;
 }
@@ -146,6 +155,7 @@ CubeMap unpackCube(const Image& image, const fs::path& path) {
     throw ToolError(path.string(), "size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                                        " does not fit the " + it->second + " layout");
   CubeMap cube(image.width / cells.x, image.channels);
+  cube.reconstruction = reconstructionOf(image, path);
   for (int f = 0; f < cube::kFaces; ++f) readFace(image, facePlacement(*layout, f), cube, f);
   return cube;
 }
@@ -156,9 +166,16 @@ void readFaceInto(CubeMap& cube, const Image& image, int face, const fs::path& f
   if (name == image.metadata.end() || name->second != cube::faceNames()[face])
     throw ToolError(file.string(), "face metadata does not say " + cube::faceNames()[face]);
   if (image.width != image.height) throw ToolError(file.string(), "cube face is not square");
-  if (face == 0) cube = CubeMap(image.width, image.channels);
+  const Reconstruction reconstruction = reconstructionOf(image, file);
+  if (face == 0) {
+    cube = CubeMap(image.width, image.channels);
+    cube.reconstruction = reconstruction;
+  }
   if (image.width != cube.faceSize || image.channels != cube.channels)
     throw ToolError(file.string(), "face size or channels differ from the +X face");
+  if (reconstruction != cube.reconstruction)
+    throw ToolError(file.string(), kReconstructionKey + " metadata says " + reconstructionName(reconstruction) +
+                                       ", the +X face's says " + reconstructionName(cube.reconstruction));
   readFace(image, {0, 0, false}, cube, face);
 }
 

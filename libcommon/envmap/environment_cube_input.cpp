@@ -31,7 +31,8 @@ std::size_t enforceValidCube(CubeMap& cube, const std::string& file, bool saniti
 
 }  // namespace
 
-EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceSize, bool sanitize, int threads) {
+EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceSize, bool sanitize, int threads,
+                                    std::optional<Reconstruction> reconstruction) {
   const std::string name = path.string();
   EnvironmentCube result;
   const bool facesLayout = name.find('%') != std::string::npos;
@@ -41,7 +42,8 @@ EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceS
       result.fromLatlong = true;
       LatlongInput in = checkLatlong(std::move(image), name, sanitize);
       result.sanitizedValues = in.sanitizedValues;
-      result.cube = latlongToCube(in.rgb, faceSize > 0 ? faceSize : defaultFaceSize(in.rgb.width), threads);
+      result.cube = latlongToCube(in.rgb, faceSize > 0 ? faceSize : defaultFaceSize(in.rgb.width), threads,
+                                  reconstruction.value_or(Reconstruction::Bilinear));
       return result;
     }
     result.cube = unpackCube(image, path);
@@ -52,6 +54,12 @@ EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceS
     throw ToolError(name,
                     "is a cube of face size " + std::to_string(result.cube.faceSize) + "; --face-size " +
                         std::to_string(faceSize) + " only applies to lat-long maps",
+                    kExitUsage);
+  if (reconstruction && *reconstruction != result.cube.reconstruction)
+    throw ToolError(name,
+                    "is a cube of " + reconstructionName(result.cube.reconstruction) +
+                        " reconstruction; --reconstruction " + reconstructionName(*reconstruction) +
+                        " only applies to lat-long maps",
                     kExitUsage);
   result.sanitizedValues = enforceValidCube(result.cube, name, sanitize);
   return result;

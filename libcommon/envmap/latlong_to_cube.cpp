@@ -10,6 +10,7 @@
 #include "core/parallel.hpp"
 #include "envmap/fast_atan2.hpp"
 #include "envmap/latlong.hpp"
+#include "envmap/latlong_to_cube_box.hpp"
 
 namespace ibl {
 
@@ -423,7 +424,12 @@ struct Conversion {
 
 }  // namespace
 
-CubeMap latlongToCube(const Image& rgb, int faceSize, int threads) {
+CubeMap latlongToCube(const Image& rgb, int faceSize, int threads, Reconstruction reconstruction) {
+  if (reconstruction == Reconstruction::Box) {
+    CubeMap cube = latlongToCubeBox(rgb, faceSize, threads);
+    cube.reconstruction = Reconstruction::Box;
+    return cube;
+  }
   const int F = faceSize;
   limits::check(limits::kFaceSize, static_cast<std::uint64_t>(std::max(F, 0)), "face size " + std::to_string(F));
   CubeMap cube(F, rgb.channels);

@@ -24,7 +24,9 @@ namespace ibl {
 // are smaller still, so the equator's detail is kept everywhere.
 int defaultFaceSize(int latlongWidth);
 
-// rgb: any channel count up to 4, width == 2 * height.
-CubeMap latlongToCube(const Image& rgb, int faceSize, int threads);
+// rgb: any channel count up to 4, width == 2 * height. Bilinear here; box in
+// latlong_to_cube_box.hpp. The cube records which.
+CubeMap latlongToCube(const Image& rgb, int faceSize, int threads,
+                      Reconstruction reconstruction = Reconstruction::Bilinear);
 
 }  // namespace ibl

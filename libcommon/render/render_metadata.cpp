@@ -56,6 +56,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   if (s.mode != Mode::Directional) {
     m["brdfibl:environment"] = f.environment;
     m["brdfibl:environmentHash"] = hex64(f.environmentHash);
+    m["brdfibl:reconstruction"] = f.reconstruction;
     if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
     m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
   }

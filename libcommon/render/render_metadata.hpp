@@ -13,7 +13,8 @@ namespace ibl::render {
 struct RunFacts {
   std::string environment;  // the map's path
   std::uint64_t environmentHash = 0;
-  std::string cdf;  // "" when built in memory or unused
+  std::string reconstruction;  // the cube's brdfibl:reconstruction (a lat-long map: bilinear, as converted)
+  std::string cdf;             // "" when built in memory or unused
   double renderSeconds = 0;
   double totalSeconds = 0;
   std::uint64_t nanCount = 0;

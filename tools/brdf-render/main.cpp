@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/freed_memory.hpp"
 #include "core/interrupt.hpp"
+#include "envmap/reconstruction.hpp"
 #include "gl/context.hpp"
 #include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
@@ -234,6 +235,7 @@ int main(int argc, char** argv) {
         r::RunFacts facts = meshFacts;
         facts.environment = iblPath.string();
         facts.environmentHash = env.hash;
+        facts.reconstruction = ibl::reconstructionName(env.input.cube.reconstruction);
         facts.cdf = cdf;
         facts.renderSeconds = renderSeconds;
         facts.nanCount = out.nanCount;

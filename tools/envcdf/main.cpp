@@ -17,6 +17,7 @@
 #include "envmap/env_distribution_report.hpp"
 #include "envmap/env_pdf_image.hpp"
 #include "envmap/environment_cube_input.hpp"
+#include "envmap/reconstruction.hpp"
 #include "gl/context.hpp"
 #include "gl/env_sampling.hpp"
 #include "image/image_io.hpp"
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, kTool);
   app.require_subcommand(1);
 
-  std::string input, output, weighting = "luminance";
+  std::string input, output, weighting = "luminance", reconstruction;
   int faceSize = 0, threads = 0;
   bool compensation = false, sanitize = false, verbose = false, json = false;
   std::uint32_t count = 0, seed = 0;
@@ -61,6 +62,10 @@ int main(int argc, char** argv) {
                   "subtract the mean and clamp at zero (Karlik et al. 2019); for the mis mode only");
   build->add_option("--face-size", faceSize, "face size for a lat-long input (default as latlong2cube)")
       ->check(CLI::PositiveNumber);
+  build
+      ->add_option("--reconstruction", reconstruction,
+                   "bilinear (default) or box, for a lat-long input as latlong2cube")
+      ->check(CLI::IsMember(ibl::reconstructionNames()));
   build->add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   build->add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
   build->add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
@@ -88,7 +93,8 @@ int main(int argc, char** argv) {
   return ibl::runGuarded(kTool, [&] {
     if (build->parsed()) {
       ibl::StepTimer timer(kTool, verbose);
-      ibl::EnvironmentCube env = ibl::readEnvironmentCube(input, faceSize, sanitize, threads);
+      ibl::EnvironmentCube env =
+          ibl::readEnvironmentCube(input, faceSize, sanitize, threads, ibl::parseReconstruction(reconstruction));
       timer.step("read " + input);
       if (env.sanitizedValues > 0)
         ibl::reportNote(kTool, input + ": set " + std::to_string(env.sanitizedValues) +
@@ -96,6 +102,8 @@ int main(int argc, char** argv) {
       ibl::EnvBuildOptions options{*ibl::parseWeighting(weighting), compensation, threads};
       ibl::EnvDistribution dist = ibl::buildEnvDistribution(env.cube, input, options);
       if (env.fromLatlong) dist.info.buildOptions += " --face-size " + std::to_string(env.cube.faceSize);
+      if (env.fromLatlong && env.cube.reconstruction == ibl::Reconstruction::Box)
+        dist.info.buildOptions += " --reconstruction box";
       if (sanitize) dist.info.buildOptions += " --sanitize";
       timer.step("built the distribution");
       ibl::writeEnvDistribution(output, dist);

@@ -9,6 +9,7 @@
 #include "envmap/cube_to_latlong.hpp"
 #include "envmap/environment_input.hpp"
 #include "envmap/latlong_to_cube.hpp"
+#include "envmap/reconstruction.hpp"
 #include "image/image_io.hpp"
 
 int main(int argc, char** argv) {
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
       "sphere's integral is kept. Default face size: the smallest multiple of 8 >= W/pi,\n"
       "so a texel at a face centre is no larger than a source texel on the equator."};
   ibl::configureApp(app, tool);
-  std::string input, output, layoutName = "strip";
+  std::string input, output, layoutName = "strip", reconstruction = "bilinear";
   int faceSize = 0, threads = 0;
   std::string compression = ibl::kDefaultExrCompression;
   bool half = false, sanitize = false, verbose = false;
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--layout", layoutName, "strip (6F x F), hcross (4F x 3F), vcross (3F x 4F) or faces")
       ->check(CLI::IsMember({"strip", "hcross", "vcross", "faces"}));
+  app.add_option("--reconstruction", reconstruction,
+                 "what each texel averages over its footprint: the map's bilinear reconstruction (default)\n"
+                 "or box, the map as piecewise constant (docs/conventions.md)")
+      ->check(CLI::IsMember(ibl::reconstructionNames()));
   app.add_flag("--half", half, "write half floats instead of float32");
   app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
       ->check(CLI::IsMember(ibl::losslessExrCompressions()));
@@ -50,8 +55,8 @@ int main(int argc, char** argv) {
       ibl::reportNote(
           tool, input + ": set " + std::to_string(in.sanitizedValues) + " NaN, Inf or negative channel values to zero");
     const int F = faceSize > 0 ? faceSize : ibl::defaultFaceSize(in.rgb.width);
-    const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads);
-    timer.step("converted to face size " + std::to_string(F));
+    const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads, *ibl::parseReconstruction(reconstruction));
+    timer.step("converted to face size " + std::to_string(F) + " (" + reconstruction + ")");
     ibl::writeCube(output, cube, layout, {half, compression});
     timer.step("wrote " + output);
     return 0;
