@@ -118,7 +118,7 @@ class BoxIntegrator {
     for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
       if (!(breaks[b + 1] > breaks[b])) continue;
       const glm::dvec3 &pa = s.points[b], &pb = s.points[b + 1];
-      const glm::dvec3 mid = at(0.5 * (breaks[b] + breaks[b + 1]));
+      const glm::dvec3 mid = pa + pb;  // a direction inside the piece (pieces are shorter than pi)
       const int column = std::min(W_ - 1, static_cast<int>(phiOf(mid) / dPhi_));
       const int row = std::clamp(static_cast<int>(thetaOf(mid) / dTheta_), 0, H_ - 1);
       const double cross = pa.x * pb.z - pa.z * pb.x;
@@ -129,21 +129,28 @@ class BoxIntegrator {
     }
   }
 
-  // The loop integral of the pieces: out = the map's mean over the footprint.
+  // Sorts the pieces by column, for integrate().
+  static void sortPieces(Scratch& s) {
+    std::sort(s.pieces.begin(), s.pieces.end(), [](const Piece& a, const Piece& b) { return a.column < b.column; });
+  }
+
+  // The loop integral of the (sorted) pieces: out = the map's mean over the footprint.
   // Each column's Q is counted from the top of the highest row the footprint
   // reaches in it (a constant per column changes nothing around a loop that does
   // not wind about the pole), from the pole itself when the footprint touches it.
-  // flipped: rows are read bottom-up (the -Y face as the mirror image of +Y).
-  void integrate(Scratch& s, bool touchesPole, bool flipped, float* out) const {
-    std::vector<Piece>& pieces = s.pieces;
-    std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.column < b.column; });
+  // The map is read `turns` quarter turns further in phi (columns + turns W/4)
+  // and, when flipped, bottom-up: the same pieces then serve the footprint turned
+  // about +Y, or mirrored to -Y (theta -> pi - theta).
+  void integrate(Scratch& s, bool touchesPole, int turns, bool flipped, float* out) const {
+    const std::vector<Piece>& pieces = s.pieces;
+    const int offset = turns * (W_ / 4);
     double acc[kMaxChannels] = {};
     double area = 0.0;
     for (std::size_t first = 0; first < pieces.size();) {
-      const int column = pieces[first].column;
+      const int column = (pieces[first].column + offset) % W_;
       std::size_t last = first;
       int kMin = pieces[first].row, kMax = pieces[first].row;
-      for (; last < pieces.size() && pieces[last].column == column; ++last)
+      for (; last < pieces.size() && pieces[last].column == pieces[first].column; ++last)
         kMin = std::min(kMin, pieces[last].row), kMax = std::max(kMax, pieces[last].row);
       if (touchesPole) kMin = 0;
       // prefix[(k - kMin) C + ch]: Q at the top of row k, from the top of row kMin.
@@ -179,27 +186,64 @@ class BoxIntegrator {
   std::vector<double> u_, rowDepth_;
 };
 
-// Texel (i, j) of `face`; -Y is computed as +Y's texel (i, F-1-j) mirrored
-// (theta -> pi - theta), so the only pole a footprint ever touches is +Y's.
-void boxTexel(const BoxIntegrator& integrator, int face, int i, int j, CubeMap& cube, Scratch& s) {
-  const int F = cube.faceSize;
-  const bool flipped = face == 3;
-  const int geometryFace = flipped ? 2 : face, gj = flipped ? F - 1 - j : j;
-  const bool polar = geometryFace == 2;
+// The pieces of the footprint of texel (i, j) of `face` (+-X, +Y or +-Z), sorted.
+// Returns whether the footprint touches the pole.
+bool footprintPieces(const BoxIntegrator& integrator, int face, int i, int j, int F, Scratch& s) {
+  const bool polar = face == 2;
   const double a0 = 2.0 * i / F - 1.0, a1 = 2.0 * (i + 1) / F - 1.0;
-  const double b0 = 2.0 * gj / F - 1.0, b1 = 2.0 * (gj + 1) / F - 1.0;
-  const glm::dvec3 corners[4] = {glm::normalize(cube::faceDirection(geometryFace, a0, b0)),
-                                 glm::normalize(cube::faceDirection(geometryFace, a1, b0)),
-                                 glm::normalize(cube::faceDirection(geometryFace, a1, b1)),
-                                 glm::normalize(cube::faceDirection(geometryFace, a0, b1))};
+  const double b0 = 2.0 * j / F - 1.0, b1 = 2.0 * (j + 1) / F - 1.0;
+  const glm::dvec3 corners[4] = {
+      glm::normalize(cube::faceDirection(face, a0, b0)), glm::normalize(cube::faceDirection(face, a1, b0)),
+      glm::normalize(cube::faceDirection(face, a1, b1)), glm::normalize(cube::faceDirection(face, a0, b1))};
   // Edges 1 and 3 keep a constant: meridians on the side faces, and on +Y where a = 0;
   // edges 0 and 2 keep b constant: a meridian on +Y where b = 0.
   const bool meridian[4] = {polar && b0 == 0.0, !polar || a1 == 0.0, polar && b1 == 0.0, !polar || a0 == 0.0};
   s.pieces.clear();
   for (int e = 0; e < 4; ++e)
     if (!meridian[e]) integrator.addEdge(corners[e], corners[(e + 1) % 4], s);
-  const bool touchesPole = polar && a0 <= 0.0 && a1 >= 0.0 && b0 <= 0.0 && b1 >= 0.0;
-  integrator.integrate(s, touchesPole, flipped, cube.texel(face, i, j));
+  BoxIntegrator::sortPieces(s);
+  return polar && a0 <= 0.0 && a1 >= 0.0 && b0 <= 0.0 && b1 >= 0.0;
+}
+
+// Row j of the side faces. -X, -Z and +X are +Z turned by one, two and three
+// quarter turns about +Y (phi + k pi/2, theta unchanged), a whole number of
+// columns when W is a multiple of 4: then they share +Z's pieces.
+void sideRow(const BoxIntegrator& integrator, int j, int W, CubeMap& cube, Scratch& s) {
+  static constexpr int kTurnOrder[4] = {4, 1, 5, 0};  // +Z, -X, -Z, +X
+  const int F = cube.faceSize;
+  for (int i = 0; i < F; ++i) {
+    if (W % 4 == 0) {
+      footprintPieces(integrator, kTurnOrder[0], i, j, F, s);
+      for (int r = 0; r < 4; ++r) integrator.integrate(s, false, r, false, cube.texel(kTurnOrder[r], i, j));
+    } else {
+      for (int face : kTurnOrder) {
+        footprintPieces(integrator, face, i, j, F, s);
+        integrator.integrate(s, false, 0, false, cube.texel(face, i, j));
+      }
+    }
+  }
+}
+
+// Row j of the polar faces. -Y's texel (i, F-1-j) is +Y's (i, j) mirrored
+// (theta -> pi - theta: the map read bottom-up), so the only pole a footprint
+// touches is +Y's; and turning +Y's texel (i, j) to (F-1-j, i) adds pi/2 to
+// every phi. Each orbit of four turns is computed once, from its first member,
+// when W is a multiple of 4.
+void polarRow(const BoxIntegrator& integrator, int j, int W, CubeMap& cube, Scratch& s) {
+  const int F = cube.faceSize;
+  const bool turns = W % 4 == 0;
+  for (int i = 0; i < F; ++i) {
+    const int orbit[4][2] = {{i, j}, {F - 1 - j, i}, {F - 1 - i, F - 1 - j}, {j, F - 1 - i}};
+    const int members = !turns ? 1 : (orbit[1][0] == i && orbit[1][1] == j) ? 1 : 4;
+    bool first = true;
+    for (int r = 1; r < members; ++r) first = first && (orbit[r][1] * F + orbit[r][0] > j * F + i);
+    if (!first) continue;
+    const bool touchesPole = footprintPieces(integrator, 2, i, j, F, s);
+    for (int r = 0; r < members; ++r) {
+      integrator.integrate(s, touchesPole, r, false, cube.texel(2, orbit[r][0], orbit[r][1]));
+      integrator.integrate(s, touchesPole, r, true, cube.texel(3, orbit[r][0], F - 1 - orbit[r][1]));
+    }
+  }
 }
 
 }  // namespace
@@ -209,12 +253,16 @@ CubeMap latlongToCubeBox(const Image& rgb, int faceSize, int threads) {
   limits::check(limits::kFaceSize, static_cast<std::uint64_t>(std::max(F, 0)), "face size " + std::to_string(F));
   CubeMap cube(F, rgb.channels);
   const BoxIntegrator integrator(rgb);
-  // Tasks: one texel row of one face.
-  parallelFor(static_cast<std::size_t>(cube::kFaces) * F, threads, [&](std::size_t begin, std::size_t end) {
+  // Tasks: row j of the side faces, or row j of the polar faces (each a few
+  // texels at once, sharing their pieces).
+  parallelFor(static_cast<std::size_t>(2) * F, threads, [&](std::size_t begin, std::size_t end) {
     Scratch scratch;
     for (std::size_t task = begin; task < end; ++task) {
-      const int face = static_cast<int>(task / F), j = static_cast<int>(task % F);
-      for (int i = 0; i < F; ++i) boxTexel(integrator, face, i, j, cube, scratch);
+      const int j = static_cast<int>(task % F);
+      if (task < static_cast<std::size_t>(F))
+        sideRow(integrator, j, rgb.width, cube, scratch);
+      else
+        polarRow(integrator, j, rgb.width, cube, scratch);
     }
   });
   return cube;

@@ -155,7 +155,7 @@ def latlong_power(img):
 BOX_TOLERANCE = 3e-7
 
 
-@pytest.mark.parametrize("w,f", [(16, 5), (24, 3), (12, 7), (8, 6)])
+@pytest.mark.parametrize("w,f", [(16, 5), (10, 4), (12, 7), (8, 6)])  # W = 10: no quarter turn is whole columns
 def test_box_is_the_exact_piecewise_constant_mean(tmp_path, w, f):
     rng = np.random.default_rng(w * 100 + f)
     img = rng.uniform(0.0, 1.0, (w // 2, w, 3))
@@ -392,15 +392,61 @@ def lookup(img, d):
     return img[j, i]
 
 
-def sunset_map(tmp_path):
-    """Blender's sunset, reduced to 256 x 128 by exact cell means (4 x 4 source texels each,
+def sunset_map(width=256):
+    """Blender's sunset, reduced to width x width/2 by exact cell means (k x k source texels each,
     weighted by solid angle), negatives zeroed: the small real map of the measurement."""
     src = BLENDER_WORLDS / "sunset.exr"
     if not src.exists():
         pytest.skip("blender-data is not installed (scripts/install-deps.sh installs it)")
     img = np.maximum(read_exr(src)[0][..., :3].astype(np.float64), 0)
     h, w = img.shape[:2]
-    k = w // 256
+    k = w // width
     row_weight = latlong_solid_angles(w, h)[:, 0]
     power = (img * row_weight[:, None, None]).reshape(h // k, k, w // k, k, 3).sum(axis=(1, 3))
     return power / (k * row_weight.reshape(h // k, k).sum(axis=1))[:, None, None]
+
+
+def test_measurement_ggx_001_under_sunset_agrees_with_the_piecewise_constant_map(tmp_path):
+    # Issue 18, item 7, at a CI size: Blender's sunset reduced to 256 x 128, cubes of face 176
+    # (twice the default: texels of at most 0.65 degrees, against a lobe ~1.5 degrees wide),
+    # GGX alpha 0.01 by the convolution, 16 x 16 pixels, against the NumPy sum over the map's
+    # texels as piecewise constant. Pixels that reflect a sharp edge: luminance within 0.02 rad of
+    # the mirror direction spans more than 4x; smooth ones: less than 1.1x within 0.06 rad.
+    # Measured (bilinear -> box): edge max 7.4% -> 2.3%, median 3.5% -> 0.7%; smooth max 0.08% -> 0.03%.
+    img = sunset_map(256)
+    src = tmp_path / "sunset256.exr"
+    write_exr(src, img.astype(np.float32))
+    res, alpha = 16, 0.01
+    x = ((np.arange(res) + 0.5) / res * 2 - 1) * 1.1
+    xx, yy = np.meshgrid(x, -x)
+    normals = np.stack([xx, yy, np.sqrt(np.maximum(0, 1 - xx * xx - yy * yy))], axis=-1)
+    V = np.array([0.0, 0.0, 1.0])
+    edge, smooth = [], []
+    for j, i in zip(*np.nonzero((xx * xx + yy * yy < 1) & (normals[..., 2] > 0.3))):
+        N = normals[j, i]
+        R = 2 * N[2] * N - V
+        near, wide = luminance(lookup(img, around(R, 0.02))), luminance(lookup(img, around(R, 0.06)))
+        if near.max() > 4 * near.min():
+            edge.append((j, i))
+        elif wide.max() < 1.1 * wide.min():
+            smooth.append((j, i))
+    assert len(edge) >= 6 and len(smooth) >= 10
+    reference = {p: piecewise_constant_ggx(img, normals[p], alpha) for p in edge + smooth}
+    errors = {}
+    for rec in ("bilinear", "box"):
+        cube = tmp_path / f"{rec}.exr"
+        run("latlong2cube", src, "-o", cube, "--face-size", "176", "--reconstruction", rec)
+        out = tmp_path / f"render_{rec}"
+        run("brdf-render", BRDFS / "ggx.brdf", "--quiet", "--ibl", cube, "--resolution", res, "--mode",
+            "convolution", "--param", f"alpha={alpha}", "--export", out)
+        image, attrs = read_exr(f"{out}.exr")
+        assert attrs["brdfibl:reconstruction"] == rec
+        errors[rec] = {kind: np.array([np.max(np.abs(image[p][:3] / reference[p] - 1)) for p in pixels])
+                       for kind, pixels in (("edge", edge), ("smooth", smooth))}
+    print({rec: {kind: (float(e.max()), float(np.median(e))) for kind, e in kinds.items()}
+           for rec, kinds in errors.items()})
+    box, bilinear = errors["box"], errors["bilinear"]
+    assert box["edge"].max() < 0.035 and np.median(box["edge"]) < 0.012
+    assert box["edge"].max() < bilinear["edge"].max() / 2.5
+    assert np.median(box["edge"]) < np.median(bilinear["edge"]) / 3
+    assert box["smooth"].max() < 0.001 and bilinear["smooth"].max() < 0.002
