@@ -253,13 +253,14 @@ CubeMap latlongToCubeBox(const Image& rgb, int faceSize, int threads) {
   limits::check(limits::kFaceSize, static_cast<std::uint64_t>(std::max(F, 0)), "face size " + std::to_string(F));
   CubeMap cube(F, rgb.channels);
   const BoxIntegrator integrator(rgb);
-  // Tasks: row j of the side faces, or row j of the polar faces (each a few
-  // texels at once, sharing their pieces).
+  // Tasks: row j of the side faces (even tasks) or of the polar faces (odd ones),
+  // each a few texels at once sharing their pieces; interleaved, because
+  // parallelFor hands each thread a contiguous range and a side row costs more.
   parallelFor(static_cast<std::size_t>(2) * F, threads, [&](std::size_t begin, std::size_t end) {
     Scratch scratch;
     for (std::size_t task = begin; task < end; ++task) {
-      const int j = static_cast<int>(task % F);
-      if (task < static_cast<std::size_t>(F))
+      const int j = static_cast<int>(task / 2);
+      if (task % 2 == 0)
         sideRow(integrator, j, rgb.width, cube, scratch);
       else
         polarRow(integrator, j, rgb.width, cube, scratch);
