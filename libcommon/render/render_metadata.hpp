@@ -13,6 +13,7 @@ namespace ibl::render {
 struct RunFacts {
   std::string environment;  // the map's path
   std::uint64_t environmentHash = 0;
+  std::string reconstruction;        // the cube's brdfibl:reconstruction (a lat-long map: bilinear, as converted)
   std::string cdf;                   // "" when built in memory or unused
   bool envTableCompensated = false;  // the table is MIS-compensated (misEnvSamples' rule)
   double renderSeconds = 0;
