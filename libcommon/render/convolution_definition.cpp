@@ -45,6 +45,10 @@ int maxCellsPerSide(int faceSize, long long budget) {
   return static_cast<int>(std::max<long long>(1, std::min(byPrecision, byLoop)));
 }
 
+int cosineCells(int faceSize) {
+  return std::max(1, (kCosineCellsPerFace + faceSize - 1) / std::max(1, faceSize));
+}
+
 int segmentRows(const ConvolutionDefinition& d, long long budget) {
   const int k = d.largest();
   if (k <= 1) return 1;
@@ -74,7 +78,7 @@ int segments(const ConvolutionDefinition& d, long long budget) {
   return (d.largest() + rows - 1) / rows;
 }
 
-ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees) {
+ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees, int finestFaceSize) {
   ConvolutionDefinition d;
   const std::size_t n = kProbeViews;
   const int most = maxCellsPerSide(faceSize, gl::kDefaultIterationBudget);
@@ -93,11 +97,16 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
     }
     double floor = lobe.floorByView[b];
     if (b + 1 < n) floor = std::min(floor, lobe.floorByView[b + 1]);
+    // The cosine's rule: on a cube coarser than kCosineCellsPerFace every texel, near the lobe or
+    // not, needs that many cells per face side, and so does the flat test's T x T sum.
+    const int cosine = cosineCells(finestFaceSize > 0 ? finestFaceSize : faceSize);
+    if (cosine > 1) radius = 4;
+    k = std::max(k, cosine);
     d.capped = d.capped || k > most;
     d.cells[b] = std::min(k, most);
     d.radii[b] = radius;
-    d.testCells[b] = std::max(1, static_cast<int>(std::ceil(d.cells[b] / kCellsPerLobe - 1e-9)));
-    d.floors[b] = floor > 0 && d.cells[b] > 1 && d.testCells[b] <= kMaxTestCells ? floor : 0;
+    d.testCells[b] = std::max(cosine, static_cast<int>(std::ceil(d.cells[b] / kCellsPerLobe - 1e-9)));
+    d.floors[b] = floor > 0 && d.testCells[b] < d.cells[b] && d.testCells[b] <= kMaxTestCells ? floor : 0;
     if (d.floors[b] == 0) d.testCells[b] = 1;
     d.lobeRadius = std::max(d.lobeRadius, radius);
   }

@@ -46,6 +46,16 @@ ConvolutionDefinition uniformDefinition(int k);
 inline constexpr long long kMaxCellsTimesFace = 1 << 18;
 int maxCellsPerSide(int faceSize, long long budget);
 
+// The cosine's rule (docs/convolution-accuracy.md): one evaluation per cell of F K cells per face
+// side integrates a lambert furnace to within 0.31 / (F K)^2 of its value at any normal (max over
+// 20000 normals; the horizon's kink and the cell centres off the cells' solid-angle centroids),
+// so definition auto takes F K >= kCosineCellsPerFace on every texel: at most 1.3e-3 (measured
+// worst, stated bound kCosineFurnaceBound). Cubes of 16 faces and more are not affected.
+inline constexpr int kCosineCellsPerFace = 16;
+inline constexpr double kCosineFurnaceBound = 2e-3;
+// ceil(kCosineCellsPerFace / F).
+int cosineCells(int faceSize);
+
 // The flat test: a band whose BRDF has a floor (f_r >= floor everywhere, measured by the probe and
 // carrying at least kFloorShare of the view's int g) first evaluates a texel near the lobe at
 // T x T points, T = ceil(K / kCellsPerLobe) (spacing at most the lobe's narrow width), and keeps
@@ -65,8 +75,12 @@ int segments(const ConvolutionDefinition& d, long long budget);
 // views' narrow widths and the larger of their radii (the last band the last
 // view's), at most maxCellsPerSide cells (then `capped`: the lobe wants a finer
 // cube), and the smaller of their floors (0 when either has none). Bands that begin beyond maxViewDegrees (the largest
-// angle between a visible normal and its view) keep K = 1: no pixel takes them.
-ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees = 90);
+// angle between a visible normal and its view) keep K = 1: no pixel takes them. The cosine's rule
+// (cosineCells) then raises every band in use to ceil(16 / F) cells on every texel, F the level-0
+// face size finestFaceSize (0: faceSize): a coarser level's texels stand for their level-0 texels
+// at their power centroids, which sub-cells would not keep.
+ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double maxViewDegrees = 90,
+                                     int finestFaceSize = 0);
 
 // "0:K 45:K 75:K 85:K 88:K 89.5:K" (metadata).
 std::string definitionText(const ConvolutionDefinition& d);

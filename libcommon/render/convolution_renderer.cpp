@@ -455,7 +455,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     if (!autoK) return uniformDefinition(s.convolutionDefinition);
     const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
     plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
-    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView);
+    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView, context.cube.faceSize);
   };
   if (s.level >= 0) {
     if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error

@@ -10,7 +10,7 @@
 // a radius from ibl_uLobeRadii by the band of its view angle (ibl_uBandCos: the
 // bands' lower cosines), and a texel whose bounding cone comes within that
 // radius of the pixel's mirror direction gets K x K sub-cells, each evaluated at its centre with its own
-// solid angle (the radiance is the texel's: piecewise constant); any other
+// exact solid angle (the radiance is the texel's: piecewise constant); any other
 // texel, its centre alone. Where the band has a floor (ibl_uLobeFloors > 0: the BRDF's smallest
 // f_r, a lambert term), a texel within the radius is first evaluated at T x T points
 // (ibl_uTestCells): if f_r stays within IBL_FLOOR_TOLERANCE of the floor at all of them, that
@@ -26,6 +26,7 @@
 // Deterministic: a pixel counts one "sample" (in the one draw with ibl_uMarks = 1),
 // so the accumulation's mean is the partial sum and its variance is 0.
 #include "render/lib/accumulate.glsl"
+#include "render/lib/cell_solid_angle.glsl"
 uniform sampler2D ibl_uTexels;
 uniform int ibl_uTexelOffset;
 uniform int ibl_uTexelCount;    // texels in the list: the loop stops there
@@ -72,20 +73,7 @@ vec3 ibl_faceDirection(int face, float a, float b) {
   return vec3(-a, -b, -1.0);
 }
 
-// Solid angle of the face-coordinate square of width h centred at (a, b):
-// the integral of (1 + a^2 + b^2)^(-3/2) by 2x2 Gauss-Legendre. The corner
-// formula's four atan2 terms cancel to nothing in float for small cells; the
-// quadrature's relative error is below 1e-7 for cells under 1/8 of a face.
-float ibl_cellDensity(float x, float y) {
-  float q = inversesqrt(1.0 + x * x + y * y);
-  return q * q * q;
-}
-float ibl_cellSolidAngle(float a, float b, float h) {
-  float o = h * 0.28867513459;  // h / (2 sqrt 3); written out: no loop for the driver's loop limit to count
-  return 0.25 * h * h *
-         (ibl_cellDensity(a - o, b - o) + ibl_cellDensity(a + o, b - o) + ibl_cellDensity(a - o, b + o) +
-          ibl_cellDensity(a + o, b + o));
-}
+// The sub-cells' exact solid angles: render/lib/cell_solid_angle.glsl (included above).
 #endif
 
 void main() {
