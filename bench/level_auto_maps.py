@@ -31,8 +31,9 @@ def render(cube, brdf, params, camera, out, *level):
     return pixels, attrs
 
 
-over, ratios, rows = 0, [], 0
-print(f"{'map':<10} {'brdf':<9} {'camera':<6} {'level':>5} {'texels':>6} {'probe':>9} {'image':>9} {'ratio':>6}")
+over, ratios, checks, warned, rows = 0, [], [], 0, 0
+print(f"{'map':<10} {'brdf':<9} {'camera':<6} {'level':>5} {'texels':>6} {'probe':>9} {'image':>9} {'ratio':>6} "
+      f"{'check':>9} {'size':>5} {'im/chk':>6}")
 with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
     for m in maps:
@@ -57,8 +58,19 @@ with tempfile.TemporaryDirectory() as t:
                     flag = " OVER"
                 if probe:
                     ratios.append(e / probe)
+                # The render's own check of its cut (brdfibl:levelCheck; 0 when it kept level 0).
+                check = float(a.get("brdfibl:levelCheck", "nan"))
+                if check > tolerance:
+                    warned += 1
+                    flag += " WARNED"
+                if probe and check > 0:
+                    checks.append(e / check)
                 print(f"{m.stem:<10} {label:<9} {cam:<6} {level:>5} {a['brdfibl:convolutionTexels']:>6} "
-                      f"{probe if probe else float('nan'):9.2e} {e:9.2e} {e / probe if probe else float('nan'):6.2f}{flag}",
-                      flush=True)
+                      f"{probe if probe else float('nan'):9.2e} {e:9.2e} {e / probe if probe else float('nan'):6.2f} "
+                      f"{check:9.2e} {a.get('brdfibl:levelCheckSize', '-'):>5} "
+                      f"{e / check if probe and check > 0 else float('nan'):6.2f}{flag}", flush=True)
 print(f"{rows} renders, {over} over the tolerance {tolerance:g}; image/probe over {len(ratios)} cuts: "
       f"median {np.median(ratios):.2f}, max {max(ratios):.2f}")
+if checks:
+    print(f"image/check over {len(checks)} cuts: median {np.median(checks):.2f}, min {min(checks):.2f}, "
+          f"max {max(checks):.2f}; {warned} renders warned (check over the tolerance)")

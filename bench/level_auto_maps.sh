@@ -2,7 +2,8 @@
 # How well --level auto keeps its tolerance: for each of Blender's eight world maps (64-face
 # cubes, --sanitize), lambert, GGX alpha 0.5, 0.3, 0.15, 0.1 and ward, ortho and persp, at 64^2:
 # the level (cut) chosen, its texels, the probe's relMSE against level 0, the image's, their
-# ratio, and the renders whose image exceeds the tolerance (1e-4). Accuracy, not speed: the
+# ratio, the render's own check of its cut (brdfibl:levelCheck) and image/check, and the renders
+# whose image or check exceeds the tolerance (1e-4). Accuracy, not speed: the
 # figures are deterministic for a build.
 # Usage: bench/level_auto_maps.sh [BUILD_DIR]   (default: build)
 set -euo pipefail

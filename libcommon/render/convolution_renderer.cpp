@@ -438,6 +438,8 @@ struct Plan {
   ConvolutionDefinition definition;
   LobeWidth lobe;  // measured under definition auto
   std::string levelProbe;
+  double levelCheck = -1;  // level auto with a cut: the check's relMSE of the cut against level 0
+  int checkWidth = 0, checkHeight = 0;
 };
 
 // levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them
@@ -515,6 +517,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   if (region == 0) {
     buildLevels(context.cube, 0, levels, centroids);
     plan.definition = definitionAt(0, s);
+    plan.levelCheck = 0;  // the image is level 0 itself
     return plan;
   }
   // The program the level-0 probe most likely draws with (the block plan may still fall back),
@@ -598,7 +601,35 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     good = bad - 2 >= 2 ? bad - 2 : 0;
   }
   if (good >= 2 && bad <= top) within(good + 1);
-  if (!plan.cut) plan.definition = definitionAt(0, s);  // level 0: the full image's bands
+  if (!plan.cut) {
+    plan.definition = definitionAt(0, s);  // level 0: the full image's bands
+    plan.levelCheck = 0;                   // the image is level 0 itself
+    return plan;
+  }
+  // The check of the cut kept (docs/convolution-accuracy.md): level 0 and the cut at
+  // kLevelCheckFactor times the probe's pixels a side (no pixel centre of it is a probe's), or at
+  // the image's own size where that is smaller, so its relMSE is a finer quadrature of the
+  // image's, on pixels the walk above never looked at.
+  RenderSettings check = s;
+  const double checkScale = static_cast<double>(kLevelCheckFactor * probeSize) / std::max(s.width, s.height);
+  if (checkScale < 1) {
+    check.width = std::max(1, static_cast<int>(std::lround(s.width * checkScale)));
+    check.height = std::max(1, static_cast<int>(std::lround(s.height * checkScale)));
+  }
+  const NormalCone checkCone = objectNormalCone(context, check);
+  const LobeWidth kept = plan.lobe;  // definitionAt measures the views the check reaches
+  const ConvolutionDefinition checkDefinition = definitionAt(0, check);
+  plan.lobe = kept;
+  const int checkCopies = std::max(check.width, check.height) <= gl::kLlvmpipeTileSize ? copies : 1;
+  const TexelList checkFinest = convolutionTexels(context.cube, r, checkCone, ConvolutionOrder::Linear);
+  const Image checkReference =
+      convolveAll(brdf, check, checkFinest, checkDefinition, programs, context.mesh, checkCopies);
+  const TexelList checkCut = convolutionTexels(levels, centroids, *plan.cut, r, checkCone, ConvolutionOrder::Linear);
+  plan.levelCheck = objectRelMse(convolveAll(brdf, check, checkCut, cutDefinition, programs, context.mesh, checkCopies),
+                                 checkReference);
+  plan.checkWidth = check.width;
+  plan.checkHeight = check.height;
+  steps.step("level check " + std::to_string(check.width) + "x" + std::to_string(check.height));
   return plan;
 }
 
@@ -638,6 +669,9 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.lobeRadius = plan.definition.lobeRadius;
   facts.lobeWidth = plan.lobe.width;
   facts.levelProbe = plan.levelProbe;
+  facts.levelCheck = plan.levelCheck;
+  if (plan.checkWidth > 0)
+    facts.levelCheckSize = std::to_string(plan.checkWidth) + "x" + std::to_string(plan.checkHeight);
   facts.texels = list.texels.size();
   facts.skippedZero = list.skippedZero;
   facts.skippedHorizon = list.skippedHorizon;

@@ -34,5 +34,9 @@ inline constexpr int kMaxLevelProbeSize = 64;
 // A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin
 // for what the probe's pixels do not sample (the image's relMSE measured up to 3.6x the probe's).
 inline constexpr double kLevelProbeMargin = 4;
+// --level auto's check of the cut it kept: level 0 and the cut rendered at this many times the
+// probe's pixels a side (at most the image's size), relMSE in brdfibl:levelCheck; over
+// --level-tolerance a warning, or under --strict a failure (render/level_check).
+inline constexpr int kLevelCheckFactor = 2;
 
 }  // namespace ibl::render

@@ -134,6 +134,8 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     if (s.level < 0) {
       m["brdfibl:levelTolerance"] = number(s.levelTolerance);
       m["brdfibl:levelProbe"] = c.levelProbe;
+      if (c.levelCheck >= 0) m["brdfibl:levelCheck"] = number(c.levelCheck);
+      if (!c.levelCheckSize.empty()) m["brdfibl:levelCheckSize"] = c.levelCheckSize;
     }
   }
   m["brdfibl:camera"] =

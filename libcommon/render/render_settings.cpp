@@ -195,6 +195,7 @@ void validate(const RenderSettings& s) {
     if (!(s.levelTolerance > 0))
       throw ToolError("", "--level-tolerance must be a positive relMSE, got " + std::to_string(s.levelTolerance),
                       kExitUsage);
+    if (s.levelStrict && s.level != -1) throw ToolError("", "--strict is for --level auto", kExitUsage);
     if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
       throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
     if (s.convolutionLoopBudget < 1024 || s.convolutionLoopBudget > 65535)

@@ -42,6 +42,7 @@ struct RenderSettings {
   ConvolutionOrder convolutionOrder = ConvolutionOrder::Luminance;
   int level = 0;                 // cube level (0 = finest); -1 = auto
   double levelTolerance = 1e-5;  // relMSE bound for --level auto
+  bool levelStrict = false;      // --strict: a level check over the tolerance fails (render/level_check)
   double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
   // Draws sized per llvmpipe lane block (render/convolution_draw_plan) where some K > 1;
   // false (--convolution-draw-plan bound): the worst-case bound over every texel of a draw.

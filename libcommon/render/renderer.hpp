@@ -46,9 +46,11 @@ struct ConvolutionFacts {
   // Summed over the object pixels (float-accumulated: exact to 2^24 per pixel): texels given
   // K x K, their sub-cells, texels the flat test kept at T x T.
   std::uint64_t subdividedTexels = 0, subCells = 0, flatTexels = 0;
-  double maxDrawMs = 0;    // 0: no time target (loop limit only)
-  double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
-  std::string levelProbe;  // "level:relMSE ..." of the cuts --level auto probed
+  double maxDrawMs = 0;        // 0: no time target (loop limit only)
+  double planSeconds = 0;      // lobe probe, level probe, texel list and upload (inside renderSeconds)
+  std::string levelProbe;      // "level:relMSE ..." of the cuts --level auto probed
+  double levelCheck = -1;      // level auto: the check's relMSE of the image's cut against level 0 (0: level 0)
+  std::string levelCheckSize;  // "WxH" of the check's renders; "" when the image is level 0
 };
 
 // What the mis mode did about its allocation (docs/brdf-render.md, "MIS allocation").

@@ -48,3 +48,83 @@ def test_definition_auto_keeps_a_coarse_cube_furnace_within_the_cosine_bound(tmp
     assert int(attrs["brdfibl:convolutionDefinition"]) >= math.ceil(COSINE_CELLS_PER_FACE / face)
     assert dev <= COSINE_FURNACE_BOUND
 
+
+@pytest.fixture(scope="module")
+def courtyard64(tmp_path_factory):
+    src = BLENDER_WORLDS / "courtyard.exr"
+    if not src.exists():
+        pytest.skip("blender-data not installed")
+    cube = tmp_path_factory.mktemp("c64") / "courtyard.exr"
+    run("latlong2cube", src, "-o", cube, "--face-size", "64", "--sanitize")
+    return cube
+
+
+LEVEL_CHECK_CASES = [("lambert.brdf", []), ("ggx.brdf", ["--param", "alpha=0.3"])]
+
+
+@pytest.mark.parametrize("brdf,params", LEVEL_CHECK_CASES)
+def test_level_check_agrees_with_a_full_level_0_render(tmp_path, courtyard64, brdf, params):
+    # 96^2: the probe is 8 (lambert) or 16 (GGX 0.3) pixels a side, the check twice that, so the
+    # check is a quadrature of the image's relMSE on pixels the probe never used.
+    common = ["--ibl", courtyard64, "--resolution", "96", "--mode", "convolution", "--background", "transparent",
+              *params]
+    _, fine = render(tmp_path, "fine", brdf, *common, "--level", "0")
+    proc, coarse = render(tmp_path, "coarse", brdf, *common, "--level", "auto", "--level-tolerance", "1e-4")
+    f, _ = read_exr(fine)
+    c, attrs = read_exr(coarse)
+    image = rel_mse(c, f, f[..., 3] > 0)
+    check = float(attrs["brdfibl:levelCheck"])
+    print(brdf, params, attrs["brdfibl:convolutionLevel"], attrs["brdfibl:levelProbe"], "check",
+          attrs["brdfibl:levelCheckSize"], check, "image", image)
+    assert float(attrs["brdfibl:convolutionLevel"]) >= 1
+    w, h = map(int, attrs["brdfibl:levelCheckSize"].split("x"))
+    assert w < 96 and h < 96
+    assert image / LEVEL_CHECK_FACTOR <= check <= image * LEVEL_CHECK_FACTOR
+    assert "warning" not in proc.stderr
+
+
+@pytest.fixture(scope="module")
+def city64(tmp_path_factory):
+    src = BLENDER_WORLDS / "city.exr"
+    if not src.exists():
+        pytest.skip("blender-data not installed")
+    cube = tmp_path_factory.mktemp("city") / "city.exr"
+    run("latlong2cube", src, "-o", cube, "--face-size", "64", "--sanitize")
+    return cube
+
+
+# City, GGX alpha 0.3, 64^2 (bench/level_auto_maps.sh): the cut of level 3 has a probe relMSE of
+# 7.3e-6 but the image's is 3.5e-5 (image/probe 4.9, over the margin of 4); its check measures
+# 4.0e-5. At tolerance 3.3e-5 the probe keeps that cut (7.3e-6 <= 3.3e-5 / 4) and the check is over.
+TRIP = ["--param", "alpha=0.3", "--resolution", "64", "--mode", "convolution", "--level", "auto"]
+
+
+def test_level_check_over_the_tolerance_warns(tmp_path, city64):
+    proc, out = render(tmp_path, "w", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5")
+    _, attrs = read_exr(out)
+    print(attrs["brdfibl:levelProbe"], attrs["brdfibl:levelCheck"], proc.stderr)
+    assert attrs["brdfibl:convolutionLevel"] == "3"
+    assert float(attrs["brdfibl:levelCheck"]) > 3.3e-5
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "warning" in lines[0] and "--level-tolerance" in lines[0], proc.stderr
+    # The same cut under a tolerance its check keeps: no warning.
+    proc, out = render(tmp_path, "ok", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "1e-4", "--strict")
+    _, attrs = read_exr(out)
+    assert attrs["brdfibl:convolutionLevel"] == "3" and float(attrs["brdfibl:levelCheck"]) < 1e-4
+    assert "warning" not in proc.stderr
+
+
+def test_level_check_over_the_tolerance_fails_under_strict(tmp_path, city64):
+    proc, out = render(tmp_path, "s", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5", "--strict",
+                       check=False)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode != 0
+    assert len(lines) == 1 and lines[0].startswith(f"brdf-render: {out}: ") and "--strict" in lines[0], proc.stderr
+    assert list(tmp_path.iterdir()) == []  # no output, no temporary
+
+
+def test_strict_is_for_level_auto(tmp_path, city64):
+    proc, out = render(tmp_path, "u", "ggx.brdf", "--ibl", city64, "--mode", "convolution", "--resolution", "4",
+                       "--strict", check=False)
+    assert proc.returncode == 64 and "--strict is for --level auto" in proc.stderr
+    assert list(tmp_path.iterdir()) == []

@@ -21,6 +21,7 @@
 #include "render/env_sample_list.hpp"
 #include "render/error_log.hpp"
 #include "render/legacy_arguments.hpp"
+#include "render/level_check.hpp"
 #include "render/preview_window.hpp"
 #include "render/progress_bar.hpp"
 #include "render/render_environment.hpp"
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--level-tolerance", s.levelTolerance, "convolution, --level auto: relMSE allowed vs level 0")
       ->capture_default_str();
+  app.add_flag("--strict", s.levelStrict,
+               "convolution, --level auto: fail, writing nothing, when the check of the image's cut exceeds "
+               "--level-tolerance (default: a warning)");
   app.add_option("--max-draw-ms", s.maxDrawMs,
                  "convolution: target duration of one draw (default 100 on a GPU; none on llvmpipe, where the "
                  "loop limit sizes draws)");
@@ -150,7 +154,7 @@ int main(int argc, char** argv) {
     r::parsePasses(passes.empty() ? (s.mode == r::Mode::Convolution ? "auto" : "1") : passes, s);
     if (s.mode != r::Mode::Convolution) {
       for (const char* option : {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance",
-                                 "--max-draw-ms", "--convolution-draw-plan", "--convolution-loop-budget"})
+                                 "--strict", "--max-draw-ms", "--convolution-draw-plan", "--convolution-loop-budget"})
         if (app.count(option) > 0)
           throw ibl::ToolError("", std::string(option) + " is for the convolution mode", ibl::kExitUsage);
     }
@@ -270,6 +274,7 @@ int main(int argc, char** argv) {
         return go && !(timeBudget > 0 && p.seconds >= timeBudget);
       };
       const r::RenderRun run = renderer.render(loaded[k], s, observer);
+      r::enforceLevelCheck(run.convolution, s, tool, exports[k].string());
       r::Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run);
       if (const int signal = ibl::pendingInterrupt()) {
         watch.writeInterrupted(out.colour, signal);
