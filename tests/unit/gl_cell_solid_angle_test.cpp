@@ -1,7 +1,8 @@
 // The convolution's sub-cell solid angles (shaders/render/lib/cell_solid_angle.glsl) on the GL
 // driver: each K x K set adds up to its texel's exact (corner formula, double) solid angle within
 // float rounding, and each cell is its own exact value, at the coarse face sizes where the cells
-// are largest (docs/convolution-accuracy.md). The 2x2 Gauss-Legendre rule used before missed a
+// are largest and past 128 cells per face side, where the shader switches to 2x2 Gauss-Legendre
+// (docs/convolution-accuracy.md). The 2x2 Gauss-Legendre rule used before missed a
 // texel by 5.8e-3 at F = 1, K = 2.
 #include <algorithm>
 #include <cmath>
@@ -44,8 +45,8 @@ TEST(GlCellSolidAngle, SubCellsSumToTheirTexelsExactSolidAngle) {
   test::glContext();
   const gl::ShaderProgram program = gl::loadProgram(gl::kFullscreenVertexShader, "test/cell_solid_angle.frag");
   double worstCell = 0, worstTexel = 0;
-  for (int f : {1, 2, 4})
-    for (int k = 1; k <= 16; ++k) {
+  for (int f : {1, 2, 4, 8, 16})                  // 8 and 16: up to 256 cells per face side, the Gauss-Legendre form's
+    for (int k = f == 1 ? 2 : 1; k <= 16; ++k) {  // a whole face is never a sub-cell (K = 1: the CPU's value)
       const std::vector<float> cells = cellSolidAngles(program, f, k);
       const int side = f * k;
       for (int y = 0; y < side; ++y)
