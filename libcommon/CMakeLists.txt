@@ -6,7 +6,7 @@ target_include_directories(brdfibl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(brdfibl_common PUBLIC
   BRDFIBL_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
 target_link_libraries(brdfibl_common PUBLIC
-  PkgConfig::OpenEXR PkgConfig::libdeflate Threads::Threads OpenGL::EGL OpenGL::OpenGL GLEW::GLEW glfw glm::glm CLI11::CLI11 tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})
+  PkgConfig::OpenEXR PkgConfig::libdeflate PkgConfig::libxxhash Threads::Threads OpenGL::EGL OpenGL::OpenGL GLEW::GLEW glfw glm::glm CLI11::CLI11 tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})
 
 # OpenImageIO, loaded with dlopen only for formats other than EXR (see
 # image/oiio_plugin_api.hpp): linking it costs every process ~0.6 s at start-up.

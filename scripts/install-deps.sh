@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ccache clang
-  libopenimageio-dev openimageio-tools libopenexr-dev openexr libdeflate-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev openexr libdeflate-dev libxxhash-dev
   libglm-dev libcli11-dev libtinyobjloader-dev libglew-dev libegl-dev libgl-dev libglfw3-dev
   libegl-mesa0 libgl1-mesa-dri
   libgtest-dev googletest

@@ -235,7 +235,9 @@ BrdfFile parseBrdfFile(const std::string& path) {
   return parseBrdfText(path, readBrdfBytes(path));
 }
 
-void applyOverride(BrdfFile& file, const std::string& assignment) {
+namespace {
+
+void applyOverrideOrThrow(BrdfFile& file, const std::string& assignment) {
   const std::string opt = "--param " + assignment;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos) throw ToolError(file.displayName, opt + ": expected name=value");
@@ -274,6 +276,16 @@ void applyOverride(BrdfFile& file, const std::string& assignment) {
     }
     if (n != 3) fail(file.displayName, line, opt + ": a colour is r,g,b (three numbers)");
     p->value = c;
+  }
+}
+
+}  // namespace
+
+void applyOverride(BrdfFile& file, const std::string& assignment) {
+  try {
+    applyOverrideOrThrow(file, assignment);
+  } catch (const ToolError& e) {
+    throw ToolError(e.file(), e.what(), kExitUsage);  // a bad --param is a bad command line
   }
 }
 

@@ -1,7 +1,12 @@
 #include "cli/tool_main.hpp"
 
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
+#include "cli/file_options.hpp"
+#include "cli/number_checks.hpp"
 #include "core/error.hpp"
 
 namespace ibl {
@@ -10,9 +15,32 @@ void configureApp(CLI::App& app, const std::string& toolName) {
   app.name(toolName);
   app.set_version_flag("--version", toolName + " (brdf-ibl) " BRDFIBL_VERSION);
   app.get_formatter()->column_width(34);
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which every writer
+  // reports and cleans up after, instead of killing the process with its temporary left.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
+namespace {
+
+// What CLI11 reports first is not always what is wrong: with an unknown option
+// among the arguments it says "input is required"; name the stranger instead.
+std::string usageMessage(const CLI::App& app, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::RequiredError*>(&e)) {
+    for (const CLI::App* sub = &app; sub;) {
+      const std::vector<std::string> extra = sub->remaining();
+      for (const std::string& arg : extra)
+        if (arg.size() > 1 && arg[0] == '-') return "unknown option " + arg;
+      const auto parsed = sub->get_subcommands();
+      sub = parsed.empty() ? nullptr : parsed.front();
+    }
+  }
+  return e.what();
+}
+
+}  // namespace
+
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  checkEveryNumber(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -22,15 +50,30 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    reportError(app.get_name(), "", std::string(e.what()) + " (see --help)");
+    reportError(app.get_name(), "", usageMessage(app, e) + " (see --help)");
     return kExitUsage;
+  }
+  try {
+    checkFileOptions();
+  } catch (const ToolError& e) {
+    reportError(app.get_name(), e.file(), e.what());
+    return e.exitCode();
   }
   return std::nullopt;
 }
 
+void flushStandardOutput() {
+  // Buffered output to a full disk or a closed pipe fails only here, when flushed.
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (failed) throw ToolError("standard output", std::string("cannot write: ") + std::strerror(errno ? errno : EIO));
+}
+
 int runGuarded(const std::string& toolName, const std::function<int()>& body) {
   try {
-    return body();
+    const int code = body();
+    flushStandardOutput();
+    return code;
   } catch (const ToolError& e) {
     reportError(toolName, e.file(), e.what());
     return e.exitCode();

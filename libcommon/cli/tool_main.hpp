@@ -7,6 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/file_options.hpp"
+#include "cli/number_checks.hpp"
+
 namespace ibl {
 
 // Adds --version and the usual formatting to a tool's CLI11 app.
@@ -16,8 +19,12 @@ void configureApp(CLI::App& app, const std::string& toolName);
 // code to return at once (0 after --help or --version, 64 for bad usage).
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 
-// Runs a tool's body, turning ToolError and other exceptions into one line on stderr.
+// Runs a tool's body, turning ToolError and other exceptions into one line on stderr;
+// output the body left on stdout that cannot be written (a full disk) is an error too.
 int runGuarded(const std::string& toolName, const std::function<int()>& body);
+
+// Flushes stdout; ToolError("standard output", "cannot write: <reason>") when any of it failed.
+void flushStandardOutput();
 
 // Prints `tool: file: message` (or `tool: message` when file is empty) to stderr.
 void reportError(const std::string& toolName, const std::string& file, const std::string& message);

@@ -1,14 +1,12 @@
 #include "core/atomic_output.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 
+#include "core/checked_file.hpp"
 #include "core/error.hpp"
+#include "core/output_guard.hpp"
 
 namespace ibl {
 
@@ -20,6 +18,7 @@ AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
   if (dir.empty()) dir = ".";
   if (!fs::is_directory(dir)) throw ToolError(target_.string(), "output folder does not exist");
   if (access(dir.c_str(), W_OK) != 0) throw ToolError(target_.string(), "output folder is not writable");
+  refuseOverwritingInput(target_);
   const std::string name = "." + target_.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
                            std::to_string(counter++) + target_.extension().string();
   temp_ = dir / name;
@@ -42,24 +41,9 @@ void AtomicOutput::commit() {
 void writeFileAtomically(const fs::path& target, std::initializer_list<std::string_view> parts,
                          const std::string& what) {
   AtomicOutput out(target);
-  const auto fail = [&](int error) {
-    throw ToolError(target.string(), "cannot write " + what + ": " + std::strerror(error));
-  };
-  const int fd = ::open(out.tempPath().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) fail(errno);
-  for (std::string_view part : parts) {
-    while (!part.empty()) {
-      const ssize_t n = ::write(fd, part.data(), part.size());
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        const int error = errno;
-        ::close(fd);
-        fail(error);
-      }
-      part.remove_prefix(static_cast<std::size_t>(n));
-    }
-  }
-  if (::close(fd) != 0) fail(errno);
+  CheckedFile file(out.tempPath(), target.string(), what);
+  for (std::string_view part : parts) file.write(part);
+  file.finish();
   out.commit();
 }
 

@@ -8,13 +8,9 @@
 
 namespace ibl {
 
-// ToolError "is a folder, not the <what>": a folder opens as a stream on Linux, and
-// its "size" is no size at all, so every reader of a named input file checks first.
-void refuseFolder(const std::string& path, const std::string& what);
-
 class FileBytes {
  public:
-  // ToolError naming the file ("cannot open the <what>" / "cannot read the <what>").
+  // ToolError naming the file (core/input_file: not a regular file, cannot open, cannot read).
   FileBytes(const std::string& path, const std::string& what);
   std::string_view view() const { return {data_.get(), size_}; }
 

@@ -32,6 +32,9 @@ inline constexpr Limit kSamplesPerPass{"samples per pixel and pass", 1ull << 20,
 inline constexpr Limit kPasses{"passes", 1ull << 24, "each pass adds at least one sample per pixel"};
 // A cube face (latlong2cube, envcdf, brdf-render's lat-long input).
 inline constexpr Limit kFaceSize{"cube face size", 8192, "six 8192^2 float RGB faces are 4.8 GB"};
+// An image read through OpenImageIO (HDR, PFM, PNG...), checked on its header before any pixel is allocated.
+inline constexpr Limit kInputPixels{"input image pixels (width x height)", 1ull << 29,
+                                    "a float RGBA image of 2^29 pixels is 8 GB"};
 // Sample directions drawn by envcdf sample.
 inline constexpr Limit kSampleCount{"sample count", 1ull << 26, "a CSV of 2^26 lines is ~4 GB"};
 // Convolution sub-samples per texel side (K x K per texel): the work grows as K^2.

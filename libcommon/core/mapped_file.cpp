@@ -7,33 +7,27 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace ibl {
 
 MappedFile::MappedFile(const std::string& path, const std::string& problem) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw ToolError(path, problem + ": cannot open (" + std::strerror(errno) + ")");
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    const int error = errno;
-    ::close(fd);
-    throw ToolError(path,
-                    problem + ": not a regular file" + (error ? std::string(" (") + std::strerror(error) + ")" : ""));
+  std::optional<InputFile> file;
+  try {
+    file.emplace(path, "file");
+  } catch (const ToolError& e) {
+    throw ToolError(path, problem + ": " + e.what());
   }
-  size_ = static_cast<std::size_t>(st.st_size);
+  size_ = static_cast<std::size_t>(file->size());
   if (size_ > 0) {
     // MAP_POPULATE: the page-cache pages are mapped in one go instead of one fault per 4 KB.
-    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    if (p == MAP_FAILED) {
-      const int error = errno;
-      ::close(fd);
-      throw ToolError(path, problem + ": cannot map (" + std::strerror(error) + ")");
-    }
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file->fd(), 0);
+    if (p == MAP_FAILED) throw ToolError(path, problem + ": cannot map (" + std::strerror(errno) + ")");
     data_ = static_cast<const char*>(p);
   }
-  ::close(fd);
 }
 
 MappedFile::~MappedFile() {

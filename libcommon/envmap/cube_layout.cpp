@@ -123,7 +123,12 @@ fs::path facePath(const fs::path& pattern, int face) {
 
 void writeCube(const fs::path& path, const CubeMap& cube, CubeLayout layout, const WriteOptions& options) {
   if (layout == CubeLayout::Faces) {
-    for (int f = 0; f < cube::kFaces; ++f) writeImage(facePath(path, f), faceImage(cube, f), options);
+    // All six to their temporaries first, then renamed: a full disk leaves no partial set of faces.
+    std::vector<Image> faces;
+    std::vector<std::pair<fs::path, const Image*>> files;
+    for (int f = 0; f < cube::kFaces; ++f) faces.push_back(faceImage(cube, f));
+    for (int f = 0; f < cube::kFaces; ++f) files.emplace_back(facePath(path, f), &faces[f]);
+    writeImagesTogether(files, options);
     return;
   }
   writeImage(path, packCube(cube, layout), options);

@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "core/atomic_output.hpp"
+#include "core/checksum.hpp"
 #include "core/error.hpp"
-#include "core/file_bytes.hpp"
+#include "core/input_file.hpp"
 
 namespace ibl {
 
@@ -19,7 +20,17 @@ static_assert(sizeof(AliasCell) == 16, "a cell is one RGBA32UI texel");
 
 namespace {
 
-constexpr std::size_t kFixedHeader = 80;
+constexpr std::size_t kFixedHeader = 88;
+constexpr std::size_t kChecksumAt = 80;  // the 8 bytes the checksum leaves out: itself
+
+// Every byte but the checksum's own: the fixed header before it and the names, then the table
+// (core/checksum's blocks); visit sees each block of the table once hashed.
+std::uint64_t fileChecksum(std::span<const char> head, std::span<const char> names, std::span<const char> table,
+                           const ChecksumBlockVisitor& visit = {}) {
+  std::vector<char> front(head.begin(), head.begin() + kChecksumAt);
+  front.insert(front.end(), names.begin(), names.end());
+  return payloadChecksum(front, table, visit);
+}
 
 template <class T>
 void put(std::vector<char>& out, std::size_t offset, T value) {
@@ -63,12 +74,13 @@ void writeEnvDistribution(const std::filesystem::path& path, const EnvDistributi
   put<std::uint32_t>(head, 76, static_cast<std::uint32_t>(info.buildOptions.size()));
   std::memcpy(head.data() + kFixedHeader, info.source.data(), info.source.size());
   std::memcpy(head.data() + kFixedHeader + info.source.size(), info.buildOptions.data(), info.buildOptions.size());
+  const std::span<const char> table(reinterpret_cast<const char*>(dist.table.data()),
+                                    dist.table.size() * sizeof(AliasCell));
+  const std::span<const char> all(head);
+  put<std::uint64_t>(head, kChecksumAt, fileChecksum(all, all.subspan(kFixedHeader), table));
 
-  writeFileAtomically(
-      path,
-      {std::string_view(head.data(), head.size()),
-       std::string_view(reinterpret_cast<const char*>(dist.table.data()), dist.table.size() * sizeof(AliasCell))},
-      "the distribution file");
+  writeFileAtomically(path, {std::string_view(head.data(), head.size()), std::string_view(table.data(), table.size())},
+                      "the distribution file");
 }
 
 namespace {
@@ -82,7 +94,17 @@ struct EnvCdfHeader {
 };
 
 std::string rebuildHintFor(const std::string& name) {
-  return "; rebuild it with `envcdf build MAP -o " + name + "`";
+  return "; rebuild it with `envcdf build MAP -o " + name + "` (MAP: the map it was built from)";
+}
+
+// A file that is no distribution at all may be the map itself (--cdf sky.exr): a
+// rebuild over it would destroy the map, so the hint writes next to it instead.
+std::string buildHintFor(const std::string& name) {
+  if (std::filesystem::path(name).extension() == ".envcdf") return rebuildHintFor(name);
+  std::filesystem::path cdf = name;
+  cdf.replace_extension(".envcdf");
+  return "; if it is the map, build its distribution with `envcdf build " + name + " -o " + cdf.string() +
+         "` and give that";
 }
 
 // head: the file's first min(fileBytes, kFixedHeader) bytes.
@@ -91,7 +113,7 @@ EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileByte
   // A file shorter than the magic that starts like it is only truncated (std::equal: no memcmp on an empty buffer).
   const std::span<const char> magic = head.first(std::min<std::size_t>(head.size(), 8));
   if (!std::equal(magic.begin(), magic.end(), kEnvCdfMagic))
-    throw ToolError(name, "is not an envcdf distribution (wrong magic)" + rebuildHint);
+    throw ToolError(name, "is not an envcdf distribution (wrong magic)" + buildHintFor(name));
   if (head.size() < kFixedHeader)
     throw ToolError(name,
                     "is truncated (" + std::to_string(fileBytes) + " bytes, shorter than the header)" + rebuildHint);
@@ -100,7 +122,7 @@ EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileByte
     throw ToolError(name, "has format version " + std::to_string(version) + ", newer than this build reads (" +
                               std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
   if (version == 0) throw ToolError(name, "has format version 0, which does not exist" + rebuildHint);
-  // Version 1 hashed the source differently: its hash can never match, so say why instead.
+  // Older versions hashed the source differently or have no checksum: say why instead.
   if (version < kEnvCdfVersion)
     throw ToolError(name, "has format version " + std::to_string(version) + ", older than this build reads (" +
                               std::to_string(kEnvCdfVersion) + ")" + rebuildHint);
@@ -134,6 +156,26 @@ EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileByte
   return h;
 }
 
+// A changed bit anywhere, header, names or table, is refused before any of it is used.
+// block: whole cells of a table of `cells` cells.
+void checkAliases(std::span<const char> block, std::size_t cells, const std::string& name) {
+  for (std::size_t at = 0; at + sizeof(AliasCell) <= block.size(); at += sizeof(AliasCell))
+    if (get<std::uint32_t>(block, at) >= cells)
+      throw ToolError(name, "is corrupt: an alias points outside the table" + rebuildHintFor(name));
+}
+
+// A changed bit anywhere, header, names or table, is refused before any of it is used; each
+// block's aliases are checked right after its hash, while the block is in cache.
+void checkChecksumAndAliases(std::span<const char> head, std::span<const char> names, std::span<const char> table,
+                             const std::string& name) {
+  const std::size_t cells = table.size() / sizeof(AliasCell);
+  const std::uint64_t sum = fileChecksum(
+      head, names, table, [&](std::size_t, std::span<const char> block) { checkAliases(block, cells, name); });
+  if (sum != get<std::uint64_t>(head, kChecksumAt))
+    throw ToolError(
+        name, "is corrupt: its checksum does not match its contents (a damaged or edited file)" + rebuildHintFor(name));
+}
+
 // names: the headerBytes - kFixedHeader bytes after the fixed header.
 void setNames(EnvCdfHeader& h, std::span<const char> names) {
   h.info.source.assign(names.data(), h.sourceBytes);
@@ -141,38 +183,36 @@ void setNames(EnvCdfHeader& h, std::span<const char> names) {
 }
 
 void checkCells(std::span<const AliasCell> table, const std::string& name) {
-  for (const AliasCell& c : table)
-    if (c.alias >= table.size())
-      throw ToolError(name, "is corrupt: an alias points outside the table" + rebuildHintFor(name));
+  checkAliases({reinterpret_cast<const char*>(table.data()), table.size() * sizeof(AliasCell)}, table.size(), name);
 }
 
 }  // namespace
 
 EnvDistribution readEnvDistribution(const std::filesystem::path& path) {
   const std::string name = path.string();
-  refuseFolder(name, "distribution file");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ToolError(name, "cannot open the distribution file");
-  f.seekg(0, std::ios::end);
-  const auto fileBytes = static_cast<std::size_t>(f.tellg());
-  f.seekg(0);
-
+  const InputFile file(path, "distribution file");
+  const auto fileBytes = static_cast<std::size_t>(file.size());
   std::vector<char> head(std::min(fileBytes, kFixedHeader));
-  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (file.readAt(head.data(), head.size(), 0) != head.size())
+    throw ToolError(name, "cannot read the distribution file: it shrank");
   EnvCdfHeader h = parseFixedHeader(head, fileBytes, name);
   std::vector<char> names(h.headerBytes - kFixedHeader);
-  f.read(names.data(), static_cast<std::streamsize>(names.size()));
-  if (!f) throw ToolError(name, "cannot read the distribution file");
+  if (file.readAt(names.data(), names.size(), kFixedHeader) != names.size())
+    throw ToolError(name, "cannot read the distribution file: it shrank");
   setNames(h, names);
-  f.close();
   EnvDistribution dist{h.info, AliasCells::mapFile(path, h.headerBytes, h.cells)};
-  checkCells(dist.table, name);
+  checkChecksumAndAliases(
+      head, names, {reinterpret_cast<const char*>(dist.table.data()), dist.table.size() * sizeof(AliasCell)}, name);
   return dist;
 }
 
 EnvDistribution parseEnvDistribution(std::span<const char> bytes, const std::string& name) {
   EnvCdfHeader h = parseFixedHeader(bytes.first(std::min(bytes.size(), kFixedHeader)), bytes.size(), name);
-  setNames(h, bytes.subspan(kFixedHeader, h.headerBytes - kFixedHeader));
+  const std::span<const char> names = bytes.subspan(kFixedHeader, h.headerBytes - kFixedHeader);
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // the fuzzer could not get past it to the checks below
+  checkChecksumAndAliases(bytes.first(kFixedHeader), names, bytes.subspan(h.headerBytes), name);
+#endif
+  setNames(h, names);
   PopulatedArray<AliasCell> cells(h.cells);
   if (h.cells) std::memcpy(cells.data(), bytes.data() + h.headerBytes, h.cells * sizeof(AliasCell));
   EnvDistribution dist{h.info, AliasCells(cells)};

@@ -31,6 +31,12 @@ std::size_t enforceValidCube(CubeMap& cube, const std::string& file, bool saniti
 
 }  // namespace
 
+CheckedCube readCheckedCube(const std::filesystem::path& path, bool sanitize) {
+  CheckedCube result{readCube(path), 0};
+  result.sanitizedValues = enforceValidCube(result.cube, path.string(), sanitize);
+  return result;
+}
+
 EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceSize, bool sanitize, int threads) {
   const std::string name = path.string();
   EnvironmentCube result;

@@ -16,6 +16,14 @@ struct EnvironmentCube {
   bool fromLatlong = false;
 };
 
+// A cube file (any layout; '%' for faces) under the same rule: NaN, Inf and negative
+// values are an error naming the face, unless sanitize zeroes them (cube2latlong).
+struct CheckedCube {
+  CubeMap cube;
+  std::size_t sanitizedValues = 0;
+};
+CheckedCube readCheckedCube(const std::filesystem::path& path, bool sanitize);
+
 // faceSize 0: the lat-long default; for a cube file, faceSize must be 0 or its own size.
 // NaN, Inf and negative values are an error unless sanitize (latlong2cube's rule).
 EnvironmentCube readEnvironmentCube(const std::filesystem::path& path, int faceSize, bool sanitize, int threads);

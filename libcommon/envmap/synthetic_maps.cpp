@@ -127,7 +127,7 @@ Image makeSyntheticMap(const std::string& name, int width) {
     image = Image(width, width / 2, 3);
     for (int c = 0; c < 3; ++c) image.at(5 * width / 8, width / 2 / 3, c) = 1000.0f;
   } else {
-    throw ToolError("", "unknown synthetic map '" + name + "'");
+    throw ToolError("", "unknown synthetic map '" + name + "' (see --help)", kExitUsage);
   }
   image.metadata["brdfibl:projection"] = "latlong";
   image.metadata["brdfibl:synthetic"] = name;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/backed_memory.hpp"
+#include "core/checked_file.hpp"
 #include "core/error.hpp"
 #include "core/mapped_file.hpp"
 #include "core/parallel.hpp"
@@ -33,6 +34,20 @@
 namespace ibl {
 
 namespace {
+
+// OpenEXR's own file stream cannot report a failed write of the offset table,
+// which its OutputFile writes in a destructor that swallows errors: this one
+// writes through CheckedFile, whose finish() reports the first failure.
+class CheckedExrStream : public Imf::OStream {
+ public:
+  CheckedExrStream(CheckedFile& file, const std::string& name) : Imf::OStream(name.c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
+  uint64_t tellp() override { return file_.tell(); }
+  void seekp(uint64_t pos) override { file_.seek(pos); }
+
+ private:
+  CheckedFile& file_;
+};
 
 void useEveryCore() {
   static std::once_flag once;
@@ -230,8 +245,10 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Write
       halves[k] = half(v);
     }
   }
+  CheckedFile out(path, displayName, "EXR");
   try {
-    Imf::OutputFile file(path.c_str(), header);
+    CheckedExrStream stream(out, displayName);
+    Imf::OutputFile file(stream, header);
     Imf::FrameBuffer fb;
     const std::size_t elem = options.half ? sizeof(half) : sizeof(float);
     const std::size_t xStride = elem * image.channels, yStride = xStride * image.width;
@@ -241,9 +258,12 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Write
       fb.insert(names[c], Imf::Slice(options.half ? Imf::HALF : Imf::FLOAT, base + c * elem, xStride, yStride));
     file.setFrameBuffer(fb);
     file.writePixels(image.height);
+  } catch (const ToolError&) {
+    throw;
   } catch (const std::exception& e) {
     throw ToolError(displayName, "cannot write EXR: " + firstLine(e.what()));
   }
+  out.finish();  // the offset table, written as `file` closed, included
 }
 
 }  // namespace ibl

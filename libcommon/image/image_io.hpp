@@ -2,9 +2,11 @@
 // Reading and writing images: EXR through OpenEXR (fast start-up), every other
 // format (Radiance HDR, PFM, PNG, TIFF...) through the OpenImageIO plug-in.
 // Reads always give float pixels with row 0 at the top. Writes are atomic.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "image/image.hpp"
@@ -24,8 +26,15 @@ struct WriteOptions {
 // The lossless EXR compressions offered on command lines.
 const std::vector<std::string>& losslessExrCompressions();
 
-// Throws ToolError(path, ...) for a missing or unreadable file.
+// Throws ToolError(path, ...) for a missing or unreadable file, one that is not a
+// regular file (core/input_file), a header whose size is above limits::kInputPixels or
+// more than the file's bytes can hold (before any pixel is allocated), and when memory runs out.
 Image readImage(const std::filesystem::path& path);
+
+// The size check readImage applies to a non-EXR header (format: OpenImageIO's name, "hdr", "pfm"...):
+// an error message, or empty. Throws the limit's usage error above limits::kInputPixels.
+std::string imageSizeProblem(long long width, long long height, int channels, std::uint64_t fileBytes,
+                             const std::string& format, const std::string& name);
 
 // Writes every metadata entry as a string attribute. The format comes from the
 // extension; 8-bit formats (PNG) take values already in [0,1] and quantise them.
@@ -35,5 +44,9 @@ class AtomicOutput;
 // Writes the image to out's temporary (format from the target's extension) without
 // committing it, so several files can be written first and then committed together.
 void writeImageUncommitted(const AtomicOutput& out, const Image& image, const WriteOptions& options = {});
+
+// Writes every file to its temporary, then renames them all: a failure leaves none of them.
+void writeImagesTogether(const std::vector<std::pair<std::filesystem::path, const Image*>>& files,
+                         const WriteOptions& options = {});
 
 }  // namespace ibl

@@ -70,4 +70,12 @@ std::size_t enforceValidRadiance(Image& image, const std::string& file, bool san
   return bad.count;
 }
 
+std::size_t countNegativeValues(const Image& image) {
+  const int alpha = image.alphaChannel();
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < image.pixels.size(); ++k)
+    if (image.pixels[k] < 0.0f && static_cast<int>(k % image.channels) != alpha) ++count;
+  return count;
+}
+
 }  // namespace ibl

@@ -15,6 +15,9 @@ struct InvalidPixels {
 
 InvalidPixels findInvalidPixels(const Image& image, bool allowNegative = false);
 
+// Negative colour values (alpha excluded, NaN not counted): radiance an output should never hold.
+std::size_t countNegativeValues(const Image& image);
+
 // Throws ToolError(file, ...) when invalid values exist and sanitize is false;
 // with sanitize, zeroes them and returns how many there were.
 std::size_t enforceValidRadiance(Image& image, const std::string& file, bool sanitize);

@@ -13,7 +13,7 @@
 namespace ibl::measured {
 
 std::vector<float> tabulateMerl(const brdf::CompiledBrdf& brdf, int sub) {
-  if (sub < 1 || sub > 16) throw ToolError("", "--supersample must be 1 to 16");
+  if (sub < 1 || sub > 16) throw ToolError("", "--supersample must be 1 to 16", kExitUsage);
   const gl::ShaderProgram program = brdf::buildProgram(brdf.displayName, brdf.library, "measured/tabulate_merl.frag");
   const int rows = kMerlThetaH * kMerlThetaD;
   gl::FloatRenderTarget target(kMerlPhiD, rows);
@@ -46,7 +46,7 @@ std::vector<float> tabulateMerl(const brdf::CompiledBrdf& brdf, int sub) {
 }
 
 std::vector<float> tabulateMit(const brdf::CompiledBrdf& brdf, const MitDims& d, int sub) {
-  if (sub < 1 || sub > 8) throw ToolError("", "--supersample must be 1 to 8 for the MIT layout");
+  if (sub < 1 || sub > 8) throw ToolError("", "--supersample must be 1 to 8 for the MIT layout", kExitUsage);
   const int width = d.phiIn * d.phiDiff, rows = d.thetaIn * d.thetaOut;
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/atomic_output.hpp"
+#include "core/checksum.hpp"
 #include "core/error.hpp"
 #include "core/file_bytes.hpp"
 #include "core/hash.hpp"
@@ -17,8 +18,14 @@ namespace ibl::measured {
 namespace {
 
 constexpr char kMagic[8] = {'I', 'B', 'L', 'M', 'S', 'A', 'M', 'P'};
-constexpr std::uint32_t kVersion = 2;  // 2: bilinear node densities
-constexpr std::size_t kHeader = 8 + 4 * 5 + 4 + 8;
+constexpr std::uint32_t kVersion = 3;  // 2: bilinear node densities; 3: the checksum
+// magic, version, 4 bin counts, cosine share, source hash; then the checksum: XXH3-64 of every other byte.
+constexpr std::size_t kChecksumAt = 8 + 4 * 5 + 4 + 8;
+constexpr std::size_t kHeader = kChecksumAt + 8;
+
+std::uint64_t cacheChecksum(std::string_view b) {
+  return payloadChecksum({b.data(), kChecksumAt}, {b.data() + kHeader, b.size() - kHeader});
+}
 constexpr double kPi = 3.14159265358979323846;
 
 gl::Texture rowsTexture(const std::vector<float>& v, int width, int height) {
@@ -150,6 +157,7 @@ void writeTabulatedSampling(const std::string& path, const TabulatedSampling& s)
   put<std::uint64_t>(b, 32, s.sourceHash);
   std::memcpy(b.data() + kHeader, s.density.data(), s.density.size() * 4);
   std::memcpy(b.data() + kHeader + s.density.size() * 4, s.cdf.data(), s.cdf.size() * 4);
+  put<std::uint64_t>(b, kChecksumAt, cacheChecksum(b));
   writeFileAtomically(path, {b}, "the tabulated sampling cache");
 }
 
@@ -157,7 +165,8 @@ TabulatedSampling readTabulatedSampling(const std::string& path, std::uint64_t e
                                         const std::string& sourceName) {
   const FileBytes file(path, "tabulated sampling cache");
   const std::string_view b = file.view();
-  const std::string hint = "; delete it and brdf-render --measured-sampling tabulated rebuilds it from " + sourceName;
+  const std::string hint = "; delete it and brdf-render --measured-sampling tabulated rebuilds it from " + sourceName +
+                           " (`rm " + path + "`)";
   if (b.size() < 8 || std::memcmp(b.data(), kMagic, 8) != 0)
     throw ToolError(path, "is not a tabulated sampling cache (wrong magic)" + hint);
   if (b.size() < kHeader) throw ToolError(path, "truncated tabulated sampling cache" + hint);
@@ -168,6 +177,11 @@ TabulatedSampling readTabulatedSampling(const std::string& path, std::uint64_t e
   if (get<std::uint32_t>(b, 12) != kViewBins || get<std::uint32_t>(b, 16) != kThetaBins ||
       get<std::uint32_t>(b, 20) != kPhiBins || get<std::uint32_t>(b, 24) != kSub || get<float>(b, 28) != kCosineShare)
     throw ToolError(path, "tabulated sampling cache built with other bins" + hint);
+  if (b.size() == kHeader + (static_cast<std::size_t>(kViewBins) * kNodesPerView +
+                             static_cast<std::size_t>(kViewBins) * (kCellsPerView + 1)) *
+                                4 &&
+      get<std::uint64_t>(b, kChecksumAt) != cacheChecksum(b))
+    throw ToolError(path, "tabulated sampling cache is corrupt: its checksum does not match its contents" + hint);
   if (get<std::uint64_t>(b, 32) != expectedSourceHash)
     throw ToolError(path, "tabulated sampling cache built from another table than " + sourceName + hint);
   TabulatedSampling s;

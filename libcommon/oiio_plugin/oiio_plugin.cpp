@@ -1,4 +1,5 @@
 // The OpenImageIO plug-in: every format but EXR (see image/oiio_plugin_api.hpp).
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -13,7 +14,8 @@ using namespace OIIO;
 using ibl::firstLine;
 using ibl::lowerExtension;
 
-bool readWithOiio(const std::filesystem::path& path, ibl::Image& image, std::string& error) {
+bool readWithOiio(const std::filesystem::path& path, const ibl::OiioSizeCheck& check, ibl::Image& image,
+                  std::string& error) {
   auto in = ImageInput::open(path.string());
   if (!in) {
     error = "cannot read image: " + firstLine(OIIO::geterror());
@@ -24,6 +26,9 @@ bool readWithOiio(const std::filesystem::path& path, ibl::Image& image, std::str
     error = "image has no pixels";
     return false;
   }
+  // Before the pixels are allocated: a header may claim any size (HDR, PFM).
+  error = check(spec.width, spec.height, spec.nchannels, in->format_name());
+  if (!error.empty()) return false;
   image.width = spec.width, image.height = spec.height, image.channels = spec.nchannels;
   image.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels, 0.0f);
   image.channelNames.clear();
@@ -37,7 +42,8 @@ bool readWithOiio(const std::filesystem::path& path, ibl::Image& image, std::str
   return true;
 }
 
-bool writeWithOiio(const std::filesystem::path& path, const ibl::Image& image, std::string& error) {
+bool writeWithOiio(const std::filesystem::path& path, const std::filesystem::path& fallback, const ibl::Image& image,
+                   std::vector<unsigned char>& bytes, std::string& error) {
   auto writer = ImageOutput::create(path.string());
   if (!writer) {
     error = "no image writer for this file extension";
@@ -49,7 +55,12 @@ bool writeWithOiio(const std::filesystem::path& path, const ibl::Image& image, s
   spec.channelnames = image.channelNames;
   spec.alpha_channel = image.alphaChannel();
   for (const auto& [key, value] : image.metadata) spec.attribute(key, value);
-  if (!writer->open(path.string(), spec)) {
+  // In memory where the writer can: OpenImageIO's PNG writer ignores a failed write or
+  // close of its file (a full disk left a 0-byte PNG), ours are checked by the caller.
+  Filesystem::IOVecOutput memory(bytes);
+  const bool inMemory = writer->supports("ioproxy");
+  if (inMemory) writer->set_ioproxy(&memory);
+  if (!writer->open(inMemory ? path.string() : fallback.string(), spec)) {
     error = "cannot create file: " + firstLine(writer->geterror());
     return false;
   }

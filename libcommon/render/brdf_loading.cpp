@@ -9,7 +9,7 @@ brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std
                                   const measured::MeasuredOptions& measuredOptions, bool quiet) {
   if (measured::isMeasuredPath(path)) {
     if (!overrides.empty())
-      throw ToolError(path, "--param " + overrides.front() + ": measured data have no parameters");
+      throw ToolError(path, "--param " + overrides.front() + ": measured data have no parameters", kExitUsage);
     return measured::loadMeasuredBrdf(path, measuredOptions, quiet);
   }
   brdf::CompiledBrdf b = brdf::loadBrdf(path);

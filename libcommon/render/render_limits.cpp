@@ -18,6 +18,9 @@ void checkRenderLimits(const RenderSettings& s) {
   l::check(l::kPasses, static_cast<std::uint64_t>(std::max(s.passes, 0)), "--passes " + std::to_string(s.passes));
   l::check(l::kSamplesPerPixel, perPass * static_cast<std::uint64_t>(std::max(s.passes, 0)),
            "--samples " + std::to_string(perPass) + " x --passes " + std::to_string(s.passes));
+  if (s.mode == Mode::Convolution && s.convolutionDefinition > 0)
+    l::check(l::kConvolutionDefinition, static_cast<std::uint64_t>(s.convolutionDefinition),
+             "--convolution-definition " + std::to_string(s.convolutionDefinition));
 }
 
 }  // namespace ibl::render

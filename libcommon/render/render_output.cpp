@@ -6,6 +6,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/output_guard.hpp"
 #include "core/text.hpp"
 #include "image/image_io.hpp"
 
@@ -22,6 +23,24 @@ std::vector<std::filesystem::path> exportFiles(const std::filesystem::path& expo
   if (ext == ".exr" || ext == ".png") return {exportPath};
   throw ToolError(exportPath.string(), "--export: give a path without extension, or ending in .exr or .png",
                   kExitUsage);
+}
+
+std::vector<std::filesystem::path> declareExportFiles(const std::filesystem::path& exportPath, bool variance,
+                                                      const std::string& owner) {
+  std::vector<std::filesystem::path> files = exportFiles(exportPath);
+  bool exr = false;
+  for (const auto& file : files) {
+    declareOutput(file, owner);
+    if (lowerExtension(file.string()) != ".exr") continue;
+    exr = true;
+    if (!variance) continue;
+    std::filesystem::path v = file;
+    declareOutput(v.replace_extension(".variance.exr"), owner);
+  }
+  if (variance && !exr)
+    throw ToolError(exportPath.string(),
+                    "--variance writes PATH.variance.exr beside the EXR, and this export is PNG only", kExitUsage);
+  return files;
 }
 
 float srgbEncode(float linear) {

@@ -16,6 +16,12 @@ namespace ibl::render {
 // ToolError for another extension.
 std::vector<std::filesystem::path> exportFiles(const std::filesystem::path& exportPath);
 
+// exportFiles, each declared as an output of the run for `owner` (core/output_guard: not an
+// input, not another BRDF's file), with PATH.variance.exr when variance; ToolError (usage)
+// for --variance without an EXR to write it beside.
+std::vector<std::filesystem::path> declareExportFiles(const std::filesystem::path& exportPath, bool variance,
+                                                      const std::string& owner);
+
 // The sRGB transfer function of a linear value, clamped to [0, 1] first.
 float srgbEncode(float linear);
 

@@ -75,10 +75,10 @@ def test_bad_input_is_one_line_with_file_and_line(tmp_path, text, line, what):
 
 def test_missing_file_and_bad_params(tmp_path):
     proc = run("brdf-compile", tmp_path / "none.brdf", "-o", tmp_path / "x.brdfc", check=False)
-    assert proc.returncode == 1 and "none.brdf: cannot open the BRDF file" in proc.stderr
+    assert proc.returncode == 1 and "none.brdf: no such file" in proc.stderr
     ggx = SOURCE_DIR / "brdfs" / "ggx.brdf"
     proc = run("brdf-compile", ggx, "-o", tmp_path / "x.brdfc", "--param", "roughness=1", check=False)
-    assert proc.returncode == 1 and "no parameter 'roughness'" in proc.stderr
+    assert proc.returncode == 64 and "no parameter 'roughness'" in proc.stderr
     proc = run("brdf-compile", ggx, "-o", tmp_path / "x.brdfc", "--param", "alpha=7", check=False)
     line = next(i for i, l in enumerate(ggx.read_text().splitlines(), 1) if l.startswith("float alpha "))
     assert f"ggx.brdf:{line}: --param alpha=7: outside the range" in proc.stderr

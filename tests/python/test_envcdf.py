@@ -64,7 +64,7 @@ def test_table_matches_numpy_model(tmp_path):
     write_strip(tmp_path / "c.exr", faces)
     run("envcdf", "build", tmp_path / "c.exr", "-o", tmp_path / "c.envcdf")
     head, table = read_envcdf(tmp_path / "c.envcdf")
-    assert head["version"] == 2 and head["face"] == 6 and head["flags"] == 0
+    assert head["version"] == 3 and head["face"] == 6 and head["flags"] == 0
     np.testing.assert_allclose(table["p"], numpy_probabilities(faces), rtol=2e-6)
     # The table's own integers give the same probabilities (independent enumeration).
     n = len(table)
@@ -176,7 +176,7 @@ def test_bad_cache_files_are_refused(tmp_path):
     data = good.read_bytes()
     cases = {
         "magic.envcdf": (b"XXXXXXXX" + data[8:], "wrong magic"),
-        "version.envcdf": (data[:8] + struct.pack("<I", 3) + data[12:], "newer than this build reads"),
+        "version.envcdf": (data[:8] + struct.pack("<I", 4) + data[12:], "newer than this build reads"),
         "old.envcdf": (data[:8] + struct.pack("<I", 1) + data[12:], "older than this build reads"),
         "short.envcdf": (data[:-5], "truncated"),
     }

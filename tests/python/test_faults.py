@@ -43,7 +43,7 @@ def writers(out, cube):
         "envcdf": [tool("envcdf"), "build", cube, "-o", out / "c.envcdf"],
         "brdf-compile": [tool("brdf-compile"), LAMBERT, "-o", out / "l.brdfc"],
         "stats": [tool("brdf-render"), LAMBERT, "--quiet", "--ibl", cube, "--resolution", "4", "--samples", "8",
-                  "--export", out / "s.exr", "--stats", out / "s.json"],
+                  "--export", out / "s.png", "--stats", out / "s.json"],
     }
 
 
@@ -101,13 +101,14 @@ def test_file_size_limit_fails_the_write_and_leaves_nothing(tmp_path, cube, name
     out.mkdir()
     cmd = [str(c) for c in writers(out, cube)[name]]
     # Large enough for the small files before the one that fails, too small for it.
-    limit = {"brdf-render": 20000, "latlong2cube": 20000, "envcdf": 4000, "brdf-compile": 1000, "stats": 100}[name]
+    # stats: a 4x4 PNG (~150 bytes) fits, its JSON (~270 bytes) does not.
+    limit = {"brdf-render": 20000, "latlong2cube": 20000, "envcdf": 4000, "brdf-compile": 1000, "stats": 200}[name]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=scaled(120), preexec_fn=file_size_limit(limit))
     assert proc.returncode == 1, proc.stderr
     one_line(proc, "cannot write", "File too large")
     # --stats is written after the images, which are complete by then: only it must be missing.
     left = [p.name for p in out.iterdir()]
-    assert left == (["s.exr"] if name == "stats" else []), f"partial output or a temporary left behind: {left}"
+    assert left == (["s.png"] if name == "stats" else []), f"partial output or a temporary left behind: {left}"
     # The same command without the limit works: the limit, nothing else, made it fail.
     subprocess.run(cmd, check=True, capture_output=True, timeout=scaled(120))
 
@@ -226,11 +227,11 @@ def test_resolution_beyond_the_drivers_texture_size(tmp_path):
 
 @pytest.mark.parametrize("name,args,what", [
     ("brdf-render", [LAMBERT, "--resolution", "16385x8"], "image side limit 16384"),
-    ("brdf-render", [LAMBERT, "--resolution", "8193x8192"], "render pixels"),
+    ("brdf-render", [LAMBERT, "--resolution", "8193x8192"], "render pixels (width x height) limit"),
     ("brdf-render", [LAMBERT, "--samples", "1048578"], "samples per pixel and pass limit 1048576"),
     ("brdf-render", [LAMBERT, "--samples", "1", "--mode", "uniform", "--passes", "16777217"],
      "passes limit 16777216"),
-    ("brdf-render", [LAMBERT, "--samples", "1024", "--passes", "16385"], "samples per pixel (samples x passes)"),
+    ("brdf-render", [LAMBERT, "--samples", "1024", "--passes", "16385"], "samples per pixel (samples x passes) limit"),
     ("latlong2cube", [SKY, "-o", "OUT/c.exr", "--face-size", "8193"], "cube face size limit 8192"),
     ("envcdf", ["build", SKY, "-o", "OUT/c.envcdf", "--face-size", "8193"], "cube face size limit 8192"),
     ("envmap-gen", ["sky-sun", "--width", "16386", "-o", "OUT/m.exr"], "lat-long width limit 16384"),

@@ -239,5 +239,5 @@ TEST(ExrScanlineDecoder, FileReadAgreesWithMemory) {
   s.width = 256, s.height = 128, s.channels = {{"R", Imf::FLOAT}, {"G", Imf::FLOAT}, {"B", Imf::FLOAT}};
   const std::string bytes = writeExrFile(dir.path / "f.exr", s, 5);
   expectSameImage(readExr(dir.path / "f.exr"), readExrBytesWithOpenExr(bytes, "f.exr"), "file");
-  EXPECT_NE(refusal([&] { readExr(dir.path / "missing.exr"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(refusal([&] { readExr(dir.path / "missing.exr"); }).find("no such file"), std::string::npos);
 }

@@ -40,7 +40,7 @@ TEST(FileBytes, FolderAndMissingFileAreNamedErrors) {
   fs::create_directories(dir);
   EXPECT_NE(messageOf(dir.string()).find("is a folder, not the OBJ file"), std::string::npos)
       << messageOf(dir.string());
-  EXPECT_NE(messageOf((dir / "missing.obj").string()).find("cannot open the OBJ file"), std::string::npos);
+  EXPECT_NE(messageOf((dir / "missing.obj").string()).find("no such file"), std::string::npos);
   fs::remove_all(dir);
 }
 

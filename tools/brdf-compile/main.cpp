@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
   std::string input, output;
   std::vector<std::string> params;
   bool listParams = false, check = false, json = false;
-  app.add_option("input", input, "the .brdf file (or measured .binary/.dat, for --check)")->required();
-  app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)");
+  ibl::inputFile(app.add_option("input", input, "the .brdf file (or measured .binary/.dat, for --check)")->required());
+  ibl::outputFile(
+      app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)"));
   app.add_option("--param", params, "override a parameter's value: name=value (float, 0/1, or r,g,b)")->take_all();
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");
   app.add_flag("--check", check, "validate the BRDF numerically on the GPU; no output is written if it fails");
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
                            ibl::kExitUsage);
     if (measured && !params.empty())
       throw ibl::ToolError(input, "--param " + params.front() + ": measured data have no parameters", ibl::kExitUsage);
+    if (!measured && app.count("--measured-sampling") > 0)
+      throw ibl::ToolError(input, "--measured-sampling is for measured data (.binary, .dat)", ibl::kExitUsage);
     ibl::brdf::CompiledBrdf brdf =
         measured ? m::loadMeasuredBrdf(input, {m::parseMeasuredSampling(measuredSampling), ""}, json)
                  : ibl::brdf::compileBrdfFile(input, params);

@@ -1,5 +1,6 @@
 // brdf-render: the unit sphere lit by an environment map through a BRDF,
 // Monte Carlo on the GPU in passes, written as EXR and PNG (docs/brdf-render.md).
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -8,12 +9,14 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/allow_huge.hpp"
+#include "cli/option_use.hpp"
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "core/freed_memory.hpp"
 #include "core/interrupt.hpp"
 #include "gl/context.hpp"
+#include "image/pixel_check.hpp"
 #include "mesh/scene_mesh.hpp"
 #include "render/accumulation.hpp"
 #include "render/brdf_loading.hpp"
@@ -48,11 +51,13 @@ int main(int argc, char** argv) {
   double exposure = 0, timeBudget = 0;
   std::string reference, errorLog, statsPath;
   bool quiet = false, variance = false, sanitize = false;
-  app.add_option("brdf", brdfs, "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
-      ->required();
+  ibl::inputFile(app.add_option("brdf", brdfs,
+                                "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
+                     ->required());
   app.add_option("--mode", mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
-  app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
-  app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)");
+  ibl::inputFile(
+      app.add_option("--ibl", ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)"));
+  ibl::inputFile(app.add_option("--cdf", cdf, "an envcdf distribution of that map (built in memory when absent)"));
   app.add_option("--resolution", resolution, "N or WxH")->capture_default_str();
   app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
   std::string passes, definition = "auto", order = "luminance", level = "0";
@@ -114,14 +119,14 @@ int main(int argc, char** argv) {
   app.add_flag("--variance", variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
-  app.add_option("--reference", reference, "a reference EXR for --error-log");
-  app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
-      ->needs(app.get_option("--reference"));
+  ibl::inputFile(app.add_option("--reference", reference, "a reference EXR for --error-log"));
+  ibl::outputFile(app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
+                      ->needs(app.get_option("--reference")));
   std::string schedule = "every";
   app.add_option("--error-log-schedule", schedule, "every pass, or geometric: passes 1, 2, 4, 8... and the last")
       ->check(CLI::IsMember({"every", "geometric"}))
       ->capture_default_str();
-  app.add_option("--stats", statsPath, "write a JSON summary of each render");
+  ibl::outputFile(app.add_option("--stats", statsPath, "write a JSON summary of each render"));
   app.add_flag("--quiet", quiet, "print nothing but errors (no progress bar either)");
   app.add_flag("--verbose", s.verbose, "convolution: print each planning step's wall and CPU seconds to stderr");
   std::string measuredSampling = "cosine", measuredCache;
@@ -133,7 +138,7 @@ int main(int argc, char** argv) {
   r::ConvergenceOptions converge;
   app.add_option("--checkpoint-every", converge.checkpointEvery,
                  "write the image so far to PATH.checkpoint.exr every N passes (marked incomplete)")
-      ->check(CLI::PositiveNumber);
+      ->check(ibl::atLeast(1));
   app.add_flag("--preview", converge.preview, "show the image after each pass in a window (needs a display)");
   app.add_flag("--preview-hold", converge.previewHold, "keep the preview window open until it is closed")
       ->needs(app.get_option("--preview"));
@@ -168,13 +173,22 @@ int main(int argc, char** argv) {
       throw ibl::ToolError("", "--env-list-size is for the env-is and mis modes", ibl::kExitUsage);
     s.background = r::parseBackground(background);
     s.camera = r::parseCamera(camera);
+    ibl::refuseUnlessUsed(app, s.mode == r::Mode::Mis, {"--mis-heuristic", "--mis-sampling"}, "is for the mis mode");
+    ibl::refuseUnlessUsed(app, s.mode == r::Mode::Directional, {"--light-dir", "--light-irradiance"},
+                          "is for the directional mode");
+    ibl::refuseUnlessUsed(app, s.camera == r::Camera::Persp, {"--fov"}, "is for --camera persp");
+    ibl::refuseUnlessUsed(app, !errorLog.empty(), {"--error-log-schedule"}, "is for --error-log");
+    ibl::refuseUnlessUsed(app, measuredSampling == "tabulated", {"--measured-sampling-cache"},
+                          "is for --measured-sampling tabulated");
     r::parseResolution(resolution, s.width, s.height);
     if (!lightDir.empty()) s.lightDirection = r::parseDirection("--light-dir", lightDir);
     r::validate(s);
     r::checkRenderLimits(s);
     if (!cdf.empty() && !r::usesEnvDistribution(s.mode))
       throw ibl::ToolError(cdf, "the " + mode + " mode does not use an environment distribution", ibl::kExitUsage);
-    if (timeBudget < 0) throw ibl::ToolError("", "--time-budget must not be negative", ibl::kExitUsage);
+    if (app.count("--time-budget") > 0 && !(timeBudget > 0))
+      throw ibl::ToolError("", "--time-budget must be a positive number of seconds (leave it out for none)",
+                           ibl::kExitUsage);
     if (!reference.empty() && errorLog.empty())
       throw ibl::ToolError(reference, "--reference is for --error-log: give both", ibl::kExitUsage);
     std::optional<r::ErrorLog> log;
@@ -189,13 +203,15 @@ int main(int argc, char** argv) {
     const ibl::measured::MeasuredOptions measured{ibl::measured::parseMeasuredSampling(measuredSampling),
                                                   measuredCache};
     for (const auto& b : brdfs) loaded.push_back(r::loadRenderBrdf(b, params, measured, quiet));
+    const bool anyMeasured = std::any_of(loaded.begin(), loaded.end(), [](const auto& b) { return b.measured; });
+    ibl::refuseUnlessUsed(app, anyMeasured, {"--measured-sampling"}, "is for measured BRDFs (.binary, .dat)");
     std::vector<fs::path> exports;
     for (const auto& b : loaded) {
       const std::string stem = fs::path(b.displayName).stem().string();
       fs::path e = exportPath.empty()   ? fs::path(stem)
                    : loaded.size() == 1 ? fs::path(exportPath)
                                         : fs::path(exportPath + "-" + stem);
-      r::exportFiles(e);  // refuses a bad extension before any work
+      r::declareExportFiles(e, variance, b.displayName);  // a bad extension, an input, a file twice: before any work
       exports.push_back(e);
     }
     // The mesh before the environment: a malformed OBJ fails fast.
@@ -281,6 +297,9 @@ int main(int argc, char** argv) {
         return ibl::interruptExitCode(signal);
       }
       r::markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
+      if (const std::size_t negative = ibl::countNegativeValues(out.colour); negative > 0)
+        ibl::reportNote(tool, loaded[k].displayName + ": warning: " + std::to_string(negative) +
+                                  " negative pixel values: the BRDF returns negative values (f_r must be >= 0)");
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       watch.finished();
       if (log) log->write(errorLog);

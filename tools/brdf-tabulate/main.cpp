@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   std::string input, output;
   std::vector<std::string> params;
   int sub = 2;
-  app.add_option("input", input, "the analytic BRDF (.brdf or .brdfc)")->required();
-  app.add_option("-o,--output", output, "the table to write (.binary)")->required();
+  ibl::inputFile(app.add_option("input", input, "the analytic BRDF (.brdf or .brdfc)")->required());
+  ibl::outputFile(app.add_option("-o,--output", output, "the table to write (.binary)")->required());
   app.add_option("--param", params, "override a parameter: name=value (float, 0/1, or r,g,b)")->take_all();
   app.add_option("--supersample", sub, "points per cell and axis (1 to 16; 1 to 8 for .dat)")->capture_default_str();
   std::string mitDims = "45,45,180,90";

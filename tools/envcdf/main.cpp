@@ -53,34 +53,35 @@ int main(int argc, char** argv) {
   int width = 0;
 
   CLI::App* build = app.add_subcommand("build", "build a distribution from a cube file or a lat-long map");
-  build->add_option("input", input, "cube file (any layout; '%' in the name for faces) or lat-long map")->required();
-  build->add_option("-o,--output", output, "distribution file to write (.envcdf)")->required();
+  ibl::inputFile(build->add_option("input", input, "cube file (any layout; '%' in the name for faces) or lat-long map")
+                     ->required());
+  ibl::outputFile(build->add_option("-o,--output", output, "distribution file to write (.envcdf)")->required());
   build->add_option("--weight", weighting, "texel measure: luminance (Rec.709 Y), average or max of R, G, B")
       ->check(CLI::IsMember({"luminance", "average", "max"}));
   build->add_flag("--mis-compensation", compensation,
                   "subtract the mean and clamp at zero (Karlik et al. 2019); for the mis mode only");
   build->add_option("--face-size", faceSize, "face size for a lat-long input (default as latlong2cube)")
-      ->check(CLI::PositiveNumber);
+      ->check(ibl::atLeast(1));
   build->add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
-  build->add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
+  build->add_option("--threads", threads, "worker threads (default: every core)")->check(ibl::between(0, 1024));
   build->add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
 
   CLI::App* info = app.add_subcommand("info", "print a distribution file's header");
-  info->add_option("file", input, "distribution file")->required();
+  ibl::inputFile(info->add_option("file", input, "distribution file")->required());
   info->add_flag("--json", json, "print JSON instead of text");
   info->add_flag("-v,--verbose", verbose, "print the time taken to load and check the file on stderr");
 
   CLI::App* sample = app.add_subcommand("sample", "draw samples on the GL driver, as the renderer does");
-  sample->add_option("file", input, "distribution file")->required();
-  sample->add_option("--count", count, "number of samples")->required()->check(CLI::PositiveNumber);
+  ibl::inputFile(sample->add_option("file", input, "distribution file")->required());
+  sample->add_option("--count", count, "number of samples")->required()->check(ibl::atLeast(1));
   sample->add_option("--seed", seed, "random seed (sample s uses key (0, 0, s, seed))");
-  sample->add_option("-o,--output", output, "CSV to write: sample,face,i,j,x,y,z,pdf")->required();
+  ibl::outputFile(sample->add_option("-o,--output", output, "CSV to write: sample,face,i,j,x,y,z,pdf")->required());
 
   CLI::App* pdf = app.add_subcommand("pdf-image", "write the pdf (1/sr) as a lat-long image");
-  pdf->add_option("file", input, "distribution file")->required();
-  pdf->add_option("-o,--output", output, "image to write (EXR)")->required();
+  ibl::inputFile(pdf->add_option("file", input, "distribution file")->required());
+  ibl::outputFile(pdf->add_option("-o,--output", output, "image to write (EXR)")->required());
   pdf->add_option("--width", width, "image width (default 4 x face size, but at most 8192)")
-      ->check(CLI::Range(2, 1 << 30));
+      ->check(ibl::between(2, 1 << 30));
 
   for (CLI::App* sub : {build, sample, pdf}) ibl::addAllowHugeFlag(*sub);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;

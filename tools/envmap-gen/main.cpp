@@ -8,6 +8,7 @@
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
+#include "core/output_guard.hpp"
 #include "envmap/synthetic_maps.hpp"
 #include "image/image_io.hpp"
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_flag("--all", all, "write every map");
   app.add_option("-o,--output", output, "output: a file for one map, a folder (NAME.exr inside) for several")
       ->required();
-  app.add_option("--width", width, "width in texels (height is half)")->check(CLI::Range(2, 1 << 30));
+  app.add_option("--width", width, "width in texels (height is half)")->check(ibl::between(2, 1 << 30));
   ibl::addAllowHugeFlag(app);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
@@ -36,11 +37,12 @@ int main(int argc, char** argv) {
       for (const auto& m : ibl::syntheticMaps()) names.push_back(m.name);
     if (names.empty()) throw ibl::ToolError("", "name at least one map, or pass --all", ibl::kExitUsage);
     const bool toFolder = names.size() > 1 || std::filesystem::is_directory(output);
+    std::vector<std::filesystem::path> paths;
     for (const auto& name : names) {
-      const std::filesystem::path path =
-          toFolder ? std::filesystem::path(output) / (name + ".exr") : std::filesystem::path(output);
-      ibl::writeImage(path, ibl::makeSyntheticMap(name, width));
+      paths.push_back(toFolder ? std::filesystem::path(output) / (name + ".exr") : std::filesystem::path(output));
+      ibl::declareOutput(paths.back(), name);  // the same name twice would write one file twice
     }
+    for (std::size_t k = 0; k < names.size(); ++k) ibl::writeImage(paths[k], ibl::makeSyntheticMap(names[k], width));
     return 0;
   });
 }

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   int iterations = 100000;
   app.add_flag("--json", json, "print one JSON object instead of text");
   app.add_option("--iterations", iterations, "loop length for the probe (default 100000)")
-      ->check(CLI::Range(1, 16000000));
+      ->check(ibl::between(1, 16000000));
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {

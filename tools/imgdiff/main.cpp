@@ -4,6 +4,7 @@
 #include <iostream>
 #include <new>
 
+#include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "image/image_io.hpp"
@@ -61,20 +62,24 @@ int main(int argc, char** argv) {
   std::string testPath, referencePath, metricName = "mse", diffPath, mask;
   std::optional<double> warn, fail, peak;
   bool json = false, csv = false;
-  app.add_option("TEST", testPath, "image under test")->required();
-  app.add_option("REF", referencePath, "reference image")->required();
+  ibl::inputFile(app.add_option("TEST", testPath, "image under test")->required());
+  ibl::inputFile(app.add_option("REF", referencePath, "reference image")->required());
   app.add_option("--metric", metricName, "metric the thresholds apply to: mse (default), rmse, mae, relmse, psnr, max")
       ->check(CLI::IsMember({"mse", "rmse", "mae", "relmse", "psnr", "max"}));
-  app.add_option("--warn", warn, "WARN (exit 1) beyond this value of --metric");
-  app.add_option("--fail", fail, "FAIL (exit 2) beyond this value of --metric");
-  app.add_option("--peak", peak, "PSNR peak (default: REF's max over the compared values)")->check(CLI::PositiveNumber);
+  ibl::wideNumber(app.add_option("--warn", warn, "WARN (exit 1) beyond this value of --metric"));
+  ibl::wideNumber(app.add_option("--fail", fail, "FAIL (exit 2) beyond this value of --metric"));
+  app.add_option("--peak", peak, "PSNR peak (default: REF's max over the compared values)")->check(ibl::positive());
+  ibl::wideNumber(app.get_option("--peak"));
   auto* jsonFlag = app.add_flag("--json", json, "print one JSON object instead of text");
   app.add_flag("--csv", csv, "print a CSV header line and one value line instead of text")->excludes(jsonFlag);
-  app.add_option("--diff-image", diffPath,
-                 "write OUT.exr (signed test-ref, float) or OUT.png (false-colour log10 of max-channel |test-ref|, "
-                 "4 decades below the max, scale in the PNG metadata; cyan NaN/Inf, black masked out)");
+  auto* diffOption =
+      app.add_option("--diff-image", diffPath,
+                     "write OUT.exr (signed test-ref, float) or OUT.png (false-colour log10 of max-channel |test-ref|, "
+                     "4 decades below the max, scale in the PNG metadata; cyan NaN/Inf, black masked out)");
   app.add_option("--mask", mask, "alpha: compare only pixels where REF's alpha is non-zero (REF needs alpha)")
       ->check(CLI::IsMember({"alpha"}));
+  ibl::outputFile(diffOption);
+  ibl::addAllowHugeFlag(app);
   if (auto code = ibl::parseCommandLine(app, argc, argv)) return *code;
 
   return ibl::runGuarded(tool, [&] {
@@ -103,7 +108,7 @@ int main(int argc, char** argv) {
         std::cout << ibl::csvHeader() << ibl::csvRow(metrics, report);
       else
         std::cout << ibl::formatText(metrics, report);
-      std::cout.flush();
+      ibl::flushStandardOutput();  // a full disk under stdout fails with exit 4, not a verdict
       if (!diffPath.empty()) ibl::writeDiffImage(diffPath, test, reference, options);
       return static_cast<int>(report.judgement.verdict);
     });

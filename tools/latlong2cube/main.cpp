@@ -24,16 +24,16 @@ int main(int argc, char** argv) {
   int faceSize = 0, threads = 0;
   std::string compression = ibl::kDefaultExrCompression;
   bool half = false, sanitize = false, verbose = false;
-  app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required();
-  app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")->required();
-  app.add_option("--face-size", faceSize, "face size in texels (default from the input width)")
-      ->check(CLI::PositiveNumber);
+  ibl::inputFile(app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required());
+  ibl::outputFile(app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")
+                      ->required());
+  app.add_option("--face-size", faceSize, "face size in texels (default from the input width)")->check(ibl::atLeast(1));
   app.add_option("--layout", layoutName, "strip (6F x F), hcross (4F x 3F), vcross (3F x 4F) or faces")
       ->check(CLI::IsMember({"strip", "hcross", "vcross", "faces"}));
   app.add_flag("--half", half, "write half floats instead of float32");
   app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
       ->check(CLI::IsMember(ibl::losslessExrCompressions()));
-  app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
+  app.add_option("--threads", threads, "worker threads (default: every core)")->check(ibl::between(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   app.add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
   ibl::addAllowHugeFlag(app);
