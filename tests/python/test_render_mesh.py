@@ -159,8 +159,9 @@ def test_grazing_silhouette_and_plane_have_no_nan(tmp_path, sun_cube, brdf, para
     for mode in MODES:
         for scene in (["--resolution", "40"], ["--mesh", "plane", "--mesh-tilt", "85", "--resolution", "64"],
                       ["--mesh", "plane", "--mesh-tilt", "-89.9", "--resolution", "256x8"]):
+            light = ["--light-dir", "0,1,0.01"] if mode == "directional" else []  # refused where it does nothing
             x, attrs = render(tmp_path, "g", brdf, "--ibl", sun_cube, "--mode", mode, "--samples", "16", *scene, *p,
-                              "--light-dir", "0,1,0.01")
+                              *light)
             assert attrs["brdfibl:nanCount"] == "0", (mode, scene)
             assert np.all(np.isfinite(x)), (mode, scene)
     inside, n = sphere_normals(40)  # the sphere's image has silhouette pixels
