@@ -56,6 +56,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   if (s.mode != Mode::Directional) {
     m["brdfibl:environment"] = f.environment;
     m["brdfibl:environmentHash"] = hex64(f.environmentHash);
+    m["brdfibl:reconstruction"] = f.reconstruction;
     if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
     m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
   }
@@ -89,7 +90,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
     m["brdfibl:misEnvFraction"] = fractionKnown ? number(used.misEnvFraction) : "auto";
     if (s.misSampling == MisSampling::TwoSample && fractionKnown)
-      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
+      m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
     if (f.misKnown && !f.mis.probe.empty()) {
       m["brdfibl:misProbe"] = f.mis.probe;
       m["brdfibl:misCostModel"] = kMisSampleCost.report();
@@ -97,6 +98,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
     }
   }
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
+  m["brdfibl:overflowPixels"] = std::to_string(f.overflowPixels);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
   if (s.mode == Mode::Convolution) {

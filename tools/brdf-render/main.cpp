@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/freed_memory.hpp"
 #include "core/interrupt.hpp"
+#include "envmap/reconstruction.hpp"
 #include "gl/context.hpp"
 #include "image/pixel_check.hpp"
 #include "mesh/scene_mesh.hpp"
@@ -250,9 +251,12 @@ int main(int argc, char** argv) {
         r::RunFacts facts = meshFacts;
         facts.environment = iblPath.string();
         facts.environmentHash = env.hash;
+        facts.reconstruction = ibl::reconstructionName(env.input.cube.reconstruction);
         facts.cdf = cdf;
+        facts.envTableCompensated = env.distribution && env.distribution->info.misCompensated;
         facts.renderSeconds = renderSeconds;
         facts.nanCount = out.nanCount;
+        facts.overflowPixels = out.overflowPixels;
         facts.sanitizedTexels = env.input.sanitizedValues;
         facts.glRenderer = context.info().renderer;
         if (finished) {
@@ -300,6 +304,10 @@ int main(int argc, char** argv) {
       if (const std::size_t negative = ibl::countNegativeValues(out.colour); negative > 0)
         ibl::reportNote(tool, loaded[k].displayName + ": warning: " + std::to_string(negative) +
                                   " negative pixel values: the BRDF returns negative values (f_r must be >= 0)");
+      if (out.overflowPixels > 0)
+        ibl::reportNote(tool, exports[k].string() + ": " + std::to_string(out.overflowPixels) +
+                                  " pixels overflowed float accumulation (sample values above ~1.8e19): their "
+                                  "variance is Inf (brdfibl:overflowPixels)");
       r::writeRenderOutputs(exports[k], out.colour, variance ? &out.variance : nullptr, exposure);
       watch.finished();
       if (log) log->write(errorLog);
