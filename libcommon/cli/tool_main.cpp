@@ -8,6 +8,7 @@
 #include "cli/file_options.hpp"
 #include "cli/number_checks.hpp"
 #include "core/error.hpp"
+#include "core/output_guard.hpp"
 
 namespace ibl {
 
@@ -18,6 +19,7 @@ void configureApp(CLI::App& app, const std::string& toolName) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which every writer
   // reports and cleans up after, instead of killing the process with its temporary left.
   std::signal(SIGXFSZ, SIG_IGN);
+  guardOutputs(true);  // no output of a tool may replace one of its inputs (core/output_guard)
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <atomic>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -22,6 +23,7 @@ struct KnownFile {
 };
 
 struct Registry {
+  std::atomic<bool> on{false};
   std::mutex mutex;
   std::vector<KnownFile> inputs, outputs;
 };
@@ -65,8 +67,13 @@ void refuse(const Registry& r, const KnownFile& out) {
 
 }  // namespace
 
+void guardOutputs(bool on) {
+  registry().on = on;
+}
+
 void noteInput(const fs::path& path) {
   Registry& r = registry();
+  if (!r.on) return;
   KnownFile f = describe(path);
   const std::lock_guard lock(r.mutex);
   add(r.inputs, std::move(f));
@@ -74,6 +81,7 @@ void noteInput(const fs::path& path) {
 
 void noteInput(const fs::path& path, std::uint64_t device, std::uint64_t inode) {
   Registry& r = registry();
+  if (!r.on) return;
   KnownFile f = describe(path);
   f.identity = std::pair{device, inode};
   const std::lock_guard lock(r.mutex);
@@ -82,6 +90,7 @@ void noteInput(const fs::path& path, std::uint64_t device, std::uint64_t inode) 
 
 void refuseOverwritingInput(const fs::path& output) {
   Registry& r = registry();
+  if (!r.on) return;
   const KnownFile out = describe(output);
   const std::lock_guard lock(r.mutex);
   refuse(r, out);
@@ -89,6 +98,7 @@ void refuseOverwritingInput(const fs::path& output) {
 
 void declareOutput(const fs::path& output, const std::string& owner) {
   Registry& r = registry();
+  if (!r.on) return;
   KnownFile out = describe(output);
   out.owner = owner;
   const std::lock_guard lock(r.mutex);

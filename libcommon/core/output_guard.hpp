@@ -11,6 +11,10 @@
 
 namespace ibl {
 
+// Off until a tool turns it on (cli/tool_main's configureApp): a program that uses the
+// library otherwise, such as the unit tests, may read and rewrite one file at will.
+void guardOutputs(bool on);
+
 // Records a file as an input of this process (device and inode when it exists, and its resolved path).
 void noteInput(const std::filesystem::path& path);
 void noteInput(const std::filesystem::path& path, std::uint64_t device, std::uint64_t inode);

@@ -20,12 +20,14 @@ class OutputGuard : public ::testing::Test {
  protected:
   void SetUp() override {
     ibl::forgetInputsAndOutputs();
+    ibl::guardOutputs(true);
     dir_ = fs::path(::testing::TempDir()) / ("output-guard-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "sub");
     std::ofstream(dir_ / "in.exr") << "pixels";
   }
   void TearDown() override {
+    ibl::guardOutputs(false);
     ibl::forgetInputsAndOutputs();
     fs::remove_all(dir_);
   }
