@@ -20,6 +20,14 @@ struct EnvironmentCube {
   bool fromLatlong = false;
 };
 
+// A cube file (any layout; '%' for faces) under the same rule: NaN, Inf and negative
+// values are an error naming the face, unless sanitize zeroes them (cube2latlong).
+struct CheckedCube {
+  CubeMap cube;
+  std::size_t sanitizedValues = 0;
+};
+CheckedCube readCheckedCube(const std::filesystem::path& path, bool sanitize);
+
 // faceSize 0: the lat-long default; for a cube file, faceSize must be 0 or its own size.
 // reconstruction: how a lat-long map is converted (unset: bilinear, latlong2cube's
 // default); for a cube file, unset or the file's own (its brdfibl:reconstruction).
