@@ -44,6 +44,17 @@ EnvSampleList::EnvSampleList(int size)
 
 void EnvSampleList::draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
                          const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst) const {
+  drawList(table, cubeUnit, tableUnit, settings, pass, drawFirst, false, 0);
+}
+
+void EnvSampleList::drawSobolBlock(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
+                                   const RenderSettings& settings, std::uint32_t base) const {
+  drawList(table, cubeUnit, tableUnit, settings, 0, 0, true, base);
+}
+
+void EnvSampleList::drawList(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
+                             const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst, bool sobol,
+                             std::uint32_t base) const {
   glDisable(GL_BLEND);
   target_.bind();
   program_.use();
@@ -55,6 +66,8 @@ void EnvSampleList::draw(const gl::EnvSamplingTextures& table, int cubeUnit, int
   glUniform1ui(program_.requireUniform("ibl_uListPass"), pass);
   glUniform1ui(program_.requireUniform("ibl_uListDraw"), drawFirst);
   glUniform1ui(program_.requireUniform("ibl_uListSeed"), settings.seed ^ 0x656e766cu);  // "envl"
+  glUniform1i(program_.requireUniform("ibl_uListSobol"), sobol ? 1 : 0);
+  glUniform1ui(program_.requireUniform("ibl_uListBase"), base);
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the environment sample list");
 }

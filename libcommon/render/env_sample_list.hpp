@@ -38,12 +38,19 @@ class EnvSampleList {
   // the caller binds its target and program again.
   void draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
             std::uint32_t pass, std::uint32_t drawFirst) const;
+  // The sobol sampler's list instead: entries [base, base + M) of the render's one scrambled
+  // Sobol sequence (base a multiple of M), the same for every draw that reads that block.
+  void drawSobolBlock(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
+                      std::uint32_t base) const;
 
   // Binds the two textures to units firstUnit and firstUnit + 1 and sets the lookup's uniforms
   // on program (in use). A program without the lookup is left alone.
   void bind(const gl::ShaderProgram& program, int firstUnit) const;
 
  private:
+  void drawList(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
+                std::uint32_t pass, std::uint32_t drawFirst, bool sobol, std::uint32_t base) const;
+
   int size_;
   int widthBits_;
   gl::ShaderProgram program_;

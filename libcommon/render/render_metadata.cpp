@@ -74,6 +74,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
   m["brdfibl:seed"] = std::to_string(s.seed);
+  if (s.mode != Mode::Directional && s.mode != Mode::Convolution) m["brdfibl:sampler"] = samplerName(s.sampler);
   if (usesEnvDistribution(s.mode)) {
     // Environment samples come from a fresh list of M per draw (docs/brdf-render.md).
     m["brdfibl:envSampling"] = "list";

@@ -34,6 +34,7 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
     if (settings.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
     if (settings.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
   }
+  if (settings.sampler == Sampler::Sobol) defines += "#define IBL_SAMPLER_SOBOL 1\n";
   defines += modeDefines;
   if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
   return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));

@@ -40,6 +40,11 @@ const std::vector<std::string>& cameraNames() {
   return names;
 }
 
+const std::vector<std::string>& samplerNames() {
+  static const std::vector<std::string> names{"random", "sobol"};
+  return names;
+}
+
 bool parseAtLeast(const std::string& text, int& value, int least) {
   const char* end = text.data() + text.size();
   const auto r = std::from_chars(text.data(), end, value);
@@ -91,6 +96,13 @@ std::string cameraName(Camera c) {
 }
 Camera parseCamera(const std::string& name) {
   return parseNamed<Camera>("camera", name, cameraNames());
+}
+
+std::string samplerName(Sampler s) {
+  return samplerNames()[static_cast<int>(s)];
+}
+Sampler parseSampler(const std::string& name) {
+  return parseNamed<Sampler>("sampler", name, samplerNames());
 }
 
 std::string convolutionOrderName(ConvolutionOrder o) {

@@ -14,6 +14,8 @@ enum class MisHeuristic { Balance, Power };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
 enum class Camera { Ortho, Persp };
+// Where the Monte Carlo modes' random numbers come from (docs/brdf-render.md, "Samplers").
+enum class Sampler { Random, Sobol };
 
 struct RenderSettings {
   Mode mode = Mode::Mis;
@@ -24,6 +26,9 @@ struct RenderSettings {
   double thetaDeg = 0;  // environment rotation about world +X
   double phiDeg = 0;    // about world +Y
   std::uint32_t seed = 0;
+  // random: independent numbers per (pixel, pass, sample, seed); sobol: each pixel's
+  // Owen-scrambled Sobol sequence, pass p sample s at index p x samples + s.
+  Sampler sampler = Sampler::Random;
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
   // mis: the share of the samples drawn from the environment (the rest from the
@@ -78,6 +83,8 @@ int parseLevel(const std::string& text);
 // "auto" or N >= 1 into settings.passes / passesAuto; ToolError otherwise.
 void parsePasses(const std::string& text, RenderSettings& settings);
 Camera parseCamera(const std::string& name);
+std::string samplerName(Sampler s);
+Sampler parseSampler(const std::string& name);
 
 // "auto" or a fraction in [0, 1] into settings.misEnvFraction / misEnvFractionAuto; ToolError otherwise.
 void parseMisEnvFraction(const std::string& text, RenderSettings& settings);

@@ -14,6 +14,7 @@
 #include "render/mis_allocation.hpp"
 #include "render/radiance_cube.hpp"
 #include "render/render_program.hpp"
+#include "render/sobol_list_draws.hpp"
 
 namespace ibl::render {
 
@@ -62,6 +63,7 @@ void Renderer::bindModeInputs(const gl::ShaderProgram& program, const brdf::Comp
   if (usesMesh(settings)) mesh_->bind(program, kGBufferUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
+  glUniform1i(program.uniform("ibl_uPassSamples"), settings.samples);
   if (usesEnvDistribution(settings.mode)) {
     // The modes take their environment samples from the list; the table is bound only for a
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
@@ -104,6 +106,27 @@ int Renderer::drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderP
   // never take an entry twice.
   if (listed) options.budget = std::min(options.budget, envSampleList(settings).maxSamplesPerDraw());
   const GLint passLoc = program.uniform("ibl_uPass");
+  if (listed && settings.sampler == Sampler::Sobol) {
+    // Each draw reads the list of the sequence block that holds its environment samples.
+    const EnvSampleList& list = envSampleList(settings);
+    const bool twoSample = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
+    const int envPerPass = twoSample ? misEnvSamples(settings) : settings.samples;
+    int draws = 0;
+    for (const SobolListDraw& d : sobolListDraws(iterations, options.budget, envPerPass, pass, list.size())) {
+      gl::SplitOptions one = options;
+      one.clear = clear && draws == 0;
+      one.budget = d.range.count;
+      draws += gl::drawSplit(target, program, d.range.count, one, [&](const gl::IterationRange&) {
+        list.drawSobolBlock(*envTable_, kCubeUnit, kEnvTableUnit, settings, d.listBase);
+        target.bind();
+        program.use();
+        glEnable(GL_BLEND);
+        glUniform1i(program.uniform("ibl_uFirst"), d.range.first);
+        glUniform1ui(passLoc, pass);
+      });
+    }
+    return draws;
+  }
   return gl::drawSplit(target, program, iterations, options, [&](const gl::IterationRange& r) {
     if (listed) {
       // A fresh list for every draw, keyed by (seed, pass, draw), then back to the draw's state.

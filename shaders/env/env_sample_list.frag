@@ -4,7 +4,13 @@
 // draw from envcdf's distribution with the key (k, pass, draw, seed ^ "envl"), blocks 0 and 1
 // as every environment sample. Written: (world direction, pdfEnv) and (radiance, 0), so a
 // render shader needs neither the alias table nor the cube for an environment sample.
+// ibl_uListSobol: entry k is instead index ibl_uListBase + k of the render's one Owen-scrambled
+// Sobol sequence (common/sobol.glsl): dimension pair 0 the table's 32-bit index and coin
+// fractions (their low 32 bits from the hash of (index, seed ^ "envl", "lows")), pair 1 the
+// point in the texel, each pair with its own index shuffle; the scrambles depend on the seed
+// only, so every draw's list is a block of the same sequence.
 #include "common/random.glsl"
+#include "common/sobol.glsl"
 #include "env/env_sampling.glsl"
 
 uniform samplerCube ibl_uEnvCube;  // radiance, and the texel's table probability in alpha
@@ -13,14 +19,29 @@ uniform int ibl_uListWidth;
 uniform uint ibl_uListPass;
 uniform uint ibl_uListDraw;  // the draw's first iteration: a draw's own key within its pass
 uniform uint ibl_uListSeed;  // the render's seed, already xor "envl"
+uniform bool ibl_uListSobol;
+uniform uint ibl_uListBase;  // sobol: the sequence index of entry 0
 layout(location = 0) out vec4 ibl_outDirectionPdf;
 layout(location = 1) out vec4 ibl_outRadiance;
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
-  uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
-  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)));
+  uvec4 bits;
+  vec2 u;
+  if (ibl_uListSobol) {
+    uint q = ibl_uListBase + k;
+    uvec2 a = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(0u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);  // "sobl"
+    uvec2 b = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(1u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);
+    uvec4 low = ibl_pcg4d(uvec4(q, 0u, ibl_uListSeed, 0x6c6f7773u));  // "lows"
+    bits = uvec4(a.x, low.x, a.y, low.y);
+    u = vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
+  } else {
+    uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
+    bits = ibl_randomBlock(key, 0u);
+    u = ibl_unit2(ibl_randomBlock(key, 1u));
+  }
+  vec3 d = ibl_sampleEnvDirection(bits, u);
   vec4 t = textureLod(ibl_uEnvCube, d, 0.0);
   ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, ibl_pdfEnvOfTexel(t.a, d));
   ibl_outRadiance = vec4(t.rgb, 0.0);

@@ -4,8 +4,9 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
+  ibl_Dimensions dims = ibl_dimensions(2u, 0, ibl_uPassSamples);
   for (int i = 0; i < ibl_uCount; ++i) {
-    vec2 u = ibl_unit2(ibl_randomBlock(ibl_key(uint(ibl_uFirst + i)), 2u));
+    vec2 u = ibl_sample2(dims, ibl_uFirst + i);
     float pdf = 0.0;
     vec3 L = sampleBRDF(u, s.V, s.N, s.X, s.Y, pdf);
     vec3 c = vec3(0.0);

@@ -7,9 +7,10 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
-  uint o = ibl_envListOffset();
+  ibl_Dimensions dims = ibl_dimensions(1u, 0, ibl_uPassSamples);
+  uint o = ibl_envListOffset(dims);
   for (int i = 0; i < ibl_uCount; ++i) {
-    ibl_EnvListEntry e = ibl_envListEntry(o, i);
+    ibl_EnvListEntry e = ibl_envListEntry(o, dims, ibl_uFirst + i);
     float cosine = dot(s.N, e.L);
     vec3 c = vec3(0.0);
     if (cosine > 0.0 && e.pdf > 0.0)

@@ -52,9 +52,9 @@ vec3 ibl_envTechnique(ibl_EnvListEntry e, ibl_Shading s, inout ibl_Accum acc) {
 }
 
 // Value of a BRDF sample; its pdfEnv from the radiance cube's alpha (the texel's probability).
-vec3 ibl_brdfTechnique(uvec4 key, ibl_Shading s, inout ibl_Accum acc) {
+vec3 ibl_brdfTechnique(vec2 u, ibl_Shading s, inout ibl_Accum acc) {
   float pb = 0.0;
-  vec3 L = sampleBRDF(ibl_unit2(ibl_randomBlock(key, 2u)), s.V, s.N, s.X, s.Y, pb);
+  vec3 L = sampleBRDF(u, s.V, s.N, s.X, s.Y, pb);
   float cosine = dot(s.N, L);
   if (!(pb > 0.0) || cosine <= 0.0) return vec3(0.0);
   vec3 m = ibl_worldToMap(L);
@@ -67,27 +67,38 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
-  uint o = ibl_envListOffset();
 #ifdef IBL_MIS_ONE_SAMPLE
+  // Every technique's dimensions for every sample s of the pass (sequence index pass N + s).
+  ibl_Dimensions envDims = ibl_dimensions(1u, 0, ibl_uPassSamples);
+  ibl_Dimensions brdfDims = ibl_dimensions(2u, 0, ibl_uPassSamples);
+  ibl_Dimensions choiceDims = ibl_dimensions(3u, 0, ibl_uPassSamples);
+  uint o = ibl_envListOffset(envDims);
   // Iteration i may take list entry i: at most one per iteration, so distinct within the draw.
   for (int i = 0; i < ibl_uCount; ++i) {
-    uvec4 key = ibl_key(uint(ibl_uFirst + i));
-    bool env = ibl_unitFloat(ibl_randomBlock(key, 3u).x) < ibl_uEnvShare;
-    ibl_addUnit(acc, env ? ibl_envTechnique(ibl_envListEntry(o, i), s, acc) : ibl_brdfTechnique(key, s, acc), 1.0);
+    int si = ibl_uFirst + i;
+    bool env = ibl_sample2(choiceDims, si).x < ibl_uEnvShare;
+    ibl_addUnit(acc,
+                env ? ibl_envTechnique(ibl_envListEntry(o, envDims, si), s, acc)
+                    : ibl_brdfTechnique(ibl_sample2(brdfDims, si), s, acc),
+                1.0);
   }
   ibl_writeAccum(acc);
 #else
   // This draw's samples [ibl_uFirst, end): first the environment ones, then the BRDF ones.
+  // Each technique's own sequence: environment samples [0, n_env), BRDF samples [n_env, N).
+  ibl_Dimensions envDims = ibl_dimensions(1u, 0, ibl_uEnvSamples);
+  ibl_Dimensions brdfDims = ibl_dimensions(2u, ibl_uEnvSamples, ibl_uPassSamples - ibl_uEnvSamples);
+  uint o = ibl_envListOffset(envDims);
   int end = ibl_uFirst + ibl_uCount;
   vec4 envSum = vec4(0.0);
   for (int i = ibl_uFirst; i < min(end, ibl_uEnvSamples); ++i) {
-    vec3 ce = ibl_envTechnique(ibl_envListEntry(o, i - ibl_uFirst), s, acc);
+    vec3 ce = ibl_envTechnique(ibl_envListEntry(o, envDims, i), s, acc);
     ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the environment samples' squares
     envSum += vec4(ce, 1.0);
   }
   vec3 brdfSquares = vec3(0.0);
   for (int i = max(ibl_uFirst, ibl_uEnvSamples); i < end; ++i) {
-    vec3 cb = ibl_brdfTechnique(ibl_key(uint(i)), s, acc);
+    vec3 cb = ibl_brdfTechnique(ibl_sample2(brdfDims, i), s, acc);
     acc.sum += cb;
     acc.samples += 1.0;
     brdfSquares += cb * cb;

@@ -4,8 +4,9 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
+  ibl_Dimensions dims = ibl_dimensions(0u, 0, ibl_uPassSamples);
   for (int i = 0; i < ibl_uCount; ++i) {
-    vec2 u = ibl_unit2(ibl_randomBlock(ibl_key(uint(ibl_uFirst + i)), 0u));
+    vec2 u = ibl_sample2(dims, ibl_uFirst + i);
     float z = u.x;
     float r = sqrt(max(0.0, 1.0 - z * z));
     float phi = 2.0 * ibl_PI * u.y;

@@ -99,6 +99,10 @@ int main(int argc, char** argv) {
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
+  std::string sampler = "random";
+  app.add_option("--sampler", sampler,
+                 "Monte Carlo modes: random (independent numbers) or sobol (Owen-scrambled Sobol per pixel)")
+      ->capture_default_str();
   app.add_option("--mis-heuristic", heuristic, "balance or power")->capture_default_str();
   app.add_option("--mis-sampling", misSampling, "two-sample or one-sample")->capture_default_str();
   std::string misEnvFraction = "0.5";
@@ -163,6 +167,14 @@ int main(int argc, char** argv) {
     r::parseMisEnvFraction(misEnvFraction, s);
     if (s.mode != r::Mode::Mis && app.count("--mis-env-fraction") > 0)
       throw ibl::ToolError("", "--mis-env-fraction is for the mis mode", ibl::kExitUsage);
+    s.sampler = r::parseSampler(sampler);
+    if ((s.mode == r::Mode::Convolution || s.mode == r::Mode::Directional) && app.count("--sampler") > 0)
+      throw ibl::ToolError("", "--sampler is for the Monte Carlo modes", ibl::kExitUsage);
+    if (s.sampler == r::Sampler::Sobol && variance)
+      throw ibl::ToolError("",
+                           "--variance under --sampler sobol: a scrambled Sobol render's sample spread is not its "
+                           "error; estimate it across seeds",
+                           ibl::kExitUsage);
     s.envListSize = r::parseEnvListSize(envListSize);
     if (!r::usesEnvDistribution(s.mode) && app.count("--env-list-size") > 0)
       throw ibl::ToolError("", "--env-list-size is for the env-is and mis modes", ibl::kExitUsage);

@@ -7,9 +7,10 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   vec3 sum = vec3(0.0);
-  uint o = ibl_envListOffset();
+  ibl_Dimensions dims = ibl_dimensions(1u, 0, ibl_uPassSamples);
+  uint o = ibl_envListOffset(dims);
   for (int i = 0; i < ibl_uCount; ++i) {
-    ibl_EnvListEntry e = ibl_envListEntry(o, i);
+    ibl_EnvListEntry e = ibl_envListEntry(o, dims, ibl_uFirst + i);
     sum += e.radiance / e.pdf;
   }
   ibl_outSum = vec4(sum, float(ibl_uCount));

@@ -30,6 +30,8 @@ uvec4 ibl_key(uint sampleIndex) {
   return uvec4(ibl_pixelIndex(), ibl_uPass, sampleIndex, ibl_uSeed);
 }
 
+#include "render/lib/sampler.glsl"
+
 // c, or zero (counted) when any channel is NaN or infinite.
 vec3 ibl_finite(vec3 c, inout ibl_Accum a) {
   if (any(isnan(c)) || any(isinf(c))) {
