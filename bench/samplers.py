@@ -1,4 +1,5 @@
-"""The body of bench/samplers.sh (see there). Prints one row per scene and mode, then medians."""
+"""The body of bench/samplers.sh (see there). Prints one row per scene and mode, the cost per
+sample per mode, then the goals' figures."""
 import os
 import statistics
 import subprocess
@@ -11,7 +12,8 @@ import OpenImageIO as oiio
 
 build = Path(sys.argv[1]).resolve()
 here = Path(__file__).resolve().parents[1]
-res, spp, runs, face = (int(os.environ.get(k, d)) for k, d in (("RES", 48), ("SPP", 256), ("RUNS", 3), ("FACE", 64)))
+res, spp, runs, face, cost_res = (int(os.environ.get(k, d)) for k, d in
+                                  (("RES", 48), ("SPP", 256), ("RUNS", 3), ("FACE", 64), ("COST_RES", 128)))
 worlds = Path("/usr/share/blender/datafiles/studiolights/world")
 materials = {"lambert": ("lambert", []), "blinn-phong": ("blinn_phong", []),
              "ward-aniso": ("ward", ["alpha=0.15", "anisotropy=0.8"]), "ggx-0.3": ("ggx", ["alpha=0.3"]),
@@ -20,6 +22,7 @@ envs = {"sky-sun": here / "envmaps/sky-sun.exr", "studio": here / "envmaps/studi
         "sunrise": worlds / "sunrise.exr", "forest": worlds / "forest.exr"}
 envs = {k: v for k, v in envs.items() if v.exists()}
 scenes = os.environ.get("SCENES", " ".join(f"{m}@{e}" for m in materials for e in envs)).split()
+cost_scenes = os.environ.get("COST_SCENES", "lambert@studio ggx-0.3@sky-sun").split()
 modes = os.environ.get("MODES", "uniform env-is brdf-is mis").split()
 data = dict(os.environ, BRDFIBL_DATA_DIR=str(build / "share/brdf-ibl"))
 
@@ -33,12 +36,12 @@ def read(path):
     return px, attrs
 
 
-def render(tmp, scene, *args):
+def render(tmp, scene, size, *args):
     material, env = scene.split("@")
     stem, params = materials[material]
     out = Path(tmp) / "x"
     cmd = [str(build / "bin/brdf-render"), str(here / f"brdfs/{stem}.brdf"), "--ibl", str(Path(tmp) / f"{env}.exr"),
-           "--resolution", str(res), "--background", "black", "--export", str(out), "--quiet",
+           "--resolution", str(size), "--background", "transparent", "--export", str(out), "--quiet",
            *sum((["--param", p] for p in params), []), *args]
     subprocess.run(cmd, check=True, env=data)
     return read(f"{out}.exr")
@@ -48,38 +51,66 @@ def rel_mse(x, ref, mask):
     return float(np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2 / (ref[mask][:, :3] ** 2 + 0.01)))
 
 
-print(f"# bench/samplers.sh: {res}x{res}, {spp} spp, {runs} seeds, cube face {face}, build {build}")
-print(f"{'scene':28s} {'mode':8s} {'relMSE random':>14s} {'relMSE sobol':>13s} {'ratio':>7s} "
-      f"{'cost ratio':>10s} {'eff. gain':>9s}")
-rows = []
+def pass_seconds(tmp, scene, mode, sampler, seed):
+    """Median duration of passes 2 and 3 (the first pass also compiles the shader), from the error log."""
+    log = Path(tmp) / "log.csv"
+    render(tmp, scene, cost_res, "--mode", mode, "--sampler", sampler, "--samples", str(spp), "--passes", "3",
+           "--seed", str(seed), "--reference", str(Path(tmp) / "cost-ref.exr"), "--error-log", str(log))
+    rows = [r.split(",") for r in log.read_text().splitlines()[1:]]
+    assert rows[-1][6] == sampler, rows[-1]
+    t = [float(r[2]) for r in rows]
+    return statistics.median([t[1] - t[0], t[2] - t[1]])
+
+
+print(f"# bench/samplers.sh: relMSE at {res}x{res}, {spp} spp, median of {runs} seeds; cost at {cost_res}x{cost_res}, "
+      f"{spp} spp per pass; cube face {face}; build {build}")
+ratios = []
+cost = {}
 with tempfile.TemporaryDirectory() as tmp:
-    for env in sorted({s.split("@")[1] for s in scenes}):
+    for env in sorted({s.split("@")[1] for s in scenes + cost_scenes}):
         extra = ["--sanitize"] if env in ("sunrise", "forest") else []
         subprocess.run([str(build / "bin/latlong2cube"), str(envs[env]), "-o", str(Path(tmp) / f"{env}.exr"),
                         "--face-size", str(face), *extra], check=True, env=data, capture_output=True)
-    for scene in scenes:
-        ref, _ = render(tmp, scene, "--mode", "convolution")
-        mask = ref[..., 3] > 0
+    print(f"\n{'mode':8s} {'scene':20s} {'s/pass random':>13s} {'s/pass sobol':>12s} {'cost ratio':>10s}")
+    for scene in cost_scenes:
+        render(tmp, scene, cost_res, "--mode", "brdf-is", "--samples", "1")
+        (Path(tmp) / "x.exr").rename(Path(tmp) / "cost-ref.exr")  # any image of the size: the log's reference
         for mode in modes:
-            err = {"random": [], "sobol": []}
             secs = {"random": [], "sobol": []}
             for seed in range(runs):
                 for sampler in ("random", "sobol"):  # interleaved: load changes hit both alike
-                    x, attrs = render(tmp, scene, "--mode", mode, "--sampler", sampler, "--samples", str(spp),
-                                      "--seed", str(seed + 1))
+                    secs[sampler].append(pass_seconds(tmp, scene, mode, sampler, seed + 1))
+            r, s = statistics.median(secs["random"]), statistics.median(secs["sobol"])
+            cost.setdefault(mode, []).append(s / r)
+            print(f"{mode:8s} {scene:20s} {r:13.4f} {s:12.4f} {s / r:10.3f}", flush=True)
+    print(f"\n{'scene':22s} {'mode':8s} {'relMSE random':>14s} {'relMSE sobol':>13s} {'ratio':>7s}")
+    for scene in scenes:
+        ref, _ = render(tmp, scene, res, "--mode", "convolution")
+        mask = ref[..., 3] > 0
+        for mode in modes:
+            err = {"random": [], "sobol": []}
+            for seed in range(runs):
+                for sampler in ("random", "sobol"):
+                    x, _ = render(tmp, scene, res, "--mode", mode, "--sampler", sampler, "--samples", str(spp),
+                                  "--seed", str(seed + 1))
                     err[sampler].append(rel_mse(x, ref, mask))
-                    secs[sampler].append(float(attrs["brdfibl:renderSeconds"]))
-            r = statistics.median(err["sobol"]) / statistics.median(err["random"])
-            c = statistics.median(secs["sobol"]) / statistics.median(secs["random"])
-            rows.append((scene, mode, r, c))
-            print(f"{scene:28s} {mode:8s} {statistics.median(err['random']):14.4g} "
-                  f"{statistics.median(err['sobol']):13.4g} {r:7.3f} {c:10.3f} {1 / (r * c):9.2f}", flush=True)
+            r, s = statistics.median(err["random"]), statistics.median(err["sobol"])
+            ratios.append((scene, mode, s / r, r))
+            print(f"{scene:22s} {mode:8s} {r:14.4g} {s:13.4g} {s / r:7.3f}", flush=True)
 
-print("\n# per mode: median relMSE ratio sobol/random, scenes at <= 0.5x, worst, median cost ratio")
-for mode in modes + ["all"]:
-    sel = [row for row in rows if mode in ("all", row[1])]
-    ratios = [row[2] for row in sel]
-    costs = [row[3] for row in sel]
-    good = sum(r <= 0.5 for r in ratios)
-    print(f"{mode:8s} median {statistics.median(ratios):.3f}  <=0.5x {good}/{len(sel)}  worst {max(ratios):.3f}"
-          f"  cost {statistics.median(costs):.3f}")
+# A scene whose random relMSE at SPP is above 0.1 has not converged: a mode that finds a
+# small sun a few times in SPP samples, or not at all; its ratio over RUNS seeds is noise.
+print(f"\n# goals: relMSE ratio <= 0.5 on >= 3/4 of the scenes, never > 1.1; cost <= 1.15")
+print("# 'all': every scene; 'conv': scenes where random's relMSE <= 0.1")
+for mode in modes + ["all"] + [f"{m} conv" for m in modes + ["all"]]:
+    name, converged = mode.split()[0], mode.endswith("conv")
+    sel = [r for (_, m, r, rr) in ratios if name in ("all", m) and (rr <= 0.1 or not converged)]
+    c = [x for m, xs in cost.items() if name in ("all", m) for x in xs]
+    good = sum(r <= 0.5 for r in sel)
+    if not sel or not c:  # SCENES or COST_SCENES empty: one half of the bench only
+        print(f"{mode:12s} " + (f"relMSE ratio median {statistics.median(sel):.3f}, <= 0.5x on {good}/{len(sel)}, "
+                               f"worst {max(sel):.3f}" if sel else f"cost ratio median {statistics.median(c):.3f}, "
+                               f"worst {max(c):.3f}"))
+        continue
+    print(f"{mode:12s} relMSE ratio median {statistics.median(sel):.3f}, <= 0.5x on {good}/{len(sel)}, "
+          f"worst {max(sel):.3f}; cost ratio median {statistics.median(c):.3f}, worst {max(c):.3f}")

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <utility>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -10,8 +11,8 @@
 
 namespace ibl::render {
 
-ErrorLog::ErrorLog(const std::filesystem::path& reference)
-    : referencePath_(reference), reference_(toRgb(readImage(reference))) {}
+ErrorLog::ErrorLog(const std::filesystem::path& reference, std::string sampler)
+    : referencePath_(reference), reference_(toRgb(readImage(reference))), sampler_(std::move(sampler)) {}
 
 void ErrorLog::record(int pass, long long spp, double seconds, const Image& colour, unsigned long long nanCount) {
   if (colour.width != reference_.width || colour.height != reference_.height)
@@ -21,9 +22,9 @@ void ErrorLog::record(int pass, long long spp, double seconds, const Image& colo
   Image rgb = toRgb(Image(colour));
   const ImageMetrics m = computeMetrics(rgb, reference_);
   char row[256];
-  std::snprintf(row, sizeof row, "%d,%lld,%.6f,%.9g,%.9g,%llu\n", pass, spp, seconds, m.overall.mse, m.overall.relMse,
+  std::snprintf(row, sizeof row, "%d,%lld,%.6f,%.9g,%.9g,%llu,", pass, spp, seconds, m.overall.mse, m.overall.relMse,
                 nanCount);
-  csv_ += row;
+  csv_ += row + sampler_ + "\n";
 }
 
 void ErrorLog::write(const std::filesystem::path& path) const {

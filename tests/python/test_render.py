@@ -322,7 +322,8 @@ def test_error_log_time_budget_and_stats(tmp_path):
     run("brdf-render", BRDFS / "ggx.brdf", "--resolution", "32", "--samples", "16", "--passes", "6", "--export", out,
         "--reference", f"{ref}.exr", "--error-log", tmp_path / "log.csv", "--stats", tmp_path / "s.json", "--quiet")
     rows = (tmp_path / "log.csv").read_text().splitlines()
-    assert rows[0] == "pass,spp,seconds,mse,relmse,nan_count" and len(rows) == 7
+    assert rows[0] == "pass,spp,seconds,mse,relmse,nan_count,sampler" and len(rows) == 7
+    assert all(r.endswith(",random") for r in rows[1:])
     values = [r.split(",") for r in rows[1:]]
     assert [int(v[1]) for v in values] == [16, 32, 48, 64, 80, 96]
     mse = [float(v[3]) for v in values]

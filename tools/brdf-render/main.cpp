@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
   app.add_option("--reference", reference, "a reference EXR for --error-log");
-  app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
+  app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count,sampler")
       ->needs(app.get_option("--reference"));
   std::string schedule = "every";
   app.add_option("--error-log-schedule", schedule, "every pass, or geometric: passes 1, 2, 4, 8... and the last")
@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
     std::optional<r::ErrorLog> log;
     if (!errorLog.empty()) {
       if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
-      log.emplace(reference);
+      const bool sampled = s.mode != r::Mode::Convolution && s.mode != r::Mode::Directional;
+      log.emplace(reference, sampled ? r::samplerName(s.sampler) : "none");
     }
     if (converge.preview) r::requirePreviewDisplay();
     const ibl::InterruptGuard interrupts;  // Ctrl-C and SIGTERM stop after the pass in flight

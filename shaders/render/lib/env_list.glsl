@@ -7,7 +7,7 @@
 //   independent and identically distributed.
 // sobol: the list is the block of M indices of the render's one scrambled Sobol sequence that
 //   holds this draw's environment sequence indices; the pixel's sample of sequence index q takes
-//   entry owenScramble(q, o) mod M, o the pixel's own seed: a nested scramble of q, so any
+//   entry (q xor o) mod M, o the pixel's own seed: a digital shift of the index, so any
 //   2^k-aligned run of the pixel's samples is an aligned block of the sequence, a (0, k, 2)-net.
 uniform sampler2D ibl_uEnvListDirectionPdf;  // (world direction, pdfEnv)
 uniform sampler2D ibl_uEnvListRadiance;      // (radiance, 0)
@@ -21,7 +21,7 @@ struct ibl_EnvListEntry {
 };
 
 // random: this pixel's offset o in [0, M) for this draw, key (pixel, pass, draw, seed ^ "offs");
-// sobol: the pixel's index scramble seed for the environment technique d.
+// sobol: the pixel's index shift for the environment technique d (its shuffle seed).
 uint ibl_envListOffset(ibl_Dimensions d) {
 #ifdef IBL_SAMPLER_SOBOL
   return d.seeds.x;
@@ -33,7 +33,7 @@ uint ibl_envListOffset(ibl_Dimensions d) {
 // The entry of pass-local environment sample s of technique d: random (o + s - first of draw) mod M.
 ibl_EnvListEntry ibl_envListEntry(uint o, ibl_Dimensions d, int s) {
 #ifdef IBL_SAMPLER_SOBOL
-  uint k = ibl_owenScramble(ibl_sequenceIndex(d, s), o) & ibl_uEnvListMask;
+  uint k = (ibl_sequenceIndex(d, s) ^ o) & ibl_uEnvListMask;
 #else
   uint k = (o + uint(s - ibl_uFirst)) & ibl_uEnvListMask;
 #endif
