@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
   app.add_option("--background", background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
+  std::string sampler = "random";
+  app.add_option("--sampler", sampler,
+                 "Monte Carlo modes: random (independent numbers) or sobol (Owen-scrambled Sobol per pixel)")
+      ->capture_default_str();
   app.add_option("--mis-heuristic", heuristic, "balance or power")->capture_default_str();
   app.add_option("--mis-sampling", misSampling, "two-sample or one-sample")->capture_default_str();
   std::string misEnvFraction = "0.5";
@@ -125,8 +129,9 @@ int main(int argc, char** argv) {
   app.add_flag("--sanitize", sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", timeBudget, "stop after the pass that crosses this many render seconds");
   ibl::inputFile(app.add_option("--reference", reference, "a reference EXR for --error-log"));
-  ibl::outputFile(app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
-                      ->needs(app.get_option("--reference")));
+  ibl::outputFile(
+      app.add_option("--error-log", errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count,sampler")
+          ->needs(app.get_option("--reference")));
   std::string schedule = "every";
   app.add_option("--error-log-schedule", schedule, "every pass, or geometric: passes 1, 2, 4, 8... and the last")
       ->check(CLI::IsMember({"every", "geometric"}))
@@ -173,6 +178,14 @@ int main(int argc, char** argv) {
     r::parseMisEnvFraction(misEnvFraction, s);
     if (s.mode != r::Mode::Mis && app.count("--mis-env-fraction") > 0)
       throw ibl::ToolError("", "--mis-env-fraction is for the mis mode", ibl::kExitUsage);
+    s.sampler = r::parseSampler(sampler);
+    if ((s.mode == r::Mode::Convolution || s.mode == r::Mode::Directional) && app.count("--sampler") > 0)
+      throw ibl::ToolError("", "--sampler is for the Monte Carlo modes", ibl::kExitUsage);
+    if (s.sampler == r::Sampler::Sobol && variance)
+      throw ibl::ToolError("",
+                           "--variance under --sampler sobol: a scrambled Sobol render's sample spread is not its "
+                           "error; estimate it across seeds",
+                           ibl::kExitUsage);
     s.envListSize = r::parseEnvListSize(envListSize);
     if (!r::usesEnvDistribution(s.mode) && app.count("--env-list-size") > 0)
       throw ibl::ToolError("", "--env-list-size is for the env-is and mis modes", ibl::kExitUsage);
@@ -199,7 +212,8 @@ int main(int argc, char** argv) {
     std::optional<r::ErrorLog> log;
     if (!errorLog.empty()) {
       if (brdfs.size() > 1) throw ibl::ToolError(errorLog, "--error-log takes one BRDF", ibl::kExitUsage);
-      log.emplace(reference);
+      const bool sampled = s.mode != r::Mode::Convolution && s.mode != r::Mode::Directional;
+      log.emplace(reference, sampled ? r::samplerName(s.sampler) : "none");
     }
     if (converge.preview) r::requirePreviewDisplay();
     const ibl::InterruptGuard interrupts;  // Ctrl-C and SIGTERM stop after the pass in flight
