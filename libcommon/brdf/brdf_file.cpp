@@ -231,10 +231,6 @@ std::string readBrdfBytes(const std::string& path) {
   return std::string(FileBytes(path, "BRDF file").view());
 }
 
-BrdfFile parseBrdfFile(const std::string& path) {
-  return parseBrdfText(path, readBrdfBytes(path));
-}
-
 void applyOverride(BrdfFile& file, const std::string& assignment) {
   const std::string opt = "--param " + assignment;
   const auto eq = assignment.find('=');

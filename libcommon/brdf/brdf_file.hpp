@@ -40,8 +40,6 @@ struct BrdfFile {
 
 // Parses text; every bad input throws ToolError("", "name:line: what is wrong").
 BrdfFile parseBrdfText(const std::string& displayName, const std::string& text);
-// Reads and parses a file (a missing or unreadable file is a ToolError too).
-BrdfFile parseBrdfFile(const std::string& path);
 // The file's bytes, or a ToolError naming it.
 std::string readBrdfBytes(const std::string& path);
 

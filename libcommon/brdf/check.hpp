@@ -13,7 +13,6 @@
 // phi quantiles, so narrow lobes get narrow bins, but none narrower than a few
 // float32 steps of L; the integral over each is adaptive (brdf/pdf_integral.hpp).
 #include <cstdint>
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -62,11 +61,7 @@ struct CheckReport {
 };
 
 // Needs a current GL context. Throws ToolError when the BRDF has no pdfBRDF.
+// The text and JSON views of the report: brdf/check_report.hpp.
 CheckReport runCheck(const CompiledBrdf& brdf, const CheckOptions& options = {});
-
-// One line per parameter set (worst over the view angles), then a verdict.
-void printCheckTable(std::ostream& out, const CheckReport& report);
-// The whole report as a JSON object.
-std::string checkJson(const CheckReport& report);
 
 }  // namespace ibl::brdf

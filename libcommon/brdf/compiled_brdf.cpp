@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "brdf/brdfc_format.hpp"
-#include "measured/measured_brdf.hpp"
 
 namespace ibl::brdf {
 
@@ -37,7 +36,6 @@ CompiledBrdf compileBrdfFile(const std::string& path, const std::vector<std::str
 
 CompiledBrdf loadBrdf(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".brdfc") return readBrdfc(path);
-  if (measured::isMeasuredPath(path)) return measured::loadMeasuredBrdf(path);
   return compileBrdfFile(path, {});
 }
 

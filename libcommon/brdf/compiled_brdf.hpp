@@ -36,8 +36,8 @@ std::uint64_t hashShaderFile(const std::string& relative);
 // Parses, applies overrides, analyses and assembles; no GL needed.
 CompiledBrdf compileBrdfFile(const std::string& path, const std::vector<std::string>& overrides);
 
-// A .brdfc (read and checked), a .brdf (compiled now) or measured data
-// (.binary, with cosine sampling), chosen by extension.
+// A .brdfc (read and checked) or a .brdf (compiled now), chosen by extension.
+// Measured data go through measured/brdf_argument.hpp, the tools' one entry.
 CompiledBrdf loadBrdf(const std::string& path);
 
 }  // namespace ibl::brdf

@@ -106,135 +106,182 @@ FloatDirection directionOf(double theta, double phi) {
   return unitFloatDirection(s * std::cos(phi), s * std::sin(phi), std::cos(theta));
 }
 
-PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator& pdf, const BinOfDirection& binOf,
-                         const std::vector<PilotPoint>& pilots, const PdfIntegralOptions& o) {
-  PdfIntegral out;
-  out.perBin.assign(bins.size(), 0.0);
-  std::vector<float> raw;  // the pdf values of the last evaluation
-  auto evaluate = [&](const std::vector<Node>& nodes, std::vector<FloatDirection>& dirs) {
+namespace {
+
+// One integral's state: the cells still open, the directions of their midpoints
+// (the coarse values), and the sums so far.
+class AdaptiveIntegral {
+ public:
+  AdaptiveIntegral(const std::vector<SphereRect>& bins, const PdfEvaluator& pdf, const BinOfDirection& binOf,
+                   const std::vector<PilotPoint>& pilots, const PdfIntegralOptions& o)
+      : bins_(bins), pdf_(pdf), binOf_(binOf), pilots_(pilots), o_(o) {
+    out_.perBin.assign(bins.size(), 0.0);
+  }
+
+  PdfIntegral run() {
+    cells_ = initialCells();
+    assignPilots();
+    for (Cell& c : cells_) c.split = splitOf(c.r);
+    std::vector<Node> nodes;
+    for (const Cell& c : cells_) nodes.push_back(midpointOf(c.r));
+    const std::vector<double> value = evaluate(nodes, coarseDirs_);
+    for (std::size_t i = 0; i < cells_.size(); ++i) cells_[i].coarse = value[i];
+    for (int round = 1; !cells_.empty(); ++round) {
+      out_.rounds = round;
+      if (cells_.size() * 4 > o_.maxPoints) trimToBudget();
+      refine(round >= o_.maxRounds);
+    }
+    return out_;
+  }
+
+ private:
+  // The pdf at the nodes' float32 directions (left in dirs) times their solid
+  // angles; NaN, Inf or negative values count as bad and as zero.
+  std::vector<double> evaluate(const std::vector<Node>& nodes, std::vector<FloatDirection>& dirs) {
     dirs.clear();
     for (const Node& n : nodes) dirs.push_back(directionOf(n.theta, n.phi));
-    std::vector<float> v = pdf(dirs);
-    out.points += nodes.size();
+    std::vector<float> v = pdf_(dirs);
+    out_.points += nodes.size();
     std::vector<double> value(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (bad(v[i])) ++out.badValues, v[i] = 0;
+      if (bad(v[i])) ++out_.badValues, v[i] = 0;
       value[i] = double(v[i]) * nodes[i].solidAngle;
     }
-    raw.swap(v);
+    raw_.swap(v);
     return value;
-  };
-  auto accept = [&](const FloatDirection& d, double value) {
-    const int b = binOf(d);
-    if (b >= 0) out.perBin[b] += value;
-    out.total += value;
-  };
+  }
 
-  // Round 0: the midpoints of the initial sub-cells.
-  std::vector<Cell> cells;
-  const int k = o.initialSplit;
-  for (const SphereRect& b : bins) {
-    const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
-    for (int i = 0; i < k; ++i) {
-      const double ta = std::acos(std::clamp(c0 + (c1 - c0) * i / k, -1.0, 1.0));
-      const double tb = std::acos(std::clamp(c0 + (c1 - c0) * (i + 1) / k, -1.0, 1.0));
-      for (int j = 0; j < k; ++j)
-        cells.push_back({{ta, tb, b.phi0 + (b.phi1 - b.phi0) * j / k, b.phi0 + (b.phi1 - b.phi0) * (j + 1) / k},
-                         0,
-                         {},
-                         Split::Both});
+  void accept(const FloatDirection& d, double value) {
+    const int b = binOf_(d);
+    if (b >= 0) out_.perBin[b] += value;
+    out_.total += value;
+  }
+
+  // Round 0: k x k sub-cells per bin, equal in cos(theta) and in phi.
+  std::vector<Cell> initialCells() const {
+    std::vector<Cell> cells;
+    const int k = o_.initialSplit;
+    for (const SphereRect& b : bins_) {
+      const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
+      for (int i = 0; i < k; ++i) {
+        const double ta = std::acos(std::clamp(c0 + (c1 - c0) * i / k, -1.0, 1.0));
+        const double tb = std::acos(std::clamp(c0 + (c1 - c0) * (i + 1) / k, -1.0, 1.0));
+        for (int j = 0; j < k; ++j)
+          cells.push_back({{ta, tb, b.phi0 + (b.phi1 - b.phi0) * j / k, b.phi0 + (b.phi1 - b.phi0) * (j + 1) / k},
+                           0,
+                           {},
+                           Split::Both});
+      }
+    }
+    return cells;
+  }
+
+  // Each pilot sample goes to the initial sub-cell of its bin that holds it.
+  void assignPilots() {
+    const int k = o_.initialSplit;
+    for (std::size_t p = 0; p < pilots_.size(); ++p) {
+      const PilotPoint& q = pilots_[p];
+      if (q.bin < 0 || q.bin >= static_cast<int>(bins_.size())) continue;
+      const SphereRect& b = bins_[q.bin];
+      const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
+      const int i = std::clamp(static_cast<int>((c0 - std::cos(q.theta)) / (c0 - c1) * k), 0, k - 1);
+      const int j = std::clamp(static_cast<int>((q.phi - b.phi0) / (b.phi1 - b.phi0) * k), 0, k - 1);
+      cells_[static_cast<std::size_t>(q.bin) * k * k + i * k + j].pilots.push_back(static_cast<int>(p));
     }
   }
-  for (std::size_t p = 0; p < pilots.size(); ++p) {
-    const PilotPoint& q = pilots[p];
-    if (q.bin < 0 || q.bin >= static_cast<int>(bins.size())) continue;
-    const SphereRect& b = bins[q.bin];
-    const double c0 = std::cos(b.theta0), c1 = std::cos(b.theta1);
-    const int i = std::clamp(static_cast<int>((c0 - std::cos(q.theta)) / (c0 - c1) * k), 0, k - 1);
-    const int j = std::clamp(static_cast<int>((q.phi - b.phi0) / (b.phi1 - b.phi0) * k), 0, k - 1);
-    cells[static_cast<std::size_t>(q.bin) * k * k + i * k + j].pilots.push_back(static_cast<int>(p));
-  }
+
   // A pilot sample inside whose pdf no quadrature point comes near: a lobe missed.
-  auto missesPilots = [&](const Cell& c, const float* pdfs) {
+  bool missesPilots(const Cell& c, const float* pdfs) const {
     float pilotPdf = 0, seen = 0;
-    for (int p : c.pilots) pilotPdf = std::max(pilotPdf, pilots[p].pdf);
+    for (int p : c.pilots) pilotPdf = std::max(pilotPdf, pilots_[p].pdf);
     for (int q = 0; q < 4; ++q) seen = std::max(seen, pdfs[q]);
     return seen < 0.01f * pilotPdf;
-  };
+  }
+
   // A strip that misses its pilot, or whose four strips put most of their value
   // in one (a lobe narrower than a strip), is cut into strips again: a lobe
   // squeezed in phi and long in theta (GGX alpha 1e-4 near the horizon) then
   // stays inside one cell with its pilot sample, where quartering would leave
   // most of its length in cells without one, whose midpoints all miss it.
-  auto childSplit = [&](const Cell& c, const float* pdfs, const double* fine, const SphereRect& child) {
+  Split childSplit(const Cell& c, const float* pdfs, const double* fine, const SphereRect& child) const {
     if (c.split == Split::Phi) {
       double sum = 0, top = 0;
       for (int q = 0; q < 4; ++q) sum += std::abs(fine[q]), top = std::max(top, std::abs(fine[q]));
       if (missesPilots(c, pdfs) || (sum > 0 && top > 0.5 * sum)) return Split::Phi;
     }
     return splitOf(child);
-  };
-  for (Cell& c : cells) c.split = splitOf(c.r);
-  std::vector<Node> nodes;
-  std::vector<FloatDirection> dirs;
-  for (const Cell& c : cells) nodes.push_back(midpointOf(c.r));
-  std::vector<double> value = evaluate(nodes, dirs);
-  for (std::size_t i = 0; i < cells.size(); ++i) cells[i].coarse = value[i];
-  std::vector<FloatDirection> coarseDirs = dirs;
+  }
 
-  // Each round: the quarters of every open cell; a cell whose quarters agree
-  // with its midpoint is done (its quarters counted), the others open next round.
-  for (int round = 1; !cells.empty(); ++round) {
-    out.rounds = round;
-    // Over budget: the cells not refined count with their midpoint value.
-    if (cells.size() * 4 > o.maxPoints) {
-      std::vector<std::size_t> idx(cells.size());
-      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-      std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
-        return cells[a].pilots.size() != cells[b].pilots.size() ? cells[a].pilots.size() > cells[b].pilots.size()
-                                                                : cells[a].coarse > cells[b].coarse;
-      });
-      std::vector<Cell> kept;
-      std::vector<FloatDirection> keptDirs;
-      for (std::size_t k = 0; k < idx.size(); ++k) {
-        if (k < o.maxPoints / 4) {
-          kept.push_back(cells[idx[k]]), keptDirs.push_back(coarseDirs[idx[k]]);
-        } else {
-          accept(coarseDirs[idx[k]], cells[idx[k]].coarse);
-          ++out.unresolvedCells;
-        }
+  // Over budget: the cells holding pilots, then the largest, stay open; the
+  // others count with their midpoint value, unresolved.
+  void trimToBudget() {
+    std::vector<std::size_t> idx(cells_.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
+      return cells_[a].pilots.size() != cells_[b].pilots.size() ? cells_[a].pilots.size() > cells_[b].pilots.size()
+                                                                : cells_[a].coarse > cells_[b].coarse;
+    });
+    std::vector<Cell> kept;
+    std::vector<FloatDirection> keptDirs;
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      if (k < o_.maxPoints / 4) {
+        kept.push_back(cells_[idx[k]]), keptDirs.push_back(coarseDirs_[idx[k]]);
+      } else {
+        accept(coarseDirs_[idx[k]], cells_[idx[k]].coarse);
+        ++out_.unresolvedCells;
       }
-      cells.swap(kept), coarseDirs.swap(keptDirs);
     }
-    nodes.clear();
+    cells_.swap(kept), coarseDirs_.swap(keptDirs);
+  }
+
+  // One round: the quarters of every open cell; a cell whose quarters agree
+  // with its midpoint is done (its quarters counted), the others open next round.
+  void refine(bool last) {
+    std::vector<Node> nodes;
     std::vector<SphereRect> children;
-    for (const Cell& c : cells)
+    for (const Cell& c : cells_)
       for (const SphereRect& q : quarters(c.r, c.split)) children.push_back(q), nodes.push_back(midpointOf(q));
-    value = evaluate(nodes, dirs);
+    std::vector<FloatDirection> dirs;
+    const std::vector<double> value = evaluate(nodes, dirs);
     std::vector<Cell> open;
     std::vector<FloatDirection> openDirs;
-    const bool last = round >= o.maxRounds;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
+    for (std::size_t i = 0; i < cells_.size(); ++i) {
       double fine = 0;
       for (int q = 0; q < 4; ++q) fine += value[4 * i + q];
-      const bool done = std::abs(fine - cells[i].coarse) <= o.cellTolerance && !missesPilots(cells[i], &raw[4 * i]);
-      if (!done && last) ++out.unresolvedCells;
+      const bool done = std::abs(fine - cells_[i].coarse) <= o_.cellTolerance && !missesPilots(cells_[i], &raw_[4 * i]);
+      if (!done && last) ++out_.unresolvedCells;
       std::array<std::vector<int>, 4> split;
       if (!done && !last)
-        for (int p : cells[i].pilots)
-          split[quarterOf(cells[i].r, cells[i].split, pilots[p].theta, pilots[p].phi)].push_back(p);
+        for (int p : cells_[i].pilots)
+          split[quarterOf(cells_[i].r, cells_[i].split, pilots_[p].theta, pilots_[p].phi)].push_back(p);
       for (int q = 0; q < 4; ++q) {
         if (done || last)
           accept(dirs[4 * i + q], value[4 * i + q]);
         else
           open.push_back({children[4 * i + q], value[4 * i + q], std::move(split[q]),
-                          childSplit(cells[i], &raw[4 * i], &value[4 * i], children[4 * i + q])}),
+                          childSplit(cells_[i], &raw_[4 * i], &value[4 * i], children[4 * i + q])}),
               openDirs.push_back(dirs[4 * i + q]);
       }
     }
-    cells.swap(open), coarseDirs.swap(openDirs);
+    cells_.swap(open), coarseDirs_.swap(openDirs);
   }
-  return out;
+
+  const std::vector<SphereRect>& bins_;
+  const PdfEvaluator& pdf_;
+  const BinOfDirection& binOf_;
+  const std::vector<PilotPoint>& pilots_;
+  const PdfIntegralOptions& o_;
+  PdfIntegral out_;
+  std::vector<Cell> cells_;
+  std::vector<FloatDirection> coarseDirs_;  // the open cells' midpoint directions
+  std::vector<float> raw_;                  // the pdf values of the last evaluation
+};
+
+}  // namespace
+
+PdfIntegral integratePdf(const std::vector<SphereRect>& bins, const PdfEvaluator& pdf, const BinOfDirection& binOf,
+                         const std::vector<PilotPoint>& pilots, const PdfIntegralOptions& o) {
+  return AdaptiveIntegral(bins, pdf, binOf, pilots, o).run();
 }
 
 }  // namespace ibl::brdf

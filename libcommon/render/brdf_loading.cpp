@@ -1,26 +1,12 @@
 #include "render/brdf_loading.hpp"
 
-#include "brdf/brdf_file.hpp"
-#include "core/error.hpp"
+#include "measured/brdf_argument.hpp"
 
 namespace ibl::render {
 
 brdf::CompiledBrdf loadRenderBrdf(const std::string& path, const std::vector<std::string>& overrides,
                                   const measured::MeasuredOptions& measuredOptions, bool quiet) {
-  if (measured::isMeasuredPath(path)) {
-    if (!overrides.empty())
-      throw ToolError(path, "--param " + overrides.front() + ": measured data have no parameters");
-    return measured::loadMeasuredBrdf(path, measuredOptions, quiet);
-  }
-  brdf::CompiledBrdf b = brdf::loadBrdf(path);
-  if (overrides.empty()) return b;
-  brdf::BrdfFile file;
-  file.displayName = b.displayName;
-  file.parameters = b.parameters;
-  for (const auto& a : overrides) brdf::applyOverride(file, a);
-  b.parameters = file.parameters;
-  b.overrides.insert(b.overrides.end(), overrides.begin(), overrides.end());
-  return b;
+  return measured::loadBrdfArgument(path, overrides, measuredOptions, quiet);
 }
 
 }  // namespace ibl::render

@@ -6,12 +6,13 @@
 
 #include "brdf/brdfc_format.hpp"
 #include "brdf/check.hpp"
+#include "brdf/check_report.hpp"
 #include "brdf/compiled_brdf.hpp"
 #include "brdf/param_table.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
-#include "measured/measured_brdf.hpp"
+#include "measured/brdf_argument.hpp"
 
 int main(int argc, char** argv) {
   const std::string tool = "brdf-compile";
@@ -39,15 +40,11 @@ int main(int argc, char** argv) {
     if (output.empty() && !listParams && !check)
       throw ibl::ToolError("", "give -o FILE.brdfc (or --list-params, or --check)", ibl::kExitUsage);
     namespace m = ibl::measured;
-    const bool measured = m::isMeasuredPath(input);
-    if (measured && !output.empty())
+    if (m::isMeasuredPath(input) && !output.empty())
       throw ibl::ToolError(output, "measured data have no .brdfc: brdf-render reads " + input + " itself",
                            ibl::kExitUsage);
-    if (measured && !params.empty())
-      throw ibl::ToolError(input, "--param " + params.front() + ": measured data have no parameters", ibl::kExitUsage);
     ibl::brdf::CompiledBrdf brdf =
-        measured ? m::loadMeasuredBrdf(input, {m::parseMeasuredSampling(measuredSampling), ""}, json)
-                 : ibl::brdf::compileBrdfFile(input, params);
+        m::loadBrdfArgument(input, params, {m::parseMeasuredSampling(measuredSampling), ""}, json);
     if (listParams) {
       std::cout << (json ? ibl::brdf::parametersJson(brdf.parameters) + "\n"
                          : ibl::brdf::parametersTable(brdf.parameters));
