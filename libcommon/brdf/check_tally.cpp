@@ -81,7 +81,10 @@ std::vector<BinMismatch> worstBins(const std::vector<double>& observed, const Ex
     const double d = observed[k] - e.expected[k], u = e.uncertainty[k];
     BinMismatch m;
     m.bin = static_cast<int>(k);
-    if (k < rects.size()) m.rect = rects[k];
+    if (k < rects.size())
+      m.rect = rects[k];
+    else
+      m.noSample = true;
     m.observed = observed[k], m.expected = e.expected[k], m.uncertainty = u;
     m.term = d * d / (e.expected[k] + u * u);
     all.push_back(m);

@@ -38,6 +38,7 @@ ExpectedCounts tabulateExpected(const PdfIntegral& a, const PdfIntegral& b, cons
 // A bin's share of the chi-square: (O - E)^2 / (E + U^2); bin == count() is "no sample".
 struct BinMismatch {
   int bin = -1;
+  bool noSample = false;  // the "no sample" cell (no rect)
   SphereRect rect{0, 0, 0, 0};
   double observed = 0, expected = 0, uncertainty = 0, term = 0;
 };

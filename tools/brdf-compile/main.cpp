@@ -1,4 +1,5 @@
 // brdf-compile: a BRDF Explorer .brdf file to a checked, compiled .brdfc cache.
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");
   app.add_flag("--check", check, "validate the BRDF numerically on the GPU; no output is written if it fails");
   app.add_flag("--json", json, "print a JSON summary on stdout instead of text");
+  std::uint32_t seed = 1;
+  app.add_option("--seed", seed, "--check's random seed: another seed draws other samples, bins and views")
+      ->capture_default_str();
   std::string measuredSampling = "cosine";
   app.add_option("--measured-sampling", measuredSampling,
                  "measured data (.binary): cosine, or tabulated (built from the data, cached as FILE.sampling)")
@@ -55,7 +59,9 @@ int main(int argc, char** argv) {
     std::string checkText;
     bool passed = true;
     if (check) {
-      const ibl::brdf::CheckReport report = ibl::brdf::runCheck(brdf);
+      ibl::brdf::CheckOptions options;
+      options.seed = seed;
+      const ibl::brdf::CheckReport report = ibl::brdf::runCheck(brdf, options);
       passed = report.passed();
       if (json) {
         checkText = ibl::brdf::checkJson(report);

@@ -3,8 +3,9 @@
 // so a scan sees as many views as pixels. At each: f and pdfBRDF at a random L
 // over the whole sphere, sampleBRDF's L and pdf, and f and pdfBRDF there. Red: the
 // ScanFlag bits of what was NaN, Inf or negative; green: |f - f'| / max(f, f')
-// with f' in the frame turned by ibl_uRotation about N (0 for an isotropic BRDF,
-// up to rounding). ibl_uV is not used: each pixel has its own view.
+// with f' in the frame turned by ibl_uRotation about N, at the random and at the
+// sampled L, the larger (0 for an isotropic BRDF, up to rounding). ibl_uV is not
+// used: each pixel has its own view.
 #include "brdf/check/common.glsl"
 uniform ivec2 ibl_uStrata;
 uniform float ibl_uMaxTheta;
@@ -15,6 +16,13 @@ bool ibl_badValue(float v) {
 }
 bool ibl_badValue(vec3 v) {
   return ibl_badValue(v.r) || ibl_badValue(v.g) || ibl_badValue(v.b);
+}
+
+// The relative change from f to g, largest channel (0 where g is not a value).
+float ibl_change(vec3 f, vec3 g) {
+  if (ibl_badValue(g)) return 0.0;
+  vec3 d = abs(f - g) / max(max(abs(f), abs(g)), vec3(1e-30));
+  return max(d.r, max(d.g, d.b));
 }
 
 void main() {
@@ -39,10 +47,14 @@ void main() {
       flags |= 8;
   }
 
+  // The anisotropy probe at the random L and at the sampled one: a lobe thin in
+  // one direction (Ward alpha_x 1e-3) is rarely met by random L.
   float c = cos(ibl_uRotation), s = sin(ibl_uRotation);
   vec3 X2 = c * ibl_uX + s * ibl_uY, Y2 = c * ibl_uY - s * ibl_uX;
-  vec3 f2 = BRDF(L, V, ibl_uN, X2, Y2);
-  vec3 d = abs(f - f2) / max(max(abs(f), abs(f2)), vec3(1e-30));
-  float aniso = (flags != 0 || ibl_badValue(f2)) ? 0.0 : max(d.r, max(d.g, d.b));
+  float aniso = 0.0;
+  if (flags == 0) {
+    aniso = ibl_change(f, BRDF(L, V, ibl_uN, X2, Y2));
+    if (pdf > 0.0) aniso = max(aniso, ibl_change(BRDF(Ls, V, ibl_uN, ibl_uX, ibl_uY), BRDF(Ls, V, ibl_uN, X2, Y2)));
+  }
   ibl_fragColour = vec4(float(flags), aniso, 0.0, 0.0);
 }
