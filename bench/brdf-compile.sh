@@ -4,7 +4,8 @@
 # machine the wall time mostly measures the other jobs). With BASE_BUILD, the
 # same for that build's --check and the ratio new / base. With SEEDS=N, also
 # runs --check with --seed 2..N+1 and counts the runs that fail (the shipped
-# files are right, so every failure is a false one).
+# files are right, so every failure is a false one). BRDFS="lambert ggx" limits
+# the files.
 # Usage: bench/brdf-compile.sh [BUILD_DIR] [RUNS] [BASE_BUILD]   (defaults: build, 5, none)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -39,8 +40,9 @@ printf '%-18s %9s %9s %9s' brdf "compile s" "check s" "check cpu"
 printf '   (median of %d runs, %s; load %s)\n' "$runs" \
   "$("$build/bin/gl-info" 2>/dev/null | grep -m1 -i renderer | sed 's/^[^:]*: *//' || echo 'GL renderer unknown')" \
   "$(cut -d' ' -f1-3 /proc/loadavg)"
-for brdf in "$here"/brdfs/*.brdf; do
-  name="$(basename "$brdf" .brdf)"
+names="${BRDFS:-$(for f in "$here"/brdfs/*.brdf; do basename "$f" .brdf; done)}"
+for name in $names; do
+  brdf="$here/brdfs/$name.brdf"
   compile=$(for _ in $(seq "$runs"); do seconds "$tool" "$brdf" -o "$tmp/$name.brdfc"; done | median)
   check=$(for _ in $(seq "$runs"); do seconds "$tool" "$brdf" --check; done | median)
   checkCpu=$(for _ in $(seq "$runs"); do cpu "$data" "$tool" "$brdf" --check; done | median)
