@@ -29,7 +29,9 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
   const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
   if (!refusal.empty()) throw ToolError("", refusal);
   std::vector<gl::SourceChunk> library = brdf.library;
-  const std::string defines = cameraDefines(settings) + modeDefines;
+  std::string defines = cameraDefines(settings);
+  if (settings.sampler == Sampler::Sobol) defines += "#define IBL_SAMPLER_SOBOL 1\n";
+  defines += modeDefines;
   if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
   return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
 }

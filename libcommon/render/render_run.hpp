@@ -32,9 +32,11 @@ struct ConvolutionFacts {
   // Summed over the object pixels (float-accumulated: exact to 2^24 per pixel): texels given
   // K x K, their sub-cells, texels the flat test kept at T x T.
   std::uint64_t subdividedTexels = 0, subCells = 0, flatTexels = 0;
-  double maxDrawMs = 0;    // 0: no time target (loop limit only)
-  double planSeconds = 0;  // lobe probe, level probe, texel list and upload (inside renderSeconds)
-  std::string levelProbe;  // "level:relMSE ..." of the cuts --level auto probed
+  double maxDrawMs = 0;        // 0: no time target (loop limit only)
+  double planSeconds = 0;      // lobe probe, level probe, texel list and upload (inside renderSeconds)
+  std::string levelProbe;      // "level:relMSE ..." of the cuts --level auto probed
+  double levelCheck = -1;      // level auto: the check's relMSE of the image's cut against level 0 (0: level 0)
+  std::string levelCheckSize;  // "WxH" of the check's renders; "" when the image is level 0
 
   // The mode's spp, deterministic: integrand evaluations per pixel, texels visited x K^2.
   long long spp() const { return static_cast<long long>(texelsVisited) * definition * definition; }
@@ -71,10 +73,13 @@ using PassObserver = std::function<bool(const PassProgress&)>;
 struct RunFacts {
   std::string environment;  // the map's path
   std::uint64_t environmentHash = 0;
-  std::string cdf;  // "" when built in memory or unused
+  std::string reconstruction;        // the cube's brdfibl:reconstruction (a lat-long map: bilinear, as converted)
+  std::string cdf;                   // "" when built in memory or unused
+  bool envTableCompensated = false;  // the table is MIS-compensated (misEnvSamples' rule)
   double renderSeconds = 0;
   double totalSeconds = 0;
   std::uint64_t nanCount = 0;
+  std::uint64_t overflowPixels = 0;  // Resolved::overflowPixels
   std::uint64_t sanitizedTexels = 0;
   std::string glRenderer;
   ConvolutionFacts convolution;  // convolution mode only

@@ -14,6 +14,8 @@ enum class MisHeuristic { Balance, Power };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
 enum class Camera { Ortho, Persp };
+// Where the Monte Carlo modes' random numbers come from (docs/brdf-render.md, "Samplers").
+enum class Sampler { Random, Sobol };
 
 struct RenderSettings {
   Mode mode = Mode::Mis;
@@ -24,6 +26,9 @@ struct RenderSettings {
   double thetaDeg = 0;  // environment rotation about world +X
   double phiDeg = 0;    // about world +Y
   std::uint32_t seed = 0;
+  // random: independent numbers per (pixel, pass, sample, seed); sobol: each pixel's
+  // Owen-scrambled Sobol sequence, pass p sample s at index p x samples + s.
+  Sampler sampler = Sampler::Random;
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
   // mis: the share of the samples drawn from the environment (the rest from the
@@ -42,6 +47,7 @@ struct RenderSettings {
   ConvolutionOrder convolutionOrder = ConvolutionOrder::Luminance;
   int level = 0;                 // cube level (0 = finest); -1 = auto
   double levelTolerance = 1e-5;  // relMSE bound for --level auto
+  bool levelStrict = false;      // --strict: a level check over the tolerance fails (render/convolution/level_check)
   double maxDrawMs = -1;         // target draw duration; -1 = default (100 on a GPU, none on llvmpipe)
   // Draws sized per llvmpipe lane block (render/convolution/convolution_draw_plan) where some K > 1;
   // false (--convolution-draw-plan bound): the worst-case bound over every texel of a draw.
@@ -77,11 +83,20 @@ int parseLevel(const std::string& text);
 // "auto" or N >= 1 into settings.passes / passesAuto; ToolError otherwise.
 void parsePasses(const std::string& text, RenderSettings& settings);
 Camera parseCamera(const std::string& name);
+std::string samplerName(Sampler s);
+Sampler parseSampler(const std::string& name);
 
 // "auto" or a fraction in [0, 1] into settings.misEnvFraction / misEnvFractionAuto; ToolError otherwise.
 void parseMisEnvFraction(const std::string& text, RenderSettings& settings);
 // Two-sample mis: environment samples of a pass of N, ceil(F N) (F = 1/2: ceil(N/2)).
-int misEnvSamples(const RenderSettings& settings);
+// compensatedTable: the environment table is MIS-compensated (envcdf build --mis-compensation),
+// so texels under the map's mean have probability 0 and only BRDF samples reach them; every
+// pass then keeps at least one BRDF sample: ceil(F N) is lowered to N - 1 for 0 < F < 1.
+int misEnvSamples(const RenderSettings& settings, bool compensatedTable);
+// ToolError (kExitUsage) for a mis allocation that would leave a compensated table's texels
+// under the mean unreachable in some pass: two-sample with F = 1 or with one sample per pass
+// (F > 0 or auto), one-sample with F = 1. Nothing for other modes or uncompensated tables.
+void checkMisAllocation(const RenderSettings& settings, bool compensatedTable);
 
 // "N" (square) or "WxH"; ToolError for anything else or sizes below 1.
 void parseResolution(const std::string& text, int& width, int& height);

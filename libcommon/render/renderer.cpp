@@ -10,6 +10,7 @@ namespace ibl::render {
 Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist)
     : cube_(uploadRadianceCube(cube, dist)), cubeMap_(cube) {
   if (dist) envTable_.emplace(*dist);
+  envTableCompensated_ = dist && dist->info.misCompensated;
 }
 
 void Renderer::setMesh(const mesh::TriangleMesh& mesh, const RenderSettings& settings) {
@@ -27,9 +28,13 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   if (usesMesh(settings) && !mesh_) throw ToolError(settings.mesh, "no mesh was loaded for this render");
   glActiveTexture(GL_TEXTURE0 + kCubeUnit);
   glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
-  const ModeInputs inputs{cubeMap_,  envTable_ ? &*envTable_ : nullptr,
-                          envList_,  usesMesh(settings) ? &*mesh_ : nullptr,
-                          meshCone_, glRenderer_.find("llvmpipe") != std::string::npos};
+  const ModeInputs inputs{cubeMap_,
+                          envTable_ ? &*envTable_ : nullptr,
+                          envTableCompensated_,
+                          envList_,
+                          usesMesh(settings) ? &*mesh_ : nullptr,
+                          meshCone_,
+                          glRenderer_.find("llvmpipe") != std::string::npos};
   return mode.render(inputs, brdf, settings, observer);
 }
 

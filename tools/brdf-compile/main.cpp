@@ -1,4 +1,5 @@
 // brdf-compile: a BRDF Explorer .brdf file to a checked, compiled .brdfc cache.
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 
@@ -6,12 +7,13 @@
 
 #include "brdf/brdfc_format.hpp"
 #include "brdf/check.hpp"
+#include "brdf/check_report.hpp"
 #include "brdf/compiled_brdf.hpp"
 #include "brdf/param_table.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
 #include "gl/context.hpp"
-#include "measured/measured_brdf.hpp"
+#include "measured/brdf_argument.hpp"
 
 int main(int argc, char** argv) {
   const std::string tool = "brdf-compile";
@@ -23,12 +25,16 @@ int main(int argc, char** argv) {
   std::string input, output;
   std::vector<std::string> params;
   bool listParams = false, check = false, json = false;
-  app.add_option("input", input, "the .brdf file (or measured .binary/.dat, for --check)")->required();
-  app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)");
+  ibl::inputFile(app.add_option("input", input, "the .brdf file (or measured .binary/.dat, for --check)")->required());
+  ibl::outputFile(
+      app.add_option("-o,--output", output, "the .brdfc cache to write (needed unless --list-params or --check)"));
   app.add_option("--param", params, "override a parameter's value: name=value (float, 0/1, or r,g,b)")->take_all();
   app.add_flag("--list-params", listParams, "print the parameter table and exit (nothing compiled)");
   app.add_flag("--check", check, "validate the BRDF numerically on the GPU; no output is written if it fails");
   app.add_flag("--json", json, "print a JSON summary on stdout instead of text");
+  std::uint32_t seed = 1;
+  app.add_option("--seed", seed, "--check's random seed: another seed draws other samples, bins and views")
+      ->capture_default_str();
   std::string measuredSampling = "cosine";
   app.add_option("--measured-sampling", measuredSampling,
                  "measured data (.binary): cosine, or tabulated (built from the data, cached as FILE.sampling)")
@@ -39,15 +45,13 @@ int main(int argc, char** argv) {
     if (output.empty() && !listParams && !check)
       throw ibl::ToolError("", "give -o FILE.brdfc (or --list-params, or --check)", ibl::kExitUsage);
     namespace m = ibl::measured;
-    const bool measured = m::isMeasuredPath(input);
-    if (measured && !output.empty())
+    if (m::isMeasuredPath(input) && !output.empty())
       throw ibl::ToolError(output, "measured data have no .brdfc: brdf-render reads " + input + " itself",
                            ibl::kExitUsage);
-    if (measured && !params.empty())
-      throw ibl::ToolError(input, "--param " + params.front() + ": measured data have no parameters", ibl::kExitUsage);
+    if (!m::isMeasuredPath(input) && app.count("--measured-sampling") > 0)
+      throw ibl::ToolError(input, "--measured-sampling is for measured data (.binary, .dat)", ibl::kExitUsage);
     ibl::brdf::CompiledBrdf brdf =
-        measured ? m::loadMeasuredBrdf(input, {m::parseMeasuredSampling(measuredSampling), ""}, json)
-                 : ibl::brdf::compileBrdfFile(input, params);
+        m::loadBrdfArgument(input, params, {m::parseMeasuredSampling(measuredSampling), ""}, json);
     if (listParams) {
       std::cout << (json ? ibl::brdf::parametersJson(brdf.parameters) + "\n"
                          : ibl::brdf::parametersTable(brdf.parameters));
@@ -58,7 +62,9 @@ int main(int argc, char** argv) {
     std::string checkText;
     bool passed = true;
     if (check) {
-      const ibl::brdf::CheckReport report = ibl::brdf::runCheck(brdf);
+      ibl::brdf::CheckOptions options;
+      options.seed = seed;
+      const ibl::brdf::CheckReport report = ibl::brdf::runCheck(brdf, options);
       passed = report.passed();
       if (json) {
         checkText = ibl::brdf::checkJson(report);

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/allow_huge.hpp"
+#include "cli/file_options.hpp"
 #include "cli/tool_main.hpp"
 #include "core/freed_memory.hpp"
 #include "core/interrupt.hpp"
@@ -25,8 +26,9 @@ int main(int argc, char** argv) {
       "The seed's -rendering -ibl -resolution -export -samples -passes -theta -phi work too."};
   ibl::configureApp(app, tool);
   std::vector<std::string> brdfs;
-  app.add_option("brdf", brdfs, "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
-      ->required();
+  ibl::inputFile(app.add_option("brdf", brdfs,
+                                "the BRDF files (.brdf, .brdfc, or measured .binary/.dat), rendered one after another")
+                     ->required());
   r::SessionOptions options;
   r::addSessionOptions(app, options);
   ibl::addAllowHugeFlag(app);
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
   return ibl::runGuarded(tool, [&] {
     r::readSessionOptions(app, options, brdfs.size());
     const ibl::InterruptGuard interrupts;  // Ctrl-C and SIGTERM stop after the pass in flight
-    r::RenderSession session(tool, options, brdfs, start);
+    r::RenderSession session(tool, app, options, brdfs, start);
     for (std::size_t k = 0; k < session.brdfCount(); ++k)
       if (const int code = session.render(k)) return code;
     session.finish();

@@ -9,6 +9,7 @@
 #include "envmap/cube_to_latlong.hpp"
 #include "envmap/environment_input.hpp"
 #include "envmap/latlong_to_cube.hpp"
+#include "envmap/reconstruction.hpp"
 #include "image/image_io.hpp"
 
 int main(int argc, char** argv) {
@@ -20,20 +21,24 @@ int main(int argc, char** argv) {
       "sphere's integral is kept. Default face size: the smallest multiple of 8 >= W/pi,\n"
       "so a texel at a face centre is no larger than a source texel on the equator."};
   ibl::configureApp(app, tool);
-  std::string input, output, layoutName = "strip";
+  std::string input, output, layoutName = "strip", reconstruction = "bilinear";
   int faceSize = 0, threads = 0;
   std::string compression = ibl::kDefaultExrCompression;
   bool half = false, sanitize = false, verbose = false;
-  app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required();
-  app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")->required();
-  app.add_option("--face-size", faceSize, "face size in texels (default from the input width)")
-      ->check(CLI::PositiveNumber);
+  ibl::inputFile(app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required());
+  ibl::outputFile(app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")
+                      ->required());
+  app.add_option("--face-size", faceSize, "face size in texels (default from the input width)")->check(ibl::atLeast(1));
   app.add_option("--layout", layoutName, "strip (6F x F), hcross (4F x 3F), vcross (3F x 4F) or faces")
       ->check(CLI::IsMember({"strip", "hcross", "vcross", "faces"}));
+  app.add_option("--reconstruction", reconstruction,
+                 "what each texel averages over its footprint: the map's bilinear reconstruction (default)\n"
+                 "or box, the map as piecewise constant (docs/conventions.md)")
+      ->check(CLI::IsMember(ibl::reconstructionNames()));
   app.add_flag("--half", half, "write half floats instead of float32");
   app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
       ->check(CLI::IsMember(ibl::losslessExrCompressions()));
-  app.add_option("--threads", threads, "worker threads (default: every core)")->check(CLI::Range(0, 1024));
+  app.add_option("--threads", threads, "worker threads (default: every core)")->check(ibl::between(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   app.add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
   ibl::addAllowHugeFlag(app);
@@ -50,8 +55,8 @@ int main(int argc, char** argv) {
       ibl::reportNote(
           tool, input + ": set " + std::to_string(in.sanitizedValues) + " NaN, Inf or negative channel values to zero");
     const int F = faceSize > 0 ? faceSize : ibl::defaultFaceSize(in.rgb.width);
-    const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads);
-    timer.step("converted to face size " + std::to_string(F));
+    const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads, *ibl::parseReconstruction(reconstruction));
+    timer.step("converted to face size " + std::to_string(F) + " (" + reconstruction + ")");
     ibl::writeCube(output, cube, layout, {half, compression});
     timer.step("wrote " + output);
     return 0;

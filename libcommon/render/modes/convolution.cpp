@@ -31,6 +31,9 @@ void ConvolutionMode::addOptions(CLI::App& app, RenderSettings& s, ModeOptionTex
       ->capture_default_str();
   group->add_option("--level-tolerance", s.levelTolerance, "convolution, --level auto: relMSE allowed vs level 0")
       ->capture_default_str();
+  group->add_flag("--strict", s.levelStrict,
+                  "convolution, --level auto: fail, writing nothing, when the check of the image's cut exceeds "
+                  "--level-tolerance (default: a warning)");
   group->add_option("--max-draw-ms", s.maxDrawMs,
                     "convolution: target duration of one draw (default 100 on a GPU; none on llvmpipe, where the "
                     "loop limit sizes draws)");
@@ -49,8 +52,8 @@ void ConvolutionMode::addOptions(CLI::App& app, RenderSettings& s, ModeOptionTex
 void ConvolutionMode::readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& s) const {
   if (s.mode != Mode::Convolution)
     refuseOptions(app,
-                  {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance", "--max-draw-ms",
-                   "--convolution-draw-plan", "--convolution-loop-budget"},
+                  {"--convolution-definition", "--convolution-order", "--level", "--level-tolerance", "--strict",
+                   "--max-draw-ms", "--convolution-draw-plan", "--convolution-loop-budget"},
                   "convolution mode");
   s.convolutionDefinition = parseConvolutionDefinition(text.at("--convolution-definition"));
   s.convolutionOrder = parseConvolutionOrder(text.at("--convolution-order"));
@@ -65,6 +68,7 @@ void ConvolutionMode::validate(const RenderSettings& s) const {
   if (!(s.levelTolerance > 0))
     throw ToolError("", "--level-tolerance must be a positive relMSE, got " + std::to_string(s.levelTolerance),
                     kExitUsage);
+  if (s.levelStrict && s.level != -1) throw ToolError("", "--strict is for --level auto", kExitUsage);
   if (!(s.maxDrawMs > 0) && s.maxDrawMs != -1)
     throw ToolError("", "--max-draw-ms must be positive, got " + std::to_string(s.maxDrawMs), kExitUsage);
   if (s.convolutionLoopBudget < 1024 || s.convolutionLoopBudget > 65535)
@@ -104,6 +108,8 @@ void ConvolutionMode::writeMetadata(Metadata& m, const RenderSettings& s, const 
   if (s.level < 0) {
     m["brdfibl:levelTolerance"] = metadataNumber(s.levelTolerance);
     m["brdfibl:levelProbe"] = c.levelProbe;
+    if (c.levelCheck >= 0) m["brdfibl:levelCheck"] = metadataNumber(c.levelCheck);
+    if (!c.levelCheckSize.empty()) m["brdfibl:levelCheckSize"] = c.levelCheckSize;
   }
 }
 

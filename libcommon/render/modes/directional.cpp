@@ -20,7 +20,8 @@ void DirectionalMode::addOptions(CLI::App& app, RenderSettings& settings, ModeOp
                     "directional: irradiance on a surface facing the light (default pi)");
 }
 
-void DirectionalMode::readOptions(const CLI::App&, const ModeOptionText& text, RenderSettings& settings) const {
+void DirectionalMode::readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const {
+  if (settings.mode != Mode::Directional) refuseOptions(app, {"--light-dir", "--light-irradiance"}, "directional mode");
   const std::string& lightDir = text.at("--light-dir");
   if (!lightDir.empty()) settings.lightDirection = parseDirection("--light-dir", lightDir);
 }
@@ -31,7 +32,8 @@ void DirectionalMode::writeMetadata(Metadata& m, const RenderSettings& s, const 
   m["brdfibl:lightIrradiance"] = metadataNumber(s.lightIrradiance);
 }
 
-void DirectionalMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& settings) const {
+void DirectionalMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& settings,
+                                       const MonteCarloInputs&) const {
   const glm::vec3 d = directionalLightDirection(settings);
   const float e = static_cast<float>(settings.lightIrradiance);
   glUniform3f(program.uniform("ibl_uLightDirection"), d.x, d.y, d.z);

@@ -26,7 +26,7 @@ void MisMode::readOptions(const CLI::App& app, const ModeOptionText& text, Rende
   s.heuristic = parseHeuristic(text.at("--mis-heuristic"));
   s.misSampling = parseMisSampling(text.at("--mis-sampling"));
   parseMisEnvFraction(text.at("--mis-env-fraction"), s);
-  if (s.mode != Mode::Mis) refuseOptions(app, {"--mis-env-fraction"}, "mis mode");
+  if (s.mode != Mode::Mis) refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling"}, "mis mode");
 }
 
 std::string MisMode::defines(const RenderSettings& s) const {
@@ -40,11 +40,16 @@ int MisMode::attachments(const RenderSettings& s) const {
   return s.misSampling == MisSampling::TwoSample ? 4 : 2;
 }
 
-void MisMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& s) const {
+int MisMode::envSamplesPerPass(const RenderSettings& s, bool compensatedTable) const {
+  return s.misSampling == MisSampling::TwoSample ? misEnvSamples(s, compensatedTable) : s.samples;
+}
+
+void MisMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& s,
+                               const MonteCarloInputs& inputs) const {
   // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample).
   double envShare = s.misEnvFraction;
   if (s.misSampling == MisSampling::TwoSample) {
-    const int envSamples = misEnvSamples(s);
+    const int envSamples = misEnvSamples(s, inputs.envTableCompensated);
     glUniform1i(program.uniform("ibl_uEnvSamples"), envSamples);
     envShare = static_cast<double>(envSamples) / s.samples;
   }
@@ -65,7 +70,7 @@ void MisMode::prepare(const gl::ShaderProgram& program, const brdf::CompiledBrdf
     for (const double fraction : misProbeFractions()) {
       p.misEnvFraction = fraction;
       bindInputs(program, brdf, p, inputs);
-      drawSamples(target, program, p.samples, p, 0u, true, inputs);
+      drawSamples(target, program, p.samples, envSamplesPerPass(p, inputs.envTableCompensated), p, 0u, true, inputs);
       relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
     }
     const MisChoice choice = chooseMisEnvFraction(relativeVariance, kMisSampleCost);
@@ -88,12 +93,18 @@ void MisMode::writeMetadata(Metadata& m, const RenderSettings& s, const RunFacts
   if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
   m["brdfibl:misEnvFraction"] = fractionKnown ? metadataNumber(used.misEnvFraction) : "auto";
   if (s.misSampling == MisSampling::TwoSample && fractionKnown)
-    m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used));
+    m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
   if (f.misKnown && !f.mis.probe.empty()) {
     m["brdfibl:misProbe"] = f.mis.probe;
     m["brdfibl:misCostModel"] = kMisSampleCost.report();
     m["brdfibl:misProbeSeconds"] = metadataNumber(f.mis.probeSeconds);
   }
+}
+
+RenderRun MisMode::render(const ModeInputs& inputs, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                          const PassObserver& observer) const {
+  checkMisAllocation(settings, inputs.envTableCompensated);
+  return MonteCarloMode::render(inputs, brdf, settings, observer);
 }
 
 }  // namespace ibl::render

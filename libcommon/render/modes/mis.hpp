@@ -15,10 +15,15 @@ class MisMode final : public MonteCarloMode {
   void addOptions(CLI::App& app, RenderSettings& settings, ModeOptionText& text) const override;
   void readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const override;
   void writeMetadata(Metadata& metadata, const RenderSettings& settings, const RunFacts& facts) const override;
+  // Refuses an allocation that leaves a compensated table's texels unreachable (checkMisAllocation).
+  RenderRun render(const ModeInputs& inputs, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
+                   const PassObserver& observer) const override;
 
  protected:
   std::string defines(const RenderSettings& settings) const override;
-  void bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& settings) const override;
+  void bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& settings,
+                        const MonteCarloInputs& inputs) const override;
+  int envSamplesPerPass(const RenderSettings& settings, bool compensatedTable) const override;
   int attachments(const RenderSettings& settings) const override;
   void prepare(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf, const MonteCarloInputs& inputs,
                RenderSettings& settings, RenderRun& run) const override;

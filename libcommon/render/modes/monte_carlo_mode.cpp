@@ -9,13 +9,14 @@ namespace ibl::render {
 void MonteCarloMode::bindInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                 const RenderSettings& settings, const MonteCarloInputs& inputs) const {
   bindMonteCarloInputs(program, brdf, settings, inputs);
-  bindModeUniforms(program, settings);
+  bindModeUniforms(program, settings, inputs);
 }
 
 RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
                                  const PassObserver& observer) const {
   RenderSettings settings = requested;
-  const MonteCarloInputs inputs{in.envTable, usesEnvDistribution() ? &in.envList : nullptr, in.mesh};
+  const MonteCarloInputs inputs{in.envTable, in.envTableCompensated, usesEnvDistribution() ? &in.envList : nullptr,
+                                in.mesh};
   // The mode's program and the BRDF's own textures, from here to the last pass (the probe uses them too).
   const gl::ShaderProgram program = buildModeProgram(brdf, settings, defines(settings));
   const brdf::UploadedBrdfTextures brdfTextures = brdf::uploadBrdfTextures(brdf.uploadTextures);
@@ -26,7 +27,8 @@ RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf&
   const Image background = drawBackground(settings, in.mesh);
   gl::FloatRenderTarget target(settings.width, settings.height, attachments(settings));
   bindInputs(program, brdf, settings, inputs);
-  RenderRun run = runMonteCarloPasses(target, program, settings, samplesPerPass(settings), inputs, background,
+  RenderRun run = runMonteCarloPasses(target, program, settings, samplesPerPass(settings),
+                                      envSamplesPerPass(settings, inputs.envTableCompensated), inputs, background,
                                       prepared.mis.probeSeconds, observer);
   run.mis = prepared.mis;
   return run;

@@ -20,7 +20,11 @@ class MonteCarloMode : public RenderMode {
   // More #define lines for the mode's shader.
   virtual std::string defines(const RenderSettings&) const { return {}; }
   // The mode's uniforms after the shared ones (program in use).
-  virtual void bindModeUniforms(const gl::ShaderProgram&, const RenderSettings&) const {}
+  virtual void bindModeUniforms(const gl::ShaderProgram&, const RenderSettings&, const MonteCarloInputs&) const {}
+  // Environment samples of a pass's samples (the sobol sampler's list blocks follow them).
+  virtual int envSamplesPerPass(const RenderSettings& settings, bool /*compensatedTable*/) const {
+    return samplesPerPass(settings);
+  }
   // Accumulation targets: sum and moments, or more (two-sample mis).
   virtual int attachments(const RenderSettings&) const { return 2; }
   // Before the mesh's rasterisation and the passes, inside the render seconds: may change the

@@ -26,6 +26,7 @@ namespace ibl::render {
 struct ModeInputs {
   const CubeMap& cube;                      // the map's own level (the convolution reads it on the CPU)
   const gl::EnvSamplingTextures* envTable;  // envcdf's table: set when the mode uses it
+  bool envTableCompensated;                 // that table is MIS-compensated (misEnvSamples' rule)
   EnvSampleListCache& envList;
   MeshGBuffer* mesh;  // null for the analytic sphere
   NormalCone meshCone;
@@ -53,6 +54,9 @@ class RenderMode {
   // Whether --samples and --seed are the run's (the Monte Carlo pass loop; the convolution's
   // exact sum has neither, and its metadata leaves them out).
   virtual bool takesSamples() const { return true; }
+  // Whether --sampler is the run's: its random numbers come from the sampler (directional's
+  // one light direction and the convolution's sum draw none).
+  virtual bool takesSampler() const { return takesSamples(); }
   // --passes when not given.
   virtual std::string defaultPasses() const { return "1"; }
 

@@ -4,6 +4,7 @@
 
 #include "brdf/assembly.hpp"
 #include "gl/split_passes.hpp"
+#include "render/montecarlo/sobol_list_draws.hpp"
 #include "render/pass_clock.hpp"
 #include "render/render_program.hpp"
 #include "render/texture_units.hpp"
@@ -17,6 +18,7 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
   if (inputs.mesh) inputs.mesh->bind(program, kGBufferUnit);
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
+  glUniform1i(program.uniform("ibl_uPassSamples"), settings.samples);
   if (inputs.envList) {
     // The modes take their environment samples from the list; the table is bound only for a
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
@@ -26,7 +28,7 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
   }
 }
 
-int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
                 const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs) {
   gl::SplitOptions options;
   options.firstUniform = "ibl_uFirst";
@@ -37,6 +39,24 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
   // never take an entry twice.
   if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw());
   const GLint passLoc = program.uniform("ibl_uPass");
+  if (list && settings.sampler == Sampler::Sobol) {
+    // Each draw reads the list of the sequence block that holds its environment samples.
+    int draws = 0;
+    for (const SobolListDraw& d : sobolListDraws(iterations, options.budget, envPerPass, pass, list->size())) {
+      gl::SplitOptions one = options;
+      one.clear = clear && draws == 0;
+      one.budget = d.range.count;
+      draws += gl::drawSplit(target, program, d.range.count, one, [&](const gl::IterationRange&) {
+        list->drawSobolBlock(*inputs.envTable, kCubeUnit, kEnvTableUnit, settings, d.listBase);
+        target.bind();
+        program.use();
+        glEnable(GL_BLEND);
+        glUniform1i(program.uniform("ibl_uFirst"), d.range.first);
+        glUniform1ui(passLoc, pass);
+      });
+    }
+    return draws;
+  }
   return gl::drawSplit(target, program, iterations, options, [&](const gl::IterationRange& r) {
     if (list) {
       // A fresh list for every draw, keyed by (seed, pass, draw), then back to the draw's state.
@@ -62,14 +82,15 @@ Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image backgro
 }
 
 RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program,
-                              const RenderSettings& settings, int samplesPerPass, const MonteCarloInputs& inputs,
-                              const Image& background, double extraSeconds, const PassObserver& observer) {
+                              const RenderSettings& settings, int samplesPerPass, int envPerPass,
+                              const MonteCarloInputs& inputs, const Image& background, double extraSeconds,
+                              const PassObserver& observer) {
   RenderRun run;
   const auto read = [&] { return readAccumulation(target, background); };
   PassClock clock;
   for (int pass = 0; pass < settings.passes; ++pass) {
-    run.draws +=
-        drawSamples(target, program, samplesPerPass, settings, static_cast<std::uint32_t>(pass), pass == 0, inputs);
+    run.draws += drawSamples(target, program, samplesPerPass, envPerPass, settings, static_cast<std::uint32_t>(pass),
+                             pass == 0, inputs);
     run.passesDone = pass + 1;
     if (observer) {
       const bool more = clock.observe(observer, run.passesDone, static_cast<long long>(samplesPerPass) * run.passesDone,

@@ -24,6 +24,7 @@ namespace ibl::render {
 // mis; null otherwise) and the mesh (null for the analytic sphere).
 struct MonteCarloInputs {
   const gl::EnvSamplingTextures* envTable = nullptr;
+  bool envTableCompensated = false;  // MIS-compensated table (misEnvSamples' rule)
   EnvSampleListCache* envList = nullptr;
   MeshGBuffer* mesh = nullptr;
 };
@@ -34,18 +35,22 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
                           const RenderSettings& settings, const MonteCarloInputs& inputs);
 
 // One pass's iterations into target by gl::drawSplit, with ibl_uPass = pass; with a list, a
-// fresh one before each draw, whose iterations are at most the list's share. Returns the draws.
-int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations,
+// fresh one before each draw, whose iterations are at most the list's share (sobol: the list of
+// the sequence block that holds the draw's environment samples, envPerPass of them per pass,
+// render/montecarlo/sobol_list_draws). Returns the draws.
+int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
                 const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs);
 
 // The sums a Monte Carlo target holds: sum and moments, and with four attachments (two-sample
 // mis) each technique's own sum and squares.
 Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background);
 
-// settings.passes passes of samplesPerPass iterations each into target (cleared by the first),
-// observed after each; extraSeconds (the mis probe's) count into the render seconds.
+// settings.passes passes of samplesPerPass iterations each (envPerPass of them environment
+// samples) into target (cleared by the first), observed after each; extraSeconds (the mis
+// probe's) count into the render seconds.
 RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program,
-                              const RenderSettings& settings, int samplesPerPass, const MonteCarloInputs& inputs,
-                              const Image& background, double extraSeconds, const PassObserver& observer);
+                              const RenderSettings& settings, int samplesPerPass, int envPerPass,
+                              const MonteCarloInputs& inputs, const Image& background, double extraSeconds,
+                              const PassObserver& observer);
 
 }  // namespace ibl::render

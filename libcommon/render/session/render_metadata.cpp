@@ -53,6 +53,7 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   if (mode.usesEnvironment()) {
     m["brdfibl:environment"] = f.environment;
     m["brdfibl:environmentHash"] = hex64(f.environmentHash);
+    m["brdfibl:reconstruction"] = f.reconstruction;
     if (!f.cdf.empty()) m["brdfibl:cdf"] = f.cdf;
     m["brdfibl:sanitizedTexels"] = std::to_string(f.sanitizedTexels);
   }
@@ -65,7 +66,9 @@ std::map<std::string, std::string> renderMetadata(const brdf::CompiledBrdf& brdf
   }
   m["brdfibl:theta"] = number(s.thetaDeg);
   m["brdfibl:phi"] = number(s.phiDeg);
+  if (mode.takesSampler()) m["brdfibl:sampler"] = samplerName(s.sampler);
   m["brdfibl:nanCount"] = std::to_string(f.nanCount);
+  m["brdfibl:overflowPixels"] = std::to_string(f.overflowPixels);
   m["brdfibl:background"] = backgroundName(s.background);
   m["brdfibl:glRenderer"] = f.glRenderer;
   m["brdfibl:camera"] =

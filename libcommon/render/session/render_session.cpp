@@ -1,15 +1,22 @@
 #include "render/session/render_session.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "cli/file_options.hpp"
+#include "cli/number_checks.hpp"
+#include "cli/option_use.hpp"
 #include "cli/tool_main.hpp"
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "envmap/reconstruction.hpp"
+#include "image/pixel_check.hpp"
 #include "mesh/scene_mesh.hpp"
 #include "render/brdf_loading.hpp"
+#include "render/convolution/level_check.hpp"
 #include "render/session/progress_bar.hpp"
 #include "render/session/render_limits.hpp"
 #include "render/session/render_metadata.hpp"
@@ -27,16 +34,19 @@ std::vector<std::filesystem::path> exportPaths(const SessionOptions& o, const st
     fs::path e = o.exportPath.empty() ? fs::path(stem)
                  : brdfs.size() == 1  ? fs::path(o.exportPath)
                                       : fs::path(o.exportPath + "-" + stem);
-    exportFiles(e);  // refuses a bad extension before any work
+    declareExportFiles(e, o.variance, b.displayName);  // a bad extension, an input, a file twice: before any work
     exports.push_back(e);
   }
   return exports;
 }
 
-std::vector<brdf::CompiledBrdf> loadBrdfs(const std::vector<std::string>& paths, const SessionOptions& o) {
+std::vector<brdf::CompiledBrdf> loadBrdfs(const CLI::App& app, const std::vector<std::string>& paths,
+                                          const SessionOptions& o) {
   const measured::MeasuredOptions measured{measured::parseMeasuredSampling(o.measuredSampling), o.measuredCache};
   std::vector<brdf::CompiledBrdf> loaded;
   for (const auto& b : paths) loaded.push_back(loadRenderBrdf(b, o.params, measured, o.quiet));
+  const bool anyMeasured = std::any_of(loaded.begin(), loaded.end(), [](const auto& b) { return b.measured; });
+  refuseUnlessUsed(app, anyMeasured, {"--measured-sampling"}, "is for measured BRDFs (.binary, .dat)");
   return loaded;
 }
 
@@ -51,8 +61,9 @@ std::optional<mesh::TriangleMesh> loadMesh(const RenderSettings& s) {
 void addSessionOptions(CLI::App& app, SessionOptions& o) {
   RenderSettings& s = o.settings;
   app.add_option("--mode", o.mode, "uniform, env-is, brdf-is, mis, convolution or directional")->capture_default_str();
-  app.add_option("--ibl", o.ibl, "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)");
-  app.add_option("--cdf", o.cdf, "an envcdf distribution of that map (built in memory when absent)");
+  inputFile(app.add_option("--ibl", o.ibl,
+                           "the environment: a lat-long EXR/HDR or a cube file (default envmaps/sky-sun.exr)"));
+  inputFile(app.add_option("--cdf", o.cdf, "an envcdf distribution of that map (built in memory when absent)"));
   app.add_option("--resolution", o.resolution, "N or WxH")->capture_default_str();
   app.add_option("--samples", s.samples, "samples per pixel and pass")->capture_default_str();
   app.add_option("--passes", o.passes,
@@ -73,18 +84,22 @@ void addSessionOptions(CLI::App& app, SessionOptions& o) {
   app.add_option("--background", o.background, "env, black or transparent")->capture_default_str();
   app.add_option("--exposure", o.exposure, "exposure of the PNG in EV (stops)")->capture_default_str();
   app.add_option("--seed", s.seed, "random seed")->capture_default_str();
+  app.add_option("--sampler", o.sampler,
+                 "Monte Carlo modes: random (independent numbers) or sobol (Owen-scrambled Sobol per pixel)")
+      ->capture_default_str();
   addModeOptions(app, s, o.modeText);
   app.add_flag("--variance", o.variance, "also write the per-pixel variance of the mean as PATH.variance.exr");
   app.add_flag("--sanitize", o.sanitize, "zero NaN, Inf and negative texels of the map instead of refusing it");
   app.add_option("--time-budget", o.timeBudget, "stop after the pass that crosses this many render seconds");
-  app.add_option("--reference", o.reference, "a reference EXR for --error-log");
-  app.add_option("--error-log", o.errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count")
-      ->needs(app.get_option("--reference"));
+  inputFile(app.add_option("--reference", o.reference, "a reference EXR for --error-log"));
+  outputFile(
+      app.add_option("--error-log", o.errorLog, "CSV after each pass: pass,spp,seconds,mse,relmse,nan_count,sampler")
+          ->needs(app.get_option("--reference")));
   app.add_option("--error-log-schedule", o.errorLogSchedule,
                  "every pass, or geometric: passes 1, 2, 4, 8... and the last")
       ->check(CLI::IsMember({"every", "geometric"}))
       ->capture_default_str();
-  app.add_option("--stats", o.statsPath, "write a JSON summary of each render");
+  outputFile(app.add_option("--stats", o.statsPath, "write a JSON summary of each render"));
   app.add_flag("--quiet", o.quiet, "print nothing but errors (no progress bar either)");
   app.add_flag("--verbose", s.verbose, "convolution: print each planning step's wall and CPU seconds to stderr");
   app.add_option("--measured-sampling", o.measuredSampling,
@@ -94,7 +109,7 @@ void addSessionOptions(CLI::App& app, SessionOptions& o) {
                  "tabulated: the cache file (default FILE.binary.sampling)");
   app.add_option("--checkpoint-every", o.converge.checkpointEvery,
                  "write the image so far to PATH.checkpoint.exr every N passes (marked incomplete)")
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   app.add_flag("--preview", o.converge.preview, "show the image after each pass in a window (needs a display)");
   app.add_flag("--preview-hold", o.converge.previewHold, "keep the preview window open until it is closed")
       ->needs(app.get_option("--preview"));
@@ -106,30 +121,45 @@ void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdf
   const RenderMode& mode = renderMode(s.mode);
   parsePasses(o.passes.empty() ? mode.defaultPasses() : o.passes, s);
   readModeOptions(app, o.modeText, s);
+  s.sampler = parseSampler(o.sampler);
+  if (!mode.takesSampler()) refuseOptions(app, {"--sampler"}, "Monte Carlo modes");
+  if (s.sampler == Sampler::Sobol && o.variance)
+    throw ToolError("",
+                    "--variance under --sampler sobol: a scrambled Sobol render's sample spread is not its error; "
+                    "estimate it across seeds",
+                    kExitUsage);
   s.background = parseBackground(o.background);
   s.camera = parseCamera(o.camera);
+  refuseUnlessUsed(app, s.camera == Camera::Persp, {"--fov"}, "is for --camera persp");
+  refuseUnlessUsed(app, !o.errorLog.empty(), {"--error-log-schedule"}, "is for --error-log");
+  refuseUnlessUsed(app, o.measuredSampling == "tabulated", {"--measured-sampling-cache"},
+                   "is for --measured-sampling tabulated");
   parseResolution(o.resolution, s.width, s.height);
   validate(s);
   mode.validate(s);
   checkRenderLimits(s);
   if (!o.cdf.empty() && !mode.usesEnvDistribution())
     throw ToolError(o.cdf, "the " + o.mode + " mode does not use an environment distribution", kExitUsage);
-  if (o.timeBudget < 0) throw ToolError("", "--time-budget must not be negative", kExitUsage);
+  if (app.count("--time-budget") > 0 && !(o.timeBudget > 0))
+    throw ToolError("", "--time-budget must be a positive number of seconds (leave it out for none)", kExitUsage);
   if (!o.reference.empty() && o.errorLog.empty())
     throw ToolError(o.reference, "--reference is for --error-log: give both", kExitUsage);
   if (!o.errorLog.empty() && brdfCount > 1) throw ToolError(o.errorLog, "--error-log takes one BRDF", kExitUsage);
   if (o.converge.preview) requirePreviewDisplay();
 }
 
-RenderSession::RenderSession(std::string tool, const SessionOptions& o, const std::vector<std::string>& brdfPaths,
-                             std::chrono::steady_clock::time_point start)
+RenderSession::RenderSession(std::string tool, const CLI::App& app, const SessionOptions& o,
+                             const std::vector<std::string>& brdfPaths, std::chrono::steady_clock::time_point start)
     : tool_(std::move(tool)),
       options_(o),
       settings_(o.settings),
       mode_(renderMode(o.settings.mode)),
       start_(start),
-      log_(o.errorLog.empty() ? std::nullopt : std::optional<ErrorLog>(std::in_place, o.reference)),
-      brdfs_(loadBrdfs(brdfPaths, o)),
+      log_(o.errorLog.empty()
+               ? std::nullopt
+               : std::optional<ErrorLog>(std::in_place, o.reference,
+                                         mode_.takesSampler() ? samplerName(o.settings.sampler) : std::string("none"))),
+      brdfs_(loadBrdfs(app, brdfPaths, o)),
       exports_(exportPaths(o, brdfs_)),
       mesh_(loadMesh(o.settings)),
       iblPath_(o.ibl.empty() ? dataPath("envmaps/sky-sun.exr") : std::filesystem::path(o.ibl)),
@@ -153,9 +183,12 @@ RunFacts RenderSession::factsOf(const Resolved& out, double renderSeconds, const
   }
   facts.environment = iblPath_.string();
   facts.environmentHash = env_.hash;
+  facts.reconstruction = reconstructionName(env_.input.cube.reconstruction);
   facts.cdf = options_.cdf;
+  facts.envTableCompensated = env_.distribution && env_.distribution->info.misCompensated;
   facts.renderSeconds = renderSeconds;
   facts.nanCount = out.nanCount;
+  facts.overflowPixels = out.overflowPixels;
   facts.sanitizedTexels = env_.input.sanitizedValues;
   facts.glRenderer = context_.info().renderer;
   if (finished) {
@@ -208,6 +241,7 @@ int RenderSession::render(std::size_t k) {
     return watch.afterPass(p) && !overBudget;
   };
   const RenderRun run = renderer_->render(brdf, s, observer);
+  enforceLevelCheck(run.convolution, s, tool_, exportPath.string());
   Resolved out = resolveRun(run.accumulation, run.passesDone, run.renderSeconds, &run);
   if (const int signal = pendingInterrupt()) {
     watch.writeInterrupted(out.colour, signal);
@@ -219,6 +253,13 @@ int RenderSession::render(std::size_t k) {
     return interruptExitCode(signal);
   }
   markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
+  if (const std::size_t negative = countNegativeValues(out.colour); negative > 0)
+    reportNote(tool_, brdf.displayName + ": warning: " + std::to_string(negative) +
+                          " negative pixel values: the BRDF returns negative values (f_r must be >= 0)");
+  if (out.overflowPixels > 0)
+    reportNote(tool_, exportPath.string() + ": " + std::to_string(out.overflowPixels) +
+                          " pixels overflowed float accumulation (sample values above ~1.8e19): their variance is "
+                          "Inf (brdfibl:overflowPixels)");
   writeRenderOutputs(exportPath, out.colour, o.variance ? &out.variance : nullptr, o.exposure);
   watch.finished();
   if (log_) log_->write(o.errorLog);

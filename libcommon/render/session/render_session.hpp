@@ -34,6 +34,7 @@ struct SessionOptions {
   RenderSettings settings;
   ModeOptionText modeText;  // the mode units' own options
   std::string mode = "mis", ibl, cdf, resolution = "512", passes, background = "env", camera = "ortho";
+  std::string sampler = "random";
   std::string exportPath;
   std::vector<std::string> params;
   double exposure = 0, timeBudget = 0;
@@ -51,8 +52,9 @@ class RenderSession {
  public:
   // Reads --error-log's reference, loads the BRDFs (refusing a bad export path before any
   // work), the mesh and the environment, opens the GL context (and the preview window).
-  RenderSession(std::string tool, const SessionOptions& options, const std::vector<std::string>& brdfPaths,
-                std::chrono::steady_clock::time_point start);
+  // app: the parsed command line, for the options refused once the BRDFs are known (--measured-sampling).
+  RenderSession(std::string tool, const CLI::App& app, const SessionOptions& options,
+                const std::vector<std::string>& brdfPaths, std::chrono::steady_clock::time_point start);
   std::size_t brdfCount() const { return brdfs_.size(); }
   // Renders BRDF k and writes its outputs. 0, or the exit code of an interrupting signal
   // (its image then goes to the checkpoint file, and nothing else is written).

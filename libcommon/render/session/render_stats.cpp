@@ -11,8 +11,8 @@ namespace ibl::render {
 
 RenderStats renderStats(const RenderMode& mode, const RenderSettings& done, const RunFacts& facts, int draws,
                         const Resolved& image, std::string brdf, std::string output, double totalSeconds) {
-  RenderStats s{std::move(brdf), std::move(output), mode.name(), mode.spp(done, facts), done.passes, draws,
-                facts.renderSeconds, totalSeconds, image.objectPixels, image.samples, image.nanCount};
+  RenderStats s{std::move(brdf),     std::move(output), mode.name(),        mode.spp(done, facts), done.passes,   draws,
+                facts.renderSeconds, totalSeconds,      image.objectPixels, image.samples,         image.nanCount};
   if (!mode.takesSamples()) {
     const ConvolutionFacts& c = facts.convolution;
     s.objectSamples = static_cast<double>(image.objectPixels) * static_cast<double>(s.spp);
