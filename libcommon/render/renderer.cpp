@@ -111,7 +111,7 @@ int Renderer::drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderP
     // Each draw reads the list of the sequence block that holds its environment samples.
     const EnvSampleList& list = envSampleList(settings);
     const bool twoSample = settings.mode == Mode::Mis && settings.misSampling == MisSampling::TwoSample;
-    const int envPerPass = twoSample ? misEnvSamples(settings) : settings.samples;
+    const int envPerPass = twoSample ? misEnvSamples(settings, envTableCompensated_) : settings.samples;
     int draws = 0;
     for (const SobolListDraw& d : sobolListDraws(iterations, options.budget, envPerPass, pass, list.size())) {
       gl::SplitOptions one = options;
