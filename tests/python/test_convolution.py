@@ -201,7 +201,8 @@ def test_sub_cells_only_near_the_lobe_match_the_full_definition(tmp_path, sparse
     assert radius < 0.6  # gathered about the mirror direction: most texels are not subdivided
     k = attrs["brdfibl:convolutionDefinitionByView"].split()[0].split(":")[1]
     assert int(k) > 4
-    full, _ = render(tmp_path, "full", "ggx.brdf", *common, "--convolution-definition", k)
+    # An explicit K past the documented limit of 64 (core/limits.hpp) needs --allow-huge.
+    full, _ = render(tmp_path, "full", "ggx.brdf", *common, "--convolution-definition", k, "--allow-huge")
     one, _ = render(tmp_path, "one", "ggx.brdf", *common, "--convolution-definition", "1")
     mask, n = sphere_normals(res, res)
     mask &= n[..., 2] > math.cos(math.radians(45))
@@ -235,7 +236,7 @@ def test_definition_auto_resolves_a_view_near_89_degrees(tmp_path):
         if name == "auto":
             bands = dict(b.split(":") for b in attrs["brdfibl:convolutionDefinitionByView"].split())
     img, _ = render(tmp_path, "k85", "ggx.brdf", *common, "--mode", "convolution", "--convolution-definition",
-                    bands["75"])
+                    bands["75"], "--allow-huge")
     means["85 only"] = float(img[img[..., 3] > 0][:, :3].mean())
     print(means, bands)
     assert int(bands["88"]) > int(bands["75"]) > 1
@@ -264,7 +265,7 @@ def test_anisotropic_lobes_are_probed_along_both_tangent_axes(tmp_path, sparse_l
     # The near-mirror axis resolved: auto against twice its largest K on every texel.
     k = max(int(b.split(":")[1]) for b in bands["0.01"].split())
     full, _ = render(tmp_path, "wfull", "ward_xy.brdf", *common, "--param", "alpha_x=0.01", "--param",
-                     "alpha_y=0.3", "--convolution-definition", str(2 * k))
+                     "alpha_y=0.3", "--convolution-definition", str(2 * k), "--allow-huge")
     mask, _ = sphere_normals(12, 12)
     e = rel_mse(auto, full, mask)
     print("relMSE auto vs K", 2 * k, e)

@@ -130,7 +130,7 @@ def test_a_definition_above_one_draws_budget_agrees_with_mis(tmp_path, sparse16)
 
 
 def test_segments_sum_every_sub_cell(tmp_path):
-    # K = 200 > 180 on every texel: two segments of sub-cell rows. Against the NumPy sum over all
+    # K = 200 > 180 on every texel (past the limit of 64: --allow-huge): two segments of sub-cell rows. Against the NumPy sum over all
     # 200 x 200 sub-cells of every texel (lambert, exact sub-cell solid angles): a row lost or added
     # twice would be 1/200 of a texel.
     f, k, res = 2, 200, 6
@@ -139,7 +139,7 @@ def test_segments_sum_every_sub_cell(tmp_path):
     cube = tmp_path / "c2.exr"
     write_cube(cube, faces)
     pixels, attrs = render(tmp_path, "k", "lambert.brdf", "--mode", "convolution", "--ibl", cube, "--resolution",
-                           str(res), "--param", "albedo=0.5,0.5,0.5", "--convolution-definition", str(k))
+                           str(res), "--param", "albedo=0.5,0.5,0.5", "--convolution-definition", str(k), "--allow-huge")
     assert int(attrs["brdfibl:convolutionSegments"]) == 2
     mask, n = sphere_normals(res, res)
     expected = numpy_lambert(faces, k, n[mask], 0.5)
