@@ -37,6 +37,15 @@ def run(name, *args, check=True):
     return proc
 
 
+def one_line(proc, *words):
+    """A refusal's stderr: exactly one line, holding every word given; returns it."""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    for w in words:
+        assert w in lines[0], lines[0]
+    return lines[0]
+
+
 def read_exr(path):
     """Returns (pixels float32 HxWxC, {attribute: value})."""
     inp = oiio.ImageInput.open(str(path))

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run, scaled, tool
+from conftest import SOURCE_DIR, one_line, read_exr, run, scaled, tool
 
 LAMBERT = SOURCE_DIR / "brdfs" / "lambert.brdf"
 SKY = SOURCE_DIR / "envmaps" / "sky-sun.exr"
@@ -24,14 +24,6 @@ def cube(tmp_path_factory):
     path = tmp_path_factory.mktemp("cube") / "sky16.exr"
     run("latlong2cube", SKY, "-o", path, "--face-size", "16")
     return path
-
-
-def one_line(proc, *words):
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1, proc.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
-    return lines[0]
 
 
 def writers(out, cube):

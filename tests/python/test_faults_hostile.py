@@ -16,20 +16,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run, scaled, tool, write_exr
+from conftest import SOURCE_DIR, one_line, read_exr, run, scaled, tool, write_exr
 
 BRDFS = SOURCE_DIR / "brdfs"
 LAMBERT = BRDFS / "lambert.brdf"
 SKY = SOURCE_DIR / "envmaps" / "sky-sun.exr"
 QUICK = ["--quiet", "--resolution", "8", "--samples", "2"]
-
-
-def one_line(proc, *words):
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1, proc.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
-    return lines[0]
 
 
 def call(args, timeout=60, **kw):
