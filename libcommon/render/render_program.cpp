@@ -25,7 +25,7 @@ double cameraDistance(const RenderSettings& settings) {
 }
 
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
-                                   const std::string& modeDefines) {
+                                   const std::string& modeDefines, const std::string& shaderFile) {
   const std::string refusal = brdf::modeRefusal(modeName(settings.mode), brdf.provided, brdf.displayName);
   if (!refusal.empty()) throw ToolError("", refusal);
   std::vector<gl::SourceChunk> library = brdf.library;
@@ -33,7 +33,7 @@ gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderS
   if (settings.sampler == Sampler::Sobol) defines += "#define IBL_SAMPLER_SOBOL 1\n";
   defines += modeDefines;
   if (!defines.empty()) library.push_back({"brdf-render (generated)", 1, defines});
-  return brdf::buildProgram(brdf.displayName, library, modeShaderFile(settings.mode));
+  return brdf::buildProgram(brdf.displayName, library, shaderFile.empty() ? modeShaderFile(settings.mode) : shaderFile);
 }
 
 gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings) {

@@ -14,9 +14,10 @@ namespace ibl::render {
 inline constexpr double kHalfHeight = 1.1;
 
 // ToolError when the mode refuses the BRDF (mis without pdfBRDF), or the shader's mapped log.
-// modeDefines: more #define lines of the mode (its unit's).
+// modeDefines: more #define lines of the mode (its unit's); shaderFile: another of the mode's
+// shaders than shaders/render/<mode>.frag (mis's probe).
 gl::ShaderProgram buildModeProgram(const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
-                                   const std::string& modeDefines = {});
+                                   const std::string& modeDefines = {}, const std::string& shaderFile = {});
 
 // The background pass (shaders/render/lib/background.frag).
 gl::ShaderProgram buildBackgroundProgram(const RenderSettings& settings);

@@ -4,8 +4,10 @@
 // observer sees after each pass. Shared by both pass loops and the session.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 
+#include "image/image.hpp"
 #include "render/accumulation.hpp"
 
 namespace ibl::render {
@@ -44,16 +46,20 @@ struct ConvolutionFacts {
 
 // What the mis mode did about its allocation (docs/brdf-render.md, "MIS allocation").
 struct MisFacts {
-  double envFraction = 0.5;  // F used: n_env = ceil(F N) of a pass's N samples
-  std::string probe;         // --mis-env-fraction auto: "F:relVar ..." of each candidate; "" when fixed
-  double probeSeconds = 0;   // inside renderSeconds
+  double envFraction = 0.5;      // F used: n_env = ceil(F N) of a pass's N samples (per-pixel: the mean share)
+  std::string probe;             // auto: "F:relVar ..." of each candidate; per-pixel: its report; "" when fixed
+  double probeSeconds = 0;       // inside renderSeconds (both probes)
+  long long optimalPixels = -1;  // optimal heuristic: object pixels with a non-zero a; -1 otherwise
 };
 
 struct RenderRun {
   Accumulation accumulation;
   ConvolutionFacts convolution;  // convolution mode only
   MisFacts mis;                  // mis mode only
-  double renderSeconds = 0;      // first pass to glFinish after the last
+  // Images the mode writes beside the variance with --variance, by file suffix (RenderMode::
+  // varianceCompanions): mis per-pixel's ".mis-allocation.exr".
+  std::map<std::string, Image> companions;
+  double renderSeconds = 0;  // first pass to glFinish after the last
   int draws = 0;
   int passesDone = 0;  // fewer than settings.passes when the observer stopped it
 };

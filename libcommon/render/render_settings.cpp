@@ -23,7 +23,7 @@ E parseNamed(const std::string& what, const std::string& name, const std::vector
 }
 
 const std::vector<std::string>& heuristicNames() {
-  static const std::vector<std::string> names{"balance", "power"};
+  static const std::vector<std::string> names{"balance", "power", "optimal"};
   return names;
 }
 const std::vector<std::string>& misSamplingNames() {
@@ -77,6 +77,10 @@ std::string heuristicName(MisHeuristic h) {
 }
 MisHeuristic parseHeuristic(const std::string& name) {
   return parseNamed<MisHeuristic>("MIS heuristic", name, heuristicNames());
+}
+std::string misAllocationName(MisAllocation a) {
+  static const char* const names[] = {"fixed", "auto", "per-pixel"};
+  return names[static_cast<int>(a)];
 }
 std::string misSamplingName(MisSampling s) {
   return misSamplingNames()[static_cast<int>(s)];
@@ -133,17 +137,18 @@ void parsePasses(const std::string& text, RenderSettings& s) {
 }
 
 void parseMisEnvFraction(const std::string& text, RenderSettings& s) {
-  if (text == "auto") {
-    s.misEnvFractionAuto = true;
+  if (text == "auto" || text == "per-pixel") {
+    s.misAllocation = text == "auto" ? MisAllocation::Image : MisAllocation::PerPixel;
     return;
   }
   double f = 0;
   const char* end = text.data() + text.size();
   const auto r = std::from_chars(text.data(), end, f);
   if (text.empty() || r.ec != std::errc() || r.ptr != end || !(f >= 0 && f <= 1))
-    throw ToolError("", "--mis-env-fraction must be auto or a number in [0, 1], got '" + text + "'", kExitUsage);
+    throw ToolError("", "--mis-env-fraction must be auto, per-pixel or a number in [0, 1], got '" + text + "'",
+                    kExitUsage);
   s.misEnvFraction = f;
-  s.misEnvFractionAuto = false;
+  s.misAllocation = MisAllocation::Fixed;
 }
 
 int misEnvSamples(const RenderSettings& s, bool compensatedTable) {
@@ -159,10 +164,11 @@ void checkMisAllocation(const RenderSettings& s, bool compensatedTable) {
   const std::string why =
       "mis with a MIS-compensated environment table (envcdf build --mis-compensation) needs BRDF samples in every "
       "pass, since only they reach the texels under the map's mean: ";
-  const bool allEnv = !s.misEnvFractionAuto && s.misEnvFraction >= 1;
+  const bool allEnv = s.misAllocation == MisAllocation::Fixed && s.misEnvFraction >= 1;
   if (allEnv)
     throw ToolError("", why + "--mis-env-fraction 1 draws none; give F < 1 or an uncompensated table", kExitUsage);
-  if (s.misSampling == MisSampling::TwoSample && s.samples == 1 && (s.misEnvFractionAuto || s.misEnvFraction > 0))
+  if (s.misSampling == MisSampling::TwoSample && s.samples == 1 &&
+      (s.misAllocation != MisAllocation::Fixed || s.misEnvFraction > 0))
     throw ToolError("",
                     why +
                         "two-sample mis with --samples 1 draws none; give --samples 2 or more, or --mis-sampling "

@@ -10,7 +10,9 @@ namespace ibl::render {
 
 enum class Mode { Uniform, EnvIs, BrdfIs, Mis, Convolution, Directional };
 enum class ConvolutionOrder { Linear, Luminance };
-enum class MisHeuristic { Balance, Power };
+enum class MisHeuristic { Balance, Power, Optimal };
+// How mis splits a pass's samples: one fixed F, the image probe's F (auto), or each pixel's own.
+enum class MisAllocation { Fixed, Image, PerPixel };
 enum class MisSampling { TwoSample, OneSample };
 enum class Background { Env, Black, Transparent };
 enum class Camera { Ortho, Persp };
@@ -31,10 +33,11 @@ struct RenderSettings {
   Sampler sampler = Sampler::Random;
   MisHeuristic heuristic = MisHeuristic::Balance;
   MisSampling misSampling = MisSampling::TwoSample;
-  // mis: the share of the samples drawn from the environment (the rest from the
-  // BRDF); misEnvFractionAuto: chosen per BRDF by a short probe (render/montecarlo/mis_allocation).
+  // mis: the share of the samples drawn from the environment (the rest from the BRDF);
+  // misAllocation Image: chosen per BRDF by a short probe (render/montecarlo/mis_allocation),
+  // PerPixel: each pixel's own (render/montecarlo/mis_pixel_allocation).
   double misEnvFraction = 0.5;
-  bool misEnvFractionAuto = false;
+  MisAllocation misAllocation = MisAllocation::Fixed;
   // env-is and mis: entries M of each draw's environment sample list (render/montecarlo/env_sample_list);
   // 16384 (512 KB, cache-resident; draws of at most 256 samples) by default, bench/render_ceiling.sh.
   int envListSize = 16384;
@@ -72,6 +75,7 @@ std::string heuristicName(MisHeuristic h);
 MisHeuristic parseHeuristic(const std::string& name);
 std::string misSamplingName(MisSampling s);
 MisSampling parseMisSampling(const std::string& name);
+std::string misAllocationName(MisAllocation a);  // fixed | auto | per-pixel
 std::string backgroundName(Background b);
 Background parseBackground(const std::string& name);
 std::string convolutionOrderName(ConvolutionOrder o);
@@ -86,7 +90,7 @@ Camera parseCamera(const std::string& name);
 std::string samplerName(Sampler s);
 Sampler parseSampler(const std::string& name);
 
-// "auto" or a fraction in [0, 1] into settings.misEnvFraction / misEnvFractionAuto; ToolError otherwise.
+// "auto", "per-pixel" or a fraction in [0, 1] into settings.misEnvFraction / misAllocation; ToolError otherwise.
 void parseMisEnvFraction(const std::string& text, RenderSettings& settings);
 // Two-sample mis: environment samples of a pass of N, ceil(F N) (F = 1/2: ceil(N/2)).
 // compensatedTable: the environment table is MIS-compensated (envcdf build --mis-compensation),

@@ -14,11 +14,11 @@ TEST(MisAllocation, ParsesFractionsAndAuto) {
   r::RenderSettings s;
   r::parseMisEnvFraction("0.25", s);
   EXPECT_EQ(s.misEnvFraction, 0.25);
-  EXPECT_FALSE(s.misEnvFractionAuto);
+  EXPECT_EQ(s.misAllocation, ibl::render::MisAllocation::Fixed);
   r::parseMisEnvFraction("auto", s);
-  EXPECT_TRUE(s.misEnvFractionAuto);
+  EXPECT_EQ(s.misAllocation, ibl::render::MisAllocation::Image);
   r::parseMisEnvFraction("1", s);
-  EXPECT_FALSE(s.misEnvFractionAuto);
+  EXPECT_EQ(s.misAllocation, ibl::render::MisAllocation::Fixed);
   for (const char* bad : {"", "1.5", "-0.1", "nan", "half", "0.5x", "inf"})
     EXPECT_THROW(r::parseMisEnvFraction(bad, s), ibl::ToolError) << bad;
 }
@@ -61,7 +61,7 @@ TEST(MisAllocation, ACompensatedTableKeepsABrdfSampleInEveryPass) {
   EXPECT_NO_THROW(r::checkMisAllocation(s, true));  // one-sample: a BRDF sample with probability 1/16
   s.misSampling = r::MisSampling::TwoSample;
   EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
-  s.misEnvFractionAuto = true;
+  s.misAllocation = ibl::render::MisAllocation::Image;
   EXPECT_THROW(r::checkMisAllocation(s, true), ibl::ToolError);
   // Uncompensated tables and other modes are left alone.
   EXPECT_NO_THROW(r::checkMisAllocation(s, false));
@@ -76,13 +76,13 @@ TEST(MisAllocation, ProbeIsSmallTwoSampleAndOnItsOwnSeed) {
   s.samples = 7;
   s.passes = 9;
   s.misSampling = r::MisSampling::OneSample;
-  s.misEnvFractionAuto = true;
+  s.misAllocation = ibl::render::MisAllocation::Image;
   const r::RenderSettings p = r::misProbeSettings(s);
   EXPECT_EQ(p.width, 64);
   EXPECT_EQ(p.height, 16);
   EXPECT_EQ(p.passes, 1);
   EXPECT_EQ(p.misSampling, r::MisSampling::TwoSample);
-  EXPECT_FALSE(p.misEnvFractionAuto);
+  EXPECT_EQ(p.misAllocation, ibl::render::MisAllocation::Fixed);
   EXPECT_NE(p.seed, s.seed);
   // Two samples of each technique per pixel at the extreme fractions: both variances are estimated.
   for (double f : r::misProbeFractions()) {

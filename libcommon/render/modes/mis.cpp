@@ -1,24 +1,75 @@
 #include "render/modes/mis.hpp"
 
 #include <chrono>
+#include <functional>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
+#include "core/error.hpp"
+#include "gl/texture_upload.hpp"
 #include "render/metadata_text.hpp"
 #include "render/modes/env_is.hpp"
 #include "render/montecarlo/mis_allocation.hpp"
+#include "render/montecarlo/mis_probe.hpp"
+#include "render/texture_units.hpp"
 
 namespace ibl::render {
 
+namespace {
+
+constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
+
+// The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t.
+class MisPassResources final : public PassResources {
+ public:
+  std::optional<gl::Texture> envCounts, alphaEnv, alphaBrdf;
+  void bind(const gl::ShaderProgram& program) const override {
+    const auto bindUnit = [&](const std::optional<gl::Texture>& t, int unit, const char* sampler) {
+      if (!t) return;
+      glActiveTexture(GL_TEXTURE0 + unit);
+      glBindTexture(GL_TEXTURE_2D, t->id());
+      glUniform1i(program.uniform(sampler), unit);
+    };
+    bindUnit(envCounts, kMisAllocationUnit, "ibl_uMisEnvCounts");
+    bindUnit(alphaEnv, kMisAlphaUnit, "ibl_uMisAlphaEnv");
+    bindUnit(alphaBrdf, kMisAlphaUnit + 1, "ibl_uMisAlphaBrdf");
+    glActiveTexture(GL_TEXTURE0);
+  }
+};
+
+gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float, 3>>& values) {
+  return gl::createFloatTexture2D(width, height, 3, values.front().data());
+}
+
+// --mis-env-fraction auto: the image probe's F (render/montecarlo/mis_allocation).
+MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& settings,
+                              const std::function<void(const RenderSettings&)>& bind) {
+  RenderSettings p = misProbeSettings(settings);
+  if (in.inputs.mesh) in.inputs.mesh->rasterise(p);
+  gl::FloatRenderTarget target(p.width, p.height, 4);
+  std::vector<double> relativeVariance;
+  for (const double fraction : misProbeFractions()) {
+    p.misEnvFraction = fraction;
+    bind(p);
+    drawSamples(target, in.program, p.samples, misEnvSamples(p, in.inputs.envTableCompensated), p, 0u, true, in.inputs);
+    relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
+  }
+  return chooseMisEnvFraction(relativeVariance, kMisSampleCost);
+}
+
+}  // namespace
+
 void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) const {
   CLI::Option_group* group = app.add_option_group("mis", "the mis mode's techniques and allocation");
-  group->add_option("--mis-heuristic", text["--mis-heuristic"] = "balance", "balance or power")->capture_default_str();
+  group->add_option("--mis-heuristic", text["--mis-heuristic"] = "balance", "balance, power or optimal")
+      ->capture_default_str();
   group->add_option("--mis-sampling", text["--mis-sampling"] = "two-sample", "two-sample or one-sample")
       ->capture_default_str();
   group
       ->add_option("--mis-env-fraction", text["--mis-env-fraction"] = "0.5",
-                   "mis: share of the samples drawn from the environment, F in [0, 1], or auto (a short probe "
-                   "picks F per BRDF)")
+                   "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
+                   "picks F per BRDF) or per-pixel (a probe picks each pixel's split)")
       ->capture_default_str();
 }
 
@@ -29,10 +80,32 @@ void MisMode::readOptions(const CLI::App& app, const ModeOptionText& text, Rende
   if (s.mode != Mode::Mis) refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling"}, "mis mode");
 }
 
+std::vector<std::string> MisMode::varianceCompanions(const RenderSettings& s) const {
+  if (s.misAllocation == MisAllocation::PerPixel) return {kMisAllocationSuffix};
+  return {};
+}
+
+void MisMode::validate(const RenderSettings& s) const {
+  RenderMode::validate(s);
+  if (s.misAllocation != MisAllocation::PerPixel) return;
+  if (s.misSampling == MisSampling::OneSample)
+    throw ToolError("",
+                    "--mis-env-fraction per-pixel is for two-sample mis (each pixel's own n_env); give a fraction "
+                    "or auto with --mis-sampling one-sample",
+                    kExitUsage);
+  if (s.sampler == Sampler::Sobol)
+    throw ToolError("",
+                    "--mis-env-fraction per-pixel needs --sampler random: sobol's environment lists follow one "
+                    "n_env per pass for the whole image; give a fraction or auto with sobol",
+                    kExitUsage);
+}
+
 std::string MisMode::defines(const RenderSettings& s) const {
   std::string defines;
   if (s.heuristic == MisHeuristic::Power) defines += "#define IBL_MIS_POWER 1\n";
+  if (s.heuristic == MisHeuristic::Optimal) defines += "#define IBL_MIS_OPTIMAL 1\n";
   if (s.misSampling == MisSampling::OneSample) defines += "#define IBL_MIS_ONE_SAMPLE 1\n";
+  if (s.misAllocation == MisAllocation::PerPixel) defines += "#define IBL_MIS_PER_PIXEL 1\n";
   return defines;
 }
 
@@ -46,7 +119,8 @@ int MisMode::envSamplesPerPass(const RenderSettings& s, bool compensatedTable) c
 
 void MisMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSettings& s,
                                const MonteCarloInputs& inputs) const {
-  // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample).
+  // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample);
+  // per-pixel: the shader's own from ibl_uMisEnvCounts.
   double envShare = s.misEnvFraction;
   if (s.misSampling == MisSampling::TwoSample) {
     const int envSamples = misEnvSamples(s, inputs.envTableCompensated);
@@ -57,48 +131,95 @@ void MisMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSet
   glUniform1f(program.uniform("ibl_uBrdfShare"), static_cast<float>(1.0 - envShare));
 }
 
-void MisMode::prepare(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf, const MonteCarloInputs& inputs,
-                      RenderSettings& settings, RenderRun& run) const {
-  if (settings.misEnvFractionAuto) {
-    // Inside the render seconds: the probe is part of what this render costs.
-    glFinish();
-    const auto start = std::chrono::steady_clock::now();
-    RenderSettings p = misProbeSettings(settings);
-    if (inputs.mesh) inputs.mesh->rasterise(p);
-    gl::FloatRenderTarget target(p.width, p.height, 4);
-    std::vector<double> relativeVariance;
-    for (const double fraction : misProbeFractions()) {
-      p.misEnvFraction = fraction;
-      bindInputs(program, brdf, p, inputs);
-      drawSamples(target, program, p.samples, envSamplesPerPass(p, inputs.envTableCompensated), p, 0u, true, inputs);
-      relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
-    }
-    const MisChoice choice = chooseMisEnvFraction(relativeVariance, kMisSampleCost);
-    glFinish();
-    run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    run.mis.probe = choice.report();
-    settings.misEnvFraction = choice.fraction;
+std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderSettings& settings,
+                                                RenderRun& run) const {
+  const bool perPixel = settings.misAllocation == MisAllocation::PerPixel;
+  const bool optimal = settings.heuristic == MisHeuristic::Optimal;
+  if (settings.misAllocation == MisAllocation::Fixed && !optimal) {
+    run.mis.envFraction = settings.misEnvFraction;
+    return nullptr;
   }
+  // Inside the render seconds: the probes are part of what this render costs.
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  auto resources = std::make_unique<MisPassResources>();
+  const int w = settings.width, h = settings.height;
+  // The render's c_env per pixel (row 0 at the top), for the control probe and the weights.
+  std::vector<double> envShares(static_cast<std::size_t>(w) * h, 0);
+  if (settings.misAllocation == MisAllocation::Image) {
+    if (optimal) {
+      // The image probe runs the mode's program: a_t = 0 there (balance), never a stale texture's.
+      const std::vector<std::array<float, 3>> zeros(envShares.size(), {0, 0, 0});
+      resources->alphaEnv = rgbTexture(w, h, zeros);
+      resources->alphaBrdf = rgbTexture(w, h, zeros);
+      in.program.use();
+      resources->bind(in.program);
+    }
+    const MisChoice choice = chooseImageFraction(
+        in, settings, [&](const RenderSettings& p) { bindInputs(in.program, in.brdf, p, in.inputs); });
+    settings.misEnvFraction = choice.fraction;
+    run.mis.probe = choice.report();
+  }
+  if (perPixel) {
+    const MisProbeImage probe = runMisAllocationProbe(in.brdf, in.brdfTextures, settings, in.inputs);
+    const MisPixelAllocation a =
+        allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, kMisSampleCost);
+    std::vector<float> counts(a.envSamples.begin(), a.envSamples.end());
+    resources->envCounts = gl::createFloatTexture2D(w, h, 1, counts.data());
+    // PATH.mis-allocation.exr: (n_env / N, n_brdf / N, 0, object mask).
+    Image allocation(w, h, 4);
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
+      allocation.pixels[4 * i] = static_cast<float>(envShares[i]);
+      allocation.pixels[4 * i + 1] = static_cast<float>(1 - envShares[i]);
+      allocation.pixels[4 * i + 3] = probe.pixels[i].samples > 0 ? 1.0f : 0.0f;
+    }
+    allocation.metadata["brdfibl:content"] =
+        "mis per-pixel allocation: share of environment samples (R), of BRDF "
+        "samples (G) per pass, object (A)";
+    run.companions[kMisAllocationSuffix] = std::move(allocation);
+    run.mis.probe = a.report();
+    settings.misEnvFraction = a.meanEnvShare;
+  } else {
+    const double share =
+        settings.misSampling == MisSampling::TwoSample
+            ? static_cast<double>(misEnvSamples(settings, in.inputs.envTableCompensated)) / settings.samples
+            : settings.misEnvFraction;
+    std::fill(envShares.begin(), envShares.end(), share);
+  }
+  if (optimal) {
+    const MisControlImage probe = runMisControlProbe(in.brdf, in.brdfTextures, settings, in.inputs, envShares);
+    const MisControlVariates cv = solveMisControlVariates(probe, envShares);
+    resources->alphaEnv = rgbTexture(w, h, cv.alphaEnv);
+    resources->alphaBrdf = rgbTexture(w, h, cv.alphaBrdf);
+    run.mis.optimalPixels = static_cast<long long>(cv.solvedPixels);
+  }
+  glFinish();
+  run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.mis.envFraction = settings.misEnvFraction;
+  return resources;
 }
 
 void MisMode::writeMetadata(Metadata& m, const RenderSettings& s, const RunFacts& f) const {
   writeEnvListMetadata(m, s);
   m["brdfibl:misHeuristic"] = heuristicName(s.heuristic);
   m["brdfibl:misSampling"] = misSamplingName(s.misSampling);
-  m["brdfibl:misAllocation"] = s.misEnvFractionAuto ? "auto" : "fixed";
-  // Fixed: the settings say F. Auto: the probe's choice, known to the finished run only.
-  const bool fractionKnown = !s.misEnvFractionAuto || f.misKnown;
+  m["brdfibl:misAllocation"] = misAllocationName(s.misAllocation);
+  // Fixed: the settings say F. Auto and per-pixel: the probe's choice (per-pixel: the mean share),
+  // known to the finished run only.
+  const bool fractionKnown = s.misAllocation == MisAllocation::Fixed || f.misKnown;
   RenderSettings used = s;
   if (f.misKnown) used.misEnvFraction = f.mis.envFraction;
-  m["brdfibl:misEnvFraction"] = fractionKnown ? metadataNumber(used.misEnvFraction) : "auto";
-  if (s.misSampling == MisSampling::TwoSample && fractionKnown)
+  m["brdfibl:misEnvFraction"] =
+      fractionKnown ? metadataNumber(used.misEnvFraction) : misAllocationName(s.misAllocation);
+  if (s.misSampling == MisSampling::TwoSample && fractionKnown && s.misAllocation != MisAllocation::PerPixel)
     m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
   if (f.misKnown && !f.mis.probe.empty()) {
     m["brdfibl:misProbe"] = f.mis.probe;
     m["brdfibl:misCostModel"] = kMisSampleCost.report();
-    m["brdfibl:misProbeSeconds"] = metadataNumber(f.mis.probeSeconds);
   }
+  if (f.misKnown && f.mis.probeSeconds > 0) m["brdfibl:misProbeSeconds"] = metadataNumber(f.mis.probeSeconds);
+  if (f.misKnown && f.mis.optimalPixels >= 0) m["brdfibl:misOptimalPixels"] = std::to_string(f.mis.optimalPixels);
 }
 
 RenderRun MisMode::render(const ModeInputs& inputs, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,

@@ -23,14 +23,17 @@ RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf&
   program.use();
   brdfTextures.bind(program);
   RenderRun prepared;
-  prepare(program, brdf, inputs, settings, prepared);
+  const std::unique_ptr<PassResources> resources =
+      prepare(PrepareInputs{program, brdf, brdfTextures, inputs}, settings, prepared);
   const Image background = drawBackground(settings, in.mesh);
   gl::FloatRenderTarget target(settings.width, settings.height, attachments(settings));
   bindInputs(program, brdf, settings, inputs);
+  if (resources) resources->bind(program);
   RenderRun run = runMonteCarloPasses(target, program, settings, samplesPerPass(settings),
                                       envSamplesPerPass(settings, inputs.envTableCompensated), inputs, background,
                                       prepared.mis.probeSeconds, observer);
-  run.mis = prepared.mis;
+  run.mis = std::move(prepared.mis);
+  run.companions = std::move(prepared.companions);
   return run;
 }
 

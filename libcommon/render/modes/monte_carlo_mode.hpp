@@ -3,13 +3,31 @@
 // the mode's program, the background, the target and the pass loop of
 // render/montecarlo/monte_carlo_passes. A mode adds its #defines, its uniforms
 // and, before the passes, its own preparation (mis's allocation probe).
+#include <memory>
 #include <string>
 
+#include "brdf/brdf_textures.hpp"
 #include "gl/program.hpp"
 #include "render/modes/render_mode.hpp"
 #include "render/montecarlo/monte_carlo_passes.hpp"
 
 namespace ibl::render {
+
+// What a mode's preparation made for its passes (mis's per-pixel allocation and weights):
+// alive until the last pass, bound after the shared inputs (program in use).
+class PassResources {
+ public:
+  virtual ~PassResources() = default;
+  virtual void bind(const gl::ShaderProgram& program) const = 0;
+};
+
+// What a preparation may read: the mode's program, the BRDF and its uploaded textures, the inputs.
+struct PrepareInputs {
+  const gl::ShaderProgram& program;
+  const brdf::CompiledBrdf& brdf;
+  const brdf::UploadedBrdfTextures& brdfTextures;
+  const MonteCarloInputs& inputs;
+};
 
 class MonteCarloMode : public RenderMode {
  public:
@@ -28,9 +46,11 @@ class MonteCarloMode : public RenderMode {
   // Accumulation targets: sum and moments, or more (two-sample mis).
   virtual int attachments(const RenderSettings&) const { return 2; }
   // Before the mesh's rasterisation and the passes, inside the render seconds: may change the
-  // settings the passes use and say what it did in run (its seconds in run.mis.probeSeconds).
-  virtual void prepare(const gl::ShaderProgram&, const brdf::CompiledBrdf&, const MonteCarloInputs&, RenderSettings&,
-                       RenderRun&) const {}
+  // settings the passes use, say what it did in run (its seconds in run.mis.probeSeconds) and
+  // return what the passes bind.
+  virtual std::unique_ptr<PassResources> prepare(const PrepareInputs&, RenderSettings&, RenderRun&) const {
+    return nullptr;
+  }
   // Everything the program reads but the pass number: shared inputs, then the mode's.
   void bindInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf, const RenderSettings& settings,
                   const MonteCarloInputs& inputs) const;

@@ -6,6 +6,7 @@
 // renderer and the session ask the mode's unit; nothing else names a mode.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "brdf/compiled_brdf.hpp"
 #include "envmap/cube.hpp"
@@ -68,6 +69,9 @@ class RenderMode {
   virtual void readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const;
   // ToolError for settings this mode cannot render (settings.mode is this mode).
   virtual void validate(const RenderSettings& settings) const;
+  // Suffixes of the images the mode writes beside PATH.variance.exr with --variance (the run's
+  // RenderRun::companions).
+  virtual std::vector<std::string> varianceCompanions(const RenderSettings&) const { return {}; }
   // The mode's own brdfibl:* keys over the common ones (render_metadata).
   virtual void writeMetadata(Metadata& metadata, const RenderSettings& settings, const RunFacts& facts) const;
 

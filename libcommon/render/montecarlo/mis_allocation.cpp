@@ -22,7 +22,7 @@ RenderSettings misProbeSettings(const RenderSettings& settings) {
   p.samples = 32;
   p.passes = 1;
   p.misSampling = MisSampling::TwoSample;
-  p.misEnvFractionAuto = false;
+  p.misAllocation = MisAllocation::Fixed;
   p.seed = settings.seed ^ 0x6d697370u;  // "misp": not the render's own random numbers
   return p;
 }

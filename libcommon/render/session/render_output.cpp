@@ -26,7 +26,8 @@ std::vector<std::filesystem::path> exportFiles(const std::filesystem::path& expo
 }
 
 std::vector<std::filesystem::path> declareExportFiles(const std::filesystem::path& exportPath, bool variance,
-                                                      const std::string& owner) {
+                                                      const std::string& owner,
+                                                      const std::vector<std::string>& companions) {
   std::vector<std::filesystem::path> files = exportFiles(exportPath);
   bool exr = false;
   for (const auto& file : files) {
@@ -36,6 +37,10 @@ std::vector<std::filesystem::path> declareExportFiles(const std::filesystem::pat
     if (!variance) continue;
     std::filesystem::path v = file;
     declareOutput(v.replace_extension(".variance.exr"), owner);
+    for (const std::string& suffix : companions) {
+      std::filesystem::path c = file;
+      declareOutput(c.replace_extension(suffix), owner);
+    }
   }
   if (variance && !exr)
     throw ToolError(exportPath.string(),
@@ -61,7 +66,7 @@ Image toneMapped(const Image& linear, double exposureEv) {
 }
 
 void writeRenderOutputs(const std::filesystem::path& exportPath, const Image& colour, const Image* variance,
-                        double exposureEv) {
+                        double exposureEv, const std::map<std::string, Image>& companions) {
   // Every file is written to its temporary first and all are renamed at the
   // end, so a failure (a full disk) leaves none of them, not an EXR without its PNG.
   std::vector<std::unique_ptr<AtomicOutput>> outputs;
@@ -79,6 +84,13 @@ void writeRenderOutputs(const std::filesystem::path& exportPath, const Image& co
         copy.metadata = colour.metadata;
         copy.metadata["brdfibl:content"] = "variance of each pixel's mean";
         write(v, copy);
+        for (const auto& [suffix, image] : companions) {
+          std::filesystem::path c = file;
+          Image withMetadata = image;
+          withMetadata.metadata = colour.metadata;
+          for (const auto& [key, value] : image.metadata) withMetadata.metadata[key] = value;
+          write(c.replace_extension(suffix), withMetadata);
+        }
       }
     } else {
       Image png = toneMapped(colour, exposureEv);

@@ -34,7 +34,8 @@ std::vector<std::filesystem::path> exportPaths(const SessionOptions& o, const st
     fs::path e = o.exportPath.empty() ? fs::path(stem)
                  : brdfs.size() == 1  ? fs::path(o.exportPath)
                                       : fs::path(o.exportPath + "-" + stem);
-    declareExportFiles(e, o.variance, b.displayName);  // a bad extension, an input, a file twice: before any work
+    // A bad extension, an input, a file twice: before any work.
+    declareExportFiles(e, o.variance, b.displayName, renderMode(o.settings.mode).varianceCompanions(o.settings));
     exports.push_back(e);
   }
   return exports;
@@ -260,7 +261,7 @@ int RenderSession::render(std::size_t k) {
     reportNote(tool_, exportPath.string() + ": " + std::to_string(out.overflowPixels) +
                           " pixels overflowed float accumulation (sample values above ~1.8e19): their variance is "
                           "Inf (brdfibl:overflowPixels)");
-  writeRenderOutputs(exportPath, out.colour, o.variance ? &out.variance : nullptr, o.exposure);
+  writeRenderOutputs(exportPath, out.colour, o.variance ? &out.variance : nullptr, o.exposure, run.companions);
   watch.finished();
   if (log_) log_->write(o.errorLog);
   RenderSettings done = s;

@@ -1,0 +1,209 @@
+#include "render/montecarlo/mis_pixel_allocation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "core/error.hpp"
+
+namespace ibl::render {
+
+namespace {
+
+constexpr std::size_t kCandidates = kMisShareCandidates.size();
+
+// Window sums of every pixel's probe values by a summed-area table; an unreachable candidate
+// (+Inf) is counted apart so the finite sums stay finite.
+class PooledProbe {
+ public:
+  explicit PooledProbe(const MisProbeImage& p) : w_(p.width), h_(p.height), table_((w_ + 1) * (h_ + 1)) {
+    for (int y = 0; y < h_; ++y)
+      for (int x = 0; x < w_; ++x) {
+        const MisProbePixel& px = p.pixels[static_cast<std::size_t>(y) * w_ + x];
+        Values v{};
+        if (px.samples > 0) {
+          for (std::size_t j = 0; j < kCandidates; ++j) {
+            if (std::isinf(px.secondMoment[j]) || std::isnan(px.secondMoment[j]))
+              v[kCandidates + j] = 1;
+            else
+              v[j] = px.secondMoment[j];
+          }
+          v[2 * kCandidates] = px.sum;
+          v[2 * kCandidates + 1] = px.samples;
+        }
+        Values& t = at(x + 1, y + 1);
+        for (std::size_t k = 0; k < t.size(); ++k) t[k] = v[k] + at(x, y + 1)[k] + at(x + 1, y)[k] - at(x, y)[k];
+      }
+  }
+
+  // Over [x - r, x + r] x [y - r, y + r]: M_j (+Inf when any pixel could not reach), I, samples.
+  void window(int x, int y, int r, std::array<double, kCandidates>& m, double& mean, double& samples) const {
+    const int x0 = std::max(0, x - r), x1 = std::min(w_, x + r + 1);
+    const int y0 = std::max(0, y - r), y1 = std::min(h_, y + r + 1);
+    Values s{};
+    for (std::size_t k = 0; k < s.size(); ++k) s[k] = at(x1, y1)[k] - at(x0, y1)[k] - at(x1, y0)[k] + at(x0, y0)[k];
+    samples = s[2 * kCandidates + 1];
+    mean = samples > 0 ? s[2 * kCandidates] / samples : 0;
+    for (std::size_t j = 0; j < kCandidates; ++j)
+      m[j] = s[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : samples > 0 ? s[j] / samples : 0;
+  }
+
+ private:
+  using Values = std::array<double, 2 * kCandidates + 2>;
+  Values& at(int x, int y) { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
+  const Values& at(int x, int y) const { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
+  int w_, h_;
+  std::vector<Values> table_;
+};
+
+}  // namespace
+
+std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable) {
+  std::vector<int> counts;
+  const int maxEnv = compensatedTable ? samplesPerPass - 1 : samplesPerPass;
+  for (const double c : kMisShareCandidates) {
+    const int k = std::clamp(static_cast<int>(std::lround(c * samplesPerPass)), 0, maxEnv);
+    if (std::find(counts.begin(), counts.end(), k) == counts.end()) counts.push_back(k);
+  }
+  return counts;  // ascending, as the candidates are
+}
+
+double interpolateSecondMoment(const std::array<double, kCandidates>& m, double c) {
+  for (std::size_t j = 0; j + 1 < kCandidates; ++j) {
+    const double c0 = kMisShareCandidates[j], c1 = kMisShareCandidates[j + 1];
+    if (c > c1) continue;
+    if (c == c0) return m[j];
+    if (c == c1) return m[j + 1];
+    if (std::isinf(m[j]) || std::isinf(m[j + 1])) return std::numeric_limits<double>::infinity();
+    const double t = (c - c0) / (c1 - c0);
+    return m[j] + t * (m[j + 1] - m[j]);
+  }
+  return m[kCandidates - 1];
+}
+
+MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
+                                       const MisSampleCost& cost, int poolRadius) {
+  const int n = samplesPerPass;
+  const std::vector<int> counts = admissibleEnvCounts(n, compensatedTable);
+  const std::size_t kc = counts.size();
+  // The default split's count (F = 1/2), for pixels the probe saw nothing at and for the baseline.
+  RenderSettings half;
+  half.samples = n;
+  const int defaultK = misEnvSamples(half, compensatedTable);
+  std::vector<double> costOf(kc);
+  for (std::size_t k = 0; k < kc; ++k) costOf[k] = cost.at(static_cast<double>(counts[k]) / n);
+
+  // Per object pixel the relative variance per sample of each count (Inf: it cannot reach a sample).
+  const PooledProbe pooled(probe);
+  struct Pixel {
+    std::size_t index;
+    std::vector<double> v;
+  };
+  std::vector<Pixel> informed;
+  std::size_t objectPixels = 0;
+  double uninformedCost = 0;
+  MisPixelAllocation a;
+  a.width = probe.width;
+  a.height = probe.height;
+  a.samplesPerPass = n;
+  a.envSamples.assign(probe.pixels.size(), defaultK);
+  for (int y = 0; y < probe.height; ++y)
+    for (int x = 0; x < probe.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * probe.width + x;
+      if (!(probe.pixels[i].samples > 0)) continue;
+      ++objectPixels;
+      std::array<double, kCandidates> m{};
+      double mean = 0, samples = 0;
+      pooled.window(x, y, poolRadius, m, mean, samples);
+      Pixel p{i, std::vector<double>(kc)};
+      bool anyFinite = false;
+      for (std::size_t k = 0; k < kc; ++k) {
+        const double mk = interpolateSecondMoment(m, static_cast<double>(counts[k]) / n);
+        p.v[k] = std::isinf(mk) ? mk : std::max(mk - mean * mean, 0.0) / (mean * mean + 0.01);
+        anyFinite |= std::isfinite(p.v[k]);
+      }
+      // Nothing seen (a dark window) or nothing finite: the default split, not a guess.
+      if (!(mean > 0) || !anyFinite) {
+        uninformedCost += cost.at(static_cast<double>(defaultK) / n);
+        continue;
+      }
+      informed.push_back(std::move(p));
+    }
+
+  // (sum v) x (sum cost) of a choice per informed pixel.
+  const auto product = [&](const std::vector<std::size_t>& choice) {
+    double r = 0, t = uninformedCost;
+    for (std::size_t p = 0; p < informed.size(); ++p) {
+      r += informed[p].v[choice[p]];
+      t += costOf[choice[p]];
+    }
+    return r * t;
+  };
+  // The default count is a candidate's (lround(N / 2) = ceil(N / 2), capped as misEnvSamples caps).
+  const std::size_t defaultIndex =
+      static_cast<std::size_t>(std::find(counts.begin(), counts.end(), defaultK) - counts.begin());
+  if (defaultIndex >= kc) throw ToolError("", "mis per-pixel allocation: the default count is not a candidate");
+  std::vector<std::size_t> best(informed.size(), defaultIndex);
+  const double baseline = product(best);
+  double bestProduct = baseline;
+  std::vector<std::size_t> choice(informed.size());
+  const auto consider = [&] {
+    const double value = product(choice);
+    if (value < bestProduct) {
+      bestProduct = value;
+      best = choice;
+    }
+  };
+  // Image-wide fixed counts.
+  for (std::size_t k = 0; k < kc; ++k) {
+    std::fill(choice.begin(), choice.end(), k);
+    consider();
+  }
+  // Per-pixel argmin of v + lambda cost over a log grid of lambda about the baseline's ratio.
+  double r0 = 0;
+  for (const Pixel& p : informed) r0 += std::isfinite(p.v[defaultIndex]) ? p.v[defaultIndex] : 0;
+  const double lambda0 = informed.empty() ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
+  for (int g = -32; g <= 32; ++g) {
+    const double lambda = lambda0 * std::exp2(g / 2.0);
+    for (std::size_t p = 0; p < informed.size(); ++p) {
+      double bestValue = std::numeric_limits<double>::infinity();
+      std::size_t bestK = best[p];
+      for (std::size_t k = 0; k < kc; ++k) {
+        const double value = informed[p].v[k] + lambda * costOf[k];
+        if (value < bestValue) {
+          bestValue = value;
+          bestK = k;
+        }
+      }
+      choice[p] = bestK;
+    }
+    consider();
+  }
+
+  std::map<int, std::size_t> histogram;
+  double envShare = 0;
+  for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed[p].index] = counts[best[p]];
+  for (std::size_t i = 0; i < probe.pixels.size(); ++i) {
+    if (!(probe.pixels[i].samples > 0)) continue;
+    ++histogram[a.envSamples[i]];
+    envShare += static_cast<double>(a.envSamples[i]) / n;
+  }
+  a.meanEnvShare = objectPixels > 0 ? envShare / static_cast<double>(objectPixels) : 0.5;
+  a.estimatedGain = std::isfinite(baseline) && bestProduct > 0 ? baseline / bestProduct : 1;
+  for (const auto& [k, count] : histogram) {
+    if (!a.histogram.empty()) a.histogram += ' ';
+    a.histogram += std::to_string(k) + ':' + std::to_string(count);
+  }
+  return a;
+}
+
+std::string MisPixelAllocation::report() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "per-pixel mean F %.4g, estimated gain %.3g over F 1/2; n_env:pixels ", meanEnvShare,
+                estimatedGain);
+  return buf + histogram;
+}
+
+}  // namespace ibl::render

@@ -1,0 +1,61 @@
+#pragma once
+// --mis-env-fraction per-pixel: each pixel's split of two-sample mis's N samples per pass
+// (docs/mis.md, "Per-pixel allocation"). A short probe (shaders/render/mis_probe.frag) sums,
+// per pixel, the second moment M(c) of the one-sample estimator for each candidate share c
+// of environment samples, from samples of the half-and-half mixture. Here, GL-free:
+//  - pooled over a (2r + 1)^2 window of object pixels, so each estimate rests on ~50 pixels' samples;
+//  - per pixel and count k = 0..N (c = k / N, M interpolated between candidates), the relative
+//    variance per sample v(k) = (M - I^2) / (I^2 + 0.01) (CONVENTIONS' relMSE) and the cost per
+//    sample cost(k / N) of the cost model;
+//  - the allocation that minimises (sum of v) x (sum of cost) over the image, the inverse of the
+//    efficiency: each pixel's argmin of v + lambda cost for a log grid of lambda, and the image-wide
+//    fixed shares, the best product of all wins.
+// No timer is read: the allocation depends on the probe's seed and the model only.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/montecarlo/mis_allocation.hpp"
+
+namespace ibl::render {
+
+// The candidate shares c_j the probe evaluates (mis_probe.frag's ibl_kShares, same order).
+inline constexpr std::array<double, 11> kMisShareCandidates{0,       1.0 / 16, 1.0 / 8, 1.0 / 4,   3.0 / 8, 1.0 / 2,
+                                                            5.0 / 8, 3.0 / 4,  7.0 / 8, 15.0 / 16, 1};
+
+// One pixel's probe sums.
+struct MisProbePixel {
+  std::array<double, kMisShareCandidates.size()> secondMoment{};  // sum of y^2 / (q_j q0) (+Inf: unreachable)
+  double sum = 0;                                                 // sum of y / q0
+  double samples = 0;                                             // 0: background
+};
+
+struct MisProbeImage {
+  int width = 0, height = 0;
+  std::vector<MisProbePixel> pixels;  // row-major, row 0 at the top
+};
+
+struct MisPixelAllocation {
+  int width = 0, height = 0;
+  int samplesPerPass = 0;
+  std::vector<int> envSamples;  // n_env per pixel (background: the default split)
+  double meanEnvShare = 0.5;    // over object pixels
+  // The model's estimate of the efficiency gain over a fixed half-and-half split (>= 1 when it
+  // is among the candidates), and "k:pixels ..." of the counts over object pixels.
+  double estimatedGain = 1;
+  std::string histogram;
+  std::string report() const;  // for brdfibl:misProbe
+};
+
+// Counts k the render may give a pixel: 0..N, less N under a compensated table (a BRDF sample
+// in every pass, docs/mis.md); N >= 2 there (checkMisAllocation refuses N = 1).
+std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable);
+
+// M at share c from the candidates' values by linear interpolation (+Inf if a bracketing value is).
+double interpolateSecondMoment(const std::array<double, kMisShareCandidates.size()>& m, double c);
+
+// The allocation for a render of samplesPerPass per pass; poolRadius r of the window.
+MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
+                                       const MisSampleCost& cost, int poolRadius = 3);
+
+}  // namespace ibl::render

@@ -1,0 +1,116 @@
+// mis's probes (libcommon/render/montecarlo/mis_probe.cpp, docs/mis.md): short two-sample
+// renders whose per-pixel sums the CPU turns into the render's per-pixel allocation
+// (IBL_MIS_PROBE_ALLOCATION) or the optimal weights' a_t (IBL_MIS_PROBE_CONTROL).
+// Allocation: n_env = N / 2, so the probe's density is q0 = (p_env + p_brdf) / 2 (c0 = 1/2), and
+// for each candidate share c_j of the render the second moment of its one-sample estimator,
+// M(c_j) = E_q0[y^2 / (q_j q0)], q_j = c_j p_env + (1 - c_j) p_brdf, y = mean(f_r L cos) over
+// RGB, is summed (+Inf where q_j = 0 and y > 0: c_j cannot reach that sample).
+//   0: M(c_0..c_3)  1: M(c_4..c_7)  2: (M(c_8..c_10), sum y / q0)  3: (samples, sum (y / q0)^2)
+// Control: the render's c_env at this pixel (ibl_uMisEnvShares) gives its density q_r; the probe
+// draws n_env = round(c N) of its N (at least one of a technique the render uses), density q_p,
+// and sums the terms of A_ik = E[p_i p_k / (q_r q_p)] and b_i = E[f p_i / (q_r q_p)].
+//   0: (A_ee, A_eb, A_bb, samples)  1: (b_env rgb, 0)  2: (b_brdf rgb, 0)
+#ifndef IBL_BRDF_HAS_PDF
+#error "the mis mode needs pdfBRDF"
+#endif
+#include "render/lib/accumulate.glsl"
+#include "env/env_sampling.glsl"
+#include "render/lib/env_list.glsl"
+#include "render/lib/mis_sample.glsl"
+
+layout(location = 2) out vec4 ibl_outProbe2;
+layout(location = 3) out vec4 ibl_outProbe3;
+
+#ifdef IBL_MIS_PROBE_ALLOCATION
+// libcommon/render/montecarlo/mis_pixel_allocation.hpp's kMisShareCandidates, in order.
+const float ibl_kShares[11] = float[11](0.0, 0.0625, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 0.9375, 1.0);
+float ibl_moments[11];
+float ibl_sum = 0.0;
+float ibl_squares = 0.0;
+float ibl_samples = 0.0;
+
+void ibl_probeAdd(ibl_MisSample x, float c0) {
+  ibl_samples += 1.0;
+  vec3 f = ibl_misIntegrand(x);
+  float y = (f.r + f.g + f.b) / 3.0;
+  if (!(y > 0.0) || isinf(y)) return;
+  float q0 = c0 * x.pEnv + (1.0 - c0) * x.pBrdf;
+  float g = y / q0;
+  ibl_sum += g;
+  ibl_squares += g * g;
+  for (int j = 0; j < 11; ++j) {
+    float q = ibl_kShares[j] * x.pEnv + (1.0 - ibl_kShares[j]) * x.pBrdf;
+    ibl_moments[j] += q > 0.0 ? g * (y / q) : uintBitsToFloat(0x7f800000u);
+  }
+}
+
+void main() {
+  ibl_Shading s;
+  if (!ibl_shadingPoint(s)) discard;
+  for (int j = 0; j < 11; ++j) ibl_moments[j] = 0.0;
+  int nEnv = ibl_uPassSamples / 2;
+  float c0 = float(nEnv) / float(ibl_uPassSamples);
+  ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
+  ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, ibl_uPassSamples - nEnv);
+  uint o = ibl_envListOffset(envDims);
+  int end = ibl_uFirst + ibl_uCount;
+  for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
+    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(o, envDims, i), s, true, false), c0);
+  for (int i = max(ibl_uFirst, nEnv); i < end; ++i) ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, false), c0);
+  ibl_outSum = vec4(ibl_moments[0], ibl_moments[1], ibl_moments[2], ibl_moments[3]);
+  ibl_outMoments = vec4(ibl_moments[4], ibl_moments[5], ibl_moments[6], ibl_moments[7]);
+  ibl_outProbe2 = vec4(ibl_moments[8], ibl_moments[9], ibl_moments[10], ibl_sum);
+  ibl_outProbe3 = vec4(ibl_samples, ibl_squares, 0.0, 0.0);
+}
+#endif
+
+#ifdef IBL_MIS_PROBE_CONTROL
+uniform sampler2D ibl_uMisEnvShares;  // r: the render's c_env at this pixel
+vec4 ibl_a = vec4(0.0);               // (A_ee, A_eb, A_bb, samples)
+vec3 ibl_bEnv = vec3(0.0);
+vec3 ibl_bBrdf = vec3(0.0);
+
+void ibl_probeAdd(ibl_MisSample x, float cRender, float cProbe) {
+  ibl_a.w += 1.0;
+  if (!x.drawn) {
+    // The point the failed BRDF draws stand for: p_env = f = 0, p_brdf / q = 1 / c_brdf.
+    ibl_a.z += 1.0 / ((1.0 - cRender) * (1.0 - cProbe));
+    return;
+  }
+  float w = 1.0 / ((cRender * x.pEnv + (1.0 - cRender) * x.pBrdf) * (cProbe * x.pEnv + (1.0 - cProbe) * x.pBrdf));
+  vec3 f = ibl_misIntegrand(x);
+  vec3 a = vec3(x.pEnv * x.pEnv, x.pEnv * x.pBrdf, x.pBrdf * x.pBrdf) * w;
+  vec3 bEnv = f * (x.pEnv * w);
+  vec3 bBrdf = f * (x.pBrdf * w);
+  // A non-finite term (a pdf that overflowed) is left out: a_t is a guess; the render stays unbiased.
+  if (any(isinf(a)) || any(isnan(a)) || any(isinf(bEnv)) || any(isnan(bEnv)) || any(isinf(bBrdf)) ||
+      any(isnan(bBrdf)))
+    return;
+  ibl_a.xyz += a;
+  ibl_bEnv += bEnv;
+  ibl_bBrdf += bBrdf;
+}
+
+void main() {
+  ibl_Shading s;
+  if (!ibl_shadingPoint(s)) discard;
+  float cRender = texelFetch(ibl_uMisEnvShares, ivec2(ibl_fragPixel()), 0).r;
+  int N = ibl_uPassSamples;
+  int nEnv = int(round(cRender * float(N)));
+  if (cRender > 0.0) nEnv = max(nEnv, 1);
+  if (cRender < 1.0) nEnv = min(nEnv, N - 1);
+  float cProbe = float(nEnv) / float(N);
+  ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
+  ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, N - nEnv);
+  uint o = ibl_envListOffset(envDims);
+  int end = ibl_uFirst + ibl_uCount;
+  for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
+    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(o, envDims, i), s, cRender < 1.0, true), cRender, cProbe);
+  for (int i = max(ibl_uFirst, nEnv); i < end; ++i)
+    ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, cRender > 0.0), cRender, cProbe);
+  ibl_outSum = ibl_a;
+  ibl_outMoments = vec4(ibl_bEnv, 0.0);
+  ibl_outProbe2 = vec4(ibl_bBrdf, 0.0);
+  ibl_outProbe3 = vec4(0.0);
+}
+#endif

@@ -1,0 +1,144 @@
+"""mis's per-pixel allocation (--mis-env-fraction per-pixel) and optimal weights
+(--mis-heuristic optimal, Kondapaneni et al. 2019) stay unbiased in every
+combination, including pixels whose allocation goes to all-environment or all-BRDF,
+and under a MIS-compensated table (issue 21; docs/mis.md). Each render is held
+against the convolution at K = 8 by a z-test over the image and per pixel, with the
+variance from the render's own variance image. Lambert under sky-sun at 16 faces:
+pixels facing away from the sun want BRDF samples only, pixels facing it mostly
+environment samples, so the probe gives both extremes."""
+import math
+
+import numpy as np
+import pytest
+
+from conftest import SOURCE_DIR, read_exr, run
+
+BRDFS = SOURCE_DIR / "brdfs"
+ENVMAPS = SOURCE_DIR / "envmaps"
+RES = "16"
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    """sky-sun at 16 faces, a plain and a compensated table, the lambert sphere's convolution."""
+    d = tmp_path_factory.mktemp("alloc")
+    cube = d / "sky16.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "16")
+    run("envcdf", "build", cube, "-o", d / "plain.envcdf")
+    run("envcdf", "build", cube, "-o", d / "comp.envcdf", "--mis-compensation")
+    run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--mode", "convolution", "--convolution-definition",
+        "8", "--resolution", RES, "--background", "transparent", "--quiet", "--export", d / "ref")
+    ref, _ = read_exr(d / "ref.exr")
+    return d, cube, ref
+
+
+def render_mis(tmp_path, scene, table, *args, name="x", variance=True):
+    d, cube, _ = scene
+    out = tmp_path / name
+    proc = run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--cdf", d / table, "--mode", "mis",
+               "--resolution", RES, "--background", "transparent", *(["--variance"] if variance else []), "--quiet",
+               "--export", out, *args, check=False)
+    return proc, out
+
+
+def z_scores(out, ref):
+    x, attrs = read_exr(f"{out}.exr")
+    var, _ = read_exr(f"{out}.variance.exr")
+    mask = ref[..., 3] > 0
+    err = x[mask][:, :3] - ref[mask][:, :3]
+    v = var[mask][:, :3]
+    total = err.sum() / math.sqrt(v.sum())
+    per_pixel = err / np.sqrt(np.maximum(v, 1e-30))
+    return total, per_pixel, attrs
+
+
+@pytest.mark.parametrize("table,args", [
+    ("plain.envcdf", ["--mis-env-fraction", "per-pixel"]),
+    ("plain.envcdf", ["--mis-env-fraction", "per-pixel", "--mis-heuristic", "power"]),
+    ("plain.envcdf", ["--mis-env-fraction", "per-pixel", "--mis-heuristic", "optimal"]),
+    ("plain.envcdf", ["--mis-env-fraction", "0.5", "--mis-heuristic", "optimal"]),
+    ("plain.envcdf", ["--mis-env-fraction", "auto", "--mis-heuristic", "optimal"]),
+    ("plain.envcdf", ["--mis-env-fraction", "0.25", "--mis-heuristic", "optimal", "--mis-sampling", "one-sample"]),
+    ("comp.envcdf", ["--mis-env-fraction", "per-pixel"]),
+    ("comp.envcdf", ["--mis-env-fraction", "per-pixel", "--mis-heuristic", "optimal"]),
+])
+def test_every_allocation_and_heuristic_agrees_with_the_convolution(tmp_path, scene, table, args):
+    _, _, ref = scene
+    proc, out = render_mis(tmp_path, scene, table, "--samples", "16", "--passes", "128", "--seed", "11", *args)
+    assert proc.returncode == 0, proc.stderr
+    total, per_pixel, attrs = z_scores(out, ref)
+    assert abs(total) < 4, total
+    # Per pixel and channel: a Gaussian tail beyond 4 sigma is 6e-5; a biased pixel class shows as a cluster.
+    assert np.mean(np.abs(per_pixel) > 4) < 0.01, np.sort(np.abs(per_pixel).ravel())[-10:]
+    assert np.isfinite(read_exr(f"{out}.exr")[0]).all()
+    if "per-pixel" in args:
+        alloc, _ = read_exr(f"{out}.mis-allocation.exr")
+        share = alloc[..., 0][ref[..., 3] > 0]
+        assert attrs["brdfibl:misAllocation"] == "per-pixel"
+        assert share.min() == 0, "no pixel went to all-BRDF: the extremes are not tested"
+        if table == "comp.envcdf":
+            assert share.max() <= 15 / 16, "a compensated table needs a BRDF sample in every pass"
+        else:
+            assert share.max() == 1, "no pixel went to all-environment: the extremes are not tested"
+    if "optimal" in args:
+        assert int(attrs["brdfibl:misOptimalPixels"]) > 0, "the control variates were never used"
+
+
+def test_optimal_weights_change_the_estimate(tmp_path, scene):
+    # Same seed, same samples: balance and optimal differ only in the weights, so equal images
+    # would mean the a_t never reached the shader.
+    _, _, ref = scene
+    images = []
+    for heuristic in ("balance", "optimal"):
+        proc, out = render_mis(tmp_path, scene, "plain.envcdf", "--samples", "16", "--passes", "4", "--seed", "3",
+                               "--mis-heuristic", heuristic, name=heuristic)
+        assert proc.returncode == 0, proc.stderr
+        images.append(read_exr(f"{out}.exr")[0])
+    mask = ref[..., 3] > 0
+    assert np.mean(images[0][mask][:, :3] != images[1][mask][:, :3]) > 0.5
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--mis-env-fraction", "per-pixel", "--mis-sampling", "one-sample"], "two-sample"),
+    (["--mis-env-fraction", "per-pixel", "--sampler", "sobol"], "random"),
+])
+def test_per_pixel_refuses_what_it_cannot_split(tmp_path, scene, args, words):
+    # Without --variance: sobol refuses that on its own.
+    proc, out = render_mis(tmp_path, scene, "plain.envcdf", "--samples", "8", *args, name="bad", variance=False)
+    assert proc.returncode == 64, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0], proc.stderr
+    assert not list(tmp_path.glob("bad*"))
+
+
+def test_per_pixel_with_one_sample_per_pass_and_a_compensated_table_is_refused(tmp_path, scene):
+    proc, out = render_mis(tmp_path, scene, "comp.envcdf", "--samples", "1", "--mis-env-fraction", "per-pixel",
+                           name="bad")
+    assert proc.returncode == 64 and "compensated" in proc.stderr, proc.stderr
+    assert not list(tmp_path.glob("bad*"))
+
+
+def test_studio_silhouette_gets_brdf_samples_and_centre_environment_samples(tmp_path):
+    # GGX 0.05 under the studio map: at the centre the lobe is narrow against large soft lights
+    # (environment sampling wins), at the silhouette the lobe stretches toward grazing and the
+    # lights fall off (BRDF sampling wins).
+    cube = tmp_path / "studio.exr"
+    run("latlong2cube", ENVMAPS / "studio.exr", "-o", cube, "--face-size", "64")
+    out = tmp_path / "s"
+    run("brdf-render", BRDFS / "ggx.brdf", "--param", "alpha=0.05", "--ibl", cube, "--mode", "mis", "--resolution",
+        "48", "--samples", "16", "--mis-env-fraction", "per-pixel", "--variance", "--background", "transparent",
+        "--quiet", "--export", out)
+    alloc, _ = read_exr(f"{out}.mis-allocation.exr")
+    h, w = alloc.shape[:2]
+    y, x = np.mgrid[0:h, 0:w]
+    # The analytic sphere fills the image's height 2.2 with radius 1: r = distance from centre / radius.
+    radius_px = h / 2.2
+    r = np.hypot(x + 0.5 - w / 2, y + 0.5 - h / 2) / radius_px
+    obj = alloc[..., 3] > 0
+    share = alloc[..., 0]
+    mean = share[obj].mean()
+    silhouette = obj & (r > 0.9)
+    centre = obj & (r < 0.5)
+    assert silhouette.sum() > 20 and centre.sum() > 20
+    assert share[silhouette].mean() < mean < share[centre].mean(), (share[silhouette].mean(), mean,
+                                                                      share[centre].mean())
