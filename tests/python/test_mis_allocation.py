@@ -121,12 +121,12 @@ def test_per_pixel_with_one_sample_per_pass_and_a_compensated_table_is_refused(t
 def test_studio_silhouette_gets_brdf_samples_and_centre_environment_samples(tmp_path):
     # GGX 0.05 under the studio map: at the centre the lobe is narrow against large soft lights
     # (environment sampling wins), at the silhouette the lobe stretches toward grazing and the
-    # lights fall off (BRDF sampling wins).
+    # lights fall off (BRDF sampling wins). At 64 pixels the probe runs at half size (32).
     cube = tmp_path / "studio.exr"
     run("latlong2cube", ENVMAPS / "studio.exr", "-o", cube, "--face-size", "64")
     out = tmp_path / "s"
     run("brdf-render", BRDFS / "ggx.brdf", "--param", "alpha=0.05", "--ibl", cube, "--mode", "mis", "--resolution",
-        "48", "--samples", "16", "--mis-env-fraction", "per-pixel", "--variance", "--background", "transparent",
+        "64", "--samples", "16", "--mis-env-fraction", "per-pixel", "--variance", "--background", "transparent",
         "--quiet", "--export", out)
     alloc, _ = read_exr(f"{out}.mis-allocation.exr")
     h, w = alloc.shape[:2]

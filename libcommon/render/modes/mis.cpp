@@ -139,17 +139,25 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     run.mis.envFraction = settings.misEnvFraction;
     return nullptr;
   }
-  // Inside the render seconds: the probes are part of what this render costs.
+  // The probes' programs are built like the render's, before its clock; their draws and the
+  // allocation are inside the render seconds: part of what this render costs.
+  std::optional<gl::ShaderProgram> allocationProbe, controlProbe;
+  if (perPixel)
+    allocationProbe.emplace(
+        buildMisProbeProgram(in.brdf, in.brdfTextures, settings, in.inputs, MisProbeKind::Allocation));
+  if (optimal)
+    controlProbe.emplace(buildMisProbeProgram(in.brdf, in.brdfTextures, settings, in.inputs, MisProbeKind::Control));
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   auto resources = std::make_unique<MisPassResources>();
   const int w = settings.width, h = settings.height;
-  // The render's c_env per pixel (row 0 at the top), for the control probe and the weights.
-  std::vector<double> envShares(static_cast<std::size_t>(w) * h, 0);
+  // The render's c_env per probe pixel (row 0 at the top), for the control probe and the weights.
+  const RenderSettings probeSize = misPixelProbeSettings(settings, 0);
+  std::vector<double> envShares(static_cast<std::size_t>(probeSize.width) * probeSize.height, 0);
   if (settings.misAllocation == MisAllocation::Image) {
     if (optimal) {
       // The image probe runs the mode's program: a_t = 0 there (balance), never a stale texture's.
-      const std::vector<std::array<float, 3>> zeros(envShares.size(), {0, 0, 0});
+      const std::vector<std::array<float, 3>> zeros(static_cast<std::size_t>(w) * h, {0, 0, 0});
       resources->alphaEnv = rgbTexture(w, h, zeros);
       resources->alphaBrdf = rgbTexture(w, h, zeros);
       in.program.use();
@@ -161,18 +169,24 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     run.mis.probe = choice.report();
   }
   if (perPixel) {
-    const MisProbeImage probe = runMisAllocationProbe(in.brdf, in.brdfTextures, settings, in.inputs);
+    const MisProbeImage probe = runMisAllocationProbe(*allocationProbe, in.brdf, in.brdfTextures, settings, in.inputs);
     const MisPixelAllocation a =
         allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, kMisSampleCost);
-    std::vector<float> counts(a.envSamples.begin(), a.envSamples.end());
-    resources->envCounts = gl::createFloatTexture2D(w, h, 1, counts.data());
-    // PATH.mis-allocation.exr: (n_env / N, n_brdf / N, 0, object mask).
+    for (std::size_t i = 0; i < envShares.size(); ++i)
+      envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
+    const std::vector<int> counts = spreadToRender(a.envSamples, settings);
+    const std::vector<float> countValues(counts.begin(), counts.end());
+    resources->envCounts = gl::createFloatTexture2D(w, h, 1, countValues.data());
+    // PATH.mis-allocation.exr: (n_env / N, n_brdf / N, 0, the probe's object mask).
+    std::vector<float> object(probe.pixels.size());
+    for (std::size_t i = 0; i < object.size(); ++i) object[i] = probe.pixels[i].samples > 0 ? 1.0f : 0.0f;
+    const std::vector<float> objectAt = spreadToRender(object, settings);
     Image allocation(w, h, 4);
     for (std::size_t i = 0; i < counts.size(); ++i) {
-      envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
-      allocation.pixels[4 * i] = static_cast<float>(envShares[i]);
-      allocation.pixels[4 * i + 1] = static_cast<float>(1 - envShares[i]);
-      allocation.pixels[4 * i + 3] = probe.pixels[i].samples > 0 ? 1.0f : 0.0f;
+      const double share = static_cast<double>(counts[i]) / settings.samples;
+      allocation.pixels[4 * i] = static_cast<float>(share);
+      allocation.pixels[4 * i + 1] = static_cast<float>(1 - share);
+      allocation.pixels[4 * i + 3] = objectAt[i];
     }
     allocation.metadata["brdfibl:content"] =
         "mis per-pixel allocation: share of environment samples (R), of BRDF "
@@ -188,10 +202,11 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     std::fill(envShares.begin(), envShares.end(), share);
   }
   if (optimal) {
-    const MisControlImage probe = runMisControlProbe(in.brdf, in.brdfTextures, settings, in.inputs, envShares);
+    const MisControlImage probe =
+        runMisControlProbe(*controlProbe, in.brdf, in.brdfTextures, settings, in.inputs, envShares);
     const MisControlVariates cv = solveMisControlVariates(probe, envShares);
-    resources->alphaEnv = rgbTexture(w, h, cv.alphaEnv);
-    resources->alphaBrdf = rgbTexture(w, h, cv.alphaBrdf);
+    resources->alphaEnv = rgbTexture(w, h, spreadToRender(cv.alphaEnv, settings));
+    resources->alphaBrdf = rgbTexture(w, h, spreadToRender(cv.alphaBrdf, settings));
     run.mis.optimalPixels = static_cast<long long>(cv.solvedPixels);
   }
   glFinish();

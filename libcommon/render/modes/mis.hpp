@@ -16,6 +16,9 @@ class MisMode final : public MonteCarloMode {
   void addOptions(CLI::App& app, RenderSettings& settings, ModeOptionText& text) const override;
   void readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const override;
   void validate(const RenderSettings& settings) const override;
+  bool mayGoNegative(const RenderSettings& settings) const override {
+    return settings.heuristic == MisHeuristic::Optimal;
+  }
   // per-pixel: PATH.mis-allocation.exr, each pixel's split.
   std::vector<std::string> varianceCompanions(const RenderSettings& settings) const override;
   void writeMetadata(Metadata& metadata, const RenderSettings& settings, const RunFacts& facts) const override;

@@ -69,6 +69,9 @@ class RenderMode {
   virtual void readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& settings) const;
   // ToolError for settings this mode cannot render (settings.mode is this mode).
   virtual void validate(const RenderSettings& settings) const;
+  // Whether the estimator itself may give a pixel below 0 (mis optimal's control variates where
+  // the integral is near 0), so a negative pixel does not mean a negative BRDF.
+  virtual bool mayGoNegative(const RenderSettings&) const { return false; }
   // Suffixes of the images the mode writes beside PATH.variance.exr with --variance (the run's
   // RenderRun::companions).
   virtual std::vector<std::string> varianceCompanions(const RenderSettings&) const { return {}; }

@@ -33,6 +33,6 @@ struct MisControlVariates {
 // pooled A is singular (the two densities proportional, or one zero) keeps a = 0: the balance
 // heuristic.
 MisControlVariates solveMisControlVariates(const MisControlImage& probe, const std::vector<double>& envShare,
-                                           int poolRadius = 3);
+                                           int poolRadius = 2);
 
 }  // namespace ibl::render

@@ -101,7 +101,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     std::size_t index;
     std::vector<double> v;
   };
-  std::vector<Pixel> informed;
+  std::vector<Pixel> informed, edge;
   std::size_t objectPixels = 0;
   double uninformedCost = 0;
   MisPixelAllocation a;
@@ -112,11 +112,13 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   for (int y = 0; y < probe.height; ++y)
     for (int x = 0; x < probe.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * probe.width + x;
-      if (!(probe.pixels[i].samples > 0)) continue;
-      ++objectPixels;
+      // A background pixel next to the object gets its neighbours' allocation too: at half the
+      // render's size (mis_probe) it stands for render pixels on the silhouette.
       std::array<double, kCandidates> m{};
       double mean = 0, samples = 0;
       pooled.window(x, y, poolRadius, m, mean, samples);
+      if (!(samples > 0)) continue;
+      objectPixels += probe.pixels[i].samples > 0;
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
@@ -127,6 +129,11 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       // Nothing seen (a dark window) or nothing finite: the default split, not a guess.
       if (!(mean > 0) || !anyFinite) {
         uninformedCost += cost.at(static_cast<double>(defaultK) / n);
+        continue;
+      }
+      // The efficiency counts the object's pixels; the background's ride along with their choice.
+      if (!(probe.pixels[i].samples > 0)) {
+        edge.push_back(std::move(p));
         continue;
       }
       informed.push_back(std::move(p));
@@ -148,25 +155,27 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   std::vector<std::size_t> best(informed.size(), defaultIndex);
   const double baseline = product(best);
   double bestProduct = baseline;
+  double bestLambda = 0;  // 0: a fixed count won
   std::vector<std::size_t> choice(informed.size());
-  const auto consider = [&] {
+  const auto consider = [&](double lambda) {
     const double value = product(choice);
     if (value < bestProduct) {
       bestProduct = value;
       best = choice;
+      bestLambda = lambda;
     }
   };
   // Image-wide fixed counts.
   for (std::size_t k = 0; k < kc; ++k) {
     std::fill(choice.begin(), choice.end(), k);
-    consider();
+    consider(0);
   }
   // Per-pixel argmin of v + lambda cost over a log grid of lambda about the baseline's ratio.
   double r0 = 0;
   for (const Pixel& p : informed) r0 += std::isfinite(p.v[defaultIndex]) ? p.v[defaultIndex] : 0;
   const double lambda0 = informed.empty() ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
-  for (int g = -32; g <= 32; ++g) {
-    const double lambda = lambda0 * std::exp2(g / 2.0);
+  for (int g = -12; g <= 12; ++g) {
+    const double lambda = lambda0 * std::exp2(g);
     for (std::size_t p = 0; p < informed.size(); ++p) {
       double bestValue = std::numeric_limits<double>::infinity();
       std::size_t bestK = best[p];
@@ -179,12 +188,25 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       }
       choice[p] = bestK;
     }
-    consider();
+    consider(lambda);
   }
 
   std::map<int, std::size_t> histogram;
   double envShare = 0;
   for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed[p].index] = counts[best[p]];
+  // Background pixels by the winning rule: the same lambda's argmin, or the winning fixed count.
+  for (const Pixel& p : edge) {
+    std::size_t k = informed.empty() ? defaultIndex : best[0];
+    if (bestLambda > 0) {
+      double bestValue = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < kc; ++j)
+        if (const double value = p.v[j] + bestLambda * costOf[j]; value < bestValue) {
+          bestValue = value;
+          k = j;
+        }
+    }
+    a.envSamples[p.index] = counts[k];
+  }
   for (std::size_t i = 0; i < probe.pixels.size(); ++i) {
     if (!(probe.pixels[i].samples > 0)) continue;
     ++histogram[a.envSamples[i]];

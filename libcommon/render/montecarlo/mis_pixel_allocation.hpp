@@ -3,7 +3,7 @@
 // (docs/mis.md, "Per-pixel allocation"). A short probe (shaders/render/mis_probe.frag) sums,
 // per pixel, the second moment M(c) of the one-sample estimator for each candidate share c
 // of environment samples, from samples of the half-and-half mixture. Here, GL-free:
-//  - pooled over a (2r + 1)^2 window of object pixels, so each estimate rests on ~50 pixels' samples;
+//  - pooled over a (2r + 1)^2 window of probe pixels (r = 2: 25 probe pixels, 10 x 10 render pixels);
 //  - per pixel and count k = 0..N (c = k / N, M interpolated between candidates), the relative
 //    variance per sample v(k) = (M - I^2) / (I^2 + 0.01) (CONVENTIONS' relMSE) and the cost per
 //    sample cost(k / N) of the cost model;
@@ -56,6 +56,6 @@ double interpolateSecondMoment(const std::array<double, kMisShareCandidates.size
 
 // The allocation for a render of samplesPerPass per pass; poolRadius r of the window.
 MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
-                                       const MisSampleCost& cost, int poolRadius = 3);
+                                       const MisSampleCost& cost, int poolRadius = 2);
 
 }  // namespace ibl::render

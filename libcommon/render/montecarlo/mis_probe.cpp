@@ -9,12 +9,10 @@ namespace ibl::render {
 
 namespace {
 
-// The probe's program and its draw into a target of `attachments`; returns the read-back images.
-std::vector<Image> drawProbe(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
-                             const RenderSettings& p, const MonteCarloInputs& inputs, const char* define,
-                             int attachments, const gl::Texture* envShares) {
-  const gl::ShaderProgram program =
-      buildModeProgram(brdf, p, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
+// The probe's draw into a target of `attachments`; returns the read-back images.
+std::vector<Image> drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                             const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
+                             const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares) {
   program.use();
   brdfTextures.bind(program);
   if (inputs.mesh) inputs.mesh->rasterise(p);
@@ -35,8 +33,14 @@ std::vector<Image> drawProbe(const brdf::CompiledBrdf& brdf, const brdf::Uploade
 
 }  // namespace
 
+int misProbeScale(const RenderSettings& s) {
+  return s.width % 2 == 0 && s.height % 2 == 0 && s.width >= 64 && s.height >= 64 ? 2 : 1;
+}
+
 RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32_t salt) {
   RenderSettings p = settings;
+  p.width = settings.width / misProbeScale(settings);
+  p.height = settings.height / misProbeScale(settings);
   p.samples = kMisPixelProbeSamples;
   p.passes = 1;
   p.misSampling = MisSampling::TwoSample;
@@ -45,10 +49,27 @@ RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32
   return p;
 }
 
-MisProbeImage runMisAllocationProbe(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
-                                    const RenderSettings& settings, const MonteCarloInputs& inputs) {
+gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
+                                       const RenderSettings& settings, const MonteCarloInputs& inputs,
+                                       MisProbeKind kind) {
+  const bool allocation = kind == MisProbeKind::Allocation;
+  const char* define = allocation ? "IBL_MIS_PROBE_ALLOCATION" : "IBL_MIS_PROBE_CONTROL";
+  RenderSettings one = misPixelProbeSettings(settings, 0);
+  gl::ShaderProgram program =
+      buildModeProgram(brdf, one, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
+  one.width = one.height = 1;
+  one.samples = 2;
+  const float half = 0.5f;
+  const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
+  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? 4 : 3, allocation ? nullptr : &share);
+  return program;
+}
+
+MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                                    const MonteCarloInputs& inputs) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697361u);  // "misa"
-  const std::vector<Image> a = drawProbe(brdf, brdfTextures, p, inputs, "IBL_MIS_PROBE_ALLOCATION", 4, nullptr);
+  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 4, nullptr);
   MisProbeImage probe;
   probe.width = p.width;
   probe.height = p.height;
@@ -63,13 +84,13 @@ MisProbeImage runMisAllocationProbe(const brdf::CompiledBrdf& brdf, const brdf::
   return probe;
 }
 
-MisControlImage runMisControlProbe(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
-                                   const RenderSettings& settings, const MonteCarloInputs& inputs,
-                                   const std::vector<double>& envShares) {
+MisControlImage runMisControlProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                   const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697363u);  // "misc"
   std::vector<float> shares(envShares.begin(), envShares.end());
   const gl::Texture shareTexture = gl::createFloatTexture2D(p.width, p.height, 1, shares.data());
-  const std::vector<Image> a = drawProbe(brdf, brdfTextures, p, inputs, "IBL_MIS_PROBE_CONTROL", 3, &shareTexture);
+  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 3, &shareTexture);
   MisControlImage probe;
   probe.width = p.width;
   probe.height = p.height;

@@ -1,8 +1,9 @@
 #pragma once
 // mis's per-pixel probes on the GL context (shaders/render/mis_probe.frag, docs/mis.md): one
-// short pass at the render's resolution with its own seed and the random sampler, read back
-// as the per-pixel sums that mis_pixel_allocation and mis_control_variates turn into the
-// render's allocation and optimal weights.
+// short pass at half the render's resolution (each probe pixel stands for 2 x 2; full size when
+// a side is odd or under 64) with its own seed and the random sampler, read back as the per-pixel sums
+// that mis_pixel_allocation and mis_control_variates turn into the allocation and optimal
+// weights, then spread back to the render's pixels (spreadToRender).
 #include "brdf/brdf_textures.hpp"
 #include "brdf/compiled_brdf.hpp"
 #include "image/image.hpp"
@@ -16,17 +17,41 @@ namespace ibl::render {
 // Samples per pixel of each probe: half from each technique in the allocation probe.
 inline constexpr int kMisPixelProbeSamples = 8;
 
-// The probe's settings: the render's frame, kMisPixelProbeSamples samples in one pass, the
-// random sampler, a seed of its own per probe (salt).
+// The probe's settings: the render's frame at 1 / misProbeScale its size, kMisPixelProbeSamples
+// samples in one pass, the random sampler, a seed of its own per probe (salt).
+int misProbeScale(const RenderSettings& settings);
 RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32_t salt);
 
-// The allocation probe's sums (the mesh, if any, rasterised at the render's resolution).
-MisProbeImage runMisAllocationProbe(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
-                                    const RenderSettings& settings, const MonteCarloInputs& inputs);
+// Probe-resolution values (row 0 at the top) at the render's resolution: each probe pixel's value
+// for its scale x scale render pixels.
+template <typename T>
+std::vector<T> spreadToRender(const std::vector<T>& probe, const RenderSettings& settings) {
+  const int scale = misProbeScale(settings), pw = settings.width / scale;
+  std::vector<T> out(static_cast<std::size_t>(settings.width) * settings.height);
+  for (int y = 0; y < settings.height; ++y)
+    for (int x = 0; x < settings.width; ++x)
+      out[static_cast<std::size_t>(y) * settings.width + x] =
+          probe[static_cast<std::size_t>(y / scale) * pw + x / scale];
+  return out;
+}
 
-// The control probe's sums for a render whose c_env per pixel is envShares (row 0 at the top).
-MisControlImage runMisControlProbe(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
-                                   const RenderSettings& settings, const MonteCarloInputs& inputs,
-                                   const std::vector<double>& envShares);
+enum class MisProbeKind { Allocation, Control };
+
+// A probe's program, built before the render's clock starts as the render's own program is, and
+// drawn once into one pixel: a driver that compiles at the first draw (llvmpipe's JIT) has then
+// compiled it too.
+gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brdf::UploadedBrdfTextures& brdfTextures,
+                                       const RenderSettings& settings, const MonteCarloInputs& inputs,
+                                       MisProbeKind kind);
+
+// The allocation probe's sums (the mesh, if any, rasterised at the probe's resolution).
+MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                                    const MonteCarloInputs& inputs);
+
+// The control probe's sums for a render whose c_env per probe pixel is envShares (row 0 at the top).
+MisControlImage runMisControlProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                                   const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares);
 
 }  // namespace ibl::render

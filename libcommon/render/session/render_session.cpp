@@ -254,7 +254,7 @@ int RenderSession::render(std::size_t k) {
     return interruptExitCode(signal);
   }
   markComplete(out.colour.metadata, passesPlanned > 0 ? passesPlanned : run.passesDone);
-  if (const std::size_t negative = countNegativeValues(out.colour); negative > 0)
+  if (const std::size_t negative = countNegativeValues(out.colour); negative > 0 && !mode_.mayGoNegative(s))
     reportNote(tool_, brdf.displayName + ": warning: " + std::to_string(negative) +
                           " negative pixel values: the BRDF returns negative values (f_r must be >= 0)");
   if (out.overflowPixels > 0)

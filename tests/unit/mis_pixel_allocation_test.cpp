@@ -1,0 +1,125 @@
+// The per-pixel mis allocation and the optimal weights' a_t from probe sums, on the CPU
+// (libcommon/render/montecarlo/mis_pixel_allocation, mis_control_variates).
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "render/montecarlo/mis_control_variates.hpp"
+#include "render/montecarlo/mis_pixel_allocation.hpp"
+
+namespace r = ibl::render;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A probe pixel of mean I whose one-sample second moment at share c is I^2 (1 + a / c + b / (1 - c)):
+// a > 0, a part only environment samples reach well (c = 0 cannot reach it); b > 0, the BRDF's.
+r::MisProbePixel pixel(double mean, double a, double b, double samples = 8) {
+  r::MisProbePixel p;
+  p.samples = samples;
+  p.sum = mean * samples;
+  for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
+    const double c = r::kMisShareCandidates[j];
+    const double m = mean * mean * (1 + (a > 0 ? a / c : 0) + (b > 0 ? b / (1 - c) : 0));
+    p.secondMoment[j] = (c == 0 && a > 0) || (c == 1 && b > 0) ? kInf : m * samples;
+  }
+  return p;
+}
+
+r::MisProbeImage image(int w, int h, const r::MisProbePixel& left, const r::MisProbePixel& right) {
+  r::MisProbeImage img{w, h, {}};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.pixels.push_back(x < w / 2 ? left : right);
+  return img;
+}
+
+}  // namespace
+
+TEST(MisPixelAllocation, AdmissibleCountsFollowTheCandidatesAndTheCompensationRule) {
+  EXPECT_EQ(r::admissibleEnvCounts(16, false), (std::vector<int>{0, 1, 2, 4, 6, 8, 10, 12, 14, 15, 16}));
+  EXPECT_EQ(r::admissibleEnvCounts(16, true), (std::vector<int>{0, 1, 2, 4, 6, 8, 10, 12, 14, 15}));
+  EXPECT_EQ(r::admissibleEnvCounts(2, false), (std::vector<int>{0, 1, 2}));
+}
+
+TEST(MisPixelAllocation, InterpolatesAndKeepsUnreachableShares) {
+  std::array<double, 11> m{};
+  for (std::size_t j = 0; j < m.size(); ++j) m[j] = static_cast<double>(j);
+  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 0.5), 5.0);
+  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 5.0 / 16), 3.5);  // between 1/4 and 3/8
+  m[10] = kInf;
+  EXPECT_TRUE(std::isinf(r::interpolateSecondMoment(m, 31.0 / 32)));
+  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 15.0 / 16), 9.0);
+}
+
+TEST(MisPixelAllocation, EachHalfGetsTheTechniqueItNeeds) {
+  // Left: only BRDF samples do well (b large), right: only environment samples (a large).
+  const r::MisProbeImage img = image(32, 8, pixel(1, 0.0, 20), pixel(1, 20, 0.0));
+  const r::MisPixelAllocation a = r::allocateMisPerPixel(img, 16, false, r::kMisSampleCost, 1);
+  EXPECT_EQ(a.envSamples[2 * 32 + 2], 0);    // left, far from the border: all BRDF
+  EXPECT_EQ(a.envSamples[2 * 32 + 29], 16);  // right: all environment
+  EXPECT_GT(a.estimatedGain, 1.5);
+  // Under a compensated table the all-environment pixels keep one BRDF sample.
+  const r::MisPixelAllocation c = r::allocateMisPerPixel(img, 16, true, r::kMisSampleCost, 1);
+  EXPECT_EQ(c.envSamples[2 * 32 + 29], 15);
+  for (const int k : c.envSamples) EXPECT_LE(k, 15);
+}
+
+TEST(MisPixelAllocation, CostDecidesBetweenEqualVariances) {
+  // Both techniques equally good (a = b): the cheaper environment sample wins the pixel's tilt.
+  const r::MisProbeImage img = image(8, 8, pixel(1, 1, 1), pixel(1, 1, 1));
+  const r::MisPixelAllocation a = r::allocateMisPerPixel(img, 16, false, r::kMisSampleCost, 1);
+  for (const int k : a.envSamples) EXPECT_GT(k, 8);
+  r::MisSampleCost flat;
+  flat.brdf = 1;
+  const r::MisPixelAllocation b = r::allocateMisPerPixel(img, 16, false, flat, 1);
+  for (const int k : b.envSamples) EXPECT_EQ(k, 8);  // symmetric: the half split
+}
+
+TEST(MisPixelAllocation, PixelsTheProbeSawNothingAtKeepTheDefaultSplit) {
+  // A dark window (mean 0) and the background (no samples) get ceil(N / 2), not a guess.
+  r::MisProbePixel dark = pixel(0, 1, 1);
+  r::MisProbePixel background;
+  const r::MisProbeImage img = image(16, 4, dark, background);
+  const r::MisPixelAllocation a = r::allocateMisPerPixel(img, 6, false, r::kMisSampleCost, 1);
+  for (const int k : a.envSamples) EXPECT_EQ(k, 3);
+}
+
+TEST(MisControlVariates, SolvesTheTwoByTwoSystemPerChannel) {
+  // A = [[2, 1], [1, 3]], b = A (a_env, a_brdf) for a = (1, 2), (-1, 0.5), (0, 0).
+  r::MisControlPixel p;
+  p.samples = 4;
+  p.aEE = 2 * 4;
+  p.aEB = 1 * 4;
+  p.aBB = 3 * 4;
+  const double ae[3] = {1, -1, 0}, ab[3] = {2, 0.5, 0};
+  for (int c = 0; c < 3; ++c) {
+    p.bEnv[c] = (2 * ae[c] + 1 * ab[c]) * 4;
+    p.bBrdf[c] = (1 * ae[c] + 3 * ab[c]) * 4;
+  }
+  const r::MisControlImage img{3, 1, {p, p, p}};
+  const r::MisControlVariates cv = r::solveMisControlVariates(img, {0.5, 0.5, 0.5}, 1);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(cv.alphaEnv[1][c], ae[c], 1e-6);
+    EXPECT_NEAR(cv.alphaBrdf[1][c], ab[c], 1e-6);
+  }
+  EXPECT_EQ(cv.solvedPixels, 3u);
+}
+
+TEST(MisControlVariates, OneTechniqueOrProportionalDensitiesKeepBalance) {
+  r::MisControlPixel p;
+  p.samples = 1;
+  p.aEE = p.aEB = p.aBB = 1;  // p_env = p_brdf: A singular
+  p.bEnv = {1, 1, 1};
+  p.bBrdf = {1, 1, 1};
+  r::MisControlPixel q = p;
+  q.aBB = 2;  // regular, but the pixels below draw one technique only
+  const r::MisControlVariates cv = r::solveMisControlVariates({3, 1, {p, q, q}}, {0.5, 1.0, 0.0}, 0);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(cv.alphaEnv[i][c], 0.0f);
+      EXPECT_EQ(cv.alphaBrdf[i][c], 0.0f);
+    }
+  EXPECT_EQ(cv.solvedPixels, 0u);
+}
