@@ -35,7 +35,7 @@ def scenes_mk():
             defs[m.group(1)] = m.group(2).strip()
     blender = (worlds / "sunrise.exr").exists()
     def expand(v):
-        v = re.sub(r"\$\(if \$\(wildcard [^)]*\),([^)]*)\)", lambda m: m.group(1) if blender else "", v)
+        v = re.sub(r"\$\(if \$\(wildcard \$\(\w+\)/[\w.]+\),([^)]*)\)", lambda m: m.group(1) if blender else "", v)
         return re.sub(r"\$\((\w+)\)", lambda m: defs.get(m.group(1), ""), v)
     mats, envs = expand(defs["DEFAULT_MATERIALS"]).split(), expand(defs["DEFAULT_ENVS"]).split()
     matrices = {"default": [f"{m}@{e}@front" for m in mats for e in envs], "stiff": defs["scenes.stiff"].split()}

@@ -77,13 +77,14 @@ TEST(MisPixelAllocation, CostDecidesBetweenEqualVariances) {
   for (const int k : b.envSamples) EXPECT_EQ(k, 8);  // symmetric: the half split
 }
 
-TEST(MisPixelAllocation, PixelsTheProbeSawNothingAtKeepTheDefaultSplit) {
-  // A dark window (mean 0) and the background (no samples) get ceil(N / 2), not a guess.
-  r::MisProbePixel dark = pixel(0, 1, 1);
-  r::MisProbePixel background;
-  const r::MisProbeImage img = image(16, 4, dark, background);
+TEST(MisPixelAllocation, PixelsTheProbeSawNothingAtTakeTheCommonCount) {
+  // Left: a dark window (mean 0); right: environment samples do best. The dark pixels take the
+  // image's most common count; with nothing seen anywhere, every pixel keeps ceil(N / 2).
+  const r::MisProbeImage img = image(16, 4, pixel(0, 0, 0), pixel(1, 20, 0.0));
   const r::MisPixelAllocation a = r::allocateMisPerPixel(img, 6, false, r::kMisSampleCost, 1);
-  for (const int k : a.envSamples) EXPECT_EQ(k, 3);
+  for (const int k : a.envSamples) EXPECT_EQ(k, 6);
+  const r::MisProbeImage dark = image(16, 4, pixel(0, 0, 0), r::MisProbePixel{});
+  for (const int k : r::allocateMisPerPixel(dark, 6, false, r::kMisSampleCost, 1).envSamples) EXPECT_EQ(k, 3);
 }
 
 TEST(MisControlVariates, SolvesTheTwoByTwoSystemPerChannel) {

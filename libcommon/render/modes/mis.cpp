@@ -55,7 +55,7 @@ MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& set
     drawSamples(target, in.program, p.samples, misEnvSamples(p, in.inputs.envTableCompensated), p, 0u, true, in.inputs);
     relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
   }
-  return chooseMisEnvFraction(relativeVariance, kMisSampleCost);
+  return chooseMisEnvFraction(relativeVariance, MisSampleCost{1, settings.misBrdfCost});
 }
 
 }  // namespace
@@ -71,13 +71,22 @@ void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) c
                    "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
                    "picks F per BRDF) or per-pixel (a probe picks each pixel's split)")
       ->capture_default_str();
+  group
+      ->add_option("--mis-cost", text["--mis-cost"] = "3",
+                   "mis auto and per-pixel: a BRDF sample's cost in environment samples (bench/mis_cost.sh "
+                   "measures it for a driver)")
+      ->capture_default_str();
 }
 
 void MisMode::readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& s) const {
   s.heuristic = parseHeuristic(text.at("--mis-heuristic"));
   s.misSampling = parseMisSampling(text.at("--mis-sampling"));
   parseMisEnvFraction(text.at("--mis-env-fraction"), s);
-  if (s.mode != Mode::Mis) refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling"}, "mis mode");
+  s.misBrdfCost = parseMisBrdfCost(text.at("--mis-cost"));
+  if (s.mode != Mode::Mis)
+    refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling", "--mis-cost"}, "mis mode");
+  if (s.misAllocation == MisAllocation::Fixed)
+    refuseOptions(app, {"--mis-cost"}, "auto and per-pixel allocations (--mis-env-fraction auto, per-pixel)");
 }
 
 std::vector<std::string> MisMode::varianceCompanions(const RenderSettings& s) const {
@@ -170,8 +179,8 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
   }
   if (perPixel) {
     const MisProbeImage probe = runMisAllocationProbe(*allocationProbe, in.brdf, in.brdfTextures, settings, in.inputs);
-    const MisPixelAllocation a =
-        allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, kMisSampleCost);
+    const MisPixelAllocation a = allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated,
+                                                     MisSampleCost{1, settings.misBrdfCost});
     for (std::size_t i = 0; i < envShares.size(); ++i)
       envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
     const std::vector<int> counts = spreadToRender(a.envSamples, settings);
@@ -231,7 +240,7 @@ void MisMode::writeMetadata(Metadata& m, const RenderSettings& s, const RunFacts
     m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
   if (f.misKnown && !f.mis.probe.empty()) {
     m["brdfibl:misProbe"] = f.mis.probe;
-    m["brdfibl:misCostModel"] = kMisSampleCost.report();
+    m["brdfibl:misCostModel"] = MisSampleCost{1, s.misBrdfCost}.report();
   }
   if (f.misKnown && f.mis.probeSeconds > 0) m["brdfibl:misProbeSeconds"] = metadataNumber(f.mis.probeSeconds);
   if (f.misKnown && f.mis.optimalPixels >= 0) m["brdfibl:misOptimalPixels"] = std::to_string(f.mis.optimalPixels);

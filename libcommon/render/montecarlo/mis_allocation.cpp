@@ -1,6 +1,7 @@
 #include "render/montecarlo/mis_allocation.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -51,6 +52,18 @@ std::string MisChoice::report() const {
     s += buf;
   }
   return s;
+}
+
+double parseMisBrdfCost(const std::string& text) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || !(v >= 0.01 && v <= 100))
+    throw ToolError(
+        "",
+        "--mis-cost must be a number in [0.01, 100] (a BRDF sample's cost in environment samples), got '" + text + "'",
+        kExitUsage);
+  return v;
 }
 
 std::string MisSampleCost::report() const {

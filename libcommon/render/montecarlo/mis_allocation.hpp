@@ -41,6 +41,9 @@ struct MisSampleCost {
 };
 inline constexpr MisSampleCost kMisSampleCost{};
 
+// --mis-cost's text: a finite number in [0.01, 100]; ToolError (usage) otherwise.
+double parseMisBrdfCost(const std::string& text);
+
 struct MisChoice {
   double fraction = 0.5;
   std::vector<double> relativeVariance;  // one per misProbeFractions(), same order

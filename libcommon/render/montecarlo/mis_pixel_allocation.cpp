@@ -103,7 +103,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   };
   std::vector<Pixel> informed, edge;
   std::size_t objectPixels = 0;
-  double uninformedCost = 0;
+  std::vector<std::size_t> uninformed;
   MisPixelAllocation a;
   a.width = probe.width;
   a.height = probe.height;
@@ -126,9 +126,10 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
         p.v[k] = std::isinf(mk) ? mk : std::max(mk - mean * mean, 0.0) / (mean * mean + 0.01);
         anyFinite |= std::isfinite(p.v[k]);
       }
-      // Nothing seen (a dark window) or nothing finite: the default split, not a guess.
+      // Nothing seen (a dark window) or nothing finite: every split is as good as far as the probe
+      // knows; such a pixel takes the image's most common count (below), out of the efficiency.
       if (!(mean > 0) || !anyFinite) {
-        uninformedCost += cost.at(static_cast<double>(defaultK) / n);
+        uninformed.push_back(i);
         continue;
       }
       // The efficiency counts the object's pixels; the background's ride along with their choice.
@@ -141,7 +142,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
 
   // (sum v) x (sum cost) of a choice per informed pixel.
   const auto product = [&](const std::vector<std::size_t>& choice) {
-    double r = 0, t = uninformedCost;
+    double r = 0, t = 0;
     for (std::size_t p = 0; p < informed.size(); ++p) {
       r += informed[p].v[choice[p]];
       t += costOf[choice[p]];
@@ -191,9 +192,20 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     consider(lambda);
   }
 
+  for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed[p].index] = counts[best[p]];
+  std::map<int, std::size_t> chosen;
+  for (const Pixel& p : informed) ++chosen[a.envSamples[p.index]];
+  int common = defaultK;
+  std::size_t most = 0;
+  for (const auto& [k, count] : chosen)
+    if (count > most) {
+      most = count;
+      common = k;
+    }
+  for (const std::size_t i : uninformed) a.envSamples[i] = common;
+
   std::map<int, std::size_t> histogram;
   double envShare = 0;
-  for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed[p].index] = counts[best[p]];
   // Background pixels by the winning rule: the same lambda's argmin, or the winning fixed count.
   for (const Pixel& p : edge) {
     std::size_t k = informed.empty() ? defaultIndex : best[0];
