@@ -60,7 +60,7 @@ def row_for(exr_path, refs):
     return {
         "scene": scene_dir.name, "material": material, "brdf": Path(attrs["brdfibl:brdf"]).name,
         "parameters": attrs.get("brdfibl:parameters", ""), "environment": env, "view": view,
-        "theta": attrs["brdfibl:theta"], "phi": attrs["brdfibl:phi"], "mode": attrs["brdfibl:mode"],
+        "theta": attrs["brdfibl:theta"], "phi": attrs["brdfibl:phi"], "mode": mode,
         "budget": budget, "spp": attrs["brdfibl:spp"], "passes": attrs["brdfibl:passes"],
         "render_seconds": attrs["brdfibl:renderSeconds"], "total_seconds": attrs["brdfibl:totalSeconds"],
         "object_samples": stats["object_samples"], "mse": diff["overall"]["mse"],
@@ -68,7 +68,26 @@ def row_for(exr_path, refs):
         "rel_variance": f"{rel_variance:.9g}", "median_ratio": f"{median_ratio:.9g}",
         "light_median_ratio": f"{light_median_ratio:.9g}", "energy_ratio": f"{energy_ratio:.9g}",
         "renderer": attrs["brdfibl:glRenderer"], "file": str(exr_path),
-    } if mode == attrs["brdfibl:mode"] else None
+    } if names_its_metadata(mode, attrs) else None
+
+
+def names_its_metadata(mode, attrs):
+    """Whether a render's file name mode (a mode, or mis+ALLOCATION+HEURISTIC, Makefile.pipeline's
+    MODES words) is what its metadata says it rendered."""
+    base, *words = mode.split("+")
+    if base != attrs["brdfibl:mode"]:
+        return False
+    for w in words:
+        if w in ("balance", "power", "optimal"):
+            ok = attrs.get("brdfibl:misHeuristic") == w
+        elif w in ("auto", "per-pixel"):
+            ok = attrs.get("brdfibl:misAllocation") == w
+        else:
+            ok = attrs.get("brdfibl:misAllocation") == "fixed" and \
+                math.isclose(float(attrs.get("brdfibl:misEnvFraction", "nan")), float(w.replace("p", ".")))
+        if not ok:
+            return False
+    return True
 
 
 def main():

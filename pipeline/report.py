@@ -280,6 +280,46 @@ def overview_cells(sections):
     return modes, table
 
 
+SINGLE_TECHNIQUES = ("env-is", "brdf-is")
+
+
+def mis_variants(sections):
+    """The mis modes of the run (mis and its variants mis+ALLOCATION+HEURISTIC), in all_modes order."""
+    return [m for m in all_modes(sections) if m == "mis" or m.startswith("mis+")]
+
+
+def mis_over_best_single(section, mode):
+    """The mis variant's efficiency over the scene's better single technique (env-is, brdf-is); NaN
+    without one, or where the best single technique is exact (a black map)."""
+    eff = section["efficiency"]
+    singles = [eff[m] for m in SINGLE_TECHNIQUES if m in eff and not math.isnan(eff[m])]
+    if mode not in eff or math.isnan(eff[mode]) or not singles or math.isinf(max(singles)):
+        return math.nan
+    return eff[mode] / max(singles)
+
+
+def mis_table(sections):
+    """(variants, [(scene, [ratio per variant])], [summary line per variant]) for the MIS table."""
+    variants = mis_variants(sections)
+    if not variants or not any(m in s["efficiency"] for s in sections for m in SINGLE_TECHNIQUES):
+        return variants, [], []
+    rows = [(s["scene"], [mis_over_best_single(s, v) for v in variants]) for s in sections]
+    summary = []
+    for i, v in enumerate(variants):
+        ratios = [(r[i], scene) for scene, r in rows if not math.isnan(r[i])]
+        if not ratios:
+            continue
+        worst = min(ratios)
+        summary.append(f"{v}: within 10% of the best single technique on {sum(r >= 0.9 for r, _ in ratios)} of "
+                       f"{len(ratios)} scenes; worst {worst[0]:.2f} ({worst[1]}).")
+    return variants, rows, summary
+
+
+MIS_CAPTION = ("Each cell: the mis variant's efficiency over the scene's more efficient single technique "
+               "(env-is or brdf-is), both from this run; 1.00 is as good as the better technique alone, "
+               "above 1 better than either. Variants: mis+ALLOCATION+HEURISTIC (docs/mis.md).")
+
+
 OVERVIEW_CAPTION = ("Each cell: the mode's efficiency, 1 / (relMSE x seconds) over its equal-time renders, "
                     "relative to the scene's most efficient mode (1.00, marked \u2605); \u2691: the mode is "
                     "flagged below. Seconds are a render's samples times the mode's least cost per sample "
@@ -322,6 +362,13 @@ def markdown(sections):
             (f"**\u2605 {text}**" if win else text) + (" \u2691" if flagged else "")
             for text, _, win, flagged in cells) + " |")
     lines += ["", OVERVIEW_CAPTION, ""] + summary_lines(sections)
+    variants, rows, summary = mis_table(sections)
+    if rows:
+        lines += ["", "## MIS over the best single technique", "", "| scene | " + " | ".join(variants) + " |",
+                  "|---|" + "---|" * len(variants)]
+        lines += [f"| {scene} | " + " | ".join("-" if math.isnan(r) else f"{r:.2f}" for r in ratios) + " |"
+                  for scene, ratios in rows]
+        lines += ["", MIS_CAPTION, ""] + summary
     lines += ["", "## Flags"]
     kinds = flags_by_kind(sections)
     for kind, items in kinds:
@@ -378,6 +425,15 @@ def html_page(sections, base):
             f"{'&#9733; ' if win else ''}{e(text)}{' &#9873;' if flagged else ''}</td>"
             for text, rel, win, flagged in cells) + "</tr>")
     out.append(f"</table><p class='caption'>{inline(OVERVIEW_CAPTION)}</p>")
+    variants, rows, summary = mis_table(sections)
+    if rows:
+        out.append("<h2>MIS over the best single technique</h2><table id='mis'><tr><th>scene</th>" +
+                   "".join(f"<th>{e(v)}</th>" for v in variants) + "</tr>")
+        out += [f"<tr><td>{e(scene)}</td>" + "".join(
+            f"<td class='rel'>{'-' if math.isnan(r) else f'{r:.2f}'}</td>" for r in ratios) + "</tr>"
+            for scene, ratios in rows]
+        out.append(f"</table><p class='caption'>{inline(MIS_CAPTION)}</p>" +
+                   "".join(f"<p>{e(line)}</p>" for line in summary))
     out.append("<p id='summary'>" + "<br>".join(inline(line) for line in summary_lines(sections)) + "</p>")
     out.append("<h2>Flags</h2>")
     kinds = flags_by_kind(sections)

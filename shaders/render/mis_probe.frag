@@ -10,6 +10,10 @@
 // draws n_env = round(c N) of its N (at least one of a technique the render uses), density q_p,
 // and sums the terms of A_ik = E[p_i p_k / (q_r q_p)] and b_i = E[f p_i / (q_r q_p)].
 //   0: (A_ee, A_eb, A_bb, samples)  1: (b_env rgb, 0)  2: (b_brdf rgb, 0)
+// Alone (brdf-compile's check of every render shader): the allocation probe.
+#if !defined(IBL_MIS_PROBE_ALLOCATION) && !defined(IBL_MIS_PROBE_CONTROL)
+#define IBL_MIS_PROBE_ALLOCATION 1
+#endif
 #ifndef IBL_BRDF_HAS_PDF
 #error "the mis mode needs pdfBRDF"
 #endif

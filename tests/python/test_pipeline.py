@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import BIN_DIR, SOURCE_DIR, run, scaled
+from conftest import BIN_DIR, SOURCE_DIR, read_exr, run, scaled
 
 MAKE = ["make", "--no-print-directory", "-f", str(SOURCE_DIR / "Makefile.pipeline"), "-C", str(SOURCE_DIR)]
 
@@ -272,3 +272,24 @@ def test_the_stiff_set_has_ward_1e3_by_0p5(tmp_path):
     proc = make("-n", "report", "SCENES=stiff", "BRDFS=ward-1e-3x0.5", "RES=16", "SPP=4", "TIMES=0.1", f"OUT={tmp_path}")
     renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ward_xy.brdfc" in line]
     assert renders and all("--param alpha_x=0.001 --param alpha_y=0.5" in line for line in renders), proc.stdout
+
+
+def test_mis_variants_render_with_their_options_and_get_their_table(tmp_path):
+    """MODES words mis+ALLOCATION+HEURISTIC: each renders mis with those options (read back from
+    the EXR's metadata, not the plan), and the report holds each against the best single technique."""
+    out = tmp_path / "out"
+    variants = ["mis+per-pixel+optimal", "mis+0p25+power", "mis+auto"]
+    make("report", "SCENES=smoke", "BRDFS=lambert", "ENVS=studio", f"MODES=env-is brdf-is mis {' '.join(variants)}",
+         "SPP=4 16", "TIMES=0.1", "RES=16", "FACE=16", "CHECK_SPP=64", f"OUT={out}")
+    scene = out / "scenes" / "lambert@studio@front"
+    expected = {"mis+per-pixel+optimal": ("per-pixel", "optimal"), "mis+0p25+power": ("fixed", "power"),
+                "mis+auto": ("auto", "balance")}
+    for variant, (allocation, heuristic) in expected.items():
+        _, attrs = read_exr(scene / f"{variant}-spp16.exr")
+        assert attrs["brdfibl:mode"] == "mis", attrs
+        assert (attrs["brdfibl:misAllocation"], attrs["brdfibl:misHeuristic"]) == (allocation, heuristic), variant
+    _, attrs = read_exr(scene / "mis+0p25+power-t0p1.exr")
+    assert float(attrs["brdfibl:misEnvFraction"]) == 0.25
+    md = (out / "report.md").read_text()
+    table = md[md.index("## MIS over the best single technique"):].split("\n\n")[1].splitlines()
+    assert table[0] == "| scene | mis | " + " | ".join(variants) + " |", table

@@ -174,3 +174,22 @@ def test_the_html_renders_inline_code(tmp_path):
     body = re.sub(r"<img [^>]*>", "", page)
     assert "`" not in body, [line for line in body.splitlines() if "`" in line]
     assert report.inline("a `x<y` and **b**") == "a <code>x&lt;y</code> and <b>b</b>"
+
+
+def test_mis_variants_are_held_against_the_best_single_technique(tmp_path):
+    # ggx: mis 2x better than env-is, mis+per-pixel 4x; brdf-is 4x worse than env-is. lambert: env-is best,
+    # mis 4x worse, mis+per-pixel 1.05x worse (within 10%).
+    rows = scene_rows("ggx@sky@front", "mis+per-pixel", {"mis": 2.0, "env-is": 4.0, "brdf-is": 16.0})
+    rows += scene_rows("lambert@sky@front", "env-is", {"mis": 4.0, "mis+per-pixel": 1.05, "brdf-is": 8.0})
+    secs = [report.scene_section(scene, r, tmp_path, "plots", "sheets")
+            for scene, r in pipeline_data.by_scene(rows).items()]
+    md = report.markdown(secs)
+    table = md[md.index("## MIS over the best single technique"):].split("\n\n")[1].splitlines()
+    assert table[0] == "| scene | mis | mis+per-pixel |", table
+    ggx = next(line for line in table if "ggx" in line).split(" | ")
+    lam = next(line for line in table if "lambert" in line).split(" | ")
+    assert ggx[1:] == ["2.00", "4.00 |"], ggx
+    assert lam[1:] == ["0.25", "0.95 |"], lam
+    assert "mis+per-pixel: within 10% of the best single technique on 2 of 2 scenes; worst 0.95 (lambert@sky@front)." in md
+    assert "mis: within 10% of the best single technique on 1 of 2 scenes; worst 0.25 (lambert@sky@front)." in md
+    assert "id='mis'" in report.html_page(secs, tmp_path)
