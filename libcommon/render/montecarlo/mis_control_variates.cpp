@@ -7,11 +7,10 @@ namespace ibl::render {
 
 namespace {
 
-// Window sums of the probe's terms by a summed-area table.
-constexpr std::size_t kTerms = 10;  // aEE aEB aBB bEnv[3] bBrdf[3] samples
-using Terms = std::array<double, kTerms>;
+using Pooled = WindowSums<10>;  // aEE aEB aBB bEnv[3] bBrdf[3] samples
 
-Terms termsOf(const MisControlPixel& p) {
+Pooled::Values termsOf(const MisControlPixel& p) {
+  if (!(p.samples > 0)) return {};
   return {p.aEE, p.aEB, p.aBB, p.bEnv[0], p.bEnv[1], p.bEnv[2], p.bBrdf[0], p.bBrdf[1], p.bBrdf[2], p.samples};
 }
 
@@ -20,15 +19,7 @@ Terms termsOf(const MisControlPixel& p) {
 MisControlVariates solveMisControlVariates(const MisControlImage& probe, const std::vector<double>& envShare,
                                            int poolRadius) {
   const int w = probe.width, h = probe.height;
-  std::vector<Terms> table(static_cast<std::size_t>(w + 1) * (h + 1));
-  const auto at = [&](int x, int y) -> Terms& { return table[static_cast<std::size_t>(y) * (w + 1) + x]; };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const MisControlPixel& px = probe.pixels[static_cast<std::size_t>(y) * w + x];
-      const Terms v = px.samples > 0 ? termsOf(px) : Terms{};
-      for (std::size_t k = 0; k < kTerms; ++k)
-        at(x + 1, y + 1)[k] = v[k] + at(x, y + 1)[k] + at(x + 1, y)[k] - at(x, y)[k];
-    }
+  const Pooled pooled(w, h, [&](int x, int y) { return termsOf(probe.pixels[static_cast<std::size_t>(y) * w + x]); });
 
   MisControlVariates out;
   out.width = w;
@@ -39,10 +30,7 @@ MisControlVariates solveMisControlVariates(const MisControlImage& probe, const s
     for (int x = 0; x < w; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
       if (!(probe.pixels[i].samples > 0)) continue;
-      const int x0 = std::max(0, x - poolRadius), x1 = std::min(w, x + poolRadius + 1);
-      const int y0 = std::max(0, y - poolRadius), y1 = std::min(h, y + poolRadius + 1);
-      Terms s{};
-      for (std::size_t k = 0; k < kTerms; ++k) s[k] = at(x1, y1)[k] - at(x0, y1)[k] - at(x1, y0)[k] + at(x0, y0)[k];
+      const Pooled::Values s = pooled.window(x, y, poolRadius);
       const double n = s[9];
       if (!(n > 0)) continue;
       const double aEE = s[0] / n, aEB = s[1] / n, aBB = s[2] / n;

@@ -9,6 +9,8 @@
 #include <array>
 #include <vector>
 
+#include "render/montecarlo/window_sums.hpp"
+
 namespace ibl::render {
 
 struct MisControlPixel {
@@ -17,10 +19,7 @@ struct MisControlPixel {
   double samples = 0;  // 0: background
 };
 
-struct MisControlImage {
-  int width = 0, height = 0;
-  std::vector<MisControlPixel> pixels;  // row-major, row 0 at the top
-};
+using MisControlImage = ProbeGrid<MisControlPixel>;
 
 struct MisControlVariates {
   int width = 0, height = 0;

@@ -14,49 +14,23 @@ namespace {
 
 constexpr std::size_t kCandidates = kMisShareCandidates.size();
 
-// Window sums of every pixel's probe values by a summed-area table; an unreachable candidate
-// (+Inf) is counted apart so the finite sums stay finite.
-class PooledProbe {
- public:
-  explicit PooledProbe(const MisProbeImage& p) : w_(p.width), h_(p.height), table_((w_ + 1) * (h_ + 1)) {
-    for (int y = 0; y < h_; ++y)
-      for (int x = 0; x < w_; ++x) {
-        const MisProbePixel& px = p.pixels[static_cast<std::size_t>(y) * w_ + x];
-        Values v{};
-        if (px.samples > 0) {
-          for (std::size_t j = 0; j < kCandidates; ++j) {
-            if (std::isinf(px.secondMoment[j]) || std::isnan(px.secondMoment[j]))
-              v[kCandidates + j] = 1;
-            else
-              v[j] = px.secondMoment[j];
-          }
-          v[2 * kCandidates] = px.sum;
-          v[2 * kCandidates + 1] = px.samples;
-        }
-        Values& t = at(x + 1, y + 1);
-        for (std::size_t k = 0; k < t.size(); ++k) t[k] = v[k] + at(x, y + 1)[k] + at(x + 1, y)[k] - at(x, y)[k];
-      }
-  }
+// A pixel's pooled values: the finite second moments, a count of pixels that could not reach
+// each candidate (+Inf kept out of the sums), the sum of y / q0 and the samples.
+using Pooled = WindowSums<2 * kCandidates + 2>;
 
-  // Over [x - r, x + r] x [y - r, y + r]: M_j (+Inf when any pixel could not reach), I, samples.
-  void window(int x, int y, int r, std::array<double, kCandidates>& m, double& mean, double& samples) const {
-    const int x0 = std::max(0, x - r), x1 = std::min(w_, x + r + 1);
-    const int y0 = std::max(0, y - r), y1 = std::min(h_, y + r + 1);
-    Values s{};
-    for (std::size_t k = 0; k < s.size(); ++k) s[k] = at(x1, y1)[k] - at(x0, y1)[k] - at(x1, y0)[k] + at(x0, y0)[k];
-    samples = s[2 * kCandidates + 1];
-    mean = samples > 0 ? s[2 * kCandidates] / samples : 0;
-    for (std::size_t j = 0; j < kCandidates; ++j)
-      m[j] = s[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : samples > 0 ? s[j] / samples : 0;
+Pooled::Values pooledValues(const MisProbePixel& px) {
+  Pooled::Values v{};
+  if (!(px.samples > 0)) return v;
+  for (std::size_t j = 0; j < kCandidates; ++j) {
+    if (std::isinf(px.secondMoment[j]) || std::isnan(px.secondMoment[j]))
+      v[kCandidates + j] = 1;
+    else
+      v[j] = px.secondMoment[j];
   }
-
- private:
-  using Values = std::array<double, 2 * kCandidates + 2>;
-  Values& at(int x, int y) { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
-  const Values& at(int x, int y) const { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
-  int w_, h_;
-  std::vector<Values> table_;
-};
+  v[2 * kCandidates] = px.sum;
+  v[2 * kCandidates + 1] = px.samples;
+  return v;
+}
 
 }  // namespace
 
@@ -96,7 +70,9 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   for (std::size_t k = 0; k < kc; ++k) costOf[k] = cost.at(static_cast<double>(counts[k]) / n);
 
   // Per object pixel the relative variance per sample of each count (Inf: it cannot reach a sample).
-  const PooledProbe pooled(probe);
+  const Pooled pooled(probe.width, probe.height, [&](int x, int y) {
+    return pooledValues(probe.pixels[static_cast<std::size_t>(y) * probe.width + x]);
+  });
   struct Pixel {
     std::size_t index;
     std::vector<double> v;
@@ -114,10 +90,13 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       const std::size_t i = static_cast<std::size_t>(y) * probe.width + x;
       // A background pixel next to the object gets its neighbours' allocation too: at half the
       // render's size (mis_probe) it stands for render pixels on the silhouette.
-      std::array<double, kCandidates> m{};
-      double mean = 0, samples = 0;
-      pooled.window(x, y, poolRadius, m, mean, samples);
+      const Pooled::Values w = pooled.window(x, y, poolRadius);
+      const double samples = w[2 * kCandidates + 1];
       if (!(samples > 0)) continue;
+      const double mean = w[2 * kCandidates] / samples;
+      std::array<double, kCandidates> m{};
+      for (std::size_t j = 0; j < kCandidates; ++j)
+        m[j] = w[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : w[j] / samples;
       objectPixels += probe.pixels[i].samples > 0;
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "render/montecarlo/mis_allocation.hpp"
+#include "render/montecarlo/window_sums.hpp"
 
 namespace ibl::render {
 
@@ -30,10 +31,7 @@ struct MisProbePixel {
   double samples = 0;                                             // 0: background
 };
 
-struct MisProbeImage {
-  int width = 0, height = 0;
-  std::vector<MisProbePixel> pixels;  // row-major, row 0 at the top
-};
+using MisProbeImage = ProbeGrid<MisProbePixel>;
 
 struct MisPixelAllocation {
   int width = 0, height = 0;
