@@ -37,6 +37,20 @@ def run(name, *args, check=True):
     return proc
 
 
+def render_file(tmp_path, name, brdf, *args, check=True, png=False):
+    """brdf-render --quiet on one BRDF (a file name under brdfs/, or a path) into tmp_path/NAME.exr
+    (with png, also NAME.png). Returns (CompletedProcess, the EXR's path)."""
+    exr = tmp_path / f"{name}.exr"
+    export = exr.with_suffix("") if png else exr
+    proc = run("brdf-render", SOURCE_DIR / "brdfs" / brdf, "--quiet", "--export", export, *args, check=check)
+    return proc, exr
+
+
+def render(tmp_path, name, brdf, *args, png=False):
+    """render_file, then its EXR read: (pixels, attrs)."""
+    return read_exr(render_file(tmp_path, name, brdf, *args, png=png)[1])
+
+
 def one_line(proc, *words):
     """A refusal's stderr: exactly one line, holding every word given; returns it."""
     lines = proc.stderr.strip().splitlines()

@@ -9,17 +9,11 @@ import numpy as np
 import pytest
 
 from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_directions, cube_solid_angles, face_direction, read_exr,
-                      run, write_exr)
+                      render, run, write_exr)
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 CUBE_ATTRS = {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"}
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", f"{out}.exr", *args)
-    return read_exr(f"{out}.exr")
 
 
 def sphere_normals(w, h):

@@ -8,9 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from conftest import BLENDER_WORLDS, SOURCE_DIR, read_exr, run, write_exr
+from conftest import BLENDER_WORLDS, SOURCE_DIR, read_exr, render_file, run, write_exr
 
-BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 CUBE_ATTRS = {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"}
 
@@ -19,12 +18,6 @@ COSINE_CELLS_PER_FACE = 16
 COSINE_FURNACE_BOUND = 2e-3
 # The level check against a full level-0 render: within this factor either way (measured below).
 LEVEL_CHECK_FACTOR = 3
-
-
-def render(tmp_path, name, brdf, *args, check=True):
-    out = tmp_path / f"{name}.exr"
-    proc = run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args, check=check)
-    return proc, out
 
 
 def rel_mse(x, ref, mask):
@@ -39,8 +32,8 @@ def test_definition_auto_keeps_a_coarse_cube_furnace_within_the_cosine_bound(tmp
     # kept K at 4, 2, 1 by the lobe's width alone (0.37, 0.094, 0.020 off).
     cube = tmp_path / "white.exr"
     write_exr(cube, np.ones((face, 6 * face, 3), np.float32), CUBE_ATTRS)
-    _, out = render(tmp_path, "f", "lambert.brdf", "--mode", "convolution", "--ibl", cube, "--resolution", "16",
-                    "--param", "albedo=1,1,1", "--background", "transparent")
+    _, out = render_file(tmp_path, "f", "lambert.brdf", "--mode", "convolution", "--ibl", cube, "--resolution",
+                         "16", "--param", "albedo=1,1,1", "--background", "transparent")
     pixels, attrs = read_exr(out)
     mask = pixels[..., 3] > 0
     dev = float(np.max(np.abs(pixels[mask][:, :3] - 1)))
@@ -68,8 +61,8 @@ def test_level_check_agrees_with_a_full_level_0_render(tmp_path, courtyard64, br
     # check is a quadrature of the image's relMSE on pixels the probe never used.
     common = ["--ibl", courtyard64, "--resolution", "96", "--mode", "convolution", "--background", "transparent",
               *params]
-    _, fine = render(tmp_path, "fine", brdf, *common, "--level", "0")
-    proc, coarse = render(tmp_path, "coarse", brdf, *common, "--level", "auto", "--level-tolerance", "1e-4")
+    _, fine = render_file(tmp_path, "fine", brdf, *common, "--level", "0")
+    proc, coarse = render_file(tmp_path, "coarse", brdf, *common, "--level", "auto", "--level-tolerance", "1e-4")
     f, _ = read_exr(fine)
     c, attrs = read_exr(coarse)
     image = rel_mse(c, f, f[..., 3] > 0)
@@ -100,7 +93,7 @@ TRIP = ["--param", "alpha=0.3", "--resolution", "64", "--mode", "convolution", "
 
 
 def test_level_check_over_the_tolerance_warns(tmp_path, city64):
-    proc, out = render(tmp_path, "w", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5")
+    proc, out = render_file(tmp_path, "w", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5")
     _, attrs = read_exr(out)
     print(attrs["brdfibl:levelProbe"], attrs["brdfibl:levelCheck"], proc.stderr)
     assert attrs["brdfibl:convolutionLevel"] == "3"
@@ -108,15 +101,16 @@ def test_level_check_over_the_tolerance_warns(tmp_path, city64):
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "warning" in lines[0] and "--level-tolerance" in lines[0], proc.stderr
     # The same cut under a tolerance its check keeps: no warning.
-    proc, out = render(tmp_path, "ok", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "1e-4", "--strict")
+    proc, out = render_file(tmp_path, "ok", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "1e-4",
+                            "--strict")
     _, attrs = read_exr(out)
     assert attrs["brdfibl:convolutionLevel"] == "3" and float(attrs["brdfibl:levelCheck"]) < 1e-4
     assert "warning" not in proc.stderr
 
 
 def test_level_check_over_the_tolerance_fails_under_strict(tmp_path, city64):
-    proc, out = render(tmp_path, "s", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5", "--strict",
-                       check=False)
+    proc, out = render_file(tmp_path, "s", "ggx.brdf", "--ibl", city64, *TRIP, "--level-tolerance", "3.3e-5",
+                            "--strict", check=False)
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode != 0
     assert len(lines) == 1 and lines[0].startswith(f"brdf-render: {out}: ") and "--strict" in lines[0], proc.stderr
@@ -124,7 +118,7 @@ def test_level_check_over_the_tolerance_fails_under_strict(tmp_path, city64):
 
 
 def test_strict_is_for_level_auto(tmp_path, city64):
-    proc, out = render(tmp_path, "u", "ggx.brdf", "--ibl", city64, "--mode", "convolution", "--resolution", "4",
-                       "--strict", check=False)
+    proc, out = render_file(tmp_path, "u", "ggx.brdf", "--ibl", city64, "--mode", "convolution", "--resolution",
+                            "4", "--strict", check=False)
     assert proc.returncode == 64 and "--strict is for --level auto" in proc.stderr
     assert list(tmp_path.iterdir()) == []

@@ -5,17 +5,15 @@ in far fewer draws, and lose nothing at the driver's own limit. Small images and
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, render, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 
 
-def render(tmp_path, name, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / "ggx.brdf", "--quiet", "--export", f"{out}.exr", "--background", "transparent",
-        *args)
-    return read_exr(f"{out}.exr")
+def render_ggx(tmp_path, name, *args):
+    """GGX on a transparent background (the object's pixels are told by alpha)."""
+    return render(tmp_path, name, "ggx.brdf", "--background", "transparent", *args)
 
 
 @pytest.fixture(scope="module")
@@ -46,8 +44,8 @@ def object_max_rel(x, ref):
 
 
 def test_block_plan_matches_the_bound_plan_in_far_fewer_draws(tmp_path, sun32):
-    blocks, a = render(tmp_path, "blocks", *near_delta(sun32))
-    bound, b = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
+    blocks, a = render_ggx(tmp_path, "blocks", *near_delta(sun32))
+    bound, b = render_ggx(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
     assert a["brdfibl:convolutionDrawPlan"] == "blocks" and b["brdfibl:convolutionDrawPlan"] == "bound"
     assert int(a["brdfibl:convolutionDefinition"]) > 100  # a near-delta lobe: what the plan is for
     draws_blocks, draws_bound = int(a["brdfibl:convolutionDraws"]), int(b["brdfibl:convolutionDraws"])
@@ -66,9 +64,9 @@ def test_block_plan_at_the_drivers_own_limit_loses_nothing(tmp_path, sun32):
     # block of a draw runs right up to the driver's limit, so a plan that counted its
     # iterations short would lose the rest of them silently and the image would come out low
     # (measured with each near texel's cost counted at half: relative error 0.5 and more).
-    exact, a = render(tmp_path, "exact", *near_delta(sun32), "--convolution-loop-budget", "65535")
-    bound, b = render(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
-    default_draws = int(render(tmp_path, "default", *near_delta(sun32))[1]["brdfibl:convolutionDraws"])
+    exact, a = render_ggx(tmp_path, "exact", *near_delta(sun32), "--convolution-loop-budget", "65535")
+    bound, b = render_ggx(tmp_path, "bound", *near_delta(sun32), "--convolution-draw-plan", "bound")
+    default_draws = int(render_ggx(tmp_path, "default", *near_delta(sun32))[1]["brdfibl:convolutionDraws"])
     assert int(a["brdfibl:convolutionDraws"]) < default_draws  # fuller draws: the budget is used
     diff = object_max_rel(exact, bound)
     print(f"draws at 65535: {a['brdfibl:convolutionDraws']} (default {default_draws}); difference {diff:.3g}")
@@ -77,9 +75,9 @@ def test_block_plan_at_the_drivers_own_limit_loses_nothing(tmp_path, sun32):
 
 def test_block_plan_keeps_pass_counts_and_the_draw_time_target(tmp_path, sun32):
     # Passes are texel ranges; with a draw-time target the first draw is timed and sizes the rest.
-    ref, r = render(tmp_path, "ref", *near_delta(sun32))
-    passes, p = render(tmp_path, "passes", *near_delta(sun32), "--passes", "7")
-    timed, t = render(tmp_path, "timed", *near_delta(sun32), "--max-draw-ms", "2")
+    ref, r = render_ggx(tmp_path, "ref", *near_delta(sun32))
+    passes, p = render_ggx(tmp_path, "passes", *near_delta(sun32), "--passes", "7")
+    timed, t = render_ggx(tmp_path, "timed", *near_delta(sun32), "--max-draw-ms", "2")
     assert p["brdfibl:passes"] == "7" and p["brdfibl:convolutionDrawPlan"] == "blocks"
     assert float(t["brdfibl:maxDrawMs"]) == 2 and t["brdfibl:convolutionDrawPlan"] == "blocks"
     assert int(t["brdfibl:convolutionDraws"]) > int(r["brdfibl:convolutionDraws"])  # 2 ms draws are smaller
@@ -100,8 +98,8 @@ def test_block_plan_reads_a_meshs_normals(tmp_path, sun32):
     # tilt 60: 6 draws against the bound's 3188, the same image (measured relMSE 1e-11; under persp,
     # where V varies per pixel, 14 draws in 0.9 s against 4.1 M draws in 312 s).
     args = [*near_delta(sun32, 16), "--mesh", "plane", "--mesh-tilt", "60"]
-    blocks, a = render(tmp_path, "blocks", *args)
-    bound, b = render(tmp_path, "bound", *args, "--convolution-draw-plan", "bound")
+    blocks, a = render_ggx(tmp_path, "blocks", *args)
+    bound, b = render_ggx(tmp_path, "bound", *args, "--convolution-draw-plan", "bound")
     assert a["brdfibl:convolutionDrawPlan"] == "blocks" and int(a["brdfibl:convolutionDefinition"]) > 1
     assert int(b["brdfibl:convolutionDraws"]) > 100 * int(a["brdfibl:convolutionDraws"])
     assert a["brdfibl:convolutionSubCells"] == b["brdfibl:convolutionSubCells"]

@@ -7,16 +7,9 @@ skipped, so even near-delta lobes stay cheap."""
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import read_exr, render, render_file
 from test_convolution import numpy_lambert, rel_mse, sphere_normals, write_cube
 
-BRDFS = SOURCE_DIR / "brdfs"
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", f"{out}.exr", *args)
-    return read_exr(f"{out}.exr")
 
 
 def sparse_cube(path, f, seed):
@@ -50,10 +43,9 @@ def agreement(conv, mis, var, mask):
 
 
 def mis_render(tmp_path, brdf, common, samples):
-    out = tmp_path / "mis"
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", f"{out}.exr", *common, "--mode", "mis", "--samples",
-        str(samples), "--seed", "3", "--variance")
-    return read_exr(f"{out}.exr")[0], read_exr(f"{out}.variance.exr")[0]
+    _, out = render_file(tmp_path, "mis", brdf, *common, "--mode", "mis", "--samples", str(samples), "--seed",
+                         "3", "--variance")
+    return read_exr(out)[0], read_exr(out.with_suffix(".variance.exr"))[0]
 
 
 def auto_against_mis(tmp_path, brdf, common, res, samples):

@@ -6,16 +6,10 @@ for every draw, or if the list size were not honoured. Small images, small cubes
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, render, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
-    return read_exr(f"{out}.exr")
 
 
 def object_mask(pixels):

@@ -7,7 +7,7 @@ import struct
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, render_file, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 STUDIO = SOURCE_DIR / "envmaps" / "studio.exr"
@@ -51,11 +51,9 @@ def render_all(tmp_path, files, *args, variance=True):
 
 def render(tmp_path, name, brdf, *args, variance=False):
     """One file: (rgb, variance or None, attrs)."""
-    out = tmp_path / name
-    run("brdf-render", brdf, "--quiet", "--resolution", RES, "--export", out,
-        *(["--variance"] if variance else []), *args)
-    pixels, attrs = read_exr(f"{out}.exr")
-    var = read_exr(f"{out}.variance.exr")[0][..., :3] if variance else None
+    _, out = render_file(tmp_path, name, brdf, "--resolution", RES, *(["--variance"] if variance else []), *args)
+    pixels, attrs = read_exr(out)
+    var = read_exr(out.with_suffix(".variance.exr"))[0][..., :3] if variance else None
     return pixels[..., :3], var, attrs
 
 

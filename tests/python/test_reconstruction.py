@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_solid_angles, face_direction, latlong_solid_angles,
-                      read_exr, run, strip_faces, write_exr)
+                      read_exr, render, run, strip_faces, write_exr)
 
 SIDE_FACES = (0, 1, 4, 5)
 
@@ -246,10 +246,8 @@ def small_map():
 
 
 def render_attrs(tmp_path, name, ibl, *args, mode="uniform"):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / "lambert.brdf", "--quiet", "--ibl", ibl, "--resolution", "4", "--mode", mode,
-        "--samples", "1", "--export", out, *args)
-    return read_exr(f"{out}.exr")[1]
+    return render(tmp_path, name, "lambert.brdf", "--ibl", ibl, "--resolution", "4", "--mode", mode, "--samples",
+                  "1", *args)[1]
 
 
 def test_the_cube_and_the_render_say_which_reconstruction(tmp_path):

@@ -9,18 +9,11 @@ import pytest
 from statistics import NormalDist
 
 from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_directions, cube_solid_angles, face_direction, read_exr,
-                      run, strip_faces, write_exr)
+                      render, run, strip_faces, write_exr)
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 MC_MODES = ["uniform", "env-is", "brdf-is", "mis"]
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
-    pixels, attrs = read_exr(f"{out}.exr")
-    return pixels, attrs
 
 
 def object_mask(pixels):
@@ -223,7 +216,7 @@ def test_same_seed_same_bits_other_seed_other_noise(tmp_path):
 
 def test_passes_add_up_to_their_samples(tmp_path):
     _, attrs = render(tmp_path, "p", "lambert.brdf", "--mode", "env-is", "--resolution", "8", "--samples", "4",
-                      "--passes", "3")
+                      "--passes", "3", png=True)
     assert attrs["brdfibl:spp"] == "12" and attrs["brdfibl:passes"] == "3"
     for key in ["mode", "renderSeconds", "totalSeconds", "brdf", "brdfHash", "parameters", "environment",
                 "environmentHash", "theta", "phi", "seed", "nanCount", "glRenderer"]:

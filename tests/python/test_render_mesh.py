@@ -7,17 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, render, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 MODES = ["uniform", "env-is", "brdf-is", "mis", "directional"]
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
-    return read_exr(f"{out}.exr")
 
 
 def uv_sphere_obj(path, stacks=48, slices=96, normals=True, uvs=True):

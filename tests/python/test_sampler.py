@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from statistics import NormalDist
 
-from conftest import BLENDER_WORLDS, SOURCE_DIR, read_exr, run, write_exr
+from conftest import BLENDER_WORLDS, SOURCE_DIR, render, run, write_exr
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
@@ -19,12 +19,6 @@ MODES = {
     "mis-one-sample": ["--mode", "mis", "--mis-sampling", "one-sample"],
     "mis-auto": ["--mode", "mis", "--mis-env-fraction", "auto"],
 }
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
-    return read_exr(f"{out}.exr")
 
 
 def object_mask(pixels):

@@ -18,9 +18,8 @@ import math
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run, write_exr
+from conftest import SOURCE_DIR, read_exr, render, run, write_exr
 
-BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
 MODES = ["uniform", "env-is", "brdf-is", "mis"]
 LUM = np.array([0.2126, 0.7152, 0.0722], np.float32)
@@ -87,11 +86,10 @@ SCENES = {
 REF_ARGS = {"graze-89.9": ["--convolution-definition", "16"]}
 
 
-def render(out, scene, maps, *args):
+def render_scene(tmp_path, name, scene, maps, *args):
     brdf, params, env, extra, res, _, _ = scene
-    run("brdf-render", BRDFS / brdf, *sum((["--param", p] for p in params), []), "--ibl", maps[env], *extra,
-        "--resolution", res, "--background", "transparent", "--quiet", "--export", out, *args)
-    return read_exr(f"{out}.exr")
+    return render(tmp_path, name, brdf, *sum((["--param", p] for p in params), []), "--ibl", maps[env], *extra,
+                  "--resolution", res, "--background", "transparent", *args)
 
 
 def verdict(x, var, ref):
@@ -134,12 +132,12 @@ def verdict(x, var, ref):
 @pytest.mark.parametrize("name", list(SCENES))
 def test_each_mode_agrees_or_is_reported_unreachable(tmp_path, maps, name):
     scene = SCENES[name]
-    ref, _ = render(tmp_path / "ref", scene, maps, "--mode", "convolution", *REF_ARGS.get(name, []))
+    ref, _ = render_scene(tmp_path, "ref", scene, maps, "--mode", "convolution", *REF_ARGS.get(name, []))
     spp, expected = scene[5], scene[6]
     got = {}
     for mode in MODES:
-        x, attrs = render(tmp_path / mode, scene, maps, "--mode", mode, "--samples", str(spp), "--variance",
-                          "--seed", "7")
+        x, attrs = render_scene(tmp_path, mode, scene, maps, "--mode", mode, "--samples", str(spp), "--variance",
+                                "--seed", "7")
         var, _ = read_exr(tmp_path / f"{mode}.variance.exr")
         assert attrs["brdfibl:nanCount"] == "0", mode
         got[mode] = verdict(x, var, ref)
