@@ -24,6 +24,7 @@
 #include "render/convolution/convolution_draw_plan.hpp"
 #include "render/convolution/convolution_pixels.hpp"
 #include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/level_plan.hpp"
 #include "render/convolution/lobe_probe.hpp"
 #include "render/convolution/texel_cut.hpp"
 #include "render/env_rotation.hpp"
@@ -431,6 +432,14 @@ std::string levelText(double level) {
   return text;
 }
 
+// The settings at another image size (the level probe's and check's).
+RenderSettings resized(const RenderSettings& s, ImageSize size) {
+  RenderSettings at = s;
+  at.width = size.width;
+  at.height = size.height;
+  return at;
+}
+
 struct Plan {
   double level = 0;  // --level N; auto: the cut's level (its summed spread that level's)
   std::optional<std::vector<CutTexel>> cut;
@@ -470,30 +479,14 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   // kLevelProbeMargin of level 0's (the walk below). Under definition auto the cuts are tried
   // (and rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is
   // already averaged, and measured no closer to level 0 (docs).
-  // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), and
-  // the cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than the
-  // lobe. Region 0 (or a cube of one level): no cut to try, level 0 without a probe.
+  // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), the
+  // probe's size and the cuts' region level (render/convolution/level_plan). Region 0 (a cube of
+  // one level, or a lobe narrower than kMaxLevelProbeSize pixels resolve): level 0 without a probe.
   const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
-  int region = 0;
-  while (region < coarsestLevel(context.cube.faceSize) &&
-         M_PI / 2 / (context.cube.faceSize >> (region + 1)) <= widths.width)
-    ++region;
-  // The probe render: enough pixels on the longer side that neighbouring pixels' mirror directions
-  // lie at most 1 / kProbeSamplesPerLobe of the lobe's width apart (twice their normals' angle,
-  // ~2 x 2 halfExtent / pixels near the object's centre), kLevelProbeSize at least; a lobe
-  // narrower than kMaxLevelProbeSize pixels resolve stays at level 0 without a probe.
-  // A perspective camera's mirror directions change faster across the image (V turns with the
-  // pixel, and the visible cap ends where the views are grazing): twice the pixels (docs).
-  const double halfExtent = kHalfHeight * std::max(1.0, static_cast<double>(s.width) / s.height) *
-                            (s.camera == Camera::Persp ? kPerspProbeFactor : 1.0);
-  const int probeSize = std::max(
-      kLevelProbeSize, static_cast<int>(std::ceil(kProbeSamplesPerLobe * 4 * halfExtent / widths.width - 1e-9)));
+  const int probeSize = levelProbeSize(s.width, s.height, s.camera, widths.width);
+  const int region = cutRegionLevel(context.cube.faceSize, widths.width, probeSize);
   steps.step("lobe widths (region level " + std::to_string(region) + ", probe " + std::to_string(probeSize) + ")");
-  if (probeSize > kMaxLevelProbeSize) region = 0;
-  RenderSettings probe = s;
-  const double scale = static_cast<double>(probeSize) / std::max(s.width, s.height);
-  probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
-  probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
+  const RenderSettings probe = resized(s, shrunkTo(s.width, s.height, probeSize));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
   // Level 0's probe list, and the levels with their centroids (needed after the level-0 probe),
@@ -540,31 +533,9 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   levels = std::move(probeLists.levels);
   centroids = std::move(probeLists.centroids);
   steps.step("levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
-  // The view of the pixels that reflect toward a world direction at angle psi from V is psi / 2 (persp:
-  // V within the camera's angular radius of +Z, the largest view taken); the lobe's narrow width there
-  // by linear interpolation between the probe's views.
+  // Persp: V within the camera's angular radius of +Z.
   const double spreadV = s.camera == Camera::Persp ? std::asin(1.0 / cameraDistance(s)) : 0.0;
-  const auto weight = [&](const glm::dvec3& direction) {
-    const glm::dvec3 world = r * direction;
-    const double view = std::min(90.0, (std::acos(std::clamp(world.z, -1.0, 1.0)) + spreadV) / 2 * 180 / M_PI);
-    std::size_t b = 1;
-    while (b + 1 < kProbeViews && kProbeViewDegrees[b] < view) ++b;
-    const double t =
-        std::clamp((view - kProbeViewDegrees[b - 1]) / (kProbeViewDegrees[b] - kProbeViewDegrees[b - 1]), 0.0, 1.0);
-    const double w = (1 - t) * widths.narrowWidth[b - 1] + t * widths.narrowWidth[b];
-    return std::max(1.0, std::pow(widths.narrowWidth[0] / w, 2));
-  };
-  // The radiance below which a region counts as floor: relMSE's sqrt(epsilon) in pixel values
-  // over the lobe's albedo A, its directional albedo per view averaged over a sphere's image (the
-  // share of its pixels whose view lies in each band, cos^2 of the band's lower view less the upper's).
-  double albedo = 0;
-  for (std::size_t b = 0; b < kProbeViews; ++b) {
-    const double lower = std::cos(kProbeViewDegrees[b] * M_PI / 180);
-    const double upper = b + 1 < kProbeViews ? std::cos(kProbeViewDegrees[b + 1] * M_PI / 180) : 0.0;
-    albedo += (lower * lower - upper * upper) * widths.albedoByView[b];
-  }
-  const double floorRadiance = albedo > 0 ? std::sqrt(kRelMseEpsilon) / albedo : 0;
-  const TexelCuts cuts(levels, centroids, region, floorRadiance, weight);
+  const TexelCuts cuts(levels, centroids, region, cutFloorRadiance(widths), CutWeight(widths, r, spreadV));
   steps.step("spreads");
   const ConvolutionDefinition cutDefinition = uniformDefinition(autoK ? 1 : s.convolutionDefinition);
   // Probes the cut of half-step level n / 2 (n = 2 .. 2 region); keeps it when within.
@@ -584,22 +555,8 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = cutDefinition;
     return true;
   };
-  // The walk starts at the region level less 2 (where rough lobes measured their cut), goes by
-  // whole levels toward the answer, then tries the half step between the last cut within and the
-  // first over; where level 1 is over the render stays at level 0. In half steps n = 2 level:
-  const int top = 2 * cuts.regionLevel();
-  const int start = std::clamp(2 * (region - 2), 2, top);
-  int good = 0, bad = 0;  // the coarsest cut within (0: level 0 itself) and the finest over
-  if (within(start)) {
-    good = start;
-    while (good + 2 <= top && within(good + 2)) good += 2;
-    bad = good + 2;  // past the region level: never probed
-  } else {
-    bad = start;
-    while (bad - 2 >= 2 && !within(bad - 2)) bad -= 2;
-    good = bad - 2 >= 2 ? bad - 2 : 0;
-  }
-  if (good >= 2 && bad <= top) within(good + 1);
+  // Where level 1 is over, the render stays at level 0.
+  searchCutLevel(cuts.regionLevel(), within);
   if (!plan.cut) {
     plan.definition = definitionAt(0, s);  // level 0: the full image's bands
     plan.levelCheck = 0;                   // the image is level 0 itself
@@ -609,12 +566,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   // kLevelCheckFactor times the probe's pixels a side (no pixel centre of it is a probe's), or at
   // the image's own size where that is smaller, so its relMSE is a finer quadrature of the
   // image's, on pixels the walk above never looked at.
-  RenderSettings check = s;
-  const double checkScale = static_cast<double>(kLevelCheckFactor * probeSize) / std::max(s.width, s.height);
-  if (checkScale < 1) {
-    check.width = std::max(1, static_cast<int>(std::lround(s.width * checkScale)));
-    check.height = std::max(1, static_cast<int>(std::lround(s.height * checkScale)));
-  }
+  const RenderSettings check = resized(s, shrunkTo(s.width, s.height, kLevelCheckFactor * probeSize));
   const NormalCone checkCone = objectNormalCone(context, check);
   const LobeWidth kept = plan.lobe;  // definitionAt measures the views the check reaches
   const ConvolutionDefinition checkDefinition = definitionAt(0, check);

@@ -24,19 +24,4 @@ struct ConvolutionContext {
 RenderRun renderConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf,
                             const RenderSettings& settings, const PassObserver& observer);
 
-// Size of the --level auto probe render (its longer side, pixels): kProbeSamplesPerLobe pixels'
-// mirror directions per lobe width (a narrow lobe's error varies between the pixels of a coarser
-// probe), kLevelProbeSize at least; past kMaxLevelProbeSize the render stays at level 0.
-inline constexpr int kLevelProbeSize = 8;
-inline constexpr double kProbeSamplesPerLobe = 2.4;
-inline constexpr double kPerspProbeFactor = 2;  // a perspective camera's probe: this many times the pixels a side
-inline constexpr int kMaxLevelProbeSize = 64;
-// A cut is kept when its probe relMSE is at most --level-tolerance / kLevelProbeMargin: margin
-// for what the probe's pixels do not sample (the image's relMSE measured up to 3.6x the probe's).
-inline constexpr double kLevelProbeMargin = 4;
-// --level auto's check of the cut it kept: level 0 and the cut rendered at this many times the
-// probe's pixels a side (at most the image's size), relMSE in brdfibl:levelCheck; over
-// --level-tolerance a warning, or under --strict a failure (render/convolution/level_check).
-inline constexpr int kLevelCheckFactor = 2;
-
 }  // namespace ibl::render
