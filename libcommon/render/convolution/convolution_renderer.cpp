@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <future>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,7 @@
 #include "metrics/image_metrics.hpp"
 #include "render/convolution/convolution_definition.hpp"
 #include "render/convolution/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_draws.hpp"
 #include "render/convolution/convolution_pixels.hpp"
 #include "render/convolution/convolution_texels.hpp"
 #include "render/convolution/level_plan.hpp"
@@ -38,9 +40,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// --passes auto under the block plan: passes of at least this many texels (each pass restarts
-// every block's walk at its first texel, so a pass costs at least one draw).
-constexpr long long kBlockPlanPassTexels = 8192;
 constexpr int kRowShift = 11;  // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
 constexpr int kTexelsPerRow = 1 << kRowShift;
 
@@ -99,18 +98,6 @@ std::optional<ConvolutionDrawPlan> rasteriseAndPlan(const ConvolutionDefinition&
   return ConvolutionDrawPlan::build(d, list, pixels, s.width, s.height);
 }
 
-// One RGBA32I texel per lane block: its cursors for the next draw.
-gl::Texture createCursorTexture(int width, int height) {
-  gl::Texture tex = gl::Texture::create();
-  glBindTexture(GL_TEXTURE_2D, tex.id());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32I, width, height, 0, GL_RGBA_INTEGER, GL_INT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  gl::checkGlError("creating the convolution's cursor texture");
-  return tex;
-}
-
 // The mode's programs of one run by their definition's #defines: the level
 // probes and the final passes share one when their definitions agree (a
 // compile on llvmpipe is ~0.1 s).
@@ -130,41 +117,42 @@ class ProgramCache {
   std::map<std::string, gl::ShaderProgram> programs_;
 };
 
-// One convolution of a texel list into a target, in draws; the observer side is the caller's.
+// One convolution of a texel list into a target: the mode's program and its uniforms, the texel
+// table, and the draw plan that cuts ranges of the list into draws (ConvolutionDraws); the
+// observer side is the caller's.
 class TexelPasses {
  public:
   TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
               const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh)
+      : TexelPasses(brdf, settings, list, definition, programs, mesh,
+                    rasteriseAndPlan(definition, list, settings, mesh)) {}
+
+  long long size() const { return static_cast<long long>(list_.texels.size()); }
+  ConvolutionDraws& draws() { return *draws_; }
+  bool planned() const { return dynamic_cast<const BlockDraws*>(draws_.get()) != nullptr; }
+
+ private:
+  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
+              const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh,
+              std::optional<ConvolutionDrawPlan> plan)
       : list_(list),
-        perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
-        rows_(segmentRows(definition, gl::kDefaultIterationBudget)),
-        segments_(render::segments(definition, gl::kDefaultIterationBudget)),
-        plan_(rasteriseAndPlan(definition, list, settings, mesh)),
-        program_(programs.get(definition, plan_.has_value())),
+        program_(&programs.get(definition, plan.has_value())),
         table_(uploadTable(list)),
-        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)),
-        width_(settings.width),
-        height_(settings.height) {
-    budget_ = settings.convolutionLoopBudget;
-    if (plan_) {
-      cursors_ = createCursorTexture(plan_->blocksWide(), plan_->blocksHigh());
-      const int k = definition.largest();
-      int test = 0;
-      for (std::size_t b = 0; b < kProbeViews; ++b)
-        if (definition.floors[b] > 0) test = std::max(test, definition.testCells[b]);
-      // A lone texel of the largest K: rows per draw, and the draws its rows take.
-      const NearTexel lone{0, k, test};
-      const long long rows = std::max<long long>(
-          1, (settings.convolutionLoopBudget - farTexelIterations() - nearTexelIterations(lone, 0)) / (k + 2));
-      segments_ = static_cast<int>((k + rows - 1) / rows);
-    }
-    program_.use();
-    setFrameUniforms(program_, settings, kCubeUnit);
-    if (mesh) mesh->bind(program_, kGBufferUnit);
-    brdf::setParameterUniforms(program_, brdf.parameters);
-    brdfTextures_.bind(program_);
-    glUniform1i(program_.uniform("ibl_uTexels"), kConvolutionTableUnit);
-    glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
+        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
+    const gl::ShaderProgram& program = *program_;
+    const auto bind = [this] { bindTables(); };
+    if (plan)
+      draws_ = std::make_unique<BlockDraws>(program, bind, definition, list, std::move(*plan),
+                                            settings.convolutionLoopBudget);
+    else
+      draws_ = std::make_unique<BoundDraws>(program, bind, definition, list, settings.width, settings.height);
+    program.use();
+    setFrameUniforms(program, settings, kCubeUnit);
+    if (mesh) mesh->bind(program, kGBufferUnit);
+    brdf::setParameterUniforms(program, brdf.parameters);
+    brdfTextures_.bind(program);
+    glUniform1i(program.uniform("ibl_uTexels"), kConvolutionTableUnit);
+    glUniform1i(program.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
     std::array<GLint, kProbeViews> cells{}, tests{};
     std::array<float, kProbeViews> radii{}, bandCos{}, floors{};
     for (std::size_t b = 0; b < kProbeViews; ++b) {
@@ -174,116 +162,25 @@ class TexelPasses {
       radii[b] = static_cast<float>(std::min(4.0, definition.radii[b]));
       bandCos[b] = static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180));
     }
-    glUniform1iv(program_.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
-    glUniform1fv(program_.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
-    glUniform1fv(program_.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
-    glUniform1iv(program_.uniform("ibl_uTestCells"), kProbeViews, tests.data());
-    glUniform1fv(program_.uniform("ibl_uLobeFloors"), kProbeViews, floors.data());
-    rowBeginLoc_ = program_.uniform("ibl_uRowBegin");
-    rowEndLoc_ = program_.uniform("ibl_uRowEnd");
-    offsetLoc_ = program_.uniform("ibl_uTexelOffset");
-    marksLoc_ = program_.uniform("ibl_uMarks");
-    originLoc_ = program_.uniform("ibl_uPixelOrigin");
-    if (plan_) glUniform1i(program_.uniform("ibl_uCursors"), kConvolutionCursorUnit);
+    glUniform1iv(program.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
+    glUniform1fv(program.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
+    glUniform1fv(program.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
+    glUniform1iv(program.uniform("ibl_uTestCells"), kProbeViews, tests.data());
+    glUniform1fv(program.uniform("ibl_uLobeFloors"), kProbeViews, floors.data());
   }
 
-  long long size() const { return static_cast<long long>(list_.texels.size()); }
-  // Texels one draw may sum under the loop limit.
-  long long perDraw() const { return perDraw_; }
-
-  // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
-  // (exactly one draw of a run must; end == begin: a draw that does only that). originX: draw the image
-  // into the target's columns from originX on (the level probe's copies; not under the block plan,
-  // whose cursors are per block of the whole target), not over all of it.
-  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks,
-            std::optional<int> originX = std::nullopt) {
-    if (plan_) {
-      if (originX && *originX != 0) throw ToolError("", "internal: the block plan draws a whole target");
-      startRange(begin, end);
-      while (drawNext(target, budget(), marks)) marks = false;
-      return;
-    }
-    if (end == begin) begin = size();  // the shader's loop stops at once
-    bindTables();
-    gl::SplitOptions options;
-    options.firstUniform = "ibl_uFirst";
-    options.countUniform = "ibl_uCount";
-    options.clear = false;
-    const int count = static_cast<int>(std::max<long long>(1, end - begin));
-    options.budget = count;
-    if (originX) {
-      options.viewport = std::array<int, 4>{*originX, 0, width_, height_};
-      options.flushEach = false;  // the copies' draws go to llvmpipe as one batch
-    }
-    glUniform2i(originLoc_, originX.value_or(0), 0);
-    for (int segment = 0; segment < segments_; ++segment) {
-      gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
-        glUniform1i(offsetLoc_, static_cast<int>(begin));
-        glUniform1i(marksLoc_, marks && segment == 0 ? 1 : 0);
-        glUniform1i(rowBeginLoc_, segment * rows_);
-        glUniform1i(rowEndLoc_, (segment + 1) * rows_);
-      });
-      ++draws_;
-    }
-  }
-  int draws() const { return draws_; }
-
-  // The block plan (render/convolution/convolution_draw_plan), when it applies: every lane block walks
-  // [begin, end) on its own, one draw at a time, each block within `budget` iterations.
-  bool planned() const { return plan_.has_value(); }
-  long long budget() const { return budget_; }
-  void setBudget(long long iterations) { budget_ = iterations; }
-  void startRange(long long begin, long long end) { plan_->startRange(begin, end); }
-  // The next draw of the range; false (and no draw, unless `marks`) when every block is done.
-  bool drawNext(const gl::FloatRenderTarget& target, long long budget, bool marks) {
-    const bool any = plan_->nextDraw(budget, cursorData_);
-    if (!any && !marks) return false;
-    bindTables();
-    glActiveTexture(GL_TEXTURE0 + kConvolutionCursorUnit);
-    glBindTexture(GL_TEXTURE_2D, cursors_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, plan_->blocksWide(), plan_->blocksHigh(), GL_RGBA_INTEGER, GL_INT,
-                    cursorData_.data());
-    glUniform1i(marksLoc_, marks ? 1 : 0);
-    target.bind();
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    triangle_.draw();
-    glFlush();
-    glDisable(GL_BLEND);
-    gl::checkGlError("drawing the convolution");
-    ++draws_;
-    return any;
-  }
-  // The block plan's facts: the widest texel range a block took in one draw; near texels.
-  long long widestDraw() const { return plan_ ? plan_->widestDraw() : perDraw_; }
-  long long nearTexels() const { return plan_ ? plan_->nearCount() : 0; }
-  int segments() const { return segments_; }
-
- private:
   void bindTables() {
-    program_.use();
-    brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
+    program_->use();
+    brdfTextures_.bind(*program_);  // a measured table (another pass object may have bound its own)
     glActiveTexture(GL_TEXTURE0 + kConvolutionTableUnit);
     glBindTexture(GL_TEXTURE_2D, table_.id());
   }
 
   const TexelList& list_;
-  long long perDraw_;
-  int rows_, segments_;  // sub-cell rows per segment, segments per texel range
-  std::optional<ConvolutionDrawPlan> plan_;
-  long long budget_ = gl::kDefaultIterationBudget;
-  gl::Texture cursors_;
-  std::vector<int> cursorData_;
-  gl::FullscreenTriangle triangle_;
-  const gl::ShaderProgram& program_;
+  const gl::ShaderProgram* program_ = nullptr;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
-  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1, originLoc_ = -1;
-  int width_, height_;  // the image's pixels
-  int draws_ = 0;
+  std::unique_ptr<ConvolutionDraws> draws_;
 };
 
 // The shader's counts in the moments' rgb (the mode has no variance): summed over the object
@@ -329,18 +226,22 @@ Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings
       for (std::size_t k = c; k < list.texels.size(); k += copies) dealt.texels.push_back(list.texels[k]);
   }
   TexelPasses passes(brdf, settings, copies > 1 ? dealt : list, definition, programs, mesh);
+  ConvolutionDraws& draws = passes.draws();
   // The block plan's cursors address the blocks of one image: it keeps one copy.
   copies = passes.planned() ? 1 : static_cast<int>(std::clamp<long long>(passes.size(), 1, copies));
   const int stride = (settings.width + gl::kLlvmpipeTileSize - 1) / gl::kLlvmpipeTileSize * gl::kLlvmpipeTileSize;
   gl::FloatRenderTarget target(stride * (copies - 1) + settings.width, settings.height, 2);
   target.clear();
-  const long long step = passes.perDraw();
+  // Each copy's part in ranges of a bound draw's texels, each range drawn in full.
+  const long long step = draws.loopTexels();
   for (int c = 0; c < copies; ++c) {
     const long long begin = passes.size() * c / copies, last = passes.size() * (c + 1) / copies;
     long long next = begin;
     do {
       const long long end = std::min(last, next + step);
-      passes.draw(target, next, end, c == 0 && next == begin, c * stride);
+      draws.startRange(next, end);
+      for (bool marks = c == 0 && next == begin; draws.drawNext(target, draws.maxDrawSize(), marks, c * stride);)
+        marks = false;
       next = end;
     } while (next < last);
   }
@@ -626,8 +527,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.skippedZero = list.skippedZero;
   facts.skippedHorizon = list.skippedHorizon;
   facts.maxDrawMs = s.maxDrawMs > 0 ? s.maxDrawMs : (context.llvmpipe ? 0.0 : 100.0);
-  const long long byLoop = passes.perDraw();
-  long long perDraw = byLoop;
+  ConvolutionDraws& draws = passes.draws();
   facts.planSeconds = clock.seconds();
 
   const long long total = passes.size();
@@ -639,63 +539,41 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     a.background = context.background;
     return a;
   };
-  // With a draw-time target the first draw is a short probe, timed, that sizes the others
-  // (the bound's plan: texels per draw; the block plan: iterations per block per draw).
+  // With a draw-time target the first draw is a short probe, timed, that sizes the others (in
+  // the plan's unit: the bound's texels, the blocks' iterations per block).
   bool timing = facts.maxDrawMs > 0;
-  const long long probeTexels = std::max<long long>(1, byLoop / 32);
-  const long long fullBudget = passes.budget(), probeBudget = std::max<long long>(1, fullBudget / 32);
-  const auto timed = [&](auto&& drawIt) {
-    glFinish();
-    const auto t0 = Clock::now();
-    drawIt();
-    glFinish();
-    timing = false;
-    return std::max(1e-3, secondsSince(t0) * 1e3);
-  };
-  // Block plan, --passes auto: passes of kBlockPlanPassTexels texels at least.
-  const long long planPassTexels = std::max(byLoop, kBlockPlanPassTexels);
+  const long long fullSize = draws.maxDrawSize(), probeSize = std::max<long long>(1, fullSize / 32);
+  long long drawSize = fullSize;
   long long next = 0;
   bool marked = false;  // the draw that marks the object pixels has run
   for (int pass = 0; s.passesAuto ? (next < total || !marked) : pass < s.passes; ++pass) {
-    if (passes.planned()) {
-      const long long passEnd = s.passesAuto ? std::min(total, next + planPassTexels) : total * (pass + 1) / s.passes;
-      passes.startRange(next, passEnd);
-      for (bool more = true; more;) {
-        if (timing) {
-          const double ms = timed([&] { more = passes.drawNext(target, probeBudget, !marked); });
-          passes.setBudget(static_cast<long long>(
-              std::clamp<double>(std::floor(probeBudget * facts.maxDrawMs / ms), 1, static_cast<double>(fullBudget))));
-        } else {
-          more = passes.drawNext(target, passes.budget(), !marked);
-        }
-        marked = true;
+    const long long passEnd = s.passesAuto ? std::min(total, next + draws.autoPassTexels(timing ? probeSize : drawSize))
+                                           : total * (pass + 1) / s.passes;
+    draws.startRange(next, passEnd);
+    for (bool more = true; more; marked = true) {
+      if (!timing) {
+        more = draws.drawNext(target, drawSize, !marked);
+        continue;
       }
-      next = passEnd;
-    } else {
-      const long long passEnd =
-          s.passesAuto ? std::min(total, next + (timing ? probeTexels : perDraw)) : total * (pass + 1) / s.passes;
-      while (next < passEnd || !marked) {
-        const long long end = std::min(passEnd, next + (timing ? probeTexels : perDraw));
-        if (timing) {
-          const double ms = timed([&] { passes.draw(target, next, end, !marked); });
-          perDraw = static_cast<long long>(
-              std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, static_cast<double>(byLoop)));
-        } else {
-          passes.draw(target, next, end, !marked);
-        }
-        next = end;
-        marked = true;
-      }
+      glFinish();
+      const auto t0 = Clock::now();
+      more = draws.drawNext(target, probeSize, !marked);
+      glFinish();
+      timing = false;
+      const double ms = std::max(1e-3, secondsSince(t0) * 1e3);
+      drawSize = static_cast<long long>(std::clamp<double>(std::floor(draws.lastDrawSize() * facts.maxDrawMs / ms), 1,
+                                                           static_cast<double>(fullSize)));
     }
+    next = passEnd;
     run.passesDone = pass + 1;
     facts.texelsVisited = static_cast<std::uint64_t>(next);
     if (!clock.observe(observer, run.passesDone, facts.spp(), 0, read)) break;
   }
-  facts.texelsPerDraw = static_cast<int>(passes.planned() ? passes.widestDraw() : perDraw);
-  facts.segments = passes.segments();
-  facts.drawPlan = passes.planned() ? "blocks" : "bound";
-  facts.nearTexels = static_cast<std::uint64_t>(passes.nearTexels());
-  run.draws = passes.draws();
+  facts.texelsPerDraw = static_cast<int>(draws.texelsPerDraw(drawSize));
+  facts.segments = draws.segments();
+  facts.drawPlan = draws.name();
+  facts.nearTexels = static_cast<std::uint64_t>(draws.nearTexels());
+  run.draws = draws.draws();
   facts.draws = run.draws;
   run.renderSeconds = clock.seconds();
   run.accumulation = read();
