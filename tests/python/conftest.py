@@ -51,6 +51,17 @@ def render(tmp_path, name, brdf, *args, png=False):
     return read_exr(render_file(tmp_path, name, brdf, *args, png=png)[1])
 
 
+def blender_cube(tmp_path_factory, name, face_size):
+    """Blender's NAME.exr HDRI as a cube of face_size (--sanitize: some have negative texels); skips the
+    test without blender-data."""
+    src = BLENDER_WORLDS / f"{name}.exr"
+    if not src.exists():
+        pytest.skip("blender-data is not installed (scripts/install-deps.sh installs it)")
+    cube = tmp_path_factory.mktemp(name) / f"{name}.exr"
+    run("latlong2cube", src, "-o", cube, "--face-size", face_size, "--sanitize")
+    return cube
+
+
 def one_line(proc, *words):
     """A refusal's stderr: exactly one line, holding every word given; returns it."""
     lines = proc.stderr.strip().splitlines()

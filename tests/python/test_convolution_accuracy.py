@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import BLENDER_WORLDS, SOURCE_DIR, read_exr, render_file, run, write_exr
+from conftest import SOURCE_DIR, blender_cube, read_exr, render_file, write_exr
 
 ENVMAPS = SOURCE_DIR / "envmaps"
 CUBE_ATTRS = {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"}
@@ -44,12 +44,7 @@ def test_definition_auto_keeps_a_coarse_cube_furnace_within_the_cosine_bound(tmp
 
 @pytest.fixture(scope="module")
 def courtyard64(tmp_path_factory):
-    src = BLENDER_WORLDS / "courtyard.exr"
-    if not src.exists():
-        pytest.skip("blender-data not installed")
-    cube = tmp_path_factory.mktemp("c64") / "courtyard.exr"
-    run("latlong2cube", src, "-o", cube, "--face-size", "64", "--sanitize")
-    return cube
+    return blender_cube(tmp_path_factory, "courtyard", 64)
 
 
 LEVEL_CHECK_CASES = [("lambert.brdf", []), ("ggx.brdf", ["--param", "alpha=0.3"])]
@@ -78,12 +73,7 @@ def test_level_check_agrees_with_a_full_level_0_render(tmp_path, courtyard64, br
 
 @pytest.fixture(scope="module")
 def city64(tmp_path_factory):
-    src = BLENDER_WORLDS / "city.exr"
-    if not src.exists():
-        pytest.skip("blender-data not installed")
-    cube = tmp_path_factory.mktemp("city") / "city.exr"
-    run("latlong2cube", src, "-o", cube, "--face-size", "64", "--sanitize")
-    return cube
+    return blender_cube(tmp_path_factory, "city", 64)
 
 
 # City, GGX alpha 0.3, 64^2 (bench/level_auto_maps.sh): the cut of level 3 has a probe relMSE of
