@@ -13,12 +13,8 @@
 
 #include "brdf/assembly.hpp"
 #include "cli/step_timer.hpp"
-#include "core/error.hpp"
-#include "gl/errors.hpp"
-#include "gl/fullscreen.hpp"
 #include "gl/llvmpipe_threads.hpp"
 #include "gl/render_target.hpp"
-#include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
 #include "metrics/image_metrics.hpp"
 #include "render/convolution/convolution_definition.hpp"
@@ -351,39 +347,82 @@ struct Plan {
   int checkWidth = 0, checkHeight = 0;
 };
 
-// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them
-// (buildLevels).
-Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
-                     PlanSteps& steps) {
-  Plan plan;
-  const bool autoK = s.convolutionDefinition == 0;
-  std::optional<LobeProbe> lobe;
-  if (autoK || s.level < 0) lobe.emplace(brdf);  // level auto: the cuts' widths
-  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are
-  // fewer), and the lobe probe measures only the views those bands need, when first needed.
-  const auto definitionAt = [&](int level, const RenderSettings& at) {
-    if (!autoK) return uniformDefinition(s.convolutionDefinition);
-    const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
-    plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
-    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView, context.cube.faceSize);
-  };
-  if (s.level >= 0) {
-    if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
-    plan.level = s.level;
-    buildLevels(context.cube, s.level, levels, centroids);
-    plan.definition = definitionAt(s.level, s);
-    return plan;
+// The definitions of the plan's pass sets: --convolution-definition K, or under auto K from the
+// lobe probe. Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's
+// are fewer), and the probe measures only the views those bands need, when first needed.
+class Definitions {
+ public:
+  Definitions(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s)
+      : context_(context), definition_(s.convolutionDefinition) {
+    if (autoK() || s.level < 0) probe_.emplace(brdf);  // level auto: the cuts' widths
   }
-  // --level auto: a cut of the texel quadtree (render/convolution/texel_cut) in place of level 0, the coarsest
-  // of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
-  // kLevelProbeMargin of level 0's (the walk below). Under definition auto the cuts are tried
-  // (and rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is
-  // already averaged, and measured no closer to level 0 (docs).
+  bool autoK() const { return definition_ == 0; }
+  LobeProbe& probe() { return *probe_; }
+  // What the last at() under definition auto measured.
+  const LobeWidth& lobe() const { return lobe_; }
+  ConvolutionDefinition at(int level, const RenderSettings& at) {
+    if (!autoK()) return uniformDefinition(definition_);
+    const double maxView = maxViewDegrees(objectNormalCone(context_, at), at);
+    lobe_ = probe_->upTo(maxView, context_.cube.faceSize >> level);
+    return autoDefinition(lobe_, context_.cube.faceSize >> level, maxView, context_.cube.faceSize);
+  }
+
+ private:
+  const ConvolutionContext& context_;
+  int definition_;
+  std::optional<LobeProbe> probe_;
+  LobeWidth lobe_;
+};
+
+// The program the level-0 probe most likely draws with (the block plan may still fall back),
+// and llvmpipe's variant of it, which it compiles at the first draw: a draw of one black texel.
+void warmProbeProgram(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& probe,
+                      const ConvolutionDefinition& definition, ProgramCache& programs) {
+  const bool blockPlan = triesBlockPlan(definition, probe);
+  programs.get(definition, blockPlan);
+  if (blockPlan) return;
+  TexelList black;
+  black.faceSize = context.cube.faceSize;
+  black.texels.push_back(ConvolutionTexel{{0, 0, 1}, 0, {0, 0, 0}, 0, 0, -1, -1, 2});
+  convolveAll(brdf, probe, black, definition, programs, context.mesh, 1);
+}
+
+// The check of the cut kept (docs/convolution-accuracy.md): its relMSE against level 0, both
+// rendered at `check`'s size, kLevelCheckFactor times the probe's pixels a side (no pixel centre
+// of it is a probe's) or the image's own where that is smaller, so it is a finer quadrature of
+// the image's, on pixels the walk never looked at.
+double checkCut(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& check,
+                const ConvolutionDefinition& level0, const ConvolutionDefinition& cutDefinition,
+                const std::vector<CubeMap>& levels, const std::vector<PowerCentroids>& centroids,
+                const std::vector<CutTexel>& cut, int copies, ProgramCache& programs) {
+  const glm::dmat3 r = envToWorld(check.thetaDeg, check.phiDeg);
+  const NormalCone cone = objectNormalCone(context, check);
+  const int checkCopies = std::max(check.width, check.height) <= gl::kLlvmpipeTileSize ? copies : 1;
+  const TexelList finest = convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
+  const Image reference = convolveAll(brdf, check, finest, level0, programs, context.mesh, checkCopies);
+  const TexelList list = convolutionTexels(levels, centroids, cut, r, cone, ConvolutionOrder::Linear);
+  return objectRelMse(convolveAll(brdf, check, list, cutDefinition, programs, context.mesh, checkCopies), reference);
+}
+
+// --level auto: a cut of the texel quadtree (render/convolution/texel_cut) in place of level 0, the
+// coarsest of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
+// kLevelProbeMargin of level 0's (searchCutLevel). Under definition auto the cuts are tried (and
+// rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is already
+// averaged, and measured no closer to level 0 (docs). Where no cut is within, level 0.
+Plan planLevelAuto(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                   Definitions& definitions, std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids,
+                   ProgramCache& programs, PlanSteps& steps) {
+  Plan plan;
+  const auto levelZero = [&] {
+    plan.definition = definitions.at(0, s);  // the full image's bands
+    plan.lobe = definitions.lobe();
+    plan.levelCheck = 0;  // the image is level 0 itself
+    return plan;
+  };
   // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), the
   // probe's size and the cuts' region level (render/convolution/level_plan). Region 0 (a cube of
   // one level, or a lobe narrower than kMaxLevelProbeSize pixels resolve): level 0 without a probe.
-  const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
+  const LobeWidth widths = definitions.probe().coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
   const int probeSize = levelProbeSize(s.width, s.height, s.camera, widths.width);
   const int region = cutRegionLevel(context.cube.faceSize, widths.width, probeSize);
   steps.step("lobe widths (region level " + std::to_string(region) + ", probe " + std::to_string(probeSize) + ")");
@@ -405,24 +444,14 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
       return p;
     });
   }
-  const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
-  steps.step(autoK ? "lobe probe" : "definition");
+  const ConvolutionDefinition finestDefinition = definitions.at(0, probe);
+  const LobeWidth probeLobe = definitions.lobe();
+  steps.step(definitions.autoK() ? "lobe probe" : "definition");
   if (region == 0) {
     buildLevels(context.cube, 0, levels, centroids);
-    plan.definition = definitionAt(0, s);
-    plan.levelCheck = 0;  // the image is level 0 itself
-    return plan;
+    return levelZero();
   }
-  // The program the level-0 probe most likely draws with (the block plan may still fall back),
-  // and llvmpipe's variant of it, which it compiles at the first draw: a draw of one black texel.
-  const bool blockPlan = triesBlockPlan(finestDefinition, s);
-  programs.get(finestDefinition, blockPlan);
-  if (!blockPlan) {
-    TexelList black;
-    black.faceSize = context.cube.faceSize;
-    black.texels.push_back(ConvolutionTexel{{0, 0, 1}, 0, {0, 0, 0}, 0, 0, -1, -1, 2});
-    convolveAll(brdf, probe, black, finestDefinition, programs, context.mesh, 1);
-  }
+  warmProbeProgram(context, brdf, probe, finestDefinition, programs);
   steps.step("program");
   const TexelList finest = finestList.get();
   steps.step("level 0's texel list (worker thread)");
@@ -438,7 +467,7 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   const double spreadV = s.camera == Camera::Persp ? std::asin(1.0 / cameraDistance(s)) : 0.0;
   const TexelCuts cuts(levels, centroids, region, cutFloorRadiance(widths), CutWeight(widths, r, spreadV));
   steps.step("spreads");
-  const ConvolutionDefinition cutDefinition = uniformDefinition(autoK ? 1 : s.convolutionDefinition);
+  const ConvolutionDefinition cutDefinition = uniformDefinition(definitions.autoK() ? 1 : s.convolutionDefinition);
   // Probes the cut of half-step level n / 2 (n = 2 .. 2 region); keeps it when within.
   const auto within = [&](int n) {
     const double level = n / 2.0;
@@ -456,32 +485,32 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = cutDefinition;
     return true;
   };
-  // Where level 1 is over, the render stays at level 0.
   searchCutLevel(cuts.regionLevel(), within);
-  if (!plan.cut) {
-    plan.definition = definitionAt(0, s);  // level 0: the full image's bands
-    plan.levelCheck = 0;                   // the image is level 0 itself
-    return plan;
-  }
-  // The check of the cut kept (docs/convolution-accuracy.md): level 0 and the cut at
-  // kLevelCheckFactor times the probe's pixels a side (no pixel centre of it is a probe's), or at
-  // the image's own size where that is smaller, so its relMSE is a finer quadrature of the
-  // image's, on pixels the walk above never looked at.
+  if (!plan.cut) return levelZero();
   const RenderSettings check = resized(s, shrunkTo(s.width, s.height, kLevelCheckFactor * probeSize));
-  const NormalCone checkCone = objectNormalCone(context, check);
-  const LobeWidth kept = plan.lobe;  // definitionAt measures the views the check reaches
-  const ConvolutionDefinition checkDefinition = definitionAt(0, check);
-  plan.lobe = kept;
-  const int checkCopies = std::max(check.width, check.height) <= gl::kLlvmpipeTileSize ? copies : 1;
-  const TexelList checkFinest = convolutionTexels(context.cube, r, checkCone, ConvolutionOrder::Linear);
-  const Image checkReference =
-      convolveAll(brdf, check, checkFinest, checkDefinition, programs, context.mesh, checkCopies);
-  const TexelList checkCut = convolutionTexels(levels, centroids, *plan.cut, r, checkCone, ConvolutionOrder::Linear);
-  plan.levelCheck = objectRelMse(convolveAll(brdf, check, checkCut, cutDefinition, programs, context.mesh, checkCopies),
-                                 checkReference);
+  const ConvolutionDefinition checkDefinition = definitions.at(0, check);
+  plan.levelCheck =
+      checkCut(context, brdf, check, checkDefinition, cutDefinition, levels, centroids, *plan.cut, copies, programs);
+  plan.lobe = probeLobe;
   plan.checkWidth = check.width;
   plan.checkHeight = check.height;
   steps.step("level check " + std::to_string(check.width) + "x" + std::to_string(check.height));
+  return plan;
+}
+
+// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan
+// needed them (buildLevels).
+Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
+                     PlanSteps& steps) {
+  Definitions definitions(context, brdf, s);
+  if (s.level < 0) return planLevelAuto(context, brdf, s, definitions, levels, centroids, programs, steps);
+  if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
+  Plan plan;
+  plan.level = s.level;
+  buildLevels(context.cube, s.level, levels, centroids);
+  plan.definition = definitions.at(s.level, s);
+  plan.lobe = definitions.lobe();
   return plan;
 }
 
