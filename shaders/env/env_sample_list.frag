@@ -1,5 +1,5 @@
 #version 410 core
-// One draw's environment sample list (docs/brdf-render.md, "Environment sample lists"):
+// One draw's environment sample list (docs/env-sampling.md, "Environment sample lists"):
 // texel (x, y) of the uWidth-wide list target is entry k = y * uWidth + x, an independent
 // draw from envcdf's distribution with the key (k, pass, draw, seed ^ "envl"), blocks 0 and 1
 // as every environment sample. Radiance and pdf are the drawn texel's own (read at its

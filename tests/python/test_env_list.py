@@ -1,4 +1,4 @@
-"""brdf-render's environment sample lists (docs/brdf-render.md, "Environment sample
+"""brdf-render's environment sample lists (docs/env-sampling.md, "Environment sample
 lists"): env-is and mis take their environment samples from a fresh list of M
 independent draws per draw, each pixel a window of distinct entries. These tests
 would fail if a pixel reused an entry within a draw, if a list were not redrawn

@@ -1,5 +1,5 @@
 #pragma once
-// Environment sample lists (docs/brdf-render.md, "Environment sample lists"): before every
+// Environment sample lists (docs/env-sampling.md, "Environment sample lists"): before every
 // draw of env-is and mis, a small pass draws M independent samples from envcdf's
 // distribution (shaders/env/env_sample_list.frag) into two RGBA32F textures, (world
 // direction, pdfEnv) and (radiance, 0). The draw's pixels then read M-entry windows of it

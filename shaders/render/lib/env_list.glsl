@@ -1,5 +1,5 @@
 // Environment samples of a draw from its sample list (shaders/env/env_sample_list.frag,
-// libcommon/render/montecarlo/env_sample_list.cpp; docs/brdf-render.md, "Environment sample lists").
+// libcommon/render/montecarlo/env_sample_list.cpp; docs/env-sampling.md, "Environment sample lists").
 // The list holds M = ibl_uEnvListMask + 1 draws from envcdf's distribution.
 // random: M independent draws, fresh for every draw. A pixel takes entries (o + i) mod M,
 //   i = 0, 1, ... < its samples in this draw (at most M, which the renderer's draw split
