@@ -1,4 +1,4 @@
-"""brdf-render's environment sample lists (docs/brdf-render.md, "Environment sample
+"""brdf-render's environment sample lists (docs/env-sampling.md, "Environment sample
 lists"): env-is and mis take their environment samples from a fresh list of M
 independent draws per draw, each pixel a window of distinct entries. These tests
 would fail if a pixel reused an entry within a draw, if a list were not redrawn
@@ -6,16 +6,10 @@ for every draw, or if the list size were not honoured. Small images, small cubes
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, render, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
-
-
-def render(tmp_path, name, brdf, *args):
-    out = tmp_path / name
-    run("brdf-render", BRDFS / brdf, "--quiet", "--export", out, *args)
-    return read_exr(f"{out}.exr")
 
 
 def object_mask(pixels):

@@ -7,23 +7,22 @@
 #include <cstdio>
 #include <future>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "brdf/assembly.hpp"
 #include "cli/step_timer.hpp"
-#include "core/error.hpp"
-#include "gl/errors.hpp"
-#include "gl/fullscreen.hpp"
 #include "gl/llvmpipe_threads.hpp"
 #include "gl/render_target.hpp"
-#include "gl/split_passes.hpp"
 #include "gl/texture_upload.hpp"
 #include "metrics/image_metrics.hpp"
 #include "render/convolution/convolution_definition.hpp"
 #include "render/convolution/convolution_draw_plan.hpp"
+#include "render/convolution/convolution_draws.hpp"
 #include "render/convolution/convolution_pixels.hpp"
 #include "render/convolution/convolution_texels.hpp"
+#include "render/convolution/level_plan.hpp"
 #include "render/convolution/lobe_probe.hpp"
 #include "render/convolution/texel_cut.hpp"
 #include "render/env_rotation.hpp"
@@ -37,9 +36,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// --passes auto under the block plan: passes of at least this many texels (each pass restarts
-// every block's walk at its first texel, so a pass costs at least one draw).
-constexpr long long kBlockPlanPassTexels = 8192;
 constexpr int kRowShift = 11;  // texels per row of the table: 2^11, 3 entries each (6144 texels wide)
 constexpr int kTexelsPerRow = 1 << kRowShift;
 
@@ -98,18 +94,6 @@ std::optional<ConvolutionDrawPlan> rasteriseAndPlan(const ConvolutionDefinition&
   return ConvolutionDrawPlan::build(d, list, pixels, s.width, s.height);
 }
 
-// One RGBA32I texel per lane block: its cursors for the next draw.
-gl::Texture createCursorTexture(int width, int height) {
-  gl::Texture tex = gl::Texture::create();
-  glBindTexture(GL_TEXTURE_2D, tex.id());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32I, width, height, 0, GL_RGBA_INTEGER, GL_INT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-  gl::checkGlError("creating the convolution's cursor texture");
-  return tex;
-}
-
 // The mode's programs of one run by their definition's #defines: the level
 // probes and the final passes share one when their definitions agree (a
 // compile on llvmpipe is ~0.1 s).
@@ -129,41 +113,42 @@ class ProgramCache {
   std::map<std::string, gl::ShaderProgram> programs_;
 };
 
-// One convolution of a texel list into a target, in draws; the observer side is the caller's.
+// One convolution of a texel list into a target: the mode's program and its uniforms, the texel
+// table, and the draw plan that cuts ranges of the list into draws (ConvolutionDraws); the
+// observer side is the caller's.
 class TexelPasses {
  public:
   TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
               const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh)
+      : TexelPasses(brdf, settings, list, definition, programs, mesh,
+                    rasteriseAndPlan(definition, list, settings, mesh)) {}
+
+  long long size() const { return static_cast<long long>(list_.texels.size()); }
+  ConvolutionDraws& draws() { return *draws_; }
+  bool planned() const { return dynamic_cast<const BlockDraws*>(draws_.get()) != nullptr; }
+
+ private:
+  TexelPasses(const brdf::CompiledBrdf& brdf, const RenderSettings& settings, const TexelList& list,
+              const ConvolutionDefinition& definition, ProgramCache& programs, MeshGBuffer* mesh,
+              std::optional<ConvolutionDrawPlan> plan)
       : list_(list),
-        perDraw_(texelsPerDraw(definition, list, gl::kDefaultIterationBudget)),
-        rows_(segmentRows(definition, gl::kDefaultIterationBudget)),
-        segments_(render::segments(definition, gl::kDefaultIterationBudget)),
-        plan_(rasteriseAndPlan(definition, list, settings, mesh)),
-        program_(programs.get(definition, plan_.has_value())),
+        program_(&programs.get(definition, plan.has_value())),
         table_(uploadTable(list)),
-        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)),
-        width_(settings.width),
-        height_(settings.height) {
-    budget_ = settings.convolutionLoopBudget;
-    if (plan_) {
-      cursors_ = createCursorTexture(plan_->blocksWide(), plan_->blocksHigh());
-      const int k = definition.largest();
-      int test = 0;
-      for (std::size_t b = 0; b < kProbeViews; ++b)
-        if (definition.floors[b] > 0) test = std::max(test, definition.testCells[b]);
-      // A lone texel of the largest K: rows per draw, and the draws its rows take.
-      const NearTexel lone{0, k, test};
-      const long long rows = std::max<long long>(
-          1, (settings.convolutionLoopBudget - farTexelIterations() - nearTexelIterations(lone, 0)) / (k + 2));
-      segments_ = static_cast<int>((k + rows - 1) / rows);
-    }
-    program_.use();
-    setFrameUniforms(program_, settings, kCubeUnit);
-    if (mesh) mesh->bind(program_, kGBufferUnit);
-    brdf::setParameterUniforms(program_, brdf.parameters);
-    brdfTextures_.bind(program_);
-    glUniform1i(program_.uniform("ibl_uTexels"), kConvolutionTableUnit);
-    glUniform1i(program_.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
+        brdfTextures_(brdf::uploadBrdfTextures(brdf.uploadTextures)) {
+    const gl::ShaderProgram& program = *program_;
+    const auto bind = [this] { bindTables(); };
+    if (plan)
+      draws_ = std::make_unique<BlockDraws>(program, bind, definition, list, std::move(*plan),
+                                            settings.convolutionLoopBudget);
+    else
+      draws_ = std::make_unique<BoundDraws>(program, bind, definition, list, settings.width, settings.height);
+    program.use();
+    setFrameUniforms(program, settings, kCubeUnit);
+    if (mesh) mesh->bind(program, kGBufferUnit);
+    brdf::setParameterUniforms(program, brdf.parameters);
+    brdfTextures_.bind(program);
+    glUniform1i(program.uniform("ibl_uTexels"), kConvolutionTableUnit);
+    glUniform1i(program.uniform("ibl_uTexelCount"), static_cast<int>(list.texels.size()));
     std::array<GLint, kProbeViews> cells{}, tests{};
     std::array<float, kProbeViews> radii{}, bandCos{}, floors{};
     for (std::size_t b = 0; b < kProbeViews; ++b) {
@@ -173,116 +158,25 @@ class TexelPasses {
       radii[b] = static_cast<float>(std::min(4.0, definition.radii[b]));
       bandCos[b] = static_cast<float>(std::cos(kProbeViewDegrees[b] * M_PI / 180));
     }
-    glUniform1iv(program_.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
-    glUniform1fv(program_.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
-    glUniform1fv(program_.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
-    glUniform1iv(program_.uniform("ibl_uTestCells"), kProbeViews, tests.data());
-    glUniform1fv(program_.uniform("ibl_uLobeFloors"), kProbeViews, floors.data());
-    rowBeginLoc_ = program_.uniform("ibl_uRowBegin");
-    rowEndLoc_ = program_.uniform("ibl_uRowEnd");
-    offsetLoc_ = program_.uniform("ibl_uTexelOffset");
-    marksLoc_ = program_.uniform("ibl_uMarks");
-    originLoc_ = program_.uniform("ibl_uPixelOrigin");
-    if (plan_) glUniform1i(program_.uniform("ibl_uCursors"), kConvolutionCursorUnit);
+    glUniform1iv(program.uniform("ibl_uLobeCells"), kProbeViews, cells.data());
+    glUniform1fv(program.uniform("ibl_uLobeRadii"), kProbeViews, radii.data());
+    glUniform1fv(program.uniform("ibl_uBandCos"), kProbeViews - 1, bandCos.data() + 1);
+    glUniform1iv(program.uniform("ibl_uTestCells"), kProbeViews, tests.data());
+    glUniform1fv(program.uniform("ibl_uLobeFloors"), kProbeViews, floors.data());
   }
 
-  long long size() const { return static_cast<long long>(list_.texels.size()); }
-  // Texels one draw may sum under the loop limit.
-  long long perDraw() const { return perDraw_; }
-
-  // Adds texels [begin, end) in one draw per segment of sub-cell rows; marks: this draw counts the object pixels
-  // (exactly one draw of a run must; end == begin: a draw that does only that). originX: draw the image
-  // into the target's columns from originX on (the level probe's copies; not under the block plan,
-  // whose cursors are per block of the whole target), not over all of it.
-  void draw(const gl::FloatRenderTarget& target, long long begin, long long end, bool marks,
-            std::optional<int> originX = std::nullopt) {
-    if (plan_) {
-      if (originX && *originX != 0) throw ToolError("", "internal: the block plan draws a whole target");
-      startRange(begin, end);
-      while (drawNext(target, budget(), marks)) marks = false;
-      return;
-    }
-    if (end == begin) begin = size();  // the shader's loop stops at once
-    bindTables();
-    gl::SplitOptions options;
-    options.firstUniform = "ibl_uFirst";
-    options.countUniform = "ibl_uCount";
-    options.clear = false;
-    const int count = static_cast<int>(std::max<long long>(1, end - begin));
-    options.budget = count;
-    if (originX) {
-      options.viewport = std::array<int, 4>{*originX, 0, width_, height_};
-      options.flushEach = false;  // the copies' draws go to llvmpipe as one batch
-    }
-    glUniform2i(originLoc_, originX.value_or(0), 0);
-    for (int segment = 0; segment < segments_; ++segment) {
-      gl::drawSplit(target, program_, count, options, [&](const gl::IterationRange&) {
-        glUniform1i(offsetLoc_, static_cast<int>(begin));
-        glUniform1i(marksLoc_, marks && segment == 0 ? 1 : 0);
-        glUniform1i(rowBeginLoc_, segment * rows_);
-        glUniform1i(rowEndLoc_, (segment + 1) * rows_);
-      });
-      ++draws_;
-    }
-  }
-  int draws() const { return draws_; }
-
-  // The block plan (render/convolution/convolution_draw_plan), when it applies: every lane block walks
-  // [begin, end) on its own, one draw at a time, each block within `budget` iterations.
-  bool planned() const { return plan_.has_value(); }
-  long long budget() const { return budget_; }
-  void setBudget(long long iterations) { budget_ = iterations; }
-  void startRange(long long begin, long long end) { plan_->startRange(begin, end); }
-  // The next draw of the range; false (and no draw, unless `marks`) when every block is done.
-  bool drawNext(const gl::FloatRenderTarget& target, long long budget, bool marks) {
-    const bool any = plan_->nextDraw(budget, cursorData_);
-    if (!any && !marks) return false;
-    bindTables();
-    glActiveTexture(GL_TEXTURE0 + kConvolutionCursorUnit);
-    glBindTexture(GL_TEXTURE_2D, cursors_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, plan_->blocksWide(), plan_->blocksHigh(), GL_RGBA_INTEGER, GL_INT,
-                    cursorData_.data());
-    glUniform1i(marksLoc_, marks ? 1 : 0);
-    target.bind();
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    triangle_.draw();
-    glFlush();
-    glDisable(GL_BLEND);
-    gl::checkGlError("drawing the convolution");
-    ++draws_;
-    return any;
-  }
-  // The block plan's facts: the widest texel range a block took in one draw; near texels.
-  long long widestDraw() const { return plan_ ? plan_->widestDraw() : perDraw_; }
-  long long nearTexels() const { return plan_ ? plan_->nearCount() : 0; }
-  int segments() const { return segments_; }
-
- private:
   void bindTables() {
-    program_.use();
-    brdfTextures_.bind(program_);  // a measured table (another pass object may have bound its own)
+    program_->use();
+    brdfTextures_.bind(*program_);  // a measured table (another pass object may have bound its own)
     glActiveTexture(GL_TEXTURE0 + kConvolutionTableUnit);
     glBindTexture(GL_TEXTURE_2D, table_.id());
   }
 
   const TexelList& list_;
-  long long perDraw_;
-  int rows_, segments_;  // sub-cell rows per segment, segments per texel range
-  std::optional<ConvolutionDrawPlan> plan_;
-  long long budget_ = gl::kDefaultIterationBudget;
-  gl::Texture cursors_;
-  std::vector<int> cursorData_;
-  gl::FullscreenTriangle triangle_;
-  const gl::ShaderProgram& program_;
+  const gl::ShaderProgram* program_ = nullptr;
   gl::Texture table_;
   brdf::UploadedBrdfTextures brdfTextures_;
-  GLint offsetLoc_ = -1, marksLoc_ = -1, rowBeginLoc_ = -1, rowEndLoc_ = -1, originLoc_ = -1;
-  int width_, height_;  // the image's pixels
-  int draws_ = 0;
+  std::unique_ptr<ConvolutionDraws> draws_;
 };
 
 // The shader's counts in the moments' rgb (the mode has no variance): summed over the object
@@ -328,18 +222,22 @@ Image convolveAll(const brdf::CompiledBrdf& brdf, const RenderSettings& settings
       for (std::size_t k = c; k < list.texels.size(); k += copies) dealt.texels.push_back(list.texels[k]);
   }
   TexelPasses passes(brdf, settings, copies > 1 ? dealt : list, definition, programs, mesh);
+  ConvolutionDraws& draws = passes.draws();
   // The block plan's cursors address the blocks of one image: it keeps one copy.
   copies = passes.planned() ? 1 : static_cast<int>(std::clamp<long long>(passes.size(), 1, copies));
   const int stride = (settings.width + gl::kLlvmpipeTileSize - 1) / gl::kLlvmpipeTileSize * gl::kLlvmpipeTileSize;
   gl::FloatRenderTarget target(stride * (copies - 1) + settings.width, settings.height, 2);
   target.clear();
-  const long long step = passes.perDraw();
+  // Each copy's part in ranges of a bound draw's texels, each range drawn in full.
+  const long long step = draws.loopTexels();
   for (int c = 0; c < copies; ++c) {
     const long long begin = passes.size() * c / copies, last = passes.size() * (c + 1) / copies;
     long long next = begin;
     do {
       const long long end = std::min(last, next + step);
-      passes.draw(target, next, end, c == 0 && next == begin, c * stride);
+      draws.startRange(next, end);
+      for (bool marks = c == 0 && next == begin; draws.drawNext(target, draws.maxDrawSize(), marks, c * stride);)
+        marks = false;
       next = end;
     } while (next < last);
   }
@@ -431,6 +329,14 @@ std::string levelText(double level) {
   return text;
 }
 
+// The settings at another image size (the level probe's and check's).
+RenderSettings resized(const RenderSettings& s, ImageSize size) {
+  RenderSettings at = s;
+  at.width = size.width;
+  at.height = size.height;
+  return at;
+}
+
 struct Plan {
   double level = 0;  // --level N; auto: the cut's level (its summed spread that level's)
   std::optional<std::vector<CutTexel>> cut;
@@ -441,59 +347,86 @@ struct Plan {
   int checkWidth = 0, checkHeight = 0;
 };
 
-// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan needed them
-// (buildLevels).
-Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
-                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
-                     PlanSteps& steps) {
-  Plan plan;
-  const bool autoK = s.convolutionDefinition == 0;
-  std::optional<LobeProbe> lobe;
-  if (autoK || s.level < 0) lobe.emplace(brdf);  // level auto: the cuts' widths
-  // Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's are
-  // fewer), and the lobe probe measures only the views those bands need, when first needed.
-  const auto definitionAt = [&](int level, const RenderSettings& at) {
-    if (!autoK) return uniformDefinition(s.convolutionDefinition);
-    const double maxView = maxViewDegrees(objectNormalCone(context, at), at);
-    plan.lobe = lobe->upTo(maxView, context.cube.faceSize >> level);
-    return autoDefinition(plan.lobe, context.cube.faceSize >> level, maxView, context.cube.faceSize);
-  };
-  if (s.level >= 0) {
-    if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
-    plan.level = s.level;
-    buildLevels(context.cube, s.level, levels, centroids);
-    plan.definition = definitionAt(s.level, s);
-    return plan;
+// The definitions of the plan's pass sets: --convolution-definition K, or under auto K from the
+// lobe probe. Bands of views the settings' pixels do not reach stay at K = 1 (the probe render's
+// are fewer), and the probe measures only the views those bands need, when first needed.
+class Definitions {
+ public:
+  Definitions(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s)
+      : context_(context), definition_(s.convolutionDefinition) {
+    if (autoK() || s.level < 0) probe_.emplace(brdf);  // level auto: the cuts' widths
   }
-  // --level auto: a cut of the texel quadtree (render/convolution/texel_cut) in place of level 0, the coarsest
-  // of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
-  // kLevelProbeMargin of level 0's (the walk below). Under definition auto the cuts are tried
-  // (and rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is
-  // already averaged, and measured no closer to level 0 (docs).
-  // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), and
-  // the cuts' region level: the coarsest whose texels (about pi / 2 / F wide) are no wider than the
-  // lobe. Region 0 (or a cube of one level): no cut to try, level 0 without a probe.
-  const LobeWidth widths = lobe->coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
-  int region = 0;
-  while (region < coarsestLevel(context.cube.faceSize) &&
-         M_PI / 2 / (context.cube.faceSize >> (region + 1)) <= widths.width)
-    ++region;
-  // The probe render: enough pixels on the longer side that neighbouring pixels' mirror directions
-  // lie at most 1 / kProbeSamplesPerLobe of the lobe's width apart (twice their normals' angle,
-  // ~2 x 2 halfExtent / pixels near the object's centre), kLevelProbeSize at least; a lobe
-  // narrower than kMaxLevelProbeSize pixels resolve stays at level 0 without a probe.
-  // A perspective camera's mirror directions change faster across the image (V turns with the
-  // pixel, and the visible cap ends where the views are grazing): twice the pixels (docs).
-  const double halfExtent = kHalfHeight * std::max(1.0, static_cast<double>(s.width) / s.height) *
-                            (s.camera == Camera::Persp ? kPerspProbeFactor : 1.0);
-  const int probeSize = std::max(
-      kLevelProbeSize, static_cast<int>(std::ceil(kProbeSamplesPerLobe * 4 * halfExtent / widths.width - 1e-9)));
+  bool autoK() const { return definition_ == 0; }
+  LobeProbe& probe() { return *probe_; }
+  // What the last at() under definition auto measured.
+  const LobeWidth& lobe() const { return lobe_; }
+  ConvolutionDefinition at(int level, const RenderSettings& at) {
+    if (!autoK()) return uniformDefinition(definition_);
+    const double maxView = maxViewDegrees(objectNormalCone(context_, at), at);
+    lobe_ = probe_->upTo(maxView, context_.cube.faceSize >> level);
+    return autoDefinition(lobe_, context_.cube.faceSize >> level, maxView, context_.cube.faceSize);
+  }
+
+ private:
+  const ConvolutionContext& context_;
+  int definition_;
+  std::optional<LobeProbe> probe_;
+  LobeWidth lobe_;
+};
+
+// The program the level-0 probe most likely draws with (the block plan may still fall back),
+// and llvmpipe's variant of it, which it compiles at the first draw: a draw of one black texel.
+void warmProbeProgram(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& probe,
+                      const ConvolutionDefinition& definition, ProgramCache& programs) {
+  const bool blockPlan = triesBlockPlan(definition, probe);
+  programs.get(definition, blockPlan);
+  if (blockPlan) return;
+  TexelList black;
+  black.faceSize = context.cube.faceSize;
+  black.texels.push_back(ConvolutionTexel{{0, 0, 1}, 0, {0, 0, 0}, 0, 0, -1, -1, 2});
+  convolveAll(brdf, probe, black, definition, programs, context.mesh, 1);
+}
+
+// The check of the cut kept (docs/convolution-accuracy.md): its relMSE against level 0, both
+// rendered at `check`'s size, kLevelCheckFactor times the probe's pixels a side (no pixel centre
+// of it is a probe's) or the image's own where that is smaller, so it is a finer quadrature of
+// the image's, on pixels the walk never looked at.
+double checkCut(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& check,
+                const ConvolutionDefinition& level0, const ConvolutionDefinition& cutDefinition,
+                const std::vector<CubeMap>& levels, const std::vector<PowerCentroids>& centroids,
+                const std::vector<CutTexel>& cut, int copies, ProgramCache& programs) {
+  const glm::dmat3 r = envToWorld(check.thetaDeg, check.phiDeg);
+  const NormalCone cone = objectNormalCone(context, check);
+  const int checkCopies = std::max(check.width, check.height) <= gl::kLlvmpipeTileSize ? copies : 1;
+  const TexelList finest = convolutionTexels(context.cube, r, cone, ConvolutionOrder::Linear);
+  const Image reference = convolveAll(brdf, check, finest, level0, programs, context.mesh, checkCopies);
+  const TexelList list = convolutionTexels(levels, centroids, cut, r, cone, ConvolutionOrder::Linear);
+  return objectRelMse(convolveAll(brdf, check, list, cutDefinition, programs, context.mesh, checkCopies), reference);
+}
+
+// --level auto: a cut of the texel quadtree (render/convolution/texel_cut) in place of level 0, the
+// coarsest of the half-step levels 1, 1.5, ..., region whose probe render stays within tolerance /
+// kLevelProbeMargin of level 0's (searchCutLevel). Under definition auto the cuts are tried (and
+// rendered) at K = 1: sub-cells there integrate the lobe over a texel whose radiance is already
+// averaged, and measured no closer to level 0 (docs). Where no cut is within, level 0.
+Plan planLevelAuto(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                   Definitions& definitions, std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids,
+                   ProgramCache& programs, PlanSteps& steps) {
+  Plan plan;
+  const auto levelZero = [&] {
+    plan.definition = definitions.at(0, s);  // the full image's bands
+    plan.lobe = definitions.lobe();
+    plan.levelCheck = 0;  // the image is level 0 itself
+    return plan;
+  };
+  // The lobe's narrow width at every view the image reaches (coarse: a weight and a scale), the
+  // probe's size and the cuts' region level (render/convolution/level_plan). Region 0 (a cube of
+  // one level, or a lobe narrower than kMaxLevelProbeSize pixels resolve): level 0 without a probe.
+  const LobeWidth widths = definitions.probe().coarseUpTo(maxViewDegrees(objectNormalCone(context, s), s));
+  const int probeSize = levelProbeSize(s.width, s.height, s.camera, widths.width);
+  const int region = cutRegionLevel(context.cube.faceSize, widths.width, probeSize);
   steps.step("lobe widths (region level " + std::to_string(region) + ", probe " + std::to_string(probeSize) + ")");
-  if (probeSize > kMaxLevelProbeSize) region = 0;
-  RenderSettings probe = s;
-  const double scale = static_cast<double>(probeSize) / std::max(s.width, s.height);
-  probe.width = std::max(1, static_cast<int>(std::lround(s.width * std::min(1.0, scale))));
-  probe.height = std::max(1, static_cast<int>(std::lround(s.height * std::min(1.0, scale))));
+  const RenderSettings probe = resized(s, shrunkTo(s.width, s.height, probeSize));
   const glm::dmat3 r = envToWorld(s.thetaDeg, s.phiDeg);
   const NormalCone cone = objectNormalCone(context, probe);
   // Level 0's probe list, and the levels with their centroids (needed after the level-0 probe),
@@ -511,24 +444,14 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
       return p;
     });
   }
-  const ConvolutionDefinition finestDefinition = definitionAt(0, probe);
-  steps.step(autoK ? "lobe probe" : "definition");
+  const ConvolutionDefinition finestDefinition = definitions.at(0, probe);
+  const LobeWidth probeLobe = definitions.lobe();
+  steps.step(definitions.autoK() ? "lobe probe" : "definition");
   if (region == 0) {
     buildLevels(context.cube, 0, levels, centroids);
-    plan.definition = definitionAt(0, s);
-    plan.levelCheck = 0;  // the image is level 0 itself
-    return plan;
+    return levelZero();
   }
-  // The program the level-0 probe most likely draws with (the block plan may still fall back),
-  // and llvmpipe's variant of it, which it compiles at the first draw: a draw of one black texel.
-  const bool blockPlan = triesBlockPlan(finestDefinition, s);
-  programs.get(finestDefinition, blockPlan);
-  if (!blockPlan) {
-    TexelList black;
-    black.faceSize = context.cube.faceSize;
-    black.texels.push_back(ConvolutionTexel{{0, 0, 1}, 0, {0, 0, 0}, 0, 0, -1, -1, 2});
-    convolveAll(brdf, probe, black, finestDefinition, programs, context.mesh, 1);
-  }
+  warmProbeProgram(context, brdf, probe, finestDefinition, programs);
   steps.step("program");
   const TexelList finest = finestList.get();
   steps.step("level 0's texel list (worker thread)");
@@ -540,33 +463,11 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
   levels = std::move(probeLists.levels);
   centroids = std::move(probeLists.centroids);
   steps.step("levels 0-" + std::to_string(levels.size() - 1) + " (worker thread)");
-  // The view of the pixels that reflect toward a world direction at angle psi from V is psi / 2 (persp:
-  // V within the camera's angular radius of +Z, the largest view taken); the lobe's narrow width there
-  // by linear interpolation between the probe's views.
+  // Persp: V within the camera's angular radius of +Z.
   const double spreadV = s.camera == Camera::Persp ? std::asin(1.0 / cameraDistance(s)) : 0.0;
-  const auto weight = [&](const glm::dvec3& direction) {
-    const glm::dvec3 world = r * direction;
-    const double view = std::min(90.0, (std::acos(std::clamp(world.z, -1.0, 1.0)) + spreadV) / 2 * 180 / M_PI);
-    std::size_t b = 1;
-    while (b + 1 < kProbeViews && kProbeViewDegrees[b] < view) ++b;
-    const double t =
-        std::clamp((view - kProbeViewDegrees[b - 1]) / (kProbeViewDegrees[b] - kProbeViewDegrees[b - 1]), 0.0, 1.0);
-    const double w = (1 - t) * widths.narrowWidth[b - 1] + t * widths.narrowWidth[b];
-    return std::max(1.0, std::pow(widths.narrowWidth[0] / w, 2));
-  };
-  // The radiance below which a region counts as floor: relMSE's sqrt(epsilon) in pixel values
-  // over the lobe's albedo A, its directional albedo per view averaged over a sphere's image (the
-  // share of its pixels whose view lies in each band, cos^2 of the band's lower view less the upper's).
-  double albedo = 0;
-  for (std::size_t b = 0; b < kProbeViews; ++b) {
-    const double lower = std::cos(kProbeViewDegrees[b] * M_PI / 180);
-    const double upper = b + 1 < kProbeViews ? std::cos(kProbeViewDegrees[b + 1] * M_PI / 180) : 0.0;
-    albedo += (lower * lower - upper * upper) * widths.albedoByView[b];
-  }
-  const double floorRadiance = albedo > 0 ? std::sqrt(kRelMseEpsilon) / albedo : 0;
-  const TexelCuts cuts(levels, centroids, region, floorRadiance, weight);
+  const TexelCuts cuts(levels, centroids, region, cutFloorRadiance(widths), CutWeight(widths, r, spreadV));
   steps.step("spreads");
-  const ConvolutionDefinition cutDefinition = uniformDefinition(autoK ? 1 : s.convolutionDefinition);
+  const ConvolutionDefinition cutDefinition = uniformDefinition(definitions.autoK() ? 1 : s.convolutionDefinition);
   // Probes the cut of half-step level n / 2 (n = 2 .. 2 region); keeps it when within.
   const auto within = [&](int n) {
     const double level = n / 2.0;
@@ -584,51 +485,32 @@ Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf
     plan.definition = cutDefinition;
     return true;
   };
-  // The walk starts at the region level less 2 (where rough lobes measured their cut), goes by
-  // whole levels toward the answer, then tries the half step between the last cut within and the
-  // first over; where level 1 is over the render stays at level 0. In half steps n = 2 level:
-  const int top = 2 * cuts.regionLevel();
-  const int start = std::clamp(2 * (region - 2), 2, top);
-  int good = 0, bad = 0;  // the coarsest cut within (0: level 0 itself) and the finest over
-  if (within(start)) {
-    good = start;
-    while (good + 2 <= top && within(good + 2)) good += 2;
-    bad = good + 2;  // past the region level: never probed
-  } else {
-    bad = start;
-    while (bad - 2 >= 2 && !within(bad - 2)) bad -= 2;
-    good = bad - 2 >= 2 ? bad - 2 : 0;
-  }
-  if (good >= 2 && bad <= top) within(good + 1);
-  if (!plan.cut) {
-    plan.definition = definitionAt(0, s);  // level 0: the full image's bands
-    plan.levelCheck = 0;                   // the image is level 0 itself
-    return plan;
-  }
-  // The check of the cut kept (docs/convolution-accuracy.md): level 0 and the cut at
-  // kLevelCheckFactor times the probe's pixels a side (no pixel centre of it is a probe's), or at
-  // the image's own size where that is smaller, so its relMSE is a finer quadrature of the
-  // image's, on pixels the walk above never looked at.
-  RenderSettings check = s;
-  const double checkScale = static_cast<double>(kLevelCheckFactor * probeSize) / std::max(s.width, s.height);
-  if (checkScale < 1) {
-    check.width = std::max(1, static_cast<int>(std::lround(s.width * checkScale)));
-    check.height = std::max(1, static_cast<int>(std::lround(s.height * checkScale)));
-  }
-  const NormalCone checkCone = objectNormalCone(context, check);
-  const LobeWidth kept = plan.lobe;  // definitionAt measures the views the check reaches
-  const ConvolutionDefinition checkDefinition = definitionAt(0, check);
-  plan.lobe = kept;
-  const int checkCopies = std::max(check.width, check.height) <= gl::kLlvmpipeTileSize ? copies : 1;
-  const TexelList checkFinest = convolutionTexels(context.cube, r, checkCone, ConvolutionOrder::Linear);
-  const Image checkReference =
-      convolveAll(brdf, check, checkFinest, checkDefinition, programs, context.mesh, checkCopies);
-  const TexelList checkCut = convolutionTexels(levels, centroids, *plan.cut, r, checkCone, ConvolutionOrder::Linear);
-  plan.levelCheck = objectRelMse(convolveAll(brdf, check, checkCut, cutDefinition, programs, context.mesh, checkCopies),
-                                 checkReference);
+  searchCutLevel(cuts.regionLevel(), within);
+  if (!plan.cut) return levelZero();
+  const RenderSettings check = resized(s, shrunkTo(s.width, s.height, kLevelCheckFactor * probeSize));
+  const ConvolutionDefinition checkDefinition = definitions.at(0, check);
+  plan.levelCheck =
+      checkCut(context, brdf, check, checkDefinition, cutDefinition, levels, centroids, *plan.cut, copies, programs);
+  plan.lobe = probeLobe;
   plan.checkWidth = check.width;
   plan.checkHeight = check.height;
   steps.step("level check " + std::to_string(check.width) + "x" + std::to_string(check.height));
+  return plan;
+}
+
+// levels[l]: the cube's level l, centroids[l] its power centroids (l >= 1), as far as the plan
+// needed them (buildLevels).
+Plan planConvolution(const ConvolutionContext& context, const brdf::CompiledBrdf& brdf, const RenderSettings& s,
+                     std::vector<CubeMap>& levels, std::vector<PowerCentroids>& centroids, ProgramCache& programs,
+                     PlanSteps& steps) {
+  Definitions definitions(context, brdf, s);
+  if (s.level < 0) return planLevelAuto(context, brdf, s, definitions, levels, centroids, programs, steps);
+  if (s.level > coarsestLevel(context.cube.faceSize)) cubeLevel(context.cube, s.level);  // the error
+  Plan plan;
+  plan.level = s.level;
+  buildLevels(context.cube, s.level, levels, centroids);
+  plan.definition = definitions.at(s.level, s);
+  plan.lobe = definitions.lobe();
   return plan;
 }
 
@@ -674,8 +556,7 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
   facts.skippedZero = list.skippedZero;
   facts.skippedHorizon = list.skippedHorizon;
   facts.maxDrawMs = s.maxDrawMs > 0 ? s.maxDrawMs : (context.llvmpipe ? 0.0 : 100.0);
-  const long long byLoop = passes.perDraw();
-  long long perDraw = byLoop;
+  ConvolutionDraws& draws = passes.draws();
   facts.planSeconds = clock.seconds();
 
   const long long total = passes.size();
@@ -687,63 +568,41 @@ RenderRun renderConvolution(const ConvolutionContext& context, const brdf::Compi
     a.background = context.background;
     return a;
   };
-  // With a draw-time target the first draw is a short probe, timed, that sizes the others
-  // (the bound's plan: texels per draw; the block plan: iterations per block per draw).
+  // With a draw-time target the first draw is a short probe, timed, that sizes the others (in
+  // the plan's unit: the bound's texels, the blocks' iterations per block).
   bool timing = facts.maxDrawMs > 0;
-  const long long probeTexels = std::max<long long>(1, byLoop / 32);
-  const long long fullBudget = passes.budget(), probeBudget = std::max<long long>(1, fullBudget / 32);
-  const auto timed = [&](auto&& drawIt) {
-    glFinish();
-    const auto t0 = Clock::now();
-    drawIt();
-    glFinish();
-    timing = false;
-    return std::max(1e-3, secondsSince(t0) * 1e3);
-  };
-  // Block plan, --passes auto: passes of kBlockPlanPassTexels texels at least.
-  const long long planPassTexels = std::max(byLoop, kBlockPlanPassTexels);
+  const long long fullSize = draws.maxDrawSize(), probeSize = std::max<long long>(1, fullSize / 32);
+  long long drawSize = fullSize;
   long long next = 0;
   bool marked = false;  // the draw that marks the object pixels has run
   for (int pass = 0; s.passesAuto ? (next < total || !marked) : pass < s.passes; ++pass) {
-    if (passes.planned()) {
-      const long long passEnd = s.passesAuto ? std::min(total, next + planPassTexels) : total * (pass + 1) / s.passes;
-      passes.startRange(next, passEnd);
-      for (bool more = true; more;) {
-        if (timing) {
-          const double ms = timed([&] { more = passes.drawNext(target, probeBudget, !marked); });
-          passes.setBudget(static_cast<long long>(
-              std::clamp<double>(std::floor(probeBudget * facts.maxDrawMs / ms), 1, static_cast<double>(fullBudget))));
-        } else {
-          more = passes.drawNext(target, passes.budget(), !marked);
-        }
-        marked = true;
+    const long long passEnd = s.passesAuto ? std::min(total, next + draws.autoPassTexels(timing ? probeSize : drawSize))
+                                           : total * (pass + 1) / s.passes;
+    draws.startRange(next, passEnd);
+    for (bool more = true; more; marked = true) {
+      if (!timing) {
+        more = draws.drawNext(target, drawSize, !marked);
+        continue;
       }
-      next = passEnd;
-    } else {
-      const long long passEnd =
-          s.passesAuto ? std::min(total, next + (timing ? probeTexels : perDraw)) : total * (pass + 1) / s.passes;
-      while (next < passEnd || !marked) {
-        const long long end = std::min(passEnd, next + (timing ? probeTexels : perDraw));
-        if (timing) {
-          const double ms = timed([&] { passes.draw(target, next, end, !marked); });
-          perDraw = static_cast<long long>(
-              std::clamp<double>(std::floor((end - next) * facts.maxDrawMs / ms), 1, static_cast<double>(byLoop)));
-        } else {
-          passes.draw(target, next, end, !marked);
-        }
-        next = end;
-        marked = true;
-      }
+      glFinish();
+      const auto t0 = Clock::now();
+      more = draws.drawNext(target, probeSize, !marked);
+      glFinish();
+      timing = false;
+      const double ms = std::max(1e-3, secondsSince(t0) * 1e3);
+      drawSize = static_cast<long long>(std::clamp<double>(std::floor(draws.lastDrawSize() * facts.maxDrawMs / ms), 1,
+                                                           static_cast<double>(fullSize)));
     }
+    next = passEnd;
     run.passesDone = pass + 1;
     facts.texelsVisited = static_cast<std::uint64_t>(next);
     if (!clock.observe(observer, run.passesDone, facts.spp(), 0, read)) break;
   }
-  facts.texelsPerDraw = static_cast<int>(passes.planned() ? passes.widestDraw() : perDraw);
-  facts.segments = passes.segments();
-  facts.drawPlan = passes.planned() ? "blocks" : "bound";
-  facts.nearTexels = static_cast<std::uint64_t>(passes.nearTexels());
-  run.draws = passes.draws();
+  facts.texelsPerDraw = static_cast<int>(draws.texelsPerDraw(drawSize));
+  facts.segments = draws.segments();
+  facts.drawPlan = draws.name();
+  facts.nearTexels = static_cast<std::uint64_t>(draws.nearTexels());
+  run.draws = draws.draws();
   facts.draws = run.draws;
   run.renderSeconds = clock.seconds();
   run.accumulation = read();
