@@ -142,3 +142,30 @@ def test_studio_silhouette_gets_brdf_samples_and_centre_environment_samples(tmp_
     assert silhouette.sum() > 20 and centre.sum() > 20
     assert share[silhouette].mean() < mean < share[centre].mean(), (share[silhouette].mean(), mean,
                                                                       share[centre].mean())
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--mis-cost", "2"], "auto and per-pixel"),  # the fixed split has no model to weigh
+    (["--mis-env-fraction", "per-pixel", "--mis-cost", "0"], "[0.01, 100]"),
+    (["--mis-env-fraction", "per-pixel", "--mis-cost", "nan"], "[0.01, 100]"),
+    (["--mis-heuristic", "optimum"], "optimal"),
+])
+def test_cost_model_and_heuristic_options_are_checked(tmp_path, scene, args, words):
+    proc, _ = render_mis(tmp_path, scene, "plain.envcdf", "--samples", "8", *args, name="bad")
+    assert proc.returncode == 64, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0], proc.stderr
+    assert not list(tmp_path.glob("bad*"))
+
+
+def test_the_cost_model_moves_the_split_and_is_recorded(tmp_path, scene):
+    # A dearer BRDF sample can only move pixels toward environment samples.
+    shares = []
+    for cost in ("0.5", "20"):
+        proc, out = render_mis(tmp_path, scene, "plain.envcdf", "--samples", "16", "--mis-env-fraction", "per-pixel",
+                               "--mis-cost", cost, name=f"c{cost.replace('.', 'p')}")
+        assert proc.returncode == 0, proc.stderr
+        _, attrs = read_exr(f"{out}.exr")
+        assert attrs["brdfibl:misCostModel"] == f"env=1 brdf={cost}"
+        shares.append(float(attrs["brdfibl:misEnvFraction"]))
+    assert shares[0] < shares[1], shares
