@@ -105,6 +105,10 @@ with tempfile.TemporaryDirectory() as t:
     ratios = {n: {} for n in names}
     for scene in scenes:
         eff = {k: [] for k in techniques}
+        # A first render of each program untimed: a shader the driver has not compiled yet (llvmpipe
+        # compiles at the first draw; Mesa's disk cache keeps it after) would cost that inside the budget.
+        for k, args in techniques.items():
+            render(tmp, scene, args, ["--samples", "1", "--passes", "1"])
         for _ in range(repeats):
             for k, args in techniques.items():
                 rel, seconds, _ = render(tmp, scene, args, timed)

@@ -5,7 +5,8 @@
 # --time-budget T, and measures the efficiency 1 / (relVar x render seconds), relVar the mean
 # over object pixels and RGB of the render's own variance of the mean / (mean^2 + 0.01) (every
 # estimator here is unbiased, tests/python/test_mis_allocation.py, so its variance is its MSE).
-# Repeats interleave the variants; medians over repeats. Prints per scene each mis variant's
+# Each program is drawn once untimed first (the driver's compile); repeats interleave the variants;
+# medians over repeats. Prints per scene each mis variant's
 # efficiency over the best single technique, then the goals' figures: variants within 10% of
 # the best single technique on every scene, the ratio on the scenes where both techniques
 # matter (glossy lobes under sky-sun and sunrise), and the probes' share of a 256-spp render.
