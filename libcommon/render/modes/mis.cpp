@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "gl/texture_upload.hpp"
 #include "render/metadata_text.hpp"
+#include "render/render_program.hpp"
 #include "render/modes/env_is.hpp"
 #include "render/montecarlo/mis_allocation.hpp"
 #include "render/montecarlo/mis_probe.hpp"
@@ -20,10 +21,14 @@ namespace {
 
 constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
 
-// The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t.
+// The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t; or,
+// when every object pixel draws one technique, that technique's program.
 class MisPassResources final : public PassResources {
  public:
   std::optional<gl::Texture> envCounts, alphaEnv, alphaBrdf;
+  std::optional<gl::ShaderProgram> single;
+  const gl::ShaderProgram* passProgram() const override { return single ? &*single : nullptr; }
+  int passAttachments() const override { return single ? 2 : 0; }
   void bind(const gl::ShaderProgram& program) const override {
     const auto bindUnit = [&](const std::optional<gl::Texture>& t, int unit, const char* sampler) {
       if (!t) return;
@@ -37,6 +42,19 @@ class MisPassResources final : public PassResources {
     glActiveTexture(GL_TEXTURE0);
   }
 };
+
+// env-is or brdf-is when every object pixel of the allocation draws only that technique.
+std::optional<Mode> singleTechnique(const MisPixelAllocation& a, const MisProbeImage& probe) {
+  bool allEnv = true, allBrdf = true;
+  for (std::size_t i = 0; i < probe.pixels.size(); ++i) {
+    if (!(probe.pixels[i].samples > 0)) continue;
+    allEnv &= a.envSamples[i] == a.samplesPerPass;
+    allBrdf &= a.envSamples[i] == 0;
+  }
+  if (allBrdf) return Mode::BrdfIs;
+  if (allEnv) return Mode::EnvIs;
+  return std::nullopt;
+}
 
 gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float, 3>>& values) {
   return gl::createFloatTexture2D(width, height, 3, values.front().data());
@@ -203,6 +221,16 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     run.companions[kMisAllocationSuffix] = std::move(allocation);
     run.mis.probe = a.report();
     settings.misEnvFraction = a.meanEnvShare;
+    // Every object pixel on one technique: mis's value is that technique's f / p_t from the same
+    // random numbers (dimensions 1 and 2 as env-is and brdf-is take them), so its own program
+    // renders the same estimate without mis's second technique's work and targets.
+    if (const std::optional<Mode> one = singleTechnique(a, probe); one) {
+      RenderSettings s = settings;
+      s.mode = *one;
+      resources->single.emplace(buildModeProgram(in.brdf, s));
+      resources->envCounts.reset();
+      run.mis.probe += std::string("; rendered by the ") + modeName(*one) + " program";
+    }
   } else {
     const double share =
         settings.misSampling == MisSampling::TwoSample
@@ -210,7 +238,9 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
             : settings.misEnvFraction;
     std::fill(envShares.begin(), envShares.end(), share);
   }
-  if (optimal) {
+  if (optimal && resources->single) {
+    run.mis.optimalPixels = 0;  // one technique: f / p_t whatever a is
+  } else if (optimal) {
     const MisControlImage probe =
         runMisControlProbe(*controlProbe, in.brdf, in.brdfTextures, settings, in.inputs, envShares);
     const MisControlVariates cv = solveMisControlVariates(probe, envShares);

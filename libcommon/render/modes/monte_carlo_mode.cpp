@@ -26,10 +26,17 @@ RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf&
   const std::unique_ptr<PassResources> resources =
       prepare(PrepareInputs{program, brdf, brdfTextures, inputs}, settings, prepared);
   const Image background = drawBackground(settings, in.mesh);
-  gl::FloatRenderTarget target(settings.width, settings.height, attachments(settings));
-  bindInputs(program, brdf, settings, inputs);
-  if (resources) resources->bind(program);
-  RenderRun run = runMonteCarloPasses(target, program, settings, samplesPerPass(settings),
+  const gl::ShaderProgram& passes = resources && resources->passProgram() ? *resources->passProgram() : program;
+  gl::FloatRenderTarget target(
+      settings.width, settings.height,
+      resources && resources->passAttachments() > 0 ? resources->passAttachments() : attachments(settings));
+  if (&passes != &program) {
+    passes.use();
+    brdfTextures.bind(passes);
+  }
+  bindInputs(passes, brdf, settings, inputs);
+  if (resources) resources->bind(passes);
+  RenderRun run = runMonteCarloPasses(target, passes, settings, samplesPerPass(settings),
                                       envSamplesPerPass(settings, inputs.envTableCompensated), inputs, background,
                                       prepared.mis.probeSeconds, observer);
   run.mis = std::move(prepared.mis);

@@ -19,6 +19,10 @@ class PassResources {
  public:
   virtual ~PassResources() = default;
   virtual void bind(const gl::ShaderProgram& program) const = 0;
+  // Another program for the passes, with its accumulation targets (mis whose every pixel
+  // draws one technique: that technique's own program); null: the mode's.
+  virtual const gl::ShaderProgram* passProgram() const { return nullptr; }
+  virtual int passAttachments() const { return 0; }
 };
 
 // What a preparation may read: the mode's program, the BRDF and its uploaded textures, the inputs.
