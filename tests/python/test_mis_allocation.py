@@ -169,3 +169,20 @@ def test_the_cost_model_moves_the_split_and_is_recorded(tmp_path, scene):
         assert attrs["brdfibl:misCostModel"] == f"env=1 brdf={cost}"
         shares.append(float(attrs["brdfibl:misEnvFraction"]))
     assert shares[0] < shares[1], shares
+
+
+def test_an_all_brdf_allocation_renders_brdf_is_exactly(tmp_path, scene):
+    # GGX 0.1 on a plane at 85 degrees under sky-sun: the probe gives every pixel BRDF samples
+    # only; the passes then run brdf-is's program on the same random numbers, so the image is
+    # brdf-is's bit for bit.
+    d, cube, _ = scene
+    common = [BRDFS / "ggx.brdf", "--param", "alpha=0.1", "--ibl", cube, "--mesh", "plane", "--mesh-tilt", "85",
+              "--resolution", "64", "--samples", "16", "--passes", "2", "--seed", "4", "--quiet"]
+    run("brdf-render", *common, "--mode", "brdf-is", "--export", tmp_path / "b.exr")
+    run("brdf-render", *common, "--cdf", d / "plain.envcdf", "--mode", "mis", "--mis-env-fraction", "per-pixel",
+        "--export", tmp_path / "m.exr")
+    b, _ = read_exr(tmp_path / "b.exr")
+    m, attrs = read_exr(tmp_path / "m.exr")
+    assert "rendered by the brdf-is program" in attrs["brdfibl:misProbe"], attrs["brdfibl:misProbe"]
+    assert float(attrs["brdfibl:misEnvFraction"]) == 0
+    assert np.array_equal(b, m)
