@@ -6,22 +6,13 @@ import math
 import sys
 from pathlib import Path
 
-from pipeline_data import MONTE_CARLO_MODES, by_scene, read_rows
-
-
-def log_log_slope(xs, ys):
-    """Least-squares slope of log y on log x (NaN with fewer than two distinct x)."""
-    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
-    if len(set(lx)) < 2:
-        return math.nan
-    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+from pipeline_data import MONTE_CARLO_MODES, by_scene, log_log_slope, method_of, read_rows
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("out")
-    parser.add_argument("--modes", required=True)
+    parser.add_argument("--modes", required=True, help="the methods: MODE under random, MODE+SAMPLER")
     parser.add_argument("--spp", required=True)
     parser.add_argument("--times", required=True)
     args = parser.parse_args()
@@ -34,7 +25,7 @@ def main():
         for name in [f"plots/{scene}.png", f"sheets/{scene}.png"]:
             if not (out / name).is_file() or (out / name).stat().st_size == 0:
                 problems.append(f"{name} missing")
-        budgets = {(r["mode"], r["budget"]) for r in srows}
+        budgets = {(method_of(r), r["budget"]) for r in srows}
         want = {(m, f"spp{n}") for m in modes for n in spp} | {(m, "t" + t.replace(".", "p")) for m in modes for t in times}
         if budgets != want or len(srows) != len(want):
             problems.append(f"{scene}: rows {sorted(budgets)} instead of {sorted(want)}")
@@ -46,9 +37,9 @@ def main():
             if r["nan_count"] != 0 or not math.isfinite(r["relmse"]):
                 problems.append(f"{scene}: {r['file']}: NaN")
         for m in modes:
-            if m not in MONTE_CARLO_MODES:
+            if m.partition("+")[0] not in MONTE_CARLO_MODES:
                 continue
-            ladder = sorted((r for r in srows if r["mode"] == m and r["budget"].startswith("spp")),
+            ladder = sorted((r for r in srows if method_of(r) == m and r["budget"].startswith("spp")),
                             key=lambda r: r["spp"])
             first, last = ladder[0], ladder[-1]
             # Expected ratio spp_last / spp_first; a quarter of it is a loose but failing bound.
@@ -59,7 +50,7 @@ def main():
             # samples each render's time bought (log-log slope below -1/2; an unbiased mode's is -1). Render
             # seconds themselves are not compared: a loaded machine reorders millisecond renders, and then
             # an equal-time render buys fewer samples than a large rung.
-            timed = [r for r in srows if r["mode"] == m and r["relmse"] > 0]
+            timed = [r for r in srows if method_of(r) == m and r["relmse"] > 0]
             slope = log_log_slope([r["spp"] for r in timed], [r["relmse"] for r in timed])
             if not slope < -0.5:
                 problems.append(f"{scene}: {m}: relMSE does not fall with the samples its time bought "

@@ -37,13 +37,17 @@ def row_for(exr_path, refs):
     base = exr_path.with_suffix("")
     scene_dir = exr_path.parent
     image, attrs = read_exr(exr_path)
-    variance, _ = read_exr(base.with_name(base.name + ".variance.exr"))
+    # A sobol render has no variance image (brdf-render refuses --variance there: a
+    # scrambled sequence's sample spread is not its error): its rel_variance is NaN.
+    variance_path = base.with_name(base.name + ".variance.exr")
+    variance = read_exr(variance_path)[0] if variance_path.exists() else None
     diff = load_json(base.with_name(base.name + ".json"))
     stats = load_json(base.with_name(base.name + ".stats.json"))[0]
     ref = reference_of(scene_dir, refs)
     mask = object_mask(ref) & object_mask(image)
     y = ref[mask][:, :3].astype(np.float64)
-    rel_variance = float(np.mean(variance[mask][:, :3] / (y * y + 0.01))) if mask.any() else math.nan
+    rel_variance = (float(np.mean(variance[mask][:, :3] / (y * y + 0.01)))
+                    if mask.any() and variance is not None else math.nan)
     ly, lx = luminance(y), luminance(image[mask][:, :3].astype(np.float64))
     lit = ly > 1e-6 * max(float(ly.max()) if ly.size else 0.0, 1e-30)
     median_ratio = float(np.median(lx[lit] / ly[lit])) if lit.any() else math.nan
@@ -54,21 +58,23 @@ def row_for(exr_path, refs):
     # Light it renders against the reference's (an estimator that never reaches a small
     # bright light through a lobe's tail renders less, however low its variance estimate).
     energy_ratio = float(lx.sum() / ly.sum()) if ly.sum() > 0 else math.nan
-    mode, budget = split_render_name(base.name)
+    mode, sampler, budget = split_render_name(base.name)
+    # The sampler the render used, as its metadata says (none for a mode that takes none).
+    used = attrs.get("brdfibl:sampler", "none")
     material, env, view = (scene_dir.name.split("@") + ["", ""])[:3]
     relmse = diff["overall"]["relmse"]
     return {
         "scene": scene_dir.name, "material": material, "brdf": Path(attrs["brdfibl:brdf"]).name,
         "parameters": attrs.get("brdfibl:parameters", ""), "environment": env, "view": view,
         "theta": attrs["brdfibl:theta"], "phi": attrs["brdfibl:phi"], "mode": attrs["brdfibl:mode"],
-        "budget": budget, "spp": attrs["brdfibl:spp"], "passes": attrs["brdfibl:passes"],
+        "sampler": used, "budget": budget, "spp": attrs["brdfibl:spp"], "passes": attrs["brdfibl:passes"],
         "render_seconds": attrs["brdfibl:renderSeconds"], "total_seconds": attrs["brdfibl:totalSeconds"],
         "object_samples": stats["object_samples"], "mse": diff["overall"]["mse"],
         "relmse": "nan" if relmse is None else relmse, "nan_count": attrs["brdfibl:nanCount"],
         "rel_variance": f"{rel_variance:.9g}", "median_ratio": f"{median_ratio:.9g}",
         "light_median_ratio": f"{light_median_ratio:.9g}", "energy_ratio": f"{energy_ratio:.9g}",
         "renderer": attrs["brdfibl:glRenderer"], "file": str(exr_path),
-    } if mode == attrs["brdfibl:mode"] else None
+    } if mode == attrs["brdfibl:mode"] and (used == sampler or (used == "none" and "+" not in base.name)) else None
 
 
 def main():
@@ -82,7 +88,7 @@ def main():
     for path in args.renders:
         row = row_for(path, refs)
         if row is None:
-            raise SystemExit(f"collect.py: {path}: its metadata names another mode than its file name")
+            raise SystemExit(f"collect.py: {path}: its metadata names another mode or sampler than its file name")
         rows.append(row)
     for scene_rows in by_scene(rows).values():
         numbers = [{**r, "render_seconds": float(r["render_seconds"]), "object_samples": float(r["object_samples"])}

@@ -1,10 +1,10 @@
-"""An equal-time contact sheet of one scene: the modes' PNGs side by side
-(ImageMagick montage), each with its relMSE written under it."""
+"""An equal-time contact sheet of one scene: the methods' PNGs (a mode under a
+sampler) side by side (ImageMagick montage), each with its relMSE written under it."""
 import argparse
 import subprocess
 from pathlib import Path
 
-from pipeline_data import read_rows
+from pipeline_data import method_of, read_rows
 
 FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # fonts-dejavu-core
 
@@ -15,11 +15,11 @@ def main():
     parser.add_argument("--scene", required=True)
     parser.add_argument("--budget", required=True, help="the render budget shown, e.g. t0p5")
     parser.add_argument("--seconds", required=True, help="that budget in seconds, for the title")
-    parser.add_argument("--modes", required=True)
+    parser.add_argument("--modes", required=True, help="the methods: MODE under random, MODE+SAMPLER")
     parser.add_argument("--scenes-dir", required=True)
     parser.add_argument("-o", "--output", required=True)
     args = parser.parse_args()
-    rows = {(r["mode"], r["budget"]): r for r in read_rows(args.csv) if r["scene"] == args.scene}
+    rows = {(method_of(r), r["budget"]): r for r in read_rows(args.csv) if r["scene"] == args.scene}
     # ImageMagick's default font (helvetica) is not installed on Debian: name a shipped one.
     command = ["montage", "-font", FONT, "-background", "#303030", "-fill", "white", "-pointsize", "11"]
     for mode in args.modes.split():

@@ -1,20 +1,51 @@
 """What the pipeline's Python steps share: the results table's columns, reading
-EXR renders with their metadata, and the scene/budget naming of Makefile.pipeline."""
+EXR renders with their metadata, the scene/method/budget naming of Makefile.pipeline
+and the log-log slope of error against time."""
 import csv
 import json
+import math
 from pathlib import Path
 
 import numpy as np
 import OpenImageIO as oiio
 
 COLUMNS = ["scene", "material", "brdf", "parameters", "environment", "view", "theta", "phi", "mode",
-           "budget", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
+           "sampler", "budget", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
            "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "modelled_seconds",
            "renderer", "file"]
 NUMERIC = {"theta", "phi", "spp", "passes", "render_seconds", "total_seconds", "object_samples", "mse", "relmse",
            "nan_count", "rel_variance", "median_ratio", "light_median_ratio", "energy_ratio", "modelled_seconds"}
 # Modes whose estimate is unbiased by construction (all the Monte Carlo ones).
 MONTE_CARLO_MODES = ["uniform", "env-is", "brdf-is", "mis"]
+# brdf-render --sampler values, the default first; "none" is the CSV's sampler of a mode that
+# takes none (directional). A method is a mode under a sampler: the mode's name under the
+# default sampler (file names and reports of a default run are as before), MODE+SAMPLER under
+# another ("env-is+sobol"), so both samplers' renders of a scene coexist.
+SAMPLERS = ["random", "sobol"]
+
+
+def method_name(mode, sampler):
+    return mode if sampler in (SAMPLERS[0], "none") else f"{mode}+{sampler}"
+
+
+def method_of(row):
+    return method_name(row["mode"], row["sampler"])
+
+
+def method_order(method):
+    """Sort key: the modes in MONTE_CARLO_MODES order, each mode's samplers in SAMPLERS order."""
+    mode, _, sampler = method.partition("+")
+    rank = MONTE_CARLO_MODES.index(mode) if mode in MONTE_CARLO_MODES else len(MONTE_CARLO_MODES)
+    return rank, mode, SAMPLERS.index(sampler) if sampler in SAMPLERS else (0 if not sampler else len(SAMPLERS))
+
+
+def log_log_slope(xs, ys):
+    """Least-squares slope of log y on log x (NaN with fewer than two distinct x)."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    if len(set(lx)) < 2:
+        return math.nan
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
 
 
 def read_exr(path):
@@ -30,9 +61,10 @@ def read_exr(path):
 
 
 def split_render_name(stem):
-    """'env-is-spp16' -> ('env-is', 'spp16'); 'mis-t0.5' -> ('mis', 't0.5')."""
-    mode, _, budget = stem.rpartition("-")
-    return mode, budget
+    """'env-is-spp16' -> ('env-is', 'random', 'spp16'); 'mis+sobol-t0p5' -> ('mis', 'sobol', 't0p5')."""
+    method, _, budget = stem.rpartition("-")
+    mode, _, sampler = method.partition("+")
+    return mode, sampler or SAMPLERS[0], budget
 
 
 def budget_kind(budget):
@@ -51,14 +83,24 @@ def cost_per_sample(rows):
 
 
 def modelled_seconds(rows):
-    """Each render's time on the robust axis: its object samples times its mode's least
+    """Each render's time on the robust axis: its object samples times its method's least
     cost per sample (rows of one scene; the raw seconds stay in render_seconds).
     Monotone in the samples, where a loaded machine reorders millisecond renders."""
-    modes = {}
+    methods = {}
     for r in rows:
-        modes.setdefault(r["mode"], []).append(r)
-    cost = {m: cost_per_sample(mode_rows) for m, mode_rows in modes.items()}
-    return [r["object_samples"] * cost[r["mode"]] for r in rows]
+        methods.setdefault(method_of(r), []).append(r)
+    cost = {m: cost_per_sample(method_rows) for m, method_rows in methods.items()}
+    return [r["object_samples"] * cost[method_of(r)] for r in rows]
+
+
+def convergence_slope(rows):
+    """Least-squares slope of log relMSE over log modelled seconds, over all of one
+    method's renders (ladder and equal-time) with both positive and finite: -1 for an
+    unbiased Monte Carlo estimator, below -1 for a quasi-Monte Carlo one on a smooth
+    integrand, near 0 for a bias floor."""
+    pts = [(r["modelled_seconds"], r["relmse"]) for r in rows
+           if all(math.isfinite(v) and v > 0 for v in (r["modelled_seconds"], r["relmse"]))]
+    return log_log_slope([t for t, _ in pts], [e for _, e in pts])
 
 
 def read_rows(csv_path):

@@ -1,9 +1,11 @@
 """The pipeline's report (report.md, report.html and a three-line summary.txt). It
-opens with one table of scenes x modes, each cell the mode's efficiency relative
+opens with one table of scenes x methods (a method is a mode under a sampler:
+`mis` under random, `mis+sobol`), each cell the method's efficiency relative
 to the scene's best (colour-coded in the HTML, the winner marked), then the flags
-grouped by kind; then per scene: the time each mode needs to reach relMSE 1e-2
-and 1e-3, the efficiency ranking, the cost per
-sample of mis over env-is, the reference's own check, and flags for a mode that
+grouped by kind, then a table of scenes x methods of convergence slopes; then per
+scene: the time each method needs to reach relMSE 1e-2 and 1e-3, its convergence
+slope, the efficiency ranking, the cost per sample of mis over env-is and of each
+sampler over random, the reference's own check, and flags for a method that
 produces NaN, that is biased, or that cannot reach the BRDF's lobe. The markdown
 links the plots and contact sheets; the HTML embeds them (data: URIs), so it
 stands alone.
@@ -15,9 +17,13 @@ Rules (docs/pipeline.md states them for users):
 - time to a target: log-log interpolation of relMSE against those seconds over
   all of a mode's renders; beyond the last render, extrapolated along the slope
   of its last three ladder rungs when that slope is falling (marked ~).
+- convergence slope: the least-squares slope of log relMSE over log seconds over
+  all of a method's renders (-1 for independent samples; steeper for a QMC
+  sampler on a smooth integrand; near 0 at a bias floor).
 - efficiency: 1 / (relMSE x seconds), the median over the mode's
   equal-time renders (the ladder's when there are none); ranked best first.
-- biased or under-sampled: over the last three rungs of the sample ladder, relMSE
+- biased or under-sampled (random only: it needs the renderer's variance
+  estimate, which a sobol render has not): over the last three rungs of the sample ladder, relMSE
   falls by less than a factor 1.5 per 4x samples while the renderer's own variance
   estimate falls by more than 2.5x, and relMSE exceeds twice that estimate; when
   the render holds less light than the reference, the flag says by how much (a
@@ -40,8 +46,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline_data import (MONTE_CARLO_MODES, budget_kind, by_scene, cost_per_sample, load_json, object_mask,
-                           read_exr, read_rows)
+from pipeline_data import (SAMPLERS, budget_kind, by_scene, convergence_slope, cost_per_sample, load_json,
+                           method_of, method_order, object_mask, read_exr, read_rows)
 
 TARGETS = [1e-2, 1e-3]
 
@@ -166,25 +172,36 @@ def fmt_time(value):
     return f"{how}{seconds:.3g} s"
 
 
+def fmt_slope(slope):
+    return "-" if math.isnan(slope) else f"{slope:.2f}"
+
+
 def scene_section(scene, rows, scenes_dir, plots, sheets):
-    order = MONTE_CARLO_MODES
-    modes = sorted({r["mode"] for r in rows}, key=lambda m: order.index(m) if m in order else len(order))
-    per_mode = {m: [r for r in rows if r["mode"] == m] for m in modes}
+    # A "mode" here is a method: the mode under random (its plain name), MODE+SAMPLER otherwise.
+    modes = sorted({method_of(r) for r in rows}, key=method_order)
+    per_mode = {m: [r for r in rows if method_of(r) == m] for m in modes}
     mode_flags = {m: flags(m, per_mode[m]) for m in modes}
     eff = {m: efficiency(per_mode[m]) for m in modes}
+    slope = {m: convergence_slope(per_mode[m]) for m in modes}
     ranked = sorted((m for m in modes if not math.isnan(eff[m])), key=lambda m: -eff[m])
-    table = [["mode"] + [f"time to relMSE {t:g}" for t in TARGETS] + ["efficiency 1/(relMSE s)", "rank",
-                                                                       "least s per M samples", "NaN/Inf samples", "flags"]]
+    table = [["method"] + [f"time to relMSE {t:g}" for t in TARGETS] + [
+        "slope log relMSE / log s", "efficiency 1/(relMSE s)", "rank", "least s per M samples", "NaN/Inf samples",
+        "flags"]]
     for m in modes:
         cps = cost_per_sample(per_mode[m])
         table.append([m] + [fmt_time(time_to(per_mode[m], t)) for t in TARGETS] +
-                     [f"{eff[m]:.3g}", rank_of(m, eff) if m in ranked else "-", f"{cps * 1e6:.3g}",
+                     [fmt_slope(slope[m]), f"{eff[m]:.3g}", rank_of(m, eff) if m in ranked else "-", f"{cps * 1e6:.3g}",
                       f"{nan_samples(per_mode[m]):.0f}", "; ".join(mode_flags[m]) or "-"])
     notes = []
     mis_over_env_is = math.nan
     if "mis" in modes and "env-is" in modes:
         mis_over_env_is = cost_per_sample(per_mode["mis"]) / cost_per_sample(per_mode["env-is"])
         notes.append(f"Cost per sample of mis over env-is: {mis_over_env_is:.2f}x.")
+    for sampler in SAMPLERS[1:]:
+        over = [f"{m} {cost_per_sample(per_mode[f'{m}+{sampler}']) / cost_per_sample(per_mode[m]):.2f}x"
+                for m in modes if f"{m}+{sampler}" in per_mode]
+        if over:
+            notes.append(f"Cost per sample of {sampler} over random: {', '.join(over)}.")
     exact = [m for m in ranked if math.isinf(eff[m])]
     if len(exact) > 1:
         notes.append(f"Exact (relMSE 0 at equal time): {', '.join(exact)}; no ranking among them.")
@@ -209,7 +226,7 @@ def scene_section(scene, rows, scenes_dir, plots, sheets):
     return {"scene": scene, "what": what, "table": table, "notes": notes,
             "plot": f"{plots}/{scene}.png", "sheet": f"{sheets}/{scene}.png",
             "flags": reference_flags + [(m, f) for m in modes for f in mode_flags[m]],
-            "modes": modes, "efficiency": eff, "checked": check.exists(), "ranked": ranked,
+            "modes": modes, "efficiency": eff, "slope": slope, "checked": check.exists(), "ranked": ranked,
             "mis_over_env_is": mis_over_env_is}
 
 
@@ -240,8 +257,7 @@ def flags_by_kind(sections):
 
 
 def all_modes(sections):
-    order = MONTE_CARLO_MODES
-    return sorted({m for s in sections for m in s["modes"]}, key=lambda m: order.index(m) if m in order else len(order))
+    return sorted({m for s in sections for m in s["modes"]}, key=method_order)
 
 
 def winner(section):
@@ -278,6 +294,17 @@ def overview_cells(sections):
             cells.append((text, rel, m == win or (win == "exact" and exact), m in flagged))
         table.append((s["scene"], cells))
     return modes, table
+
+
+SLOPES_CAPTION = ("Each cell: the least-squares slope of log relMSE over log seconds over all of the method's "
+                  "renders, ladder and equal-time: -1 for independent samples, steeper where a low-discrepancy "
+                  "sampler pays off (a smooth integrand), near 0 at a bias floor.")
+
+
+def slope_cells(sections):
+    """(methods, [(scene, [slope text per method]), ...])."""
+    modes = all_modes(sections)
+    return modes, [(s["scene"], [fmt_slope(s["slope"].get(m, math.nan)) for m in modes]) for s in sections]
 
 
 OVERVIEW_CAPTION = ("Each cell: the mode's efficiency, 1 / (relMSE x seconds) over its equal-time renders, "
@@ -328,6 +355,10 @@ def markdown(sections):
         lines += ["", f"### {kind} ({len(items)})", ""] + [f"- {scene}: **{m}**: {f}" for scene, m, f in items]
     if not kinds:
         lines += ["", "None."]
+    modes, slopes = slope_cells(sections)
+    lines += ["", "## Convergence slopes", "", "| scene | " + " | ".join(modes) + " |", "|---|" + "---|" * len(modes)]
+    lines += [f"| [{scene}](#{scene}) | " + " | ".join(cells) + " |" for scene, cells in slopes]
+    lines += ["", SLOPES_CAPTION]
     for s in sections:
         lines += ["", f"## {s['scene']}", "", s["what"], ""]
         lines.append("| " + " | ".join(s["table"][0]) + " |")
@@ -388,6 +419,12 @@ def html_page(sections, base):
         out.append("</ul>")
     if not kinds:
         out.append("<p>None.</p>")
+    modes, slopes = slope_cells(sections)
+    out.append("<h2>Convergence slopes</h2><table id='slopes'><tr><th>scene</th>" +
+               "".join(f"<th>{e(m)}</th>" for m in modes) + "</tr>")
+    out += [f"<tr><td><a href='#{e(scene)}'>{e(scene)}</a></td>" + "".join(f"<td class='rel'>{c}</td>" for c in cells) +
+            "</tr>" for scene, cells in slopes]
+    out.append(f"</table><p class='caption'>{inline(SLOPES_CAPTION)}</p>")
     for s in sections:
         out.append(f"<h2 id='{e(s['scene'])}'>{e(s['scene'])}</h2><p>{inline(s['what'])}</p><table>")
         out.append("<tr>" + "".join(f"<th>{e(c)}</th>" for c in s["table"][0]) + "</tr>")

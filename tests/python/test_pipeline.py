@@ -10,9 +10,10 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from conftest import BIN_DIR, SOURCE_DIR, run, scaled
+from conftest import BIN_DIR, SOURCE_DIR, read_exr, run, scaled
 
 MAKE = ["make", "--no-print-directory", "-f", str(SOURCE_DIR / "Makefile.pipeline"), "-C", str(SOURCE_DIR)]
 
@@ -272,3 +273,62 @@ def test_the_stiff_set_has_ward_1e3_by_0p5(tmp_path):
     proc = make("-n", "report", "SCENES=stiff", "BRDFS=ward-1e-3x0.5", "RES=16", "SPP=4", "TIMES=0.1", f"OUT={tmp_path}")
     renders = [line for line in proc.stdout.splitlines() if "brdf-render" in line and "ward_xy.brdfc" in line]
     assert renders and all("--param alpha_x=0.001 --param alpha_y=0.5" in line for line in renders), proc.stdout
+
+
+def slopes_table(md):
+    """The report's 'Convergence slopes' table: {scene: {method: slope text}}."""
+    lines = md[md.index("## Convergence slopes"):].split("\n\n")[1].splitlines()
+    methods = [c.strip() for c in lines[0].strip("|").split("|")][1:]
+    table = {}
+    for line in lines[2:]:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        table[re.sub(r"\[([^]]*)\].*", r"\1", cells[0])] = dict(zip(methods, cells[1:]))
+    return table
+
+
+def test_the_samplers_dimension_and_each_methods_convergence_slope(tmp_path):
+    """SAMPLERS="random sobol": each mode's renders under both samplers side by side (random's
+    names as before, MODE+sobol-BUDGET for sobol's), the CSV's sampler column from the renders'
+    metadata, and the report's slope of log relMSE over log seconds per method, recomputed
+    here from the renders' own imgdiff and stats files."""
+    out = tmp_path / "out"
+    make("report", "SCENES=smoke", "BRDFS=lambert", "MODES=env-is brdf-is", "SAMPLERS=random sobol", "SPP=4 16 64 256",
+         "TIMES=0.1", "RES=16", "FACE=16", "CHECK_SPP=256", f"OUT={out}", "-j2")
+    scene = out / "scenes" / "lambert@studio@front"
+    methods = ["env-is", "env-is+sobol", "brdf-is", "brdf-is+sobol"]
+    budgets = ["spp4", "spp16", "spp64", "spp256", "t0p1"]
+    with open(out / "results.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert sorted((r["mode"], r["sampler"], r["budget"]) for r in rows) == sorted(
+        (m.split("+")[0], "sobol" if "+" in m else "random", b) for m in methods for b in budgets)
+    for r in rows:
+        name = Path(r["file"]).name
+        assert name == f"{r['mode']}{'+sobol' if r['sampler'] == 'sobol' else ''}-{r['budget']}.exr", name
+        assert read_exr(r["file"])[1]["brdfibl:sampler"] == r["sampler"]
+        # sobol has no variance image (brdf-render refuses one), random keeps its own.
+        assert Path(r["file"].replace(".exr", ".variance.exr")).exists() == (r["sampler"] == "random")
+    # The slope from the files: relMSE from each render's imgdiff JSON, seconds its object samples
+    # times its method's least render seconds per object sample.
+    renders = {m: [(json.loads((scene / f"{m}-{b}.json").read_text())["overall"]["relmse"],
+                    json.loads((scene / f"{m}-{b}.stats.json").read_text())[0]) for b in budgets] for m in methods}
+    table = slopes_table((out / "report.md").read_text())["lambert@studio@front"]
+    assert sorted(table) == sorted(methods), table
+    slopes = {}
+    for m, pts in renders.items():
+        cost = min(s["render_seconds"] / s["object_samples"] for _, s in pts)
+        lx = np.log([s["object_samples"] * cost for _, s in pts])
+        slopes[m] = np.polyfit(lx, np.log([e for e, _ in pts]), 1)[0]
+        assert float(table[m]) == pytest.approx(slopes[m], abs=0.0051), (m, table[m], slopes[m])
+    # The per-scene table has the same slopes in its own column.
+    md = (out / "report.md").read_text()
+    header = next(line for line in md.splitlines() if line.startswith("| method |"))
+    col = [c.strip() for c in header.strip("|").split("|")].index("slope log relMSE / log s")
+    for m in methods:
+        line = next(line for line in md.splitlines() if line.startswith(f"| {m} |"))
+        assert [c.strip() for c in line.strip("|").split("|")][col] == table[m]
+    assert "Cost per sample of sobol over random: env-is " in md
+    # Lambert under the studio map is smooth enough for sobol to pay off (measured -1.04 and
+    # -0.90 under random, -1.42 and -1.41 under sobol): the sampler reached the renders.
+    assert all(slopes[f"{m}+sobol"] < slopes[m] - 0.2 for m in ["env-is", "brdf-is"]), slopes
+    proc = make("-n", "report", "SCENES=smoke", "SAMPLERS=random halton", f"OUT={out}", check=False)
+    assert proc.returncode != 0 and "unknown sampler 'halton'" in proc.stderr, proc.stderr

@@ -16,7 +16,7 @@ import report  # noqa: E402
 
 def row(budget, relmse, seconds, spp=16, rel_variance=None, median_ratio=1.0, light_median_ratio=1.0, energy_ratio=1.0,
         nan_count=0.0):
-    return {"budget": budget, "relmse": float(relmse), "render_seconds": float(seconds),
+    return {"budget": budget, "sampler": "random", "relmse": float(relmse), "render_seconds": float(seconds),
             "modelled_seconds": float(seconds), "spp": float(spp),
             "rel_variance": float(relmse if rel_variance is None else rel_variance), "median_ratio": median_ratio,
             "light_median_ratio": light_median_ratio,
