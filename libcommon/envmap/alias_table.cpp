@@ -189,7 +189,7 @@ AliasCells buildAliasTable(std::span<const float> weights) {
   return AliasCells(table);
 }
 
-std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
+std::vector<AliasUnits> aliasShares(std::span<const AliasCell> table) {
   // Sums of 2^-64 units, exact in 128 bits: cell k keeps T_k and gives 2^64 - T_k
   // to its alias (a cell aliased to itself keeps everything).
   const std::size_t n = table.size();
@@ -204,6 +204,12 @@ std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
     units[k] += t;
     units[c.alias] += kCell - t;
   }
+  return units;
+}
+
+std::vector<double> aliasProbabilities(std::span<const AliasCell> table) {
+  const std::size_t n = table.size();
+  const std::vector<u128> units = aliasShares(table);
   std::vector<double> p(n);
   const double scale = std::ldexp(1.0, -64) / static_cast<double>(n);
   for (std::size_t k = 0; k < n; ++k) p[k] = toDouble(units[k]) * scale;

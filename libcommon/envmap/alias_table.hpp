@@ -40,7 +40,11 @@ AliasCells buildAliasTable(std::span<const float> weights);
 // (<= 0: every core).
 void buildAliasTableInPlace(PopulatedArray<AliasCell>& cells, int threads);
 
-// The probability of every cell under the stored table, from its integers alone.
+// Every cell's share under the stored table, from its integers alone, exactly: in units of
+// 2^-64 of a cell (so they sum to n * 2^64), the probability times n * 2^64.
+using AliasUnits = unsigned __int128;
+std::vector<AliasUnits> aliasShares(std::span<const AliasCell> table);
+// The probability of every cell under the stored table (its share, in double).
 std::vector<double> aliasProbabilities(std::span<const AliasCell> table);
 
 // The cell a 64-bit index draw (hi, lo) and 64-bit coin (hi, lo) select:

@@ -8,7 +8,7 @@
 namespace ibl::render {
 
 Renderer::Renderer(const CubeMap& cube, const EnvDistribution* dist)
-    : cube_(uploadRadianceCube(cube, dist)), cubeMap_(cube) {
+    : cube_(uploadRadianceCube(cube, dist)), cubeMap_(cube), dist_(dist) {
   if (dist) envTable_.emplace(*dist);
   envTableCompensated_ = dist && dist->info.misCompensated;
 }
@@ -26,6 +26,7 @@ RenderRun Renderer::render(const brdf::CompiledBrdf& brdf, const RenderSettings&
   if (mode.usesEnvDistribution() && !envTable_)
     throw ToolError("", "the " + mode.name() + " mode needs an environment distribution");
   if (usesMesh(settings) && !mesh_) throw ToolError(settings.mesh, "no mesh was loaded for this render");
+  if (settings.sampler == Sampler::Sobol && mode.usesEnvDistribution()) envList_.prepareWalk(*dist_);
   glActiveTexture(GL_TEXTURE0 + kCubeUnit);
   glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
   const ModeInputs inputs{cubeMap_,

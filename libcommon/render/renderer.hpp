@@ -21,7 +21,8 @@ namespace ibl::render {
 
 class Renderer {
  public:
-  // dist: needed for env-is and mis, ignored otherwise (may be null then).
+  // dist: needed for env-is and mis, ignored otherwise (may be null then). Kept: the first
+  // sobol render of those modes builds its environment walk from it, so it outlives the renderer.
   Renderer(const CubeMap& cube, const EnvDistribution* dist);
   // glRenderer: GL_RENDERER, to tell llvmpipe (no draw-time target by default) from a GPU.
   void setGlRenderer(std::string name) { glRenderer_ = std::move(name); }
@@ -37,6 +38,7 @@ class Renderer {
  private:
   gl::Texture cube_;
   CubeMap cubeMap_;  // the convolution reads its texels on the CPU
+  const EnvDistribution* dist_;
   std::string glRenderer_;
   std::optional<gl::EnvSamplingTextures> envTable_;
   bool envTableCompensated_ = false;  // mis keeps a BRDF sample in every pass (misEnvSamples)

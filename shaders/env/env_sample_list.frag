@@ -6,13 +6,15 @@
 // centre). Written: (world direction, pdfEnv) and (radiance, 0), so a
 // render shader needs neither the alias table nor the cube for an environment sample.
 // ibl_uListSobol: entry k is instead index ibl_uListBase + k of the render's one Owen-scrambled
-// Sobol sequence (common/sobol.glsl): dimension pair 0 the table's 32-bit index and coin
-// fractions (their low 32 bits from the hash of (index, seed ^ "envl", "lows")), pair 1 the
-// point in the texel, each pair with its own index shuffle; the scrambles depend on the seed
-// only, so every draw's list is a block of the same sequence.
+// Sobol sequence (common/sobol.glsl): dimension pair 0's x the top word of the 96-bit fraction
+// that walks the table in a space-filling order (env/env_walk.glsl; its low 64 bits from the
+// hash of (index, seed ^ "envl", "lows")), so the sequence's stratification stays compact on
+// the sphere; pair 1 the point in the texel, each pair with its own index shuffle; the
+// scrambles depend on the seed only, so every draw's list is a block of the same sequence.
 #include "common/random.glsl"
 #include "common/sobol.glsl"
 #include "env/env_sampling.glsl"
+#include "env/env_walk.glsl"
 
 uniform samplerCube ibl_uEnvCube;  // radiance, and the texel's table probability in alpha
 uniform mat3 ibl_uEnvToWorld;      // R = Rx(theta) Ry(phi)
@@ -28,23 +30,26 @@ layout(location = 1) out vec4 ibl_outRadiance;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
-  uvec4 bits;
-  vec2 u;
+  ivec3 texel;
+  vec2 ab = vec2(0.0);
+  vec3 d;
   if (ibl_uListSobol) {
     uint q = ibl_uListBase + k;
     uvec2 a = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(0u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);  // "sobl"
     uvec2 b = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(1u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);
-    uvec4 low = ibl_pcg4d(uvec4(q, 0u, ibl_uListSeed, 0x6c6f7773u));  // "lows"
-    bits = uvec4(a.x, low.x, a.y, low.y);
-    u = vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
+    vec2 u = vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
+    if (ibl_uEnvUniform) {
+      texel = ivec3(0, 0, -1);
+      d = ibl_envUniformDirection(u);
+    } else {
+      uvec4 low = ibl_pcg4d(uvec4(q, 0u, ibl_uListSeed, 0x6c6f7773u));  // "lows"
+      texel = ibl_envTexelOfIndex(ibl_envWalkTexel(uvec3(a.x, low.x, low.y)));
+      d = ibl_envTexelDirection(texel, u, ab);
+    }
   } else {
     uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
-    bits = ibl_randomBlock(key, 0u);
-    u = ibl_unit2(ibl_randomBlock(key, 1u));
+    d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)), texel, ab);
   }
-  ivec3 texel;
-  vec2 ab;
-  vec3 d = ibl_sampleEnvDirection(bits, u, texel, ab);
   // The radiance and probability of the texel drawn, never of a neighbour the sampled point
   // rounds onto (the uniform fallback has no texel: its pdf is constant).
   vec4 t = textureLod(ibl_uEnvCube, ibl_uEnvUniform ? d : ibl_envTexelCentre(texel), 0.0);

@@ -69,8 +69,12 @@ def test_random_is_the_default_metadata_and_refusals(tmp_path, studio):
     common = ["--ibl", studio, "--resolution", "12", "--samples", "4", "--mode", "mis"]
     a, attrs = render(tmp_path, "a", "lambert.brdf", *common)
     b, _ = render(tmp_path, "b", "lambert.brdf", *common, "--sampler", "random")
-    s, sattrs = render(tmp_path, "s", "lambert.brdf", *common, "--sampler", "sobol")
+    # --error-log's rows end with the sampler (any image of the size serves as its reference).
+    s, sattrs = render(tmp_path, "s", "lambert.brdf", *common, "--sampler", "sobol", "--reference", tmp_path / "a.exr",
+                       "--error-log", tmp_path / "s.csv")
     assert attrs["brdfibl:sampler"] == "random" and sattrs["brdfibl:sampler"] == "sobol"
+    log = (tmp_path / "s.csv").read_text().splitlines()
+    assert log[0].endswith(",sampler") and [row.split(",")[-1] for row in log[1:]] == ["sobol"], log
     assert a.tobytes() == b.tobytes() and a.tobytes() != s.tobytes()
     _, cattrs = render(tmp_path, "c", "lambert.brdf", "--ibl", studio, "--resolution", "8", "--mode", "convolution")
     assert "brdfibl:sampler" not in cattrs
@@ -117,21 +121,33 @@ def courtyard(tmp_path_factory, smooth):
     return cube
 
 
-@pytest.mark.parametrize("brdf,params", [("lambert.brdf", []), ("ggx.brdf", ["--param", "alpha=0.3"])],
+# The modes whose estimate involves the BRDF's own sampling pdf (brdf-is, and mis's weights):
+# GGX checks those; lambert checks every mode (uniform's and env-is's f L / p is unbiased
+# for any f once p is right, and lambert's f is exact in the convolution).
+BRDF_SAMPLED_MODES = ["brdf-is", "mis", "mis-one-sample", "mis-auto"]
+
+
+@pytest.mark.parametrize("brdf,params,modes", [("lambert.brdf", [], list(MODES)),
+                                               ("ggx.brdf", ["--param", "alpha=0.3"], BRDF_SAMPLED_MODES)],
                          ids=["lambert", "ggx"])
-def test_every_mode_is_unbiased_over_16_seeds(tmp_path, courtyard, brdf, params):
+def test_every_mode_is_unbiased_over_16_seeds(tmp_path, courtyard, brdf, params, modes):
     # A scrambled Sobol render's own sample spread is not its error: the spread of 16
     # independent seeds is. Per pixel and channel t = (mean - reference) / (sd / 4) with 15
     # degrees of freedom, Sidak-corrected over the image, and mean t^2 near 15/13. 1024 spp: at
     # 16 the courtyard's bright texels make uniform's estimates so skewed that the t-test
     # fails under random as well (max |t| 7.8), and at 256 one-sample mis still has one pixel
     # of lambert at t = -7.6 that is gone at 1024 (skew, not bias: a bias grows in t with spp).
+    # Power: over the ~500 values of the image (16 x 16, 164 object pixels), mean t^2 has a
+    # standard deviation near 0.08 (Var t^2 = 3.4 at 15 dof), so a bias of 0.7 standard errors
+    # in every pixel (mean t^2 1.15 (1 + 0.5)) fails the 1.7 bound; one pixel biased by 6
+    # standard errors fails the Sidak bound (5.6 at this image size).
     common = ["--ibl", courtyard, "--resolution", "16", "--background", "transparent", *params]
     ref, _ = render(tmp_path, "ref", brdf, *common, "--mode", "convolution", "--convolution-definition", "4")
     mask = object_mask(ref)
     n = int(mask.sum()) * 3
     tc = t_critical(15, 1 - (1 - 0.01) ** (1 / n))
-    for mode, args in MODES.items():
+    for mode in modes:
+        args = MODES[mode]
         xs = np.stack([render(tmp_path, f"{mode}{seed}", brdf, *common, *args, "--sampler", "sobol", "--samples", "1024",
                               "--seed", str(seed))[0][mask][:, :3] for seed in range(16)])
         sd = xs.std(axis=0, ddof=1)
@@ -145,29 +161,33 @@ def rel_mse(x, ref, mask):
     return np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2 / (ref[mask][:, :3] ** 2 + 0.01))
 
 
-# env-is takes its texel from the alias table, whose cell order (face, row, column) turns the
-# (0, 2)-point's 2D stratification into a 1D one along that order, and whose alias jumps scatter
-# it further: measured -1.23 (env-is) and -1.24 (mis) on this scene, against -1.0 under random.
-SLOPE_GOAL = {"uniform": -1.3, "brdf-is": -1.3, "env-is": -1.15, "mis": -1.15}
+# The issue's goal is -1.3 in every mode. env-is and mis met it once their lists walked the
+# table along a Hilbert curve (docs/samplers.md): through the alias table, whose cell order
+# and alias jumps scatter the (0, 2)-points' stratification, they measured -1.23 and -1.24
+# (two seeds' mean), -1.30 and -1.34 at this test's seed.
+# Measured now (one seed, 24 x 24): uniform -2.09, brdf-is -1.94, env-is -1.95, mis -1.78
+# under sobol; -1.0 under random. The bound is the goal less a margin that the alias-table
+# lists would still fail.
+SLOPE_GOAL = -1.5
 
 
-@pytest.mark.parametrize("mode", list(SLOPE_GOAL))
+@pytest.mark.parametrize("mode", ["uniform", "brdf-is", "env-is", "mis"])
 def test_sobol_converges_faster_on_a_smooth_map(tmp_path, smooth, mode):
     # Lambert under low-order spherical harmonics: relMSE against spp from 16 to 1024 falls
-    # with a log-log slope of at most -1.3 under sobol (env-is and mis -1.15) and about -1
-    # under random.
+    # with a log-log slope of at most -1.5 under sobol and about -1 under random. One seed:
+    # each image's relMSE is a mean over ~1300 pixel channels, and the mean of two seeds
+    # gave the same slopes to within 0.11.
     common = ["--ibl", smooth, "--resolution", "24", "--background", "transparent"]
     ref, _ = render(tmp_path, "ref", "lambert.brdf", *common, "--mode", "convolution", "--convolution-definition", "8")
     mask = object_mask(ref)
     spps = [16, 64, 256, 1024]
     slopes = {}
     for sampler in ["random", "sobol"]:
-        err = [np.mean([rel_mse(render(tmp_path, f"{sampler}{spp}", "lambert.brdf", *common, "--mode", mode,
-                                       "--sampler", sampler, "--samples", str(spp), "--seed", str(seed))[0], ref, mask)
-                        for seed in range(2)]) for spp in spps]
+        err = [rel_mse(render(tmp_path, f"{sampler}{spp}", "lambert.brdf", *common, "--mode", mode, "--sampler",
+                              sampler, "--samples", str(spp), "--seed", "1")[0], ref, mask) for spp in spps]
         slopes[sampler] = np.polyfit(np.log(spps), np.log(err), 1)[0]
     print(mode, "slopes", slopes)
-    assert slopes["sobol"] <= SLOPE_GOAL[mode] and -1.2 < slopes["random"] < -0.8, slopes
+    assert slopes["sobol"] <= SLOPE_GOAL and -1.2 < slopes["random"] < -0.8, slopes
 
 
 def test_stiff_cases_have_no_nan_under_sobol(tmp_path):

@@ -47,7 +47,7 @@ TEST(GlEnvSampleList, EachEntryReadsTheTexelItWasDrawnFrom) {
   for (std::uint32_t draw = 0; draw < 16; ++draw) {
     glActiveTexture(GL_TEXTURE0 + kCubeUnit);
     glBindTexture(GL_TEXTURE_CUBE_MAP, radiance.id());
-    list.draw(table, kCubeUnit, kTableUnit, settings, 0u, draw * 64u);
+    list.draw(table, kCubeUnit, kTableUnit, kTableUnit + 1, settings, 0u, draw * 64u);
     const Image dp = list.readDirectionPdf(), rad = list.readRadiance();
     for (int y = 0; y < dp.height; ++y)
       for (int x = 0; x < dp.width; ++x, ++entries) {

@@ -42,23 +42,28 @@ EnvSampleList::EnvSampleList(int size)
         "", "environment sample list of " + std::to_string(size) + " entries: not a power of two in [16, 65536]");
 }
 
-void EnvSampleList::draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
+void EnvSampleList::draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, int walkUnit,
                          const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst) const {
-  drawList(table, cubeUnit, tableUnit, settings, pass, drawFirst, false, 0);
+  drawList(table, nullptr, cubeUnit, tableUnit, walkUnit, settings, pass, drawFirst, 0);
 }
 
-void EnvSampleList::drawSobolBlock(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
-                                   const RenderSettings& settings, std::uint32_t base) const {
-  drawList(table, cubeUnit, tableUnit, settings, 0, 0, true, base);
+void EnvSampleList::drawSobolBlock(const gl::EnvSamplingTextures& table, const gl::EnvWalkTexture& walk, int cubeUnit,
+                                   int tableUnit, int walkUnit, const RenderSettings& settings,
+                                   std::uint32_t base) const {
+  drawList(table, &walk, cubeUnit, tableUnit, walkUnit, settings, 0, 0, base);
 }
 
-void EnvSampleList::drawList(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit,
-                             const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst, bool sobol,
-                             std::uint32_t base) const {
+void EnvSampleList::drawList(const gl::EnvSamplingTextures& table, const gl::EnvWalkTexture* walk, int cubeUnit,
+                             int tableUnit, int walkUnit, const RenderSettings& settings, std::uint32_t pass,
+                             std::uint32_t drawFirst, std::uint32_t base) const {
   glDisable(GL_BLEND);
   target_.bind();
   program_.use();
   table.bind(program_, tableUnit);
+  if (walk)
+    walk->bind(program_, walkUnit);
+  else  // unread, but a usampler2D left on unit 0 beside the samplerCube would make the draw invalid
+    glUniform1i(program_.requireUniform("ibl_uEnvWalk"), walkUnit);
   glUniform1i(program_.requireUniform("ibl_uEnvCube"), cubeUnit);
   const glm::mat3 r(envToWorld(settings.thetaDeg, settings.phiDeg));
   glUniformMatrix3fv(program_.requireUniform("ibl_uEnvToWorld"), 1, GL_FALSE, glm::value_ptr(r));
@@ -66,10 +71,15 @@ void EnvSampleList::drawList(const gl::EnvSamplingTextures& table, int cubeUnit,
   glUniform1ui(program_.requireUniform("ibl_uListPass"), pass);
   glUniform1ui(program_.requireUniform("ibl_uListDraw"), drawFirst);
   glUniform1ui(program_.requireUniform("ibl_uListSeed"), settings.seed ^ 0x656e766cu);  // "envl"
-  glUniform1i(program_.requireUniform("ibl_uListSobol"), sobol ? 1 : 0);
+  glUniform1i(program_.requireUniform("ibl_uListSobol"), walk ? 1 : 0);
   glUniform1ui(program_.requireUniform("ibl_uListBase"), base);
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the environment sample list");
+}
+
+const gl::EnvWalkTexture& EnvSampleListCache::walk() const {
+  if (!walk_) throw ToolError("", "the sobol environment list has no walk of the distribution (prepareWalk)");
+  return *walk_;
 }
 
 void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit) const {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "gl/env_sampling.hpp"
+#include "gl/env_walk_texture.hpp"
 #include "gl/program.hpp"
 #include "gl/render_target.hpp"
 #include "render/render_settings.hpp"
@@ -37,12 +38,15 @@ class EnvSampleList {
   // Draws the list of (pass, draw) for settings' seed and rotation, with the cube on cubeUnit
   // and the table bound to tableUnit. Leaves its own target bound and blending disabled:
   // the caller binds its target and program again.
-  void draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
-            std::uint32_t pass, std::uint32_t drawFirst) const;
+  // walkUnit: the unit the sobol lists' walk takes (unread here, but its sampler must not
+  // share a unit with the cube's).
+  void draw(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, int walkUnit,
+            const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst) const;
   // The sobol sampler's list instead: entries [base, base + M) of the render's one scrambled
-  // Sobol sequence (base a multiple of M), the same for every draw that reads that block.
-  void drawSobolBlock(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
-                      std::uint32_t base) const;
+  // Sobol sequence (base a multiple of M), the same for every draw that reads that block, its
+  // texels drawn along the table's space-filling walk (bound to walkUnit).
+  void drawSobolBlock(const gl::EnvSamplingTextures& table, const gl::EnvWalkTexture& walk, int cubeUnit, int tableUnit,
+                      int walkUnit, const RenderSettings& settings, std::uint32_t base) const;
 
   // Binds the two textures to units firstUnit and firstUnit + 1 and sets the lookup's uniforms
   // on program (in use). A program without the lookup is left alone.
@@ -55,8 +59,9 @@ class EnvSampleList {
   int width() const { return 1 << widthBits_; }
 
  private:
-  void drawList(const gl::EnvSamplingTextures& table, int cubeUnit, int tableUnit, const RenderSettings& settings,
-                std::uint32_t pass, std::uint32_t drawFirst, bool sobol, std::uint32_t base) const;
+  void drawList(const gl::EnvSamplingTextures& table, const gl::EnvWalkTexture* walk, int cubeUnit, int tableUnit,
+                int walkUnit, const RenderSettings& settings, std::uint32_t pass, std::uint32_t drawFirst,
+                std::uint32_t base) const;
 
   int size_;
   int widthBits_;
@@ -64,16 +69,24 @@ class EnvSampleList {
   gl::FloatRenderTarget target_;
 };
 
-// The list of one size, made at first use and kept while the size asked for is the same.
+// The list of one size, made at first use and kept while the size asked for is the same; and
+// the sobol lists' walk of the distribution (made by the first sobol render that needs it:
+// building it costs a pass over the table, and 16 bytes a texel).
 class EnvSampleListCache {
  public:
   const EnvSampleList& get(int size) {
     if (!list_ || list_->size() != size) list_.emplace(size);
     return *list_;
   }
+  void prepareWalk(const EnvDistribution& dist) {
+    if (!walk_) walk_.emplace(dist);
+  }
+  // The walk prepareWalk made (ToolError before it).
+  const gl::EnvWalkTexture& walk() const;
 
  private:
   std::optional<EnvSampleList> list_;
+  std::optional<gl::EnvWalkTexture> walk_;
 };
 
 }  // namespace ibl::render

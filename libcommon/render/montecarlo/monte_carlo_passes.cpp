@@ -47,7 +47,8 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
       one.clear = clear && draws == 0;
       one.budget = d.range.count;
       draws += gl::drawSplit(target, program, d.range.count, one, [&](const gl::IterationRange&) {
-        list->drawSobolBlock(*inputs.envTable, kCubeUnit, kEnvTableUnit, settings, d.listBase);
+        list->drawSobolBlock(*inputs.envTable, inputs.envList->walk(), kCubeUnit, kEnvTableUnit, kEnvWalkUnit, settings,
+                             d.listBase);
         target.bind();
         program.use();
         glEnable(GL_BLEND);
@@ -60,7 +61,8 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
   return gl::drawSplit(target, program, iterations, options, [&](const gl::IterationRange& r) {
     if (list) {
       // A fresh list for every draw, keyed by (seed, pass, draw), then back to the draw's state.
-      list->draw(*inputs.envTable, kCubeUnit, kEnvTableUnit, settings, pass, static_cast<std::uint32_t>(r.first));
+      list->draw(*inputs.envTable, kCubeUnit, kEnvTableUnit, kEnvWalkUnit, settings, pass,
+                 static_cast<std::uint32_t>(r.first));
       target.bind();
       program.use();
       glEnable(GL_BLEND);
