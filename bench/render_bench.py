@@ -1,20 +1,20 @@
 """The body of bench/render.sh (see there). Prints one table per scene."""
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "lib"))
+from renders import BLENDER_WORLDS, read_exr, run_tool  # noqa: E402
 
 build, runs, budget, ref_spp = Path(sys.argv[1]).resolve(), int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
 base = Path(sys.argv[5]).resolve() if len(sys.argv) > 5 and sys.argv[5] else None
 here = Path(__file__).resolve().parents[1]
 res = 256
-worlds = Path("/usr/share/blender/datafiles/studiolights/world")
-scenes = {"courtyard": (worlds / "courtyard.exr", ["--sanitize"]), "sky-sun": (here / "envmaps/sky-sun.exr", [])}
+scenes = {"courtyard": (BLENDER_WORLDS / "courtyard.exr", ["--sanitize"]), "sky-sun": (here / "envmaps/sky-sun.exr", [])}
 chosen = os.environ.get("SCENES", "courtyard sky-sun").split()
 # mode label -> brdf-render options; "base ..." rows run BASE_BUILD's brdf-render
 modes = {"uniform": ["--mode", "uniform"], "env-is": ["--mode", "env-is"], "brdf-is": ["--mode", "brdf-is"],
@@ -25,26 +25,15 @@ if base:
     modes.update({f"base {m}": modes[m] for m in ("uniform", "env-is", "brdf-is", "mis")})
 
 
-def read(path):
-    inp = oiio.ImageInput.open(str(path))
-    spec = inp.spec()
-    px = np.asarray(inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)).reshape(spec.height, spec.width, -1)
-    attrs = {a.name: a.value for a in spec.extra_attribs}
-    inp.close()
-    return px, attrs
-
-
 def render(tmp, name, label, spp, seed, extra=()):
     out = Path(tmp) / name
-    b = base if label.startswith("base ") else build
-    env = dict(os.environ, BRDFIBL_DATA_DIR=str(b / "share/brdf-ibl"))
     opts = modes[label]
-    cdf = (["--cdf", str(tmp / ("comp.envcdf" if label == "mis-compensated" else "cube.envcdf"))]
+    cdf = (["--cdf", tmp / ("comp.envcdf" if label == "mis-compensated" else "cube.envcdf")]
            if opts[1] in ("env-is", "mis") else [])
-    subprocess.run([str(b / "bin/brdf-render"), str(here / "brdfs/ggx.brdf"), "--param", "alpha=0.1",
-                    "--ibl", str(tmp / "cube.exr"), *opts, *cdf, "--resolution", str(res), "--samples", str(spp),
-                    "--seed", str(seed), "--export", str(out), "--quiet", *extra], check=True, env=env)
-    return read(f"{out}.exr")
+    run_tool(base if label.startswith("base ") else build, "brdf-render", here / "brdfs/ggx.brdf", "--param",
+             "alpha=0.1", "--ibl", tmp / "cube.exr", *opts, *cdf, "--resolution", res, "--samples", spp, "--seed", seed,
+             "--export", out, "--quiet", *extra)
+    return read_exr(f"{out}.exr")
 
 
 x = ((np.arange(res) + 0.5) / res * 2 - 1) * 1.1
@@ -60,13 +49,11 @@ for scene in chosen:
         continue
     with tempfile.TemporaryDirectory() as t:
         tmp = Path(t)
-        subprocess.run([str(build / "bin/latlong2cube"), str(hdri), "-o", str(tmp / "cube.exr"), *conv],
-                       check=True, capture_output=True)
+        run_tool(build, "latlong2cube", hdri, "-o", tmp / "cube.exr", *conv, quiet=True)
         for name, extra in (("cube", []), ("comp", ["--mis-compensation"])):
-            subprocess.run([str(build / "bin/envcdf"), "build", str(tmp / "cube.exr"), "-o",
-                            str(tmp / f"{name}.envcdf"), *extra], check=True, capture_output=True)
+            run_tool(build, "envcdf", "build", tmp / "cube.exr", "-o", tmp / f"{name}.envcdf", *extra, quiet=True)
         ref, ref_attrs = render(tmp, "ref", "mis", ref_spp, 12345, ["--variance"])
-        ref_var, _ = read(tmp / "ref.variance.exr")
+        ref_var, _ = read_exr(tmp / "ref.variance.exr")
         y = ref[mask][:, :3]
         # The reference's own noise adds its variance to every mode's MSE: taken out.
         ref_rel = float(np.mean(ref_var[mask][:, :3] / (y * y + 0.01)))

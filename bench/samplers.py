@@ -2,19 +2,18 @@
 sample per mode, then the goals' figures."""
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-import OpenImageIO as oiio
+sys.path.insert(0, str(Path(__file__).resolve().parent / "lib"))
+from renders import BLENDER_WORLDS, read_exr, rel_mse, run_tool  # noqa: E402
 
 build = Path(sys.argv[1]).resolve()
 here = Path(__file__).resolve().parents[1]
 res, spp, runs, face, cost_res = (int(os.environ.get(k, d)) for k, d in
                                   (("RES", 48), ("SPP", 256), ("RUNS", 3), ("FACE", 64), ("COST_RES", 128)))
-worlds = Path("/usr/share/blender/datafiles/studiolights/world")
+worlds = BLENDER_WORLDS
 materials = {"lambert": ("lambert", []), "blinn-phong": ("blinn_phong", []),
              "ward-aniso": ("ward", ["alpha=0.15", "anisotropy=0.8"]), "ggx-0.3": ("ggx", ["alpha=0.3"]),
              "ggx-0.05": ("ggx", ["alpha=0.05"]), "disney": ("disney", [])}
@@ -24,31 +23,16 @@ envs = {k: v for k, v in envs.items() if v.exists()}
 scenes = os.environ.get("SCENES", " ".join(f"{m}@{e}" for m in materials for e in envs)).split()
 cost_scenes = os.environ.get("COST_SCENES", "lambert@studio ggx-0.3@sky-sun").split()
 modes = os.environ.get("MODES", "uniform env-is brdf-is mis").split()
-data = dict(os.environ, BRDFIBL_DATA_DIR=str(build / "share/brdf-ibl"))
-
-
-def read(path):
-    inp = oiio.ImageInput.open(str(path))
-    spec = inp.spec()
-    px = np.asarray(inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)).reshape(spec.height, spec.width, -1)
-    attrs = {a.name: a.value for a in spec.extra_attribs}
-    inp.close()
-    return px, attrs
 
 
 def render(tmp, scene, size, *args):
     material, env = scene.split("@")
     stem, params = materials[material]
     out = Path(tmp) / "x"
-    cmd = [str(build / "bin/brdf-render"), str(here / f"brdfs/{stem}.brdf"), "--ibl", str(Path(tmp) / f"{env}.exr"),
-           "--resolution", str(size), "--background", "transparent", "--export", str(out), "--quiet",
-           *sum((["--param", p] for p in params), []), *args]
-    subprocess.run(cmd, check=True, env=data)
-    return read(f"{out}.exr")
-
-
-def rel_mse(x, ref, mask):
-    return float(np.mean((x[mask][:, :3] - ref[mask][:, :3]) ** 2 / (ref[mask][:, :3] ** 2 + 0.01)))
+    run_tool(build, "brdf-render", here / f"brdfs/{stem}.brdf", "--ibl", Path(tmp) / f"{env}.exr", "--resolution", size,
+             "--background", "transparent", "--export", out, "--quiet", *sum((["--param", p] for p in params), []),
+             *args)
+    return read_exr(f"{out}.exr")
 
 
 def pass_seconds(tmp, scene, mode, sampler, seed):
@@ -69,8 +53,8 @@ cost = {}
 with tempfile.TemporaryDirectory() as tmp:
     for env in sorted({s.split("@")[1] for s in scenes + cost_scenes}):
         extra = ["--sanitize"] if env in ("sunrise", "forest") else []
-        subprocess.run([str(build / "bin/latlong2cube"), str(envs[env]), "-o", str(Path(tmp) / f"{env}.exr"),
-                        "--face-size", str(face), *extra], check=True, env=data, capture_output=True)
+        run_tool(build, "latlong2cube", envs[env], "-o", Path(tmp) / f"{env}.exr", "--face-size", face, *extra,
+                 quiet=True)
     print(f"\n{'mode':8s} {'scene':20s} {'s/pass random':>13s} {'s/pass sobol':>12s} {'cost ratio':>10s}")
     for scene in cost_scenes:
         render(tmp, scene, cost_res, "--mode", "brdf-is", "--samples", "1")
@@ -100,7 +84,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
 # A scene whose random relMSE at SPP is above 0.1 has not converged: a mode that finds a
 # small sun a few times in SPP samples, or not at all; its ratio over RUNS seeds is noise.
-print(f"\n# goals: relMSE ratio <= 0.5 on >= 3/4 of the scenes, never > 1.1; cost <= 1.15")
+print("\n# goals: relMSE ratio <= 0.5 on >= 3/4 of the scenes, never > 1.1; cost <= 1.15")
 print("# 'all': every scene; 'conv': scenes where random's relMSE <= 0.1")
 for mode in modes + ["all"] + [f"{m} conv" for m in modes + ["all"]]:
     name, converged = mode.split()[0], mode.endswith("conv")

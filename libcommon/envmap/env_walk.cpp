@@ -1,5 +1,6 @@
 #include "envmap/env_walk.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
 
@@ -65,7 +66,7 @@ std::vector<EnvWalkEntry> buildEnvWalk(std::span<const AliasCell> table, int fac
   return walk;
 }
 
-std::uint32_t envWalkTexel(std::span<const EnvWalkEntry> walk, const std::array<std::uint32_t, 3>& v) {
+std::uint32_t envWalkEntry(std::span<const EnvWalkEntry> walk, const std::array<std::uint32_t, 3>& v) {
   const auto n = static_cast<std::uint32_t>(walk.size());
   const u128 value = (u128(v[0]) << 64) | (u128(v[1]) << 32) | v[2];
   const u128 t = (value * n) >> 32;  // < 2^96 * 2^32 / 2^32: no overflow in 128 bits
@@ -79,7 +80,25 @@ std::uint32_t envWalkTexel(std::span<const EnvWalkEntry> walk, const std::array<
     else
       hi = mid;
   }
-  return walk[lo][3];
+  return lo;
+}
+
+std::uint32_t envWalkTexel(std::span<const EnvWalkEntry> walk, const std::array<std::uint32_t, 3>& v) {
+  return walk[envWalkEntry(walk, v)][3];
+}
+
+int envWalkGuideBits(std::size_t entries) {
+  return std::min(16, static_cast<int>(std::bit_width(entries)) - 1);
+}
+
+std::vector<std::uint32_t> buildEnvWalkGuide(std::span<const EnvWalkEntry> walk, int guideBits) {
+  std::vector<std::uint32_t> guide(std::size_t(1) << guideBits);
+  for (std::size_t j = 0; j < guide.size(); ++j) {
+    const u128 v = u128(j) << (96 - guideBits);
+    guide[j] = envWalkEntry(walk, {static_cast<std::uint32_t>(v >> 64), static_cast<std::uint32_t>(v >> 32),
+                                   static_cast<std::uint32_t>(v)});
+  }
+  return guide;
 }
 
 }  // namespace ibl

@@ -26,10 +26,17 @@ std::vector<std::uint32_t> envWalkOrder(int faceSize);
 using EnvWalkEntry = std::array<std::uint32_t, 4>;
 std::vector<EnvWalkEntry> buildEnvWalk(std::span<const AliasCell> table, int faceSize);
 
-// The texel a 96-bit uniform v = (v[0] the top word, v[1], v[2]) selects: the entry whose share
+// The entry a 96-bit uniform v = (v[0] the top word, v[1], v[2]) selects: the one whose share
 // interval holds t = floor(v * n / 2^32), n the cell count (so entry h is drawn with probability
-// its share / (n 2^64), to within 2^-96). The CPU twin of ibl_envWalkTexel
-// (shaders/env/env_walk.glsl), the same integers.
+// its share / (n 2^64), to within 2^-96), by binary search over the whole walk. envWalkTexel is
+// its texel: the CPU twin of ibl_envWalkTexel (shaders/env/env_walk.glsl), the same integers.
+std::uint32_t envWalkEntry(std::span<const EnvWalkEntry> walk, const std::array<std::uint32_t, 3>& v);
 std::uint32_t envWalkTexel(std::span<const EnvWalkEntry> walk, const std::array<std::uint32_t, 3>& v);
+
+// A guide table (Chen and Asau's cutpoints) that narrows the shader's search: guide[j] is the
+// entry of the smallest v whose top guideBits bits are j, so a v with those bits lies in entries
+// [guide[j], guide[j + 1]] (the last j: up to the end). 2^guideBits <= n, at most 2^16.
+int envWalkGuideBits(std::size_t entries);
+std::vector<std::uint32_t> buildEnvWalkGuide(std::span<const EnvWalkEntry> walk, int guideBits);
 
 }  // namespace ibl

@@ -18,7 +18,14 @@ EnvWalkTexture::EnvWalkTexture(const EnvDistribution& dist) : texture_(Texture::
                                        ? std::vector<EnvWalkEntry>{EnvWalkEntry{}}
                                        : buildEnvWalk({dist.table.data(), dist.table.size()}, dist.info.faceSize);
   count_ = static_cast<unsigned>(walk.size());
-  widthBits_ = std::min(kMaxWidthBits, static_cast<int>(std::bit_width(count_)) - 1);
+  guideBits_ = envWalkGuideBits(walk.size());
+  const std::vector<std::uint32_t> guide = buildEnvWalkGuide(walk, guideBits_);
+  for (std::size_t j = 0; j < guide.size(); j += 4) {
+    EnvWalkEntry packed{};
+    for (std::size_t c = 0; c < 4 && j + c < guide.size(); ++c) packed[c] = guide[j + c];
+    walk.push_back(packed);
+  }
+  widthBits_ = std::min(kMaxWidthBits, static_cast<int>(std::bit_width(walk.size())) - 1);
   const int width = 1 << widthBits_;
   const int height = static_cast<int>((walk.size() + width - 1) / width);
   walk.resize(std::size_t(width) * height, EnvWalkEntry{});  // the last row's tail is never read
@@ -42,6 +49,7 @@ void EnvWalkTexture::bind(const ShaderProgram& program, int unit) const {
   glUniform1i(program.requireUniform("ibl_uEnvWalk"), unit);
   glUniform1ui(program.requireUniform("ibl_uEnvWalkCount"), count_);
   glUniform1i(program.requireUniform("ibl_uEnvWalkWidthBits"), widthBits_);
+  glUniform1i(program.requireUniform("ibl_uEnvWalkGuideBits"), guideBits_);
 }
 
 }  // namespace ibl::gl
