@@ -11,8 +11,9 @@ from renders import BLENDER_WORLDS, read_exr, rel_mse, run_tool  # noqa: E402
 
 build = Path(sys.argv[1]).resolve()
 here = Path(__file__).resolve().parents[1]
-res, spp, runs, face, cost_res = (int(os.environ.get(k, d)) for k, d in
-                                  (("RES", 48), ("SPP", 256), ("RUNS", 3), ("FACE", 64), ("COST_RES", 128)))
+res, spp, runs, face, cost_res, cost_passes = (int(os.environ.get(k, d)) for k, d in
+                                               (("RES", 48), ("SPP", 256), ("RUNS", 3), ("FACE", 64),
+                                                ("COST_RES", 128), ("COST_PASSES", 6)))
 worlds = BLENDER_WORLDS
 materials = {"lambert": ("lambert", []), "blinn-phong": ("blinn_phong", []),
              "ward-aniso": ("ward", ["alpha=0.15", "anisotropy=0.8"]), "ggx-0.3": ("ggx", ["alpha=0.3"]),
@@ -36,18 +37,20 @@ def render(tmp, scene, size, *args):
 
 
 def pass_seconds(tmp, scene, mode, sampler, seed):
-    """Median duration of passes 2 and 3 (the first pass also compiles the shader), from the error log."""
+    """The least duration of passes 2 .. COST_PASSES (the first also compiles the shader), from the
+    error log: a pass of tens of milliseconds only ever gains time from the load, so the least of
+    several is the closest to its cost (a median of two moved by 20% from run to run at load 6-9)."""
     log = Path(tmp) / "log.csv"
-    render(tmp, scene, cost_res, "--mode", mode, "--sampler", sampler, "--samples", str(spp), "--passes", "3",
-           "--seed", str(seed), "--reference", str(Path(tmp) / "cost-ref.exr"), "--error-log", str(log))
+    render(tmp, scene, cost_res, "--mode", mode, "--sampler", sampler, "--samples", str(spp), "--passes",
+           str(cost_passes), "--seed", str(seed), "--reference", str(Path(tmp) / "cost-ref.exr"), "--error-log", str(log))
     rows = [r.split(",") for r in log.read_text().splitlines()[1:]]
     assert rows[-1][6] == sampler, rows[-1]
     t = [float(r[2]) for r in rows]
-    return statistics.median([t[1] - t[0], t[2] - t[1]])
+    return min(b - a for a, b in zip(t, t[1:]))
 
 
 print(f"# bench/samplers.sh: relMSE at {res}x{res}, {spp} spp, median of {runs} seeds; cost at {cost_res}x{cost_res}, "
-      f"{spp} spp per pass; cube face {face}; build {build}")
+      f"{spp} spp per pass, least of passes 2..{cost_passes}, median of {runs} runs; cube face {face}; build {build}")
 ratios = []
 cost = {}
 with tempfile.TemporaryDirectory() as tmp:

@@ -9,7 +9,9 @@
 # worst ratio, and the median cost ratio (goals: <= 0.5x on >= 3/4 of the scenes, never
 # above 1.1x, cost <= 1.15x).
 # Usage: bench/samplers.sh [BUILD_DIR]; environment: RES (48), SPP (256), RUNS (3),
-#        FACE (cube face size, 64), SCENES (e.g. "lambert@studio ggx-0.3@sky-sun"), MODES.
+#        FACE (cube face size, 64), SCENES (e.g. "lambert@studio ggx-0.3@sky-sun"; empty: the cost
+#        half only), MODES, COST_SCENES ("lambert@studio ggx-0.3@sky-sun"), COST_RES (128),
+#        COST_PASSES (6: the cost is the least of passes 2 .. COST_PASSES).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
