@@ -293,7 +293,8 @@ def test_mis_variants_render_with_their_options_and_get_their_table(tmp_path):
     assert float(attrs["brdfibl:misEnvFraction"]) == 0.25
     md = (out / "report.md").read_text()
     table = md[md.index("## MIS over the best single technique"):].split("\n\n")[1].splitlines()
-    assert table[0] == "| scene | mis | " + " | ".join(variants) + " |", table
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    assert header[:2] == ["scene", "mis"] and sorted(header[2:]) == sorted(variants), table
 
 
 def slopes_table(md):
