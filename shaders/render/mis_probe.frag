@@ -4,8 +4,10 @@
 // Allocation: n_env = N / 2, so the probe's density is q0 = (p_env + p_brdf) / 2 (c0 = 1/2), and
 // for each candidate share c_j of the render the second moment of its one-sample estimator,
 // M(c_j) = E_q0[y^2 / (q_j q0)], q_j = c_j p_env + (1 - c_j) p_brdf, y = mean(f_r L cos) over
-// RGB, is summed (+Inf where q_j = 0 and y > 0: c_j cannot reach that sample).
-//   0: M(c_0..c_3)  1: M(c_4..c_7)  2: (M(c_8..c_10), sum y / q0)  3: (samples, sum (y / q0)^2)
+// RGB, is summed (+Inf where q_j = 0 and y > 0: c_j cannot reach that sample), and the
+// environment technique's mean at c_j, E_q0[y p_env / (q_j q0)], for two-sample's variance.
+//   0: M(c_0..c_3)  1: M(c_4..c_7)  2: (M(c_8..c_10), sum y / q0)
+//   3: (samples, sum (y / q0)^2, S(c_8), S(c_9))  4: S(c_0..c_3)  5: S(c_4..c_7)
 // Control: the render's c_env at this pixel (ibl_uMisEnvShares) gives its density q_r; the probe
 // draws n_env = round(c N) of its N (at least one of a technique the render uses), density q_p,
 // and sums the terms of A_ik = E[p_i p_k / (q_r q_p)] and b_i = E[f p_i / (q_r q_p)].
@@ -24,11 +26,16 @@
 
 layout(location = 2) out vec4 ibl_outProbe2;
 layout(location = 3) out vec4 ibl_outProbe3;
+#ifdef IBL_MIS_PROBE_ALLOCATION
+layout(location = 4) out vec4 ibl_outProbe4;
+layout(location = 5) out vec4 ibl_outProbe5;
+#endif
 
 #ifdef IBL_MIS_PROBE_ALLOCATION
 // libcommon/render/montecarlo/mis_pixel_allocation.hpp's kMisShareCandidates, in order.
 const float ibl_kShares[11] = float[11](0.0, 0.0625, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 0.9375, 1.0);
 float ibl_moments[11];
+float ibl_envMeans[10];
 float ibl_sum = 0.0;
 float ibl_squares = 0.0;
 float ibl_samples = 0.0;
@@ -45,6 +52,7 @@ void ibl_probeAdd(ibl_MisSample x, float c0) {
   for (int j = 0; j < 11; ++j) {
     float q = ibl_kShares[j] * x.pEnv + (1.0 - ibl_kShares[j]) * x.pBrdf;
     ibl_moments[j] += q > 0.0 ? g * (y / q) : uintBitsToFloat(0x7f800000u);
+    if (j < 10 && q > 0.0) ibl_envMeans[j] += g * (x.pEnv / q);
   }
 }
 
@@ -52,6 +60,7 @@ void main() {
   ibl_Shading s;
   if (!ibl_shadingPoint(s)) discard;
   for (int j = 0; j < 11; ++j) ibl_moments[j] = 0.0;
+  for (int j = 0; j < 10; ++j) ibl_envMeans[j] = 0.0;
   int nEnv = ibl_uPassSamples / 2;
   float c0 = float(nEnv) / float(ibl_uPassSamples);
   ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
@@ -64,7 +73,9 @@ void main() {
   ibl_outSum = vec4(ibl_moments[0], ibl_moments[1], ibl_moments[2], ibl_moments[3]);
   ibl_outMoments = vec4(ibl_moments[4], ibl_moments[5], ibl_moments[6], ibl_moments[7]);
   ibl_outProbe2 = vec4(ibl_moments[8], ibl_moments[9], ibl_moments[10], ibl_sum);
-  ibl_outProbe3 = vec4(ibl_samples, ibl_squares, 0.0, 0.0);
+  ibl_outProbe3 = vec4(ibl_samples, ibl_squares, ibl_envMeans[8], ibl_envMeans[9]);
+  ibl_outProbe4 = vec4(ibl_envMeans[0], ibl_envMeans[1], ibl_envMeans[2], ibl_envMeans[3]);
+  ibl_outProbe5 = vec4(ibl_envMeans[4], ibl_envMeans[5], ibl_envMeans[6], ibl_envMeans[7]);
 }
 #endif
 

@@ -5,7 +5,7 @@ and under a MIS-compensated table (issue 21; docs/mis.md). Each render is held
 against the convolution at K = 8 by a z-test over the image and per pixel, with the
 variance from the render's own variance image. Lambert under sky-sun at 16 faces:
 pixels facing away from the sun want BRDF samples only, pixels facing it mostly
-environment samples, so the probe gives both extremes."""
+environment samples, so the probe gives both extremes at 32 pixels."""
 import math
 
 import numpy as np
@@ -15,7 +15,7 @@ from conftest import SOURCE_DIR, read_exr, run
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
-RES = "16"
+RES = "32"
 
 
 @pytest.fixture(scope="module")

@@ -24,6 +24,7 @@ r::MisProbePixel pixel(double mean, double a, double b, double samples = 8) {
     const double c = r::kMisShareCandidates[j];
     const double m = mean * mean * (1 + (a > 0 ? a / c : 0) + (b > 0 ? b / (1 - c) : 0));
     p.secondMoment[j] = (c == 0 && a > 0) || (c == 1 && b > 0) ? kInf : m * samples;
+    p.envMean[j] = mean * samples;  // both techniques' means equal: two-sample takes off I^2
   }
   return p;
 }
@@ -85,6 +86,23 @@ TEST(MisPixelAllocation, PixelsTheProbeSawNothingAtTakeTheCommonCount) {
   for (const int k : a.envSamples) EXPECT_EQ(k, 6);
   const r::MisProbeImage dark = image(16, 4, pixel(0, 0, 0), r::MisProbePixel{});
   for (const int k : r::allocateMisPerPixel(dark, 6, false, r::kMisSampleCost, 1).envSamples) EXPECT_EQ(k, 3);
+}
+
+TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) {
+  // Half the integral (I_A = 1/2) only environment samples reach, half (I_B) only BRDF samples, each
+  // sampled exactly: M(c) = I_A^2 / c + I_B^2 / (1 - c), the environment technique's mean I_A / c.
+  // One-sample mixing keeps a variance M - I^2 > 0; two-sample's fixed counts leave none at any
+  // interior c, so the cheapest interior count wins (15 of 16), never an extreme (+Inf).
+  r::MisProbePixel p;
+  p.samples = 8;
+  p.sum = 8;
+  for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
+    const double c = r::kMisShareCandidates[j];
+    p.secondMoment[j] = c == 0 || c == 1 ? kInf : (0.25 / c + 0.25 / (1 - c)) * 8;
+    p.envMean[j] = c == 0 ? 0 : 0.5 / c * 8;
+  }
+  const r::MisPixelAllocation a = r::allocateMisPerPixel(image(8, 8, p, p), 16, false, r::kMisSampleCost, 1);
+  for (const int k : a.envSamples) EXPECT_EQ(k, 15);
 }
 
 TEST(MisControlVariates, SolvesTheTwoByTwoSystemPerChannel) {

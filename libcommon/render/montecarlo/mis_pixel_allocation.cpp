@@ -15,8 +15,10 @@ namespace {
 constexpr std::size_t kCandidates = kMisShareCandidates.size();
 
 // A pixel's pooled values: the finite second moments, a count of pixels that could not reach
-// each candidate (+Inf kept out of the sums), the sum of y / q0 and the samples.
-using Pooled = WindowSums<2 * kCandidates + 2>;
+// each candidate (+Inf kept out of the sums), the environment technique's means, the sum of
+// y / q0 and the samples.
+constexpr std::size_t kMeans = 2 * kCandidates, kSum = 3 * kCandidates, kSamples = 3 * kCandidates + 1;
+using Pooled = WindowSums<3 * kCandidates + 2>;
 
 Pooled::Values pooledValues(const MisProbePixel& px) {
   Pooled::Values v{};
@@ -27,9 +29,20 @@ Pooled::Values pooledValues(const MisProbePixel& px) {
     else
       v[j] = px.secondMoment[j];
   }
-  v[2 * kCandidates] = px.sum;
-  v[2 * kCandidates + 1] = px.samples;
+  for (std::size_t j = 0; j < kCandidates; ++j) v[kMeans + j] = std::isfinite(px.envMean[j]) ? px.envMean[j] : 0;
+  v[kSum] = px.sum;
+  v[kSamples] = px.samples;
   return v;
+}
+
+// What two-sample's deterministic counts take off the one-sample second moment:
+// c mu_env^2 + (1 - c) mu_brdf^2, with mu_brdf = (I - c mu_env) / (1 - c) (the two techniques'
+// means add up to I); I^2 at c = 0 or 1, where one technique draws every sample.
+double twoSampleSquares(double c, double mean, const std::array<double, kCandidates>& envMean) {
+  if (c <= 0 || c >= 1) return mean * mean;
+  const double muEnv = interpolateSecondMoment(envMean, c);
+  const double muBrdf = (mean - c * muEnv) / (1 - c);
+  return c * muEnv * muEnv + (1 - c) * muBrdf * muBrdf;
 }
 
 }  // namespace
@@ -91,18 +104,23 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       // A background pixel next to the object gets its neighbours' allocation too: at half the
       // render's size (mis_probe) it stands for render pixels on the silhouette.
       const Pooled::Values w = pooled.window(x, y, poolRadius);
-      const double samples = w[2 * kCandidates + 1];
+      const double samples = w[kSamples];
       if (!(samples > 0)) continue;
-      const double mean = w[2 * kCandidates] / samples;
-      std::array<double, kCandidates> m{};
-      for (std::size_t j = 0; j < kCandidates; ++j)
+      const double mean = w[kSum] / samples;
+      std::array<double, kCandidates> m{}, envMean{};
+      for (std::size_t j = 0; j < kCandidates; ++j) {
         m[j] = w[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : w[j] / samples;
+        envMean[j] = w[kMeans + j] / samples;
+      }
       objectPixels += probe.pixels[i].samples > 0;
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
-        const double mk = interpolateSecondMoment(m, static_cast<double>(counts[k]) / n);
-        p.v[k] = std::isinf(mk) ? mk : std::max(mk - mean * mean, 0.0) / (mean * mean + 0.01);
+        const double c = static_cast<double>(counts[k]) / n;
+        const double mk = interpolateSecondMoment(m, c);
+        // Below 1e-9 of M the difference is rounding: no variance left.
+        const double var = mk - twoSampleSquares(c, mean, envMean);
+        p.v[k] = std::isinf(mk) ? mk : var > 1e-9 * mk ? var / (mean * mean + 0.01) : 0.0;
         anyFinite |= std::isfinite(p.v[k]);
       }
       // Nothing seen (a dark window) or nothing finite: every split is as good as far as the probe
@@ -119,26 +137,31 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       informed.push_back(std::move(p));
     }
 
-  // (sum v) x (sum cost) of a choice per informed pixel.
+  // (sum v) x (sum cost) of a choice per informed pixel, and the cost alone (equal products,
+  // as where no choice leaves any variance: the cheaper wins).
+  struct Score {
+    double product, cost;
+    bool operator<(const Score& o) const { return product < o.product || (product == o.product && cost < o.cost); }
+  };
   const auto product = [&](const std::vector<std::size_t>& choice) {
     double r = 0, t = 0;
     for (std::size_t p = 0; p < informed.size(); ++p) {
       r += informed[p].v[choice[p]];
       t += costOf[choice[p]];
     }
-    return r * t;
+    return Score{r * t, t};
   };
   // The default count is a candidate's (lround(N / 2) = ceil(N / 2), capped as misEnvSamples caps).
   const std::size_t defaultIndex =
       static_cast<std::size_t>(std::find(counts.begin(), counts.end(), defaultK) - counts.begin());
   if (defaultIndex >= kc) throw ToolError("", "mis per-pixel allocation: the default count is not a candidate");
   std::vector<std::size_t> best(informed.size(), defaultIndex);
-  const double baseline = product(best);
-  double bestProduct = baseline;
+  const Score baseline = product(best);
+  Score bestProduct = baseline;
   double bestLambda = 0;  // 0: a fixed count won
   std::vector<std::size_t> choice(informed.size());
   const auto consider = [&](double lambda) {
-    const double value = product(choice);
+    const Score value = product(choice);
     if (value < bestProduct) {
       bestProduct = value;
       best = choice;
@@ -204,7 +227,8 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     envShare += static_cast<double>(a.envSamples[i]) / n;
   }
   a.meanEnvShare = objectPixels > 0 ? envShare / static_cast<double>(objectPixels) : 0.5;
-  a.estimatedGain = std::isfinite(baseline) && bestProduct > 0 ? baseline / bestProduct : 1;
+  a.estimatedGain = std::isfinite(baseline.product) && bestProduct.product > 0 ? baseline.product / bestProduct.product
+                                                                               : baseline.cost / bestProduct.cost;
   for (const auto& [k, count] : histogram) {
     if (!a.histogram.empty()) a.histogram += ' ';
     a.histogram += std::to_string(k) + ':' + std::to_string(count);

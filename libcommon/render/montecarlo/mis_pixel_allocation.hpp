@@ -4,9 +4,11 @@
 // per pixel, the second moment M(c) of the one-sample estimator for each candidate share c
 // of environment samples, from samples of the half-and-half mixture. Here, GL-free:
 //  - pooled over a (2r + 1)^2 window of probe pixels (r = 2: 25 probe pixels, 10 x 10 render pixels);
-//  - per pixel and count k = 0..N (c = k / N, M interpolated between candidates), the relative
-//    variance per sample v(k) = (M - I^2) / (I^2 + 0.01) (CONVENTIONS' relMSE) and the cost per
-//    sample cost(k / N) of the cost model;
+//  - per pixel and count k = 0..N (c = k / N, M and S interpolated between candidates), the
+//    two-sample variance per sample v(k) = (M - c mu_env^2 - (1 - c) mu_brdf^2) / (I^2 + 0.01)
+//    (CONVENTIONS' relMSE; mu_env = S the environment technique's mean, mu_brdf = (I - c mu_env) /
+//    (1 - c): deterministic counts remove the one-sample estimator's choice of technique) and
+//    the cost per sample cost(k / N) of the cost model;
 //  - the allocation that minimises (sum of v) x (sum of cost) over the image, the inverse of the
 //    efficiency: each pixel's argmin of v + lambda cost for a log grid of lambda, and the image-wide
 //    fixed shares, the best product of all wins.
@@ -27,6 +29,7 @@ inline constexpr std::array<double, 11> kMisShareCandidates{0,       1.0 / 16, 1
 // One pixel's probe sums.
 struct MisProbePixel {
   std::array<double, kMisShareCandidates.size()> secondMoment{};  // sum of y^2 / (q_j q0) (+Inf: unreachable)
+  std::array<double, kMisShareCandidates.size()> envMean{};       // sum of y p_env / (q_j q0) (the last: sum)
   double sum = 0;                                                 // sum of y / q0
   double samples = 0;                                             // 0: background
 };
@@ -49,7 +52,7 @@ struct MisPixelAllocation {
 // in every pass, docs/mis.md); N >= 2 there (checkMisAllocation refuses N = 1).
 std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable);
 
-// M at share c from the candidates' values by linear interpolation (+Inf if a bracketing value is).
+// M (or S) at share c from the candidates' values by linear interpolation (+Inf if a bracketing value is).
 double interpolateSecondMoment(const std::array<double, kMisShareCandidates.size()>& m, double c);
 
 // The allocation for a render of samplesPerPass per pass; poolRadius r of the window.

@@ -61,7 +61,7 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
   one.samples = 2;
   const float half = 0.5f;
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
-  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? 4 : 3, allocation ? nullptr : &share);
+  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? 6 : 3, allocation ? nullptr : &share);
   return program;
 }
 
@@ -69,7 +69,7 @@ MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf
                                     const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
                                     const MonteCarloInputs& inputs) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697361u);  // "misa"
-  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 4, nullptr);
+  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 6, nullptr);
   MisProbeImage probe;
   probe.width = p.width;
   probe.height = p.height;
@@ -80,6 +80,10 @@ MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf
       for (int j = 0; j < 11; ++j) px.secondMoment[j] = a[j / 4].at(x, y, j % 4);
       px.sum = a[2].at(x, y, 3);
       px.samples = a[3].at(x, y, 0);
+      for (int j = 0; j < 8; ++j) px.envMean[j] = a[4 + j / 4].at(x, y, j % 4);
+      px.envMean[8] = a[3].at(x, y, 2);
+      px.envMean[9] = a[3].at(x, y, 3);
+      px.envMean[10] = px.sum;  // at c = 1 the environment technique's mean is the pixel's
     }
   return probe;
 }
