@@ -18,6 +18,10 @@ double areaElement(double x, double y) {
 // Texel solid angles of one face (all faces alike), from the corner formula. A face is
 // symmetric under i -> F-1-i and j -> F-1-j, so only the top-left quadrant is stored
 // (8 MB for F = 2048) and computed, in parallel: (F/2 + 1)^2 atan2 calls instead of 4 per texel.
+// Not cube::FaceSolidAngles: that one keeps every corner so that its values equal
+// texelSolidAngle to the bit (the convolution's texels rely on it), while the mirrored corners
+// here can differ from those in the last bit; one table for both would change either the
+// convolution's sums or every .envcdf's probabilities.
 class FaceSolidAngles {
  public:
   FaceSolidAngles(int F, int threads) : F_(F), h_((std::size_t(F) + 1) / 2), omega_(h_ * h_) {
