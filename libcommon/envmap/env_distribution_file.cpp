@@ -12,6 +12,7 @@
 #include "core/checksum.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "envmap/alias_bounds.hpp"
 
 namespace ibl {
 
@@ -156,12 +157,10 @@ EnvCdfHeader parseFixedHeader(std::span<const char> head, std::uint64_t fileByte
   return h;
 }
 
-// A changed bit anywhere, header, names or table, is refused before any of it is used.
 // block: whole cells of a table of `cells` cells.
 void checkAliases(std::span<const char> block, std::size_t cells, const std::string& name) {
-  for (std::size_t at = 0; at + sizeof(AliasCell) <= block.size(); at += sizeof(AliasCell))
-    if (get<std::uint32_t>(block, at) >= cells)
-      throw ToolError(name, "is corrupt: an alias points outside the table" + rebuildHintFor(name));
+  if (block.size() >= sizeof(AliasCell) && largestAlias(block.data(), block.size() / sizeof(AliasCell)) >= cells)
+    throw ToolError(name, "is corrupt: an alias points outside the table" + rebuildHintFor(name));
 }
 
 // A changed bit anywhere, header, names or table, is refused before any of it is used; each
