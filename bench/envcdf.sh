@@ -18,22 +18,7 @@ step() { awk -v what="$1" '$4 == what { print $2 }'; }
 
 printf '%-6s %10s %10s %10s %10s %12s\n' faces read_s build_s write_s load_s file_MB
 for F in 256 1024 2048; do
-  /usr/bin/python3 - "$work/cube$F.exr" "$F" <<'PY'
-import sys
-import numpy as np
-import OpenImageIO as oiio
-path, f = sys.argv[1], int(sys.argv[2])
-px = np.ones((f, 6 * f, 3), np.float32)
-px[f // 3, 4 * f + f // 2] = 1e8
-spec = oiio.ImageSpec(6 * f, f, 3, oiio.FLOAT)
-spec.attribute("brdfibl:cubeLayout", "strip")
-spec.attribute("brdfibl:faceOrder", "+X -X +Y -Y +Z -Z")
-spec.attribute("compression", "zip")
-out = oiio.ImageOutput.create(path)
-out.open(path, spec)
-out.write_image(px)
-out.close()
-PY
+  /usr/bin/python3 "$here/bench/lib/strip_cube.py" "$work/cube$F.exr" "$F" ones zip
   reads=() builds=() writes=() loads=()
   for ((r = 0; r < runs; ++r)); do
     log=$("$bin/envcdf" build "$work/cube$F.exr" -o "$work/c$F.envcdf" -v 2>&1)

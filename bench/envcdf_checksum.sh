@@ -19,22 +19,7 @@ trap 'rm -rf "$work"' EXIT
 # "wall cpu" of the loaded step
 loaded() { "$1/envcdf" info "$2" -v 2>&1 >/dev/null | tr -d ')' | awk '$4 == "loaded" { print $2, $7 }'; }
 
-/usr/bin/python3 - "$work/cube.exr" "$F" <<'PY'
-import sys
-import numpy as np
-import OpenImageIO as oiio
-path, f = sys.argv[1], int(sys.argv[2])
-rng = np.random.default_rng(1)
-px = rng.random((f, 6 * f, 3), dtype=np.float32)
-px[f // 3, 4 * f + f // 2] = 1e8
-spec = oiio.ImageSpec(6 * f, f, 3, oiio.FLOAT)
-spec.attribute("brdfibl:cubeLayout", "strip")
-spec.attribute("brdfibl:faceOrder", "+X -X +Y -Y +Z -Z")
-out = oiio.ImageOutput.create(path)
-out.open(path, spec)
-out.write_image(px)
-out.close()
-PY
+/usr/bin/python3 "$here/bench/lib/strip_cube.py" "$work/cube.exr" "$F" random
 "$base/envcdf" build "$work/cube.exr" -o "$work/base.envcdf"
 "$new/envcdf" build "$work/cube.exr" -o "$work/new.envcdf"
 rm "$work/cube.exr"
