@@ -41,6 +41,10 @@ std::string usageMessage(const CLI::App& app, const CLI::ParseError& e) {
 
 }  // namespace
 
+std::string outOfMemoryMessage() {
+  return "out of memory (a smaller input or size, or more memory for this process)";
+}
+
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   checkEveryNumber(app);
   try {
@@ -80,7 +84,7 @@ int runGuarded(const std::string& toolName, const std::function<int()>& body) {
     reportError(toolName, e.file(), e.what());
     return e.exitCode();
   } catch (const std::bad_alloc&) {
-    reportError(toolName, "", "out of memory");
+    reportError(toolName, lastInputName(), outOfMemoryMessage());
     return kExitError;
   } catch (const std::exception& e) {
     reportError(toolName, "", std::string("internal error: ") + e.what());

@@ -23,6 +23,10 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 // output the body left on stdout that cannot be written (a full disk) is an error too.
 int runGuarded(const std::string& toolName, const std::function<int()>& body);
 
+// What a tool says when memory runs out outside a reader (which names its own file); it is
+// reported against the input opened last (core/output_guard's lastInputName).
+std::string outOfMemoryMessage();
+
 // Flushes stdout; ToolError("standard output", "cannot write: <reason>") when any of it failed.
 void flushStandardOutput();
 

@@ -112,6 +112,12 @@ void declareOutput(const fs::path& output, const std::string& owner) {
   r.outputs.push_back(std::move(out));
 }
 
+std::string lastInputName() {
+  Registry& r = registry();
+  const std::lock_guard lock(r.mutex);
+  return r.inputs.empty() ? std::string() : r.inputs.back().name;
+}
+
 void forgetInputsAndOutputs() {
   Registry& r = registry();
   const std::lock_guard lock(r.mutex);

@@ -27,6 +27,10 @@ void refuseOverwritingInput(const std::filesystem::path& output);
 // the message: an option, a BRDF) is the same file.
 void declareOutput(const std::filesystem::path& output, const std::string& owner);
 
+// The input this process opened last ("" when none or the guard is off): what an error with no
+// file of its own, out of memory, names.
+std::string lastInputName();
+
 // Forgets every input and output (tests).
 void forgetInputsAndOutputs();
 

@@ -3,7 +3,9 @@
 // plug-in, built apart from libcommon, uses them too).
 #include <algorithm>
 #include <cctype>
+#include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
 
 namespace ibl {
@@ -20,6 +22,12 @@ inline std::string firstLine(std::string message) {
   const auto nl = message.find('\n');
   if (nl != std::string::npos) message.resize(nl);
   return message.empty() ? "unknown error" : message;
+}
+
+// What a library's exception says, in one line; std::bad_alloc's what() is a type name.
+inline std::string libraryMessage(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return "out of memory";
+  return firstLine(e.what());
 }
 
 }  // namespace ibl

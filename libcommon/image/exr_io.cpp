@@ -176,7 +176,7 @@ Image readExrFrom(std::span<const char> bytes, const std::string& name, int thre
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
+    throw ToolError(name, "cannot read EXR: " + libraryMessage(e));
   }
 }
 
@@ -202,7 +202,7 @@ std::optional<Image> readExrBytesFast(std::span<const char> bytes, const std::st
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
+    throw ToolError(name, "cannot read EXR: " + libraryMessage(e));
   }
 }
 
@@ -218,7 +218,7 @@ Image readExrBytesWithOpenExr(std::span<const char> bytes, const std::string& na
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ToolError(name, "cannot read EXR: " + firstLine(e.what()));
+    throw ToolError(name, "cannot read EXR: " + libraryMessage(e));
   }
 }
 
@@ -261,7 +261,7 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Write
   } catch (const ToolError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ToolError(displayName, "cannot write EXR: " + firstLine(e.what()));
+    throw ToolError(displayName, "cannot write EXR: " + libraryMessage(e));
   }
   out.finish();  // the offset table, written as `file` closed, included
 }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <new>
 
+#include "core/address_space.hpp"
 #include "core/atomic_output.hpp"
 #include "core/checked_file.hpp"
 #include "core/error.hpp"
@@ -53,6 +54,11 @@ std::string imageSizeProblem(long long width, long long height, int channels, st
   if (floatBytes > most)
     return "cannot read image: its " + format + " header says " + size + " x " + std::to_string(channels) +
            " channels, more than its " + std::to_string(fileBytes) + " bytes can hold";
+  // OpenImageIO decodes on worker threads, where running out of memory aborts the process:
+  // ask first for the floats and as much again for its native copy.
+  const auto needed = static_cast<std::size_t>(2 * floatBytes) + (std::size_t(64) << 20);
+  if (!addressSpaceAvailable(needed))
+    return addressSpaceShortage("reading its " + size + " x " + std::to_string(channels) + " channels", needed);
   return "";
 }
 
@@ -71,7 +77,11 @@ Image readImage(const fs::path& path) {
     const OiioSizeCheck check = [&](long long w, long long h, int c, const std::string& format) {
       return imageSizeProblem(w, h, c, fileBytes, format, name);
     };
-    if (!oiioPlugin(path).read(path, check, image, error)) throw ToolError(name, error);
+    const OiioPlugin& plugin = oiioPlugin(path);
+    // Some of OpenImageIO's readers take the whole file into memory as they open it, before the check.
+    const auto opening = static_cast<std::size_t>(fileBytes) + (std::size_t(64) << 20);
+    if (!addressSpaceAvailable(opening)) throw ToolError(name, addressSpaceShortage("opening it", opening));
+    if (!plugin.read(path, check, image, error)) throw ToolError(name, error);
     return image;
   } catch (const std::bad_alloc&) {
     throw ToolError(name, "out of memory reading the image");

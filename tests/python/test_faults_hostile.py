@@ -272,6 +272,50 @@ def test_a_header_larger_than_its_file_is_refused_before_reading(tmp_path, name)
     assert sorted(p.name for p in tmp_path.iterdir()) == [name]
 
 
+def address_space(mb):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (mb << 20, mb << 20))
+    return apply
+
+
+@pytest.fixture(scope="module")
+def honest_maps(tmp_path_factory):
+    """A 2048x1024 lat-long map as PFM (read through OpenImageIO) and as uncompressed EXR:
+    files whose size honestly holds their pixels, 25 MB each."""
+    d = tmp_path_factory.mktemp("honest")
+    px = np.full((1024, 2048, 3), 0.5, np.float32)
+    (d / "map.pfm").write_bytes(b"PF\n2048 1024\n-1.0\n" + px[::-1].tobytes())
+    write_exr(d / "map.exr", px, {"compression": "none"})
+    return d
+
+
+# Each address-space limit, from too small to load anything to enough for all: the old
+# tools hung in dlopen at 400 MB (log4cplus, under OpenImageIO, deadlocks when it cannot
+# start its threads), aborted at 600 (std::bad_alloc on OpenImageIO's threads) and said
+# "out of memory" naming no file at 300.
+@pytest.mark.parametrize("command", ["latlong2cube-pfm", "latlong2cube-exr", "imgdiff-pfm"])
+def test_out_of_memory_names_the_file_at_every_limit(tmp_path, honest_maps, command):
+    if address_sanitized(tool("latlong2cube")):
+        pytest.skip("an address-space limit cannot hold an AddressSanitizer build")
+    name = "map.exr" if command.endswith("exr") else "map.pfm"
+    src = honest_maps / name
+    refused = 0
+    for mb in [30, 50, 70, 90, 150, 200, 300, 400, 500, 600, 620, 650, 700, 800, 1000]:
+        out = tmp_path / f"o{mb}.exr"
+        args = ([tool("latlong2cube"), src, "-o", out, "--face-size", "256"] if command.startswith("latlong2cube")
+                else [tool("imgdiff"), src, src])
+        proc = call(args, timeout=60, preexec_fn=address_space(mb))
+        if proc.returncode == 0:
+            out.unlink(missing_ok=True)
+            continue
+        refused += 1
+        assert proc.returncode == (4 if command.startswith("imgdiff") else 1), (mb, proc.stderr)
+        line = one_line(proc, str(src))
+        assert "out of memory" in line or "cannot map (Cannot allocate memory)" in line, (mb, line)
+        assert not out.exists() and list(tmp_path.iterdir()) == [], mb
+    assert refused > 0  # 30 MB holds none of it
+
+
 # ---- 5. one NaN rule for every reader of maps ----
 
 def test_cube2latlong_refuses_nan_texels_unless_sanitized(tmp_path, work):

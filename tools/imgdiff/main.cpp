@@ -7,6 +7,7 @@
 #include "cli/allow_huge.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
+#include "core/output_guard.hpp"
 #include "image/image_io.hpp"
 #include "metrics/comparison_layout.hpp"
 #include "metrics/diff_image.hpp"
@@ -26,7 +27,7 @@ auto asFileError(F&& body) {
     if (e.exitCode() == ibl::kExitUsage || e.exitCode() == ibl::kExitSizeMismatch) throw;
     throw ibl::ToolError(e.file(), e.what(), ibl::kExitUnreadable);
   } catch (const std::bad_alloc&) {
-    throw ibl::ToolError("", "out of memory", ibl::kExitUnreadable);
+    throw ibl::ToolError(ibl::lastInputName(), ibl::outOfMemoryMessage(), ibl::kExitUnreadable);
   } catch (const std::exception& e) {
     throw ibl::ToolError("", std::string("internal error: ") + e.what(), ibl::kExitUnreadable);
   }
