@@ -497,6 +497,12 @@ def test_a_bad_command_line_exits_64(tmp_path, args):
     (["--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
     (["--measured-sampling", "tabulated"], "--measured-sampling is for measured BRDFs"),
     (["--error-log-schedule", "geometric"], "--error-log-schedule is for --error-log"),
+    # each mode option refused in every other mode alike, the light's and mis's both ways
+    (["--mode", "directional", "--mis-heuristic", "balance"], "--mis-heuristic is for the mis mode"),
+    (["--mode", "convolution", "--mis-heuristic", "power"], "--mis-heuristic is for the mis mode"),
+    (["--mode", "mis", "--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
+    (["--mode", "convolution", "--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
+    (["--exposure", "1", "--export", "OUT/r.exr"], "--exposure sets the brightness of the PNG"),
 ])
 def test_an_option_that_would_do_nothing_is_refused(tmp_path, work, args, what):
     args = [a.replace("OUT", str(tmp_path)) for a in args]
@@ -505,6 +511,12 @@ def test_an_option_that_would_do_nothing_is_refused(tmp_path, work, args, what):
     assert proc.returncode == 64, proc.stderr
     one_line(proc, what)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_exposure_is_taken_where_a_png_is_written(tmp_path, work):
+    for export in ("r.png", "both"):
+        run("brdf-render", LAMBERT, *QUICK, "--ibl", work / "cube.exr", "--exposure", "1", "--export", tmp_path / export)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["both.exr", "both.png", "r.png"]
 
 
 def test_brdf_compile_refuses_measured_sampling_for_an_analytic_brdf(tmp_path):

@@ -12,6 +12,7 @@
 #include "core/data_paths.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "envmap/reconstruction.hpp"
 #include "image/pixel_check.hpp"
 #include "mesh/scene_mesh.hpp"
@@ -132,6 +133,9 @@ void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdf
   s.camera = parseCamera(o.camera);
   refuseUnlessUsed(app, s.camera == Camera::Persp, {"--fov"}, "is for --camera persp");
   refuseUnlessUsed(app, !o.errorLog.empty(), {"--error-log-schedule"}, "is for --error-log");
+  const bool exrOnly = brdfCount == 1 && lowerExtension(o.exportPath) == ".exr";  // several: PATH-<name>, both
+  refuseUnlessUsed(app, !exrOnly || o.converge.preview, {"--exposure"},
+                   "sets the brightness of the PNG (and of --preview), and this export is EXR only");
   refuseUnlessUsed(app, o.measuredSampling == "tabulated", {"--measured-sampling-cache"},
                    "is for --measured-sampling tabulated");
   parseResolution(o.resolution, s.width, s.height);
