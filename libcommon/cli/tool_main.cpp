@@ -24,18 +24,53 @@ void configureApp(CLI::App& app, const std::string& toolName) {
 
 namespace {
 
-// What CLI11 reports first is not always what is wrong: with an unknown option
-// among the arguments it says "input is required"; name the stranger instead.
-std::string usageMessage(const CLI::App& app, const CLI::ParseError& e) {
-  if (dynamic_cast<const CLI::RequiredError*>(&e)) {
-    for (const CLI::App* sub = &app; sub;) {
-      const std::vector<std::string> extra = sub->remaining();
-      for (const std::string& arg : extra)
-        if (arg.size() > 1 && arg[0] == '-') return "unknown option " + arg;
-      const auto parsed = sub->get_subcommands();
-      sub = parsed.empty() ? nullptr : parsed.front();
-    }
+// The arguments no option or positional took, of the deepest subcommand given.
+std::vector<std::string> leftOver(const CLI::App& app) {
+  std::vector<std::string> extra;
+  for (const CLI::App* sub = &app; sub;) {
+    for (const std::string& arg : sub->remaining()) extra.push_back(arg);
+    const auto parsed = sub->get_subcommands();
+    sub = parsed.empty() ? nullptr : parsed.front();
   }
+  return extra;
+}
+
+std::string subcommandNames(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  return names;
+}
+
+// "Could not convert: --count = 1e3" -> "--count: cannot read 1e3 as its value".
+std::string conversionMessage(const std::string& what) {
+  const std::string head = "Could not convert: ";
+  const auto eq = what.find(" = ");
+  if (what.rfind(head, 0) != 0 || eq == std::string::npos) return what;
+  return what.substr(head.size(), eq - head.size()) + ": cannot read " + what.substr(eq + 3) + " as its value";
+}
+
+// What CLI11 reports first is not always what is wrong, nor said plainly: with an
+// unknown option among the arguments it says "input is required" or "The following
+// arguments were not expected: 8 --face-size"; a mistyped subcommand is "A subcommand
+// is required"; an option given twice "At Most 1 required but received 2".
+std::string usageMessage(const CLI::App& app, const CLI::ParseError& e) {
+  const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+  if (required || dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    const std::vector<std::string> extra = leftOver(app);
+    // No subcommand taken: the first word was meant as one (its options are strangers then).
+    if (required && !extra.empty() && extra.front()[0] != '-' && app.get_subcommands().empty() &&
+        !subcommandNames(app).empty())
+      return "unknown subcommand " + extra.front() + " (give one of " + subcommandNames(app) + ")";
+    for (const std::string& arg : extra)
+      if (arg.size() > 1 && arg[0] == '-') return "unknown option " + arg;
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const std::string what = e.what();
+    const auto at = what.find(": At Most 1 required");
+    if (at != std::string::npos) return what.substr(0, at) + " is given more than once; give it once";
+  }
+  if (dynamic_cast<const CLI::ConversionError*>(&e)) return conversionMessage(e.what());
   return e.what();
 }
 

@@ -108,7 +108,8 @@ const std::vector<SyntheticMapInfo>& syntheticMaps() {
 }
 
 Image makeSyntheticMap(const std::string& name, int width) {
-  if (width < 2 || width % 2 != 0) throw ToolError("", "map width must be even and at least 2");
+  if (width < 2 || width % 2 != 0)
+    throw ToolError("", "--width must be even and at least 2 (the height is width / 2)", kExitUsage);
   Image image;
   if (name == "furnace") {
     image = Image(width, width / 2, 3);

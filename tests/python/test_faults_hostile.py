@@ -474,6 +474,29 @@ def test_an_unknown_option_is_named(tmp_path, work):
     one_line(proc, "unknown option --frobnicate")
 
 
+# CLI11's own words, said plainly, in every tool (cli/tool_main): an option of another
+# tool or subcommand, a mistyped subcommand, an option twice, a value of the wrong kind.
+@pytest.mark.parametrize("args,what", [
+    (["cube2latlong", "CUBE", "-o", "OUT/l.exr", "--face-size", "8"], "unknown option --face-size"),
+    (["envcdf", "build", "CUBE", "-o", "OUT/c.envcdf", "--count", "5"], "unknown option --count"),
+    (["imgdiff", "CUBE", "CUBE", "--diff-scale", "0"], "unknown option --diff-scale"),
+    (["envcdf", "biuld", "CUBE", "-o", "OUT/c.envcdf"], "unknown subcommand biuld (give one of build, info"),
+    (["latlong2cube", "SKY", "-o", "OUT/c.exr", "--face-size", "8", "--face-size", "16"],
+     "--face-size is given more than once"),
+    (["envcdf", "sample", "CDF", "--count", "1e3", "-o", "OUT/s.csv"], "--count: cannot read 1e3 as its value"),
+    (["envmap-gen", "sky-sun", "--width", "63", "-o", "OUT/m.exr"], "--width must be even"),
+])
+def test_a_bad_command_line_is_said_plainly(tmp_path, work, args, what):
+    where = {"OUT": str(tmp_path), "CUBE": str(work / "cube.exr"), "SKY": str(work / "sky.exr"),
+             "CDF": str(work / "sky.envcdf")}
+    for k, v in where.items():
+        args = [a.replace(k, v) for a in args]
+    proc = run(*args, check=False)
+    assert proc.returncode == 64, proc.stderr
+    one_line(proc, what)
+    assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize("args", [
     ["brdf-compile", LAMBERT, "-o", "OUT/x.brdfc", "--param", "nosuch=1"],
     ["brdf-compile", LAMBERT, "-o", "OUT/x.brdfc", "--param", "albedo=abc"],
@@ -536,9 +559,11 @@ def test_a_brdf_returning_negative_values_is_warned(tmp_path, work):
     assert "negative" not in proc.stderr
 
 
-def test_exr_options_for_another_format_are_refused(tmp_path, work):
+@pytest.mark.parametrize("command", ["cube2latlong", "latlong2cube"])
+def test_exr_options_for_another_format_are_refused(tmp_path, work, command):
+    src = work / ("cube.exr" if command == "cube2latlong" else "sky.exr")
     for option in (["--half"], ["--compression", "zip"]):
-        proc = run("cube2latlong", work / "cube.exr", "-o", tmp_path / "l.hdr", *option, check=False)
+        proc = run(command, src, "-o", tmp_path / "l.hdr", *option, check=False)
         assert proc.returncode == 64, proc.stderr
         one_line(proc, f"{option[0]} is for an EXR output")
     assert list(tmp_path.iterdir()) == []

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/allow_huge.hpp"
+#include "cli/exr_write_options.hpp"
 #include "cli/option_use.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
@@ -21,15 +22,13 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, tool);
   std::string input, output;
   int width = 0, threads = 0;
-  std::string compression = ibl::kDefaultExrCompression;
-  bool half = false, sanitize = false;
+  ibl::WriteOptions write;
+  bool sanitize = false;
   ibl::inputFile(
       app.add_option("input", input, "cube file written by latlong2cube (a '%' in the name for faces)")->required());
   ibl::outputFile(app.add_option("-o,--output", output, "lat-long file to write")->required());
   app.add_option("--width", width, "output width, even (default 4 x face size)")->check(ibl::between(2, 1 << 30));
-  app.add_flag("--half", half, "write half floats instead of float32");
-  app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
-      ->check(CLI::IsMember(ibl::losslessExrCompressions()));
+  ibl::addExrWriteOptions(app, write);
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(ibl::between(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   ibl::addAllowHugeFlag(app);
@@ -37,8 +36,7 @@ int main(int argc, char** argv) {
 
   return ibl::runGuarded(tool, [&] {
     if (width % 2 != 0) throw ibl::ToolError("", "--width must be even (the height is width / 2)", ibl::kExitUsage);
-    ibl::refuseUnlessUsed(app, ibl::lowerExtension(output) == ".exr", {"--half", "--compression"},
-                          "is for an EXR output");
+    ibl::refuseExrOptionsUnlessExr(app, output);
     const ibl::CheckedCube checked = ibl::readCheckedCube(input, sanitize);
     const ibl::CubeMap& cube = checked.cube;
     if (checked.sanitizedValues > 0)
@@ -50,10 +48,7 @@ int main(int argc, char** argv) {
                                  : "the default width 4 x face size = " + std::to_string(W) + " (give --width)");
     ibl::Image latlong = ibl::cubeToLatlong(cube, W, threads);
     latlong.metadata["brdfibl:projection"] = "latlong";
-    ibl::WriteOptions options;
-    options.half = half;
-    options.compression = compression;
-    ibl::writeImage(output, latlong, options);
+    ibl::writeImage(output, latlong, write);
     return 0;
   });
 }

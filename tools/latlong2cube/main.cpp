@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/allow_huge.hpp"
+#include "cli/exr_write_options.hpp"
 #include "cli/step_timer.hpp"
 #include "cli/tool_main.hpp"
 #include "core/error.hpp"
@@ -23,8 +24,8 @@ int main(int argc, char** argv) {
   ibl::configureApp(app, tool);
   std::string input, output, layoutName = "strip", reconstruction = "bilinear";
   int faceSize = 0, threads = 0;
-  std::string compression = ibl::kDefaultExrCompression;
-  bool half = false, sanitize = false, verbose = false;
+  ibl::WriteOptions write;
+  bool sanitize = false, verbose = false;
   ibl::inputFile(app.add_option("input", input, "lat-long map (EXR, HDR, PFM), twice as wide as high")->required());
   ibl::outputFile(app.add_option("-o,--output", output, "cube file to write; the faces layout needs a '%' in the name")
                       ->required());
@@ -35,9 +36,7 @@ int main(int argc, char** argv) {
                  "what each texel averages over its footprint: the map's bilinear reconstruction (default)\n"
                  "or box, the map as piecewise constant (docs/conventions.md)")
       ->check(CLI::IsMember(ibl::reconstructionNames()));
-  app.add_flag("--half", half, "write half floats instead of float32");
-  app.add_option("--compression", compression, "EXR compression, lossless: none, zip, zips, piz, rle (default)")
-      ->check(CLI::IsMember(ibl::losslessExrCompressions()));
+  ibl::addExrWriteOptions(app, write);
   app.add_option("--threads", threads, "worker threads (default: every core)")->check(ibl::between(0, 1024));
   app.add_flag("--sanitize", sanitize, "set NaN, Inf and negative texels to zero instead of failing");
   app.add_flag("-v,--verbose", verbose, "print the time of each step on stderr");
@@ -48,6 +47,7 @@ int main(int argc, char** argv) {
     const auto layout = *ibl::parseLayout(layoutName);
     if (layout == ibl::CubeLayout::Faces && output.find('%') == std::string::npos)
       throw ibl::ToolError(output, "the faces layout needs a '%' in the output name", ibl::kExitUsage);
+    ibl::refuseExrOptionsUnlessExr(app, output);
     ibl::StepTimer timer(tool, verbose);
     ibl::LatlongInput in = ibl::readLatlong(input, sanitize);
     timer.step("read " + input);
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     const int F = faceSize > 0 ? faceSize : ibl::defaultFaceSize(in.rgb.width);
     const ibl::CubeMap cube = ibl::latlongToCube(in.rgb, F, threads, *ibl::parseReconstruction(reconstruction));
     timer.step("converted to face size " + std::to_string(F) + " (" + reconstruction + ")");
-    ibl::writeCube(output, cube, layout, {half, compression});
+    ibl::writeCube(output, cube, layout, write);
     timer.step("wrote " + output);
     return 0;
   });
