@@ -3,10 +3,11 @@
 # every load) costs next to loading a 2048-face table (384 MB) without it:
 # `envcdf info -v`'s "loaded" step (open, header, mapping the table, checks) of
 # this build on its format-3 file against the base build's on its format-2 file,
-# the same cube, the runs alternated. Prints both medians of RUNS runs
-# (default 7) and their ratio, of the wall time and of the CPU time (all
-# threads; on a shared machine the wall time is mostly waiting for a core);
-# the goal is a ratio under 1.05.
+# the same cube, the runs alternated (each first in half the pairs). Prints both
+# medians of RUNS runs (default 7) and their ratio, of the wall time and of the
+# CPU time (all threads; on a shared machine the wall time is mostly waiting
+# for a core); the goal is a ratio under 1.05. The base: a build from before
+# format 3, e.g. `git archive 18e9750^` built apart.
 # Usage: bench/envcdf_checksum.sh BUILD_DIR BASE_BUILD_DIR   (the base: a build from before format 3)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,18 +24,25 @@ loaded() { "$1/envcdf" info "$2" -v 2>&1 >/dev/null | tr -d ')' | awk '$4 == "lo
 "$base/envcdf" build "$work/cube.exr" -o "$work/base.envcdf"
 "$new/envcdf" build "$work/cube.exr" -o "$work/new.envcdf"
 rm "$work/cube.exr"
-# The same page-cache state for both files: how a file came into the cache (written
-# by the build, copied, read) changes its load time by up to 10x (folio sizes, so
-# TLB misses), more than the checksum does. So both are dropped and read back alike.
-for f in "$work/base.envcdf" "$work/new.envcdf"; do
-  sync "$f"  # a dirty page cannot be dropped
-  dd if="$f" iflag=nocache count=0 status=none
-  cat "$f" >/dev/null
-done
-loaded "$base" "$work/base.envcdf" >/dev/null && loaded "$new" "$work/new.envcdf" >/dev/null
+# The same page-cache state for both files, before every pair of runs: how a file came
+# into the cache (written by the build, copied, read, and how long ago) changes its load
+# time by up to 3x here (10x for a fresh copy), more than the checksum does. So both are
+# dropped and read back alike each time.
+recache() {
+  for f in "$work/base.envcdf" "$work/new.envcdf"; do
+    sync "$f"  # a dirty page cannot be dropped
+    dd if="$f" iflag=nocache count=0 status=none
+    cat "$f" >/dev/null
+  done
+}
 b=() n=()
 for ((r = 0; r < runs; ++r)); do
-  b+=("$(loaded "$base" "$work/base.envcdf")") n+=("$(loaded "$new" "$work/new.envcdf")")
+  recache
+  if ((r % 2)); then  # each first in half the pairs
+    n+=("$(loaded "$new" "$work/new.envcdf")") b+=("$(loaded "$base" "$work/base.envcdf")")
+  else
+    b+=("$(loaded "$base" "$work/base.envcdf")") n+=("$(loaded "$new" "$work/new.envcdf")")
+  fi
 done
 col() { printf '%s\n' "${@:2}" | awk -v c="$1" '{ print $c }' | median; }
 printf 'faces %d, file %.0f MB, %d runs alternated, load medians (s):\n' "$F" \
