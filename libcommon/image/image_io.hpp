@@ -32,7 +32,8 @@ const std::vector<std::string>& losslessExrCompressions();
 Image readImage(const std::filesystem::path& path);
 
 // The size check readImage applies to a non-EXR header (format: OpenImageIO's name, "hdr", "pfm"...):
-// an error message, or empty. Throws the limit's usage error above limits::kInputPixels.
+// an error message, or empty (also an out-of-memory one when the address-space limit leaves no
+// room to decode it, core/address_space). Throws the limit's usage error above limits::kInputPixels.
 std::string imageSizeProblem(long long width, long long height, int channels, std::uint64_t fileBytes,
                              const std::string& format, const std::string& name);
 
