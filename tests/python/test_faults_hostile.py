@@ -272,6 +272,50 @@ def test_a_header_larger_than_its_file_is_refused_before_reading(tmp_path, name)
     assert sorted(p.name for p in tmp_path.iterdir()) == [name]
 
 
+def address_space(mb):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (mb << 20, mb << 20))
+    return apply
+
+
+@pytest.fixture(scope="module")
+def honest_maps(tmp_path_factory):
+    """A 2048x1024 lat-long map as PFM (read through OpenImageIO) and as uncompressed EXR:
+    files whose size honestly holds their pixels, 25 MB each."""
+    d = tmp_path_factory.mktemp("honest")
+    px = np.full((1024, 2048, 3), 0.5, np.float32)
+    (d / "map.pfm").write_bytes(b"PF\n2048 1024\n-1.0\n" + px[::-1].tobytes())
+    write_exr(d / "map.exr", px, {"compression": "none"})
+    return d
+
+
+# Each address-space limit, from too small to load anything to enough for all: the old
+# tools hung in dlopen at 400 MB (log4cplus, under OpenImageIO, deadlocks when it cannot
+# start its threads), aborted at 600 (std::bad_alloc on OpenImageIO's threads) and said
+# "out of memory" naming no file at 300.
+@pytest.mark.parametrize("command", ["latlong2cube-pfm", "latlong2cube-exr", "imgdiff-pfm"])
+def test_out_of_memory_names_the_file_at_every_limit(tmp_path, honest_maps, command):
+    if address_sanitized(tool("latlong2cube")):
+        pytest.skip("an address-space limit cannot hold an AddressSanitizer build")
+    name = "map.exr" if command.endswith("exr") else "map.pfm"
+    src = honest_maps / name
+    refused = 0
+    for mb in [30, 50, 70, 90, 150, 200, 300, 400, 500, 600, 620, 650, 700, 800, 1000]:
+        out = tmp_path / f"o{mb}.exr"
+        args = ([tool("latlong2cube"), src, "-o", out, "--face-size", "256"] if command.startswith("latlong2cube")
+                else [tool("imgdiff"), src, src])
+        proc = call(args, timeout=60, preexec_fn=address_space(mb))
+        if proc.returncode == 0:
+            out.unlink(missing_ok=True)
+            continue
+        refused += 1
+        assert proc.returncode == (4 if command.startswith("imgdiff") else 1), (mb, proc.stderr)
+        line = one_line(proc, str(src))
+        assert "out of memory" in line or "cannot map (Cannot allocate memory)" in line, (mb, line)
+        assert not out.exists() and list(tmp_path.iterdir()) == [], mb
+    assert refused > 0  # 30 MB holds none of it
+
+
 # ---- 5. one NaN rule for every reader of maps ----
 
 def test_cube2latlong_refuses_nan_texels_unless_sanitized(tmp_path, work):
@@ -430,6 +474,29 @@ def test_an_unknown_option_is_named(tmp_path, work):
     one_line(proc, "unknown option --frobnicate")
 
 
+# CLI11's own words, said plainly, in every tool (cli/tool_main): an option of another
+# tool or subcommand, a mistyped subcommand, an option twice, a value of the wrong kind.
+@pytest.mark.parametrize("args,what", [
+    (["cube2latlong", "CUBE", "-o", "OUT/l.exr", "--face-size", "8"], "unknown option --face-size"),
+    (["envcdf", "build", "CUBE", "-o", "OUT/c.envcdf", "--count", "5"], "unknown option --count"),
+    (["imgdiff", "CUBE", "CUBE", "--diff-scale", "0"], "unknown option --diff-scale"),
+    (["envcdf", "biuld", "CUBE", "-o", "OUT/c.envcdf"], "unknown subcommand biuld (give one of build, info"),
+    (["latlong2cube", "SKY", "-o", "OUT/c.exr", "--face-size", "8", "--face-size", "16"],
+     "--face-size is given more than once"),
+    (["envcdf", "sample", "CDF", "--count", "1e3", "-o", "OUT/s.csv"], "--count: cannot read 1e3 as its value"),
+    (["envmap-gen", "sky-sun", "--width", "63", "-o", "OUT/m.exr"], "--width must be even"),
+])
+def test_a_bad_command_line_is_said_plainly(tmp_path, work, args, what):
+    where = {"OUT": str(tmp_path), "CUBE": str(work / "cube.exr"), "SKY": str(work / "sky.exr"),
+             "CDF": str(work / "sky.envcdf")}
+    for k, v in where.items():
+        args = [a.replace(k, v) for a in args]
+    proc = run(*args, check=False)
+    assert proc.returncode == 64, proc.stderr
+    one_line(proc, what)
+    assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize("args", [
     ["brdf-compile", LAMBERT, "-o", "OUT/x.brdfc", "--param", "nosuch=1"],
     ["brdf-compile", LAMBERT, "-o", "OUT/x.brdfc", "--param", "albedo=abc"],
@@ -453,6 +520,12 @@ def test_a_bad_command_line_exits_64(tmp_path, args):
     (["--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
     (["--measured-sampling", "tabulated"], "--measured-sampling is for measured BRDFs"),
     (["--error-log-schedule", "geometric"], "--error-log-schedule is for --error-log"),
+    # each mode option refused in every other mode alike, the light's and mis's both ways
+    (["--mode", "directional", "--mis-heuristic", "balance"], "--mis-heuristic is for the mis mode"),
+    (["--mode", "convolution", "--mis-heuristic", "power"], "--mis-heuristic is for the mis mode"),
+    (["--mode", "mis", "--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
+    (["--mode", "convolution", "--light-dir", "0,1,0"], "--light-dir is for the directional mode"),
+    (["--exposure", "1", "--export", "OUT/r.exr"], "--exposure sets the brightness of the PNG"),
 ])
 def test_an_option_that_would_do_nothing_is_refused(tmp_path, work, args, what):
     args = [a.replace("OUT", str(tmp_path)) for a in args]
@@ -461,6 +534,12 @@ def test_an_option_that_would_do_nothing_is_refused(tmp_path, work, args, what):
     assert proc.returncode == 64, proc.stderr
     one_line(proc, what)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_exposure_is_taken_where_a_png_is_written(tmp_path, work):
+    for export in ("r.png", "both"):
+        run("brdf-render", LAMBERT, *QUICK, "--ibl", work / "cube.exr", "--exposure", "1", "--export", tmp_path / export)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["both.exr", "both.png", "r.png"]
 
 
 def test_brdf_compile_refuses_measured_sampling_for_an_analytic_brdf(tmp_path):
@@ -480,9 +559,11 @@ def test_a_brdf_returning_negative_values_is_warned(tmp_path, work):
     assert "negative" not in proc.stderr
 
 
-def test_exr_options_for_another_format_are_refused(tmp_path, work):
+@pytest.mark.parametrize("command", ["cube2latlong", "latlong2cube"])
+def test_exr_options_for_another_format_are_refused(tmp_path, work, command):
+    src = work / ("cube.exr" if command == "cube2latlong" else "sky.exr")
     for option in (["--half"], ["--compression", "zip"]):
-        proc = run("cube2latlong", work / "cube.exr", "-o", tmp_path / "l.hdr", *option, check=False)
+        proc = run(command, src, "-o", tmp_path / "l.hdr", *option, check=False)
         assert proc.returncode == 64, proc.stderr
         one_line(proc, f"{option[0]} is for an EXR output")
     assert list(tmp_path.iterdir()) == []
