@@ -244,8 +244,27 @@ def test_definition_auto_resolves_a_view_near_89_degrees(tmp_path):
     assert abs(means["85 only"] / means["mis"] - 1) > 2 * GRAZING_TOLERANCE
 
 
-# docs/brdf-render.md: definition auto's stated error on the mean of a plane seen at up to 89.5 degrees.
+# docs/convolution.md: definition auto's stated error on the mean of a plane seen at any view angle.
 GRAZING_TOLERANCE = 0.03
+
+
+@pytest.mark.parametrize("tilt,rows", [("89", "1024"), ("89.9", "4096")])
+def test_definition_auto_keeps_the_grazing_bound_up_to_the_horizon(tmp_path, tilt, rows):
+    # GGX alpha 0.3 on a 32-face sun map: its narrow width (0.25 rad at 89.5 degrees) gave K = 1
+    # in every band, and the horizon's kink left auto 4.1% low at 89 degrees and 5.4% at 89.9
+    # against K = 16 (the last band took the 89.5-degree view's K; the 89.99-degree horizon
+    # view and the horizon's rule now give 88:2 89.5:3: 1.0% and 0.7%).
+    cube = tmp_path / "sun32.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
+    common = ["--ibl", cube, "--mesh", "plane", "--mesh-tilt", tilt, "--resolution", f"16x{rows}", "--param",
+              "alpha=0.3", "--background", "transparent", "--mode", "convolution"]
+    auto, attrs = render(tmp_path, "auto", "ggx.brdf", *common)
+    ref, _ = render(tmp_path, "k16", "ggx.brdf", *common, "--convolution-definition", "16")
+    mask = ref[..., 3] > 0
+    assert mask.sum() >= 64
+    ratio = float(auto[mask][:, :3].mean() / ref[mask][:, :3].mean())
+    print(tilt, ratio, attrs["brdfibl:convolutionDefinitionByView"])
+    assert abs(ratio - 1) < GRAZING_TOLERANCE
 
 
 def test_anisotropic_lobes_are_probed_along_both_tangent_axes(tmp_path, sparse_lights):

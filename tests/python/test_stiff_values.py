@@ -81,9 +81,8 @@ SCENES = {
 }
 
 
-# The references' own arguments where definition auto is not enough. Beyond 89.5 degrees auto
-# takes the 89.5-degree band's K (docs/brdf-render.md, "Limitations"): K = 1 for GGX 0.3, which
-# is 5.7% low at 89.9 degrees against K = 16 (K = 4: 0.4% low).
+# The references' own arguments, finer than definition auto: at 89.9 degrees auto gives GGX 0.3
+# K = 3 (0.7% low against K = 16; docs/convolution.md, the horizon's rule), the reference K = 16.
 REF_ARGS = {"graze-89.9": ["--convolution-definition", "16"]}
 
 

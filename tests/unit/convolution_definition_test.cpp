@@ -27,25 +27,28 @@ r::TexelList fullList(int f) {
 
 TEST(ConvolutionDefinition, BandsTakeTheLargerOfTheirViews) {
   r::LobeWidth lobe;
-  lobe.narrowWidth = {0.5, 0.2, 0.07, 0.03, 0.02, 0.015};
-  lobe.radiusByView = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
-  lobe.radius = 0.6;
+  lobe.narrowWidth = {0.5, 0.2, 0.07, 0.03, 0.02, 0.015, 0.012};  // the last: the horizon view
+  lobe.radiusByView = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+  lobe.radius = 0.7;
   const r::ConvolutionDefinition d = r::autoDefinition(lobe, 32);  // 2/F = 0.0625
   EXPECT_EQ(d.cells[0], r::cellsForWidth(0.2, 32));                // 2
   EXPECT_EQ(d.cells[1], r::cellsForWidth(0.07, 32));               // 4
   EXPECT_EQ(d.cells[2], r::cellsForWidth(0.03, 32));               // 9
   EXPECT_EQ(d.cells[3], r::cellsForWidth(0.02, 32));               // 13
   EXPECT_EQ(d.cells[4], r::cellsForWidth(0.015, 32));              // 17
-  EXPECT_EQ(d.cells[5], r::cellsForWidth(0.015, 32));
+  // The last band closes at the horizon view (89.99 degrees), whose mirror direction lies
+  // 1.7e-4 rad above the horizon, within a quarter of 0.012: 8 cells per width.
+  EXPECT_EQ(d.cells[5], r::cellsForWidth(0.012, 32, r::kHorizonCellsPerLobe));  // 42
+  EXPECT_EQ(d.cells[5], 42);
   EXPECT_EQ(d.cells[1], 4);
-  EXPECT_EQ(d.largest(), 17);
+  EXPECT_EQ(d.largest(), 42);
   EXPECT_EQ(d.bulk(), 4);
   EXPECT_DOUBLE_EQ(d.radii[0], 0.2);  // the larger of its two views'
   EXPECT_DOUBLE_EQ(d.radii[4], 0.6);
-  EXPECT_DOUBLE_EQ(d.radii[5], 0.6);
-  EXPECT_DOUBLE_EQ(d.lobeRadius, 0.6);
+  EXPECT_DOUBLE_EQ(d.radii[5], 0.7);
+  EXPECT_DOUBLE_EQ(d.lobeRadius, 0.7);
   EXPECT_FALSE(d.everywhere());
-  EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:13 88:17 89.5:17");
+  EXPECT_EQ(r::definitionText(d), "0:2 45:4 75:9 85:13 88:17 89.5:42");
   EXPECT_FALSE(d.capped);
   // Bands beyond the image's largest view angle stay at 1 (no pixel takes them).
   const r::ConvolutionDefinition sphere = r::autoDefinition(lobe, 32, 80.0);
@@ -147,11 +150,25 @@ TEST(ConvolutionDefinition, DrawsStayUnderTheBudget) {
             (budget - far) / (far + (rows + 1) + rows * 201));
 }
 
+TEST(ConvolutionDefinition, TheHorizonsRuleDoublesTheCellsWhereTheHorizonCutsTheLobe) {
+  // GGX alpha 0.3's narrow widths at a 32-face cube (2/F = 0.0625): 0.25 rad gives K = 1 by the
+  // quarter-width rule alone, which left a plane at 89 degrees 4.1% low. Where the mirror
+  // direction lies within w / 4 of the horizon (88 degrees: 0.035 rad < 0.0625) it takes 8.
+  EXPECT_EQ(r::cellsPerLobe(85.0, 0.25), r::kCellsPerLobe);  // 0.087 rad above
+  EXPECT_EQ(r::cellsPerLobe(88.0, 0.25), r::kHorizonCellsPerLobe);
+  EXPECT_EQ(r::cellsPerLobe(89.99, 0.001), r::kHorizonCellsPerLobe);  // 1.7e-4 rad above
+  EXPECT_EQ(r::cellsPerLobe(89.5, 0.001), r::kCellsPerLobe);          // 8.7e-3 rad above
+  r::LobeWidth lobe;
+  lobe.narrowWidth = {0.6, 0.45, 0.3, 0.27, 0.26, 0.2526, 0.2437};
+  lobe.radiusByView.fill(2.8);
+  EXPECT_EQ(r::definitionText(r::autoDefinition(lobe, 32)), "0:1 45:1 75:1 85:2 88:2 89.5:3");
+}
+
 TEST(ConvolutionDefinition, FlatTestOnlyWhereTheBrdfHasAFloor) {
   r::LobeWidth lobe;
   lobe.narrowWidth = {0.01, 0.01, 0.005, 0.005, 0.005, 0.005};
-  lobe.radiusByView = {0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
-  lobe.floorByView = {0.06, 0.06, 0.05, 0.0, 0.06, 0.06};
+  lobe.radiusByView = {0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
+  lobe.floorByView = {0.06, 0.06, 0.05, 0.0, 0.06, 0.06, 0.06};
   const r::ConvolutionDefinition d = r::autoDefinition(lobe, 32, 80.0);
   EXPECT_EQ(r::definitionText(d), "0:25 45:50 75:50 85:1 88:1 89.5:1");
   EXPECT_DOUBLE_EQ(d.floors[0], 0.06);

@@ -89,18 +89,14 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
       d.radii[b] = 0;
       continue;
     }
-    int k = cellsForWidth(lobe.narrowWidth[b], faceSize);
-    double radius = lobe.radiusByView[b];
-    if (b + 1 < n) {
-      k = std::max(k, cellsForWidth(lobe.narrowWidth[b + 1], faceSize));
-      radius = std::max(radius, lobe.radiusByView[b + 1]);
-    }
-    double floor = lobe.floorByView[b];
-    if (b + 1 < n) floor = std::min(floor, lobe.floorByView[b + 1]);
+    // Both bounding views; the last band's upper one is the horizon view.
+    int k = std::max(viewCells(lobe, b, faceSize), viewCells(lobe, b + 1, faceSize));
+    const double radius0 = std::max(lobe.radiusByView[b], lobe.radiusByView[b + 1]);
+    const double floor = std::min(lobe.floorByView[b], lobe.floorByView[b + 1]);
     // The cosine's rule: on a cube coarser than kCosineCellsPerFace every texel, near the lobe or
     // not, needs that many cells per face side, and so does the flat test's T x T sum.
     const int cosine = cosineCells(finestFaceSize > 0 ? finestFaceSize : faceSize);
-    if (cosine > 1) radius = 4;
+    const double radius = cosine > 1 ? 4 : radius0;
     k = std::max(k, cosine);
     d.capped = d.capped || k > most;
     d.cells[b] = std::min(k, most);

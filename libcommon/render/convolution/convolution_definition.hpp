@@ -71,9 +71,9 @@ int segmentRows(const ConvolutionDefinition& d, long long budget);
 // Segments a texel range is drawn in: ceil(K_max / S).
 int segments(const ConvolutionDefinition& d, long long budget);
 
-// Definition auto: band b takes the larger of cellsForWidth at its two bounding
-// views' narrow widths and the larger of their radii (the last band the last
-// view's), at most maxCellsPerSide cells (then `capped`: the lobe wants a finer
+// Definition auto: band b takes the larger of viewCells at its two bounding
+// views (the horizon's rule included) and the larger of their radii (the last band's upper view
+// is the horizon view, kHorizonViewDegrees), at most maxCellsPerSide cells (then `capped`: the lobe wants a finer
 // cube), and the smaller of their floors (0 when either has none). Bands that begin beyond maxViewDegrees (the largest
 // angle between a visible normal and its view) keep K = 1: no pixel takes them. The cosine's rule
 // (cosineCells) then raises every band in use to ceil(16 / F) cells on every texel, F the level-0

@@ -148,7 +148,7 @@ namespace {
 // The views band b needs are b and b + 1; band b is used when its view is within maxViewDegrees.
 std::size_t viewsNeeded(double maxViewDegrees) {
   std::size_t needed = 1;
-  while (needed < kProbeViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
+  while (needed < kBandViews && kProbeViewDegrees[needed - 1] <= maxViewDegrees) ++needed;
   return needed;
 }
 
@@ -169,7 +169,8 @@ const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
   // and in both bands it belongs to (b - 1 and b use view b): a band of K > 1 uses its views'
   // radius and floor, which only the full probe measures well.
   const auto wantsCells = [&](std::size_t v) {
-    return faceSize <= 0 || cellsForWidth(lobe_.narrowWidth[v] / kCoarseMargin, faceSize) > 1;
+    const double w = lobe_.narrowWidth[v];
+    return faceSize <= 0 || cellsForWidth(w / kCoarseMargin, faceSize, cellsPerLobe(kProbeViewDegrees[v], w)) > 1;
   };
   for (bool again = true; again;) {
     again = false;
@@ -189,7 +190,7 @@ const LobeWidth& LobeProbe::upTo(double maxViewDegrees, int faceSize) {
 const LobeWidth& LobeProbe::summarise() {
   lobe_.effectiveSolidAngle = 4 * M_PI;
   lobe_.radius = 0;
-  for (std::size_t v = 0; v < kProbeViews; ++v) {
+  for (std::size_t v = 0; v < kBandViews; ++v) {
     if (grid_[v] == 0) continue;
     if (kProbeViewDegrees[v] <= 75.0) lobe_.effectiveSolidAngle = std::min(lobe_.effectiveSolidAngle, solidAngle_[v]);
     lobe_.radius = std::max(lobe_.radius, lobe_.radiusByView[v]);
@@ -242,10 +243,20 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf) {
   return probe.upTo(90);
 }
 
-int cellsForWidth(double width, int faceSize) {
+int cellsForWidth(double width, int faceSize, double cellsPerLobe) {
   if (!(width > 0)) return 1;
-  const double k = std::ceil(kCellsPerLobe * (2.0 / faceSize) / width - 1e-9);
+  const double k = std::ceil(cellsPerLobe * (2.0 / faceSize) / width - 1e-9);
   return std::max(1, static_cast<int>(std::min(k, 1e6)));
+}
+
+double cellsPerLobe(double viewDegrees, double width) {
+  const double elevation = (90 - viewDegrees) * M_PI / 180;  // the mirror direction's, above the horizon
+  return elevation < width / 4 ? kHorizonCellsPerLobe : kCellsPerLobe;
+}
+
+int viewCells(const LobeWidth& lobe, std::size_t view, int faceSize) {
+  const double w = lobe.narrowWidth[view];
+  return cellsForWidth(w, faceSize, cellsPerLobe(kProbeViewDegrees[view], w));
 }
 
 }  // namespace ibl::render

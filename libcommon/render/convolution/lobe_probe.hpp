@@ -30,13 +30,17 @@ struct UploadedBrdfTextures;
 
 namespace ibl::render {
 
-// Views of the probe, degrees from N; a pixel whose view lies between two of
-// them takes the larger definition of the two (beyond the last: the last's;
-// cos^2 89.5 = 7.6e-5 of a sphere's pixels lie there). The grazing views are
-// dense: the lobe narrows fastest there (GGX alpha 0.01: narrow width 0.0053,
-// 0.0022, 0.0013, 0.00097 rad at 85, 88, 89, 89.5 degrees).
-inline constexpr std::size_t kProbeViews = 6;
-inline constexpr std::array<double, kProbeViews> kProbeViewDegrees = {0.0, 45.0, 75.0, 85.0, 88.0, 89.5};
+// Views of the probe, degrees from N. The first kProbeViews begin the bands of view angles;
+// band b lies between views b and b + 1 and takes the larger definition of the two, so the last
+// band, [89.5, 90], closes at the horizon view kHorizonViewDegrees (cos^2 89.5 = 7.6e-5 of a
+// sphere's pixels lie there, but every pixel of a grazing plane may). The grazing views are
+// dense: the lobe narrows fastest there (GGX alpha 0.01: narrow width 0.0053, 0.0022, 0.0013,
+// 0.00097 rad at 85, 88, 89, 89.5 degrees; docs/convolution.md for the horizon's limit).
+inline constexpr std::size_t kProbeViews = 6;  // the bands
+inline constexpr std::size_t kBandViews = kProbeViews + 1;
+inline constexpr double kHorizonViewDegrees = 89.99;
+inline constexpr std::array<double, kBandViews> kProbeViewDegrees = {
+    0.0, 45.0, 75.0, 85.0, 88.0, 89.5, kHorizonViewDegrees};
 
 // Share of int g (at each probe view) allowed outside the lobe radius.
 inline constexpr double kLobeMassLeftOut = 1e-3;
@@ -44,17 +48,17 @@ inline constexpr double kLobeMassLeftOut = 1e-3;
 inline constexpr double kFloorShare = 1e-2;
 
 struct LobeWidth {
-  double effectiveSolidAngle = 0;                 // sr, narrowest of the views up to 75 degrees (reported)
-  double width = 0;                               // sqrt(effectiveSolidAngle): an angular width in radians
-  std::array<double, kProbeViews> narrowWidth{};  // radians, per view of kProbeViewDegrees
+  double effectiveSolidAngle = 0;                // sr, narrowest of the views up to 75 degrees (reported)
+  double width = 0;                              // sqrt(effectiveSolidAngle): an angular width in radians
+  std::array<double, kBandViews> narrowWidth{};  // radians, per view of kProbeViewDegrees
   // Radians from the mirror direction holding all but kLobeMassLeftOut of int g, per view
   // and (radius) at every view; >= pi: the lobe is not gathered about the mirror direction.
-  std::array<double, kProbeViews> radiusByView{};
+  std::array<double, kBandViews> radiusByView{};
   // The BRDF's floor per view: the smallest luminance of f_r the samples see (N.L >= 0.2), where
   // it carries at least kFloorShare of int g (f_r >= floor: a lambert term), else 0.
-  std::array<double, kProbeViews> floorByView{};
+  std::array<double, kBandViews> floorByView{};
   // The directional albedo per view, int g (luminance; the larger of the two azimuths).
-  std::array<double, kProbeViews> albedoByView{};
+  std::array<double, kBandViews> albedoByView{};
   double radius = 4;
 };
 
@@ -79,8 +83,8 @@ class LobeProbe {
   const LobeWidth& summarise();  // the figures over the views measured
   const brdf::CompiledBrdf& brdf_;
   LobeWidth lobe_;
-  std::array<int, kProbeViews> grid_{};  // samples per side each view was measured at; 0: not yet
-  std::array<double, kProbeViews> solidAngle_{};
+  std::array<int, kBandViews> grid_{};  // samples per side each view was measured at; 0: not yet
+  std::array<double, kBandViews> solidAngle_{};
   std::unique_ptr<gl::ShaderProgram> program_;
   std::unique_ptr<gl::FloatRenderTarget> target_, coarseTarget_;
   std::unique_ptr<brdf::UploadedBrdfTextures> textures_;
@@ -93,6 +97,15 @@ LobeWidth measureLobeWidth(const brdf::CompiledBrdf& brdf);
 // a lobe's width w: K = max(1, ceil(kCellsPerLobe (2 / F) / w)), 2/F the
 // angular width of the largest texel (at a face's centre) of face size F.
 inline constexpr double kCellsPerLobe = 4;
-int cellsForWidth(double width, int faceSize);
+int cellsForWidth(double width, int faceSize, double cellsPerLobe = kCellsPerLobe);
+
+// The horizon's rule: where a view's mirror direction lies within a quarter of its lobe's narrow
+// width of the horizon (90 degrees - theta_v < w / 4), the horizon's kink (N.L and the shadowing
+// reach 0) cuts the lobe's cells, and a quarter width leaves up to 5.4% (GGX alpha 0.3 at
+// 89.9 degrees); that view takes kHorizonCellsPerLobe cells per width (docs/convolution.md).
+inline constexpr double kHorizonCellsPerLobe = 8;
+double cellsPerLobe(double viewDegrees, double width);
+// cellsForWidth at view v's narrow width and cellsPerLobe.
+int viewCells(const LobeWidth& lobe, std::size_t view, int faceSize);
 
 }  // namespace ibl::render
