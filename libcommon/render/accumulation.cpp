@@ -6,11 +6,17 @@
 
 namespace {
 
-// Unbiased variance of one value from m samples with sum s and sum of squares q (0 below 2 samples).
-double sampleVariance(double s, double q, double m) {
+// Unbiased variance of one value from m samples with sum s and sum q of squares about the shift c,
+// q = sum (v - c)^2 (0 below 2 samples): the mean's distance from c, s / m - c, is small against
+// the values when c is one of them, so q / m - (s / m - c)^2 does not cancel as q / m - mean^2 would.
+double sampleVariance(double s, double q, double m, double c) {
   if (m < 2) return 0;
-  const double mean = s / m;
-  return std::max(0.0, q / m - mean * mean) * m / (m - 1);
+  const double offset = s / m - c;
+  return std::max(0.0, q / m - offset * offset) * m / (m - 1);
+}
+
+double shiftAt(const ibl::Image& shift, int x, int y, int c) {
+  return shift.pixels.empty() ? 0.0 : shift.at(x, y, c);
 }
 
 }  // namespace
@@ -47,11 +53,12 @@ Resolved resolve(const Accumulation& a, Background background) {
           double var = 0;
           if (twoKinds) {
             const double envSum = a.envSum.at(x, y, c);
-            var = (nEnv * sampleVariance(envSum, a.moments.at(x, y, c), nEnv) +
-                   (n - nEnv) * sampleVariance(sum - envSum, a.brdfSquares.at(x, y, c), n - nEnv)) /
+            var = (nEnv * sampleVariance(envSum, a.moments.at(x, y, c), nEnv, shiftAt(a.shift, x, y, c)) +
+                   (n - nEnv) * sampleVariance(sum - envSum, a.brdfSquares.at(x, y, c), n - nEnv,
+                                               shiftAt(a.shiftBrdf, x, y, c))) /
                   (n * n);
           } else {
-            var = sampleVariance(sum, a.moments.at(x, y, c), n) / n;
+            var = sampleVariance(sum, a.moments.at(x, y, c), n, shiftAt(a.shift, x, y, c)) / n;
           }
           r.variance.at(x, y, c) = overflow ? std::numeric_limits<float>::infinity() : static_cast<float>(var);
         }

@@ -1,7 +1,8 @@
 #pragma once
 // From the accumulation targets (shaders/render/lib/accumulate.glsl) to images:
 // the mean per object pixel, the background where no sample was taken, the
-// per-pixel variance of the mean, and the NaN/Inf count. Every sample is one
+// per-pixel variance of the mean (from squares about a per-pixel shift, exact
+// in double given the float sums), and the NaN/Inf count. Every sample is one
 // unit, independent of the others: with i.i.d. samples the variance of the mean
 // is the sample variance over n; two-sample mis has two kinds of samples, and
 // its variance is sum_t n_t Var_t / n^2 from each kind's own moments.
@@ -21,6 +22,11 @@ struct Accumulation {
   // brdfSquares: rgb sum of squared BRDF sample values. Both empty otherwise.
   Image envSum;
   Image brdfSquares;
+  // The per-pixel shifts the squares are taken about (rgb; empty: 0): moments and brdfSquares hold
+  // sums of (value - shift)^2, so near-equal large values keep their spread in float. shift: the
+  // (two-sample mis: env) technique's, shiftBrdf: two-sample mis' BRDF technique's.
+  Image shift;
+  Image shiftBrdf;
 };
 
 struct Resolved {

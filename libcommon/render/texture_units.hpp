@@ -13,6 +13,7 @@ inline constexpr int kEnvListUnit = 5;                    // 5, 6: the draw's en
 inline constexpr int kConvolutionTableUnit = 7;           // the convolution's texel table
 inline constexpr int kBrdfUnit = brdf::kBrdfTextureUnit;  // 8, 9, 10: a measured BRDF's tables
 inline constexpr int kConvolutionCursorUnit = 11;         // the block plan's per-block cursors
+inline constexpr int kShiftUnit = 12;                     // 12, 13: the Monte Carlo squares' per-pixel shifts
 inline constexpr int kPreviewUnit = 15;                   // --preview's image
 
 static_assert(kBrdfUnit > kConvolutionTableUnit && kBrdfUnit + 3 <= kConvolutionCursorUnit);

@@ -27,7 +27,7 @@ uniform float ibl_uBrdfShare;  // c_brdf = 1 - c_env
 #ifndef IBL_MIS_ONE_SAMPLE
 uniform int ibl_uEnvSamples;  // n_env: samples [0, n_env) of a pass are environment samples
 layout(location = 2) out vec4 ibl_outEnvSum;      // (sum of env sample values rgb, env samples)
-layout(location = 3) out vec4 ibl_outBrdfSquares;  // (sum of squared BRDF sample values rgb, 0)
+layout(location = 3) out vec4 ibl_outBrdfSquares;  // (sum of squared shifted BRDF sample values rgb, 0)
 #endif
 
 // 1 / (c_t p_t) times the weight of technique t (c_t p_t > 0); 0 when the other cannot produce it.
@@ -96,12 +96,12 @@ void main() {
     ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the environment samples' squares
     envSum += vec4(ce, 1.0);
   }
-  vec3 brdfSquares = vec3(0.0);
+  vec3 brdfSquares = vec3(0.0), brdfShift = ibl_shiftOf(ibl_uShiftBrdf);
   for (int i = max(ibl_uFirst, ibl_uEnvSamples); i < end; ++i) {
     vec3 cb = ibl_brdfTechnique(ibl_sample2(brdfDims, i), s, acc);
     acc.sum += cb;
     acc.samples += 1.0;
-    brdfSquares += cb * cb;
+    brdfSquares += (cb - brdfShift) * (cb - brdfShift);
   }
   ibl_writeAccum(acc);
   ibl_outEnvSum = envSum;

@@ -1,6 +1,7 @@
 #include "render/montecarlo/monte_carlo_passes.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "brdf/assembly.hpp"
 #include "gl/split_passes.hpp"
@@ -19,6 +20,10 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   glUniform1i(program.uniform("ibl_uPassSamples"), settings.samples);
+  // The squares' shifts: none until runMonteCarloPasses has drawn them (the mis probe runs without).
+  glUniform1i(program.uniform("ibl_uShift"), kShiftUnit);
+  glUniform1i(program.uniform("ibl_uShiftBrdf"), kShiftUnit + 1);
+  glUniform1i(program.uniform("ibl_uShifted"), 0);
   if (inputs.envList) {
     // The modes take their environment samples from the list; the table is bound only for a
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
@@ -69,8 +74,12 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
   });
 }
 
-Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background) {
+Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background, const SampleShifts* shifts) {
   Accumulation a;
+  if (shifts) {
+    a.shift = shifts->shift;
+    a.shiftBrdf = shifts->shiftBrdf;
+  }
   a.sum = target.readImage(0);
   a.moments = target.readImage(1);
   a.background = std::move(background);
@@ -86,8 +95,35 @@ RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::Sha
                               const MonteCarloInputs& inputs, const Image& background, double extraSeconds,
                               const PassObserver& observer) {
   RenderRun run;
-  const auto read = [&] { return readAccumulation(target, background); };
   PassClock clock;
+  // The squares' per-pixel shifts (shaders/render/lib/accumulate.glsl): each technique's first
+  // sample of pass 0, drawn unshifted into targets of their own (not counted as the render's
+  // draws), then read by every pass and by resolve. Two-sample mis draws its first BRDF sample,
+  // iteration envPerPass, apart; its environment loop is empty there.
+  const gl::FloatRenderTarget first(target.width(), target.height(), target.attachments());
+  drawSamples(first, program, 1, envPerPass, settings, 0u, true, inputs);
+  const bool twoKinds = target.attachments() == 4 && envPerPass > 0 && envPerPass < samplesPerPass;
+  std::optional<gl::FloatRenderTarget> brdf;
+  if (twoKinds) {
+    brdf.emplace(target.width(), target.height(), target.attachments());
+    gl::SplitOptions one;
+    one.firstUniform = "ibl_uFirst";
+    one.countUniform = "ibl_uCount";
+    gl::drawSplit(*brdf, program, 1, one, [&](const gl::IterationRange&) {
+      glUniform1i(program.uniform("ibl_uFirst"), envPerPass);
+      glUniform1ui(program.uniform("ibl_uPass"), 0u);
+    });
+  }
+  const gl::FloatRenderTarget& brdfShift = brdf ? *brdf : first;
+  const SampleShifts shifts{first.readImage(0), brdfShift.readImage(0)};
+  glActiveTexture(GL_TEXTURE0 + kShiftUnit);
+  glBindTexture(GL_TEXTURE_2D, first.texture(0));
+  glActiveTexture(GL_TEXTURE0 + kShiftUnit + 1);
+  glBindTexture(GL_TEXTURE_2D, brdfShift.texture(0));
+  glActiveTexture(GL_TEXTURE0);
+  program.use();
+  glUniform1i(program.uniform("ibl_uShifted"), 1);
+  const auto read = [&] { return readAccumulation(target, background, &shifts); };
   for (int pass = 0; pass < settings.passes; ++pass) {
     run.draws += drawSamples(target, program, samplesPerPass, envPerPass, settings, static_cast<std::uint32_t>(pass),
                              pass == 0, inputs);

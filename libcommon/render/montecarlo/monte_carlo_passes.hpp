@@ -41,13 +41,21 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
 int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
                 const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs);
 
+// The per-pixel shifts the squares were taken about (Accumulation::shift, shiftBrdf).
+struct SampleShifts {
+  Image shift;
+  Image shiftBrdf;
+};
+
 // The sums a Monte Carlo target holds: sum and moments, and with four attachments (two-sample
-// mis) each technique's own sum and squares.
-Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background);
+// mis) each technique's own sum and squares; shifts: what the squares were taken about (null: 0).
+Accumulation readAccumulation(const gl::FloatRenderTarget& target, Image background,
+                              const SampleShifts* shifts = nullptr);
 
 // settings.passes passes of samplesPerPass iterations each (envPerPass of them environment
 // samples) into target (cleared by the first), observed after each; extraSeconds (the mis
-// probe's) count into the render seconds.
+// probe's) count into the render seconds. First draws the squares' shifts (each technique's
+// first sample of pass 0) and leaves them bound at kShiftUnit, kShiftUnit + 1.
 RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program,
                               const RenderSettings& settings, int samplesPerPass, int envPerPass,
                               const MonteCarloInputs& inputs, const Image& background, double extraSeconds,

@@ -1,9 +1,12 @@
 // Accumulation of one draw's samples (libcommon/render/accumulation.cpp reads it):
 //   location 0: (sum of sample values rgb, number of samples)
-//   location 1: (sum of squared unit values rgb, number of NaN/Inf samples)
+//   location 1: (sum of squared shifted unit values rgb, number of NaN/Inf samples)
 // A unit is what is independent between loop iterations: one sample, or the
 // pair of the two-sample mis estimator (its value is the mean of the pair).
 // A NaN or Inf sample is set to zero and counted (CONVENTIONS: Estimators).
+// Squares are of (value - shift), the shift a per-pixel constant of the render (the
+// technique's first sample, render/montecarlo/monte_carlo_passes): float squares of
+// near-equal large values would otherwise cancel in the variance.
 #include "common/random.glsl"
 #include "render/lib/frame.glsl"
 
@@ -13,16 +16,24 @@ uniform uint ibl_uPass;
 uniform uint ibl_uSeed;
 layout(location = 0) out vec4 ibl_outSum;
 layout(location = 1) out vec4 ibl_outMoments;
+uniform int ibl_uShifted;          // 0: no shift (the shift draws themselves, the mis probe)
+uniform sampler2D ibl_uShift;      // rgb per pixel: the (first, two-sample mis: env) technique's shift
+uniform sampler2D ibl_uShiftBrdf;  // two-sample mis: the BRDF technique's shift
 
 struct ibl_Accum {
   vec3 sum;
   vec3 sumSquares;
   float samples;
   float nans;
+  vec3 shift;
 };
 
+vec3 ibl_shiftOf(sampler2D shifts) {
+  return ibl_uShifted != 0 ? texelFetch(shifts, ivec2(gl_FragCoord.xy), 0).rgb : vec3(0.0);
+}
+
 ibl_Accum ibl_accumStart() {
-  return ibl_Accum(vec3(0.0), vec3(0.0), 0.0, 0.0);
+  return ibl_Accum(vec3(0.0), vec3(0.0), 0.0, 0.0, ibl_shiftOf(ibl_uShift));
 }
 
 // CONVENTIONS' key (pixel, pass, sample, seed).
@@ -44,7 +55,8 @@ vec3 ibl_finite(vec3 c, inout ibl_Accum a) {
 // A unit of n samples whose mean value is v (already finite).
 void ibl_addUnit(inout ibl_Accum a, vec3 v, float n) {
   a.sum += v * n;
-  a.sumSquares += v * v;
+  vec3 d = v - a.shift;
+  a.sumSquares += d * d;
   a.samples += n;
 }
 
