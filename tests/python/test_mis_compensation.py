@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, run, write_exr
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
@@ -89,3 +89,35 @@ def test_an_uncompensated_table_keeps_env_only_passes(tmp_path, scene):
     z = (x[mask][:, :3] - ref[mask][:, :3]).sum() / math.sqrt(var[mask].sum())
     assert abs(z) < 4, z
     assert np.isfinite(x).all()
+
+
+def test_a_one_texel_sun_at_2048_faces_agrees_with_the_convolution(tmp_path):
+    # Issue 18, item 2, at the render: a black 2048-face cube but for one texel, its compensated
+    # table giving that texel probability 1, so every environment sample is drawn from it. A sample
+    # whose radiance and pdf came from a lookup at its direction rounded onto a black neighbour
+    # (probability 0) in about 1e-5 of the list's entries, each taking 1/n of a pixel's light:
+    # with the drawn texel's own lookup restored to the direction, the sum over the lit pixels was
+    # 9.5e-5 low, summed z -5.2 (RUNS 256 x 64 spp); now -0.3. Both at 128 passes here. The
+    # 2048-face cube and table take about 2 GB of memory in brdf-render.
+    face = 2048
+    strip = np.zeros((face, 6 * face, 3), np.float32)
+    strip[face // 4, 4 * face + face // 2 + face // 8] = 1e4  # on +Z: up and right of the sphere's centre
+    cube, cdf = tmp_path / "sun2048.exr", tmp_path / "sun2048.envcdf"
+    write_exr(cube, strip, {"brdfibl:cubeLayout": "strip", "brdfibl:faceOrder": "+X -X +Y -Y +Z -Z"})
+    del strip
+    run("envcdf", "build", cube, "-o", cdf, "--mis-compensation")
+    common = ["--ibl", cube, "--resolution", "8", "--background", "transparent", "--quiet"]
+    run("brdf-render", BRDFS / "lambert.brdf", *common, "--mode", "convolution", "--convolution-definition", "4",
+        "--export", tmp_path / "ref")
+    run("brdf-render", BRDFS / "lambert.brdf", *common, "--cdf", cdf, "--mode", "mis", "--samples", "256",
+        "--passes", "128", "--variance", "--export", tmp_path / "mis")
+    ref, _ = read_exr(tmp_path / "ref.exr")
+    x, _ = read_exr(tmp_path / "mis.exr")
+    var, _ = read_exr(tmp_path / "mis.variance.exr")
+    lit = (ref[..., 3] > 0) & (ref[..., 0] > 0)
+    assert lit.sum() >= 32
+    err = x[lit][:, 0].astype(np.float64) - ref[lit][:, 0]  # a white sun: one channel
+    assert (var[lit][:, 0] > 0).all()
+    z = err.sum() / math.sqrt(var[lit][:, 0].astype(np.float64).sum())
+    print(lit.sum(), z, err.sum() / ref[lit][:, 0].sum())
+    assert abs(z) < 4
