@@ -1,8 +1,11 @@
 #include "brdf/check_passes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "brdf/assembly.hpp"
+#include "gl/errors.hpp"
 #include "gl/texture_upload.hpp"
 
 namespace ibl::brdf {
@@ -84,19 +87,42 @@ CheckPasses::Samples CheckPasses::samples(const CaseBinding& c) const {
 }
 
 std::vector<float> CheckPasses::pdfAt(const CaseBinding& c, const std::vector<FloatDirection>& dirs) const {
-  const int width = kDirectionRowWidth, height = static_cast<int>((dirs.size() + width - 1) / width);
-  std::vector<float> texels(static_cast<std::size_t>(width) * height * 4, 0.0f);
+  const int width = kDirectionRowWidth, rows = static_cast<int>((dirs.size() + width - 1) / width);
+  if (rows == 0) return {};
+  if (rows > pdfRows_) {
+    pdfRows_ = std::max(rows, 2 * pdfRows_);
+    directionTexture_.emplace(gl::createFloatTexture2DBottomRowFirst(width, pdfRows_, 4, nullptr));
+    pdfTarget_.emplace(width, pdfRows_);
+  }
+  // Pixel (x, y) of the drawn rows, GL's row 0 first both ways, holds direction y width + x; the
+  // rest of the last row has w = 0 (pdf 0, never read).
+  const std::size_t texels = static_cast<std::size_t>(width) * rows;
+  directionTexels_.assign(4 * texels, 0.0f);
   for (std::size_t k = 0; k < dirs.size(); ++k)
-    for (int i = 0; i < 3; ++i) texels[4 * k + i] = dirs[k][i], texels[4 * k + 3] = 1.0f;
-  const gl::Texture directionTexture = gl::createFloatTexture2D(width, height, 4, texels.data());
-  const gl::FloatRenderTarget target(width, height);
+    for (int i = 0; i < 3; ++i) directionTexels_[4 * k + i] = dirs[k][i], directionTexels_[4 * k + 3] = 1.0f;
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, directionTexture_->id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, rows, GL_RGBA, GL_FLOAT, directionTexels_.data());
   bind(integrateProgram_, c, width);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, directionTexture.id());
+  glBindTexture(GL_TEXTURE_2D, directionTexture_->id());
   glUniform1i(integrateProgram_.uniform("ibl_uDirections"), 0);
-  const std::vector<float> rgba = draw(target);
+  pdfTarget_->bind();
+  glViewport(0, 0, width, rows);
+  triangle_.draw();
+  pdfTexels_.resize(4 * texels);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, pdfTarget_->framebuffer());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, rows, GL_RGBA, GL_FLOAT, pdfTexels_.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  gl::checkGlError("evaluating pdfBRDF at " + std::to_string(dirs.size()) + " directions");
   std::vector<float> v(dirs.size());
-  for (std::size_t k = 0; k < dirs.size(); ++k) v[k] = rgba[4 * k];
+  for (std::size_t k = 0; k < dirs.size(); ++k) v[k] = pdfTexels_[4 * k];
   return v;
 }
 

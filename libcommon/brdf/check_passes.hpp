@@ -3,6 +3,7 @@
 // one place that binds a case (parameters, frame, view, seed, the BRDF's own
 // textures) to a program. Needs a current GL context.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "brdf/compiled_brdf.hpp"
@@ -68,6 +69,13 @@ class CheckPasses {
   gl::FloatRenderTarget evalTarget_, pilotTarget_, sampleTarget_, scanTarget_;
   gl::FullscreenTriangle triangle_;
   UploadedBrdfTextures textures_;
+  // pdfAt's direction texture, target and staging buffers, kept between calls (hundreds per
+  // case) and grown to the most rows asked for: allocating them each call cost more CPU than the
+  // pdf's evaluation. A call draws and reads only its own rows.
+  mutable std::optional<gl::Texture> directionTexture_;
+  mutable std::optional<gl::FloatRenderTarget> pdfTarget_;
+  mutable int pdfRows_ = 0;
+  mutable std::vector<float> directionTexels_, pdfTexels_;
 };
 
 }  // namespace ibl::brdf

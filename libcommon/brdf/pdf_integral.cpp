@@ -89,16 +89,21 @@ FloatDirection unitFloatDirection(double x, double y, double z) {
   float c[3][3];
   for (int i = 0; i < 3; ++i)
     c[i][0] = r[i], c[i][1] = std::nextafter(r[i], -2.0f), c[i][2] = std::nextafter(r[i], 2.0f);
-  FloatDirection best{r[0], r[1], r[2]};
+  // The squares once each (the same double sums, in the same order, as squaring in the loop).
+  double sq[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) sq[i][j] = double(c[i][j]) * double(c[i][j]);
+  int best[3] = {0, 0, 0};
   double bestError = 2;
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
+    for (int b = 0; b < 3; ++b) {
+      const double uv = sq[0][a] + sq[1][b];
       for (int k = 0; k < 3; ++k) {
-        const double u = c[0][a], v = c[1][b], w = c[2][k];
-        const double e = std::abs(u * u + v * v + w * w - 1);
-        if (e < bestError) bestError = e, best = {c[0][a], c[1][b], c[2][k]};
+        const double e = std::abs(uv + sq[2][k] - 1);
+        if (e < bestError) bestError = e, best[0] = a, best[1] = b, best[2] = k;
       }
-  return best;
+    }
+  return {c[0][best[0]], c[1][best[1]], c[2][best[2]]};
 }
 
 FloatDirection directionOf(double theta, double phi) {
@@ -139,6 +144,7 @@ class AdaptiveIntegral {
   // angles; NaN, Inf or negative values count as bad and as zero.
   std::vector<double> evaluate(const std::vector<Node>& nodes, std::vector<FloatDirection>& dirs) {
     dirs.clear();
+    dirs.reserve(nodes.size());
     for (const Node& n : nodes) dirs.push_back(directionOf(n.theta, n.phi));
     std::vector<float> v = pdf_(dirs);
     out_.points += nodes.size();
@@ -239,12 +245,16 @@ class AdaptiveIntegral {
   void refine(bool last) {
     std::vector<Node> nodes;
     std::vector<SphereRect> children;
+    nodes.reserve(4 * cells_.size());
+    children.reserve(4 * cells_.size());
     for (const Cell& c : cells_)
       for (const SphereRect& q : quarters(c.r, c.split)) children.push_back(q), nodes.push_back(midpointOf(q));
     std::vector<FloatDirection> dirs;
     const std::vector<double> value = evaluate(nodes, dirs);
     std::vector<Cell> open;
     std::vector<FloatDirection> openDirs;
+    open.reserve(4 * cells_.size());
+    openDirs.reserve(4 * cells_.size());
     for (std::size_t i = 0; i < cells_.size(); ++i) {
       double fine = 0;
       for (int q = 0; q < 4; ++q) fine += value[4 * i + q];
