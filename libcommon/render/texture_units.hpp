@@ -14,10 +14,13 @@ inline constexpr int kConvolutionTableUnit = 7;           // the convolution's t
 inline constexpr int kBrdfUnit = brdf::kBrdfTextureUnit;  // 8, 9, 10: a measured BRDF's tables
 inline constexpr int kConvolutionCursorUnit = 11;         // the block plan's per-block cursors
 inline constexpr int kEnvWalkUnit = 12;                   // sobol's environment lists: the table's walk
+inline constexpr int kShiftUnit = 13;                     // 13, 14: the Monte Carlo squares' per-pixel shifts
 // mis per-pixel's n_env (render) and c_env (control probe): unit 12 too, as per-pixel refuses
 // sobol and its probes draw random numbers, so no program reads both.
 inline constexpr int kMisAllocationUnit = kEnvWalkUnit;
-inline constexpr int kMisAlphaUnit = 13;                  // 13, 14: mis optimal's a_env, a_brdf
+// mis optimal's a_env and a_brdf: the convolution's units, as no Monte Carlo program reads those.
+inline constexpr int kMisAlphaEnvUnit = kConvolutionTableUnit;
+inline constexpr int kMisAlphaBrdfUnit = kConvolutionCursorUnit;
 inline constexpr int kPreviewUnit = 15;                   // --preview's image
 
 static_assert(kBrdfUnit > kConvolutionTableUnit && kBrdfUnit + 3 <= kConvolutionCursorUnit);

@@ -37,8 +37,8 @@ class MisPassResources final : public PassResources {
       glUniform1i(program.uniform(sampler), unit);
     };
     bindUnit(envCounts, kMisAllocationUnit, "ibl_uMisEnvCounts");
-    bindUnit(alphaEnv, kMisAlphaUnit, "ibl_uMisAlphaEnv");
-    bindUnit(alphaBrdf, kMisAlphaUnit + 1, "ibl_uMisAlphaBrdf");
+    bindUnit(alphaEnv, kMisAlphaEnvUnit, "ibl_uMisAlphaEnv");
+    bindUnit(alphaBrdf, kMisAlphaBrdfUnit, "ibl_uMisAlphaBrdf");
     glActiveTexture(GL_TEXTURE0);
   }
 };
