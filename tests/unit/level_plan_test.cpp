@@ -30,9 +30,10 @@ double mirrorStep(int width, int height, int pixels) {
   return 2 * 2 * r::kHalfHeight * std::max(1.0, static_cast<double>(width) / height) / pixels;
 }
 
+// The band views' widths; the horizon view (the last) as wide as the last band's.
 r::LobeWidth widths(std::array<double, r::kProbeViews> narrow) {
   r::LobeWidth w;
-  w.narrowWidth = narrow;
+  for (std::size_t b = 0; b < r::kBandViews; ++b) w.narrowWidth[b] = narrow[std::min(b, r::kProbeViews - 1)];
   return w;
 }
 

@@ -58,7 +58,7 @@ class CutWeight {
   double operator()(const glm::dvec3& direction) const;
 
  private:
-  std::array<double, kProbeViews> narrowWidth_;
+  std::array<double, kBandViews> narrowWidth_;  // the cut weight reads the first kProbeViews
   glm::dmat3 envToWorld_;
   double viewSpread_;
 };
