@@ -118,7 +118,9 @@ std::vector<std::string> renderModeFiles() {
 }
 
 std::string modeRefusal(const std::string& mode, const Provided& provided, const std::string& brdfName) {
-  if (mode == "mis" && !provided.hasPdf())
+  // mis's own other shaders (render/mis_probe.frag) need what mis needs.
+  const bool mis = mode == "mis" || mode.rfind("mis_", 0) == 0;
+  if (mis && !provided.hasPdf())
     return brdfName + ":" + std::to_string(provided.sampleLine) +
            ": sampleBRDF has no pdfBRDF: the mis mode needs float pdfBRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
   return "";
