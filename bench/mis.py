@@ -2,21 +2,19 @@
 import os
 import re
 import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "lib"))
+from renders import BLENDER_WORLDS as worlds, read_exr as read, run_tool  # noqa: E402
 
 build = Path(sys.argv[1]).resolve()
 here = Path(__file__).resolve().parents[1]
 res, face, repeats = (int(os.environ.get(k, d)) for k, d in (("RES", 64), ("FACE", 64), ("REPEATS", 3)))
 budget = float(os.environ.get("T", "0.5"))
-worlds = Path("/usr/share/blender/datafiles/studiolights/world")
-data = dict(os.environ, BRDFIBL_DATA_DIR=str(build / "share/brdf-ibl"))
-bin_dir = build / "bin"
 # name: brdf-render's mis options ("best single" compares env-is and brdf-is).
 variants = dict(v.split("=", 1) for v in os.environ.get(
     "VARIANTS", "mis=--mis-env-fraction 0.5;mis+auto=--mis-env-fraction auto;"
@@ -50,16 +48,7 @@ scenes = [s for s in scenes if defs.get(f"env.{s.split('@')[1]}") != "directiona
 
 
 def run(*cmd):
-    subprocess.run([str(c) for c in cmd], check=True, env=data, stdout=subprocess.DEVNULL)
-
-
-def read(path):
-    inp = oiio.ImageInput.open(str(path))
-    spec = inp.spec()
-    px = np.asarray(inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)).reshape(spec.height, spec.width, -1)
-    attrs = {a.name: a.value for a in spec.extra_attribs}
-    inp.close()
-    return px, attrs
+    run_tool(build, cmd[0], *cmd[1:], quiet=True)
 
 
 def environment(tmp, env):
@@ -69,9 +58,9 @@ def environment(tmp, env):
     kind = defs[f"env.{env}"]
     src = {"shipped": here / f"envmaps/{env}.exr", "blender": worlds / f"{env}.exr"}.get(kind, tmp / f"{env}.src.exr")
     if kind == "generated":
-        run(bin_dir / "envmap-gen", *defs[f"gen.{env}"].split(), "-o", src)
-    run(bin_dir / "latlong2cube", *(["--sanitize"] if kind == "blender" else []), "--face-size", face, src, "-o", cube)
-    run(bin_dir / "envcdf", "build", cube, "-o", cdf)
+        run("envmap-gen", *defs[f"gen.{env}"].split(), "-o", src)
+    run("latlong2cube", *(["--sanitize"] if kind == "blender" else []), "--face-size", face, src, "-o", cube)
+    run("envcdf", "build", cube, "-o", cdf)
     return cube, cdf
 
 
@@ -82,7 +71,7 @@ def render(tmp, scene, mode_args, extra):
     scale = int(defs.get(f"res.{view}", 128)) / 128
     out = tmp / "r"
     uses_cdf = "brdf-is" not in mode_args
-    run(bin_dir / "brdf-render", here / f"brdfs/{stem}.brdf", "--ibl", cube, *(["--cdf", cdf] if uses_cdf else []),
+    run("brdf-render", here / f"brdfs/{stem}.brdf", "--ibl", cube, *(["--cdf", cdf] if uses_cdf else []),
         "--resolution",
         max(8, int(res * scale)), "--background", "transparent", "--variance", "--quiet", "--export", out,
         *sum((["--param", p] for p in params), []), *defs.get(f"view.{view}", "").split(), *mode_args, *extra)
