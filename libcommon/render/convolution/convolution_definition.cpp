@@ -89,10 +89,18 @@ ConvolutionDefinition autoDefinition(const LobeWidth& lobe, int faceSize, double
       d.radii[b] = 0;
       continue;
     }
-    // Both bounding views; the last band's upper one is the horizon view.
-    int k = std::max(viewCells(lobe, b, faceSize), viewCells(lobe, b + 1, faceSize));
-    const double radius0 = std::max(lobe.radiusByView[b], lobe.radiusByView[b + 1]);
-    const double floor = std::min(lobe.floorByView[b], lobe.floorByView[b + 1]);
+    // Both bounding views; the last band's upper one is the horizon view. A coarser level than
+    // the map's own evaluates each texel at its power centroid, which sub-cells spread evenly
+    // over the texel would undo (a bright texel in a corner of its block): there the rule stays
+    // the bands' own views at kCellsPerLobe, without the horizon's.
+    const bool coarse = finestFaceSize > 0 && faceSize < finestFaceSize;
+    const std::size_t upper = coarse && b + 1 == n ? b : b + 1;
+    const auto cells = [&](std::size_t v) {
+      return coarse ? cellsForWidth(lobe.narrowWidth[v], faceSize, kCellsPerLobe) : viewCells(lobe, v, faceSize);
+    };
+    int k = std::max(cells(b), cells(upper));
+    const double radius0 = std::max(lobe.radiusByView[b], lobe.radiusByView[upper]);
+    const double floor = std::min(lobe.floorByView[b], lobe.floorByView[upper]);
     // The cosine's rule: on a cube coarser than kCosineCellsPerFace every texel, near the lobe or
     // not, needs that many cells per face side, and so does the flat test's T x T sum.
     const int cosine = cosineCells(finestFaceSize > 0 ? finestFaceSize : faceSize);
