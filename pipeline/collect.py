@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline_data import (COLUMNS, by_scene, load_json, luminance, modelled_seconds, object_mask, read_exr,
-                           split_method, split_render_name)
+                           split_method)
 
 
 def weighted_median(values, weights):
@@ -59,8 +59,8 @@ def row_for(exr_path, refs):
     # Light it renders against the reference's (an estimator that never reaches a small
     # bright light through a lobe's tail renders less, however low its variance estimate).
     energy_ratio = float(lx.sum() / ly.sum()) if ly.sum() > 0 else math.nan
-    mode, sampler, budget = split_render_name(base.name)
-    named = split_method(base.name.rpartition("-")[0])[2]
+    method, _, budget = base.name.rpartition("-")
+    mode, sampler, named = split_method(method)
     # The sampler the render used, as its metadata says (none for a mode that takes none).
     used = attrs.get("brdfibl:sampler", "none")
     material, env, view = (scene_dir.name.split("@") + ["", ""])[:3]

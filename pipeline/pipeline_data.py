@@ -70,14 +70,6 @@ def split_method(method):
     return method, SAMPLERS[0], False
 
 
-def split_render_name(stem):
-    """'env-is-spp16' -> ('env-is', 'random', 'spp16'); 'mis+sobol-t0p5' -> ('mis', 'sobol', 't0p5');
-    'mis+per-pixel-t2' -> ('mis+per-pixel', 'random', 't2')."""
-    method, _, budget = stem.rpartition("-")
-    mode, sampler, _ = split_method(method)
-    return mode, sampler, budget
-
-
 def budget_kind(budget):
     return "spp" if budget.startswith("spp") else "time"
 

@@ -159,6 +159,11 @@ int misEnvSamples(const RenderSettings& s, bool compensatedTable) {
   return env;
 }
 
+double misEnvShare(const RenderSettings& s, bool compensatedTable) {
+  if (s.misSampling == MisSampling::OneSample) return s.misEnvFraction;
+  return static_cast<double>(misEnvSamples(s, compensatedTable)) / s.samples;
+}
+
 void checkMisAllocation(const RenderSettings& s, bool compensatedTable) {
   if (s.mode != Mode::Mis || !compensatedTable) return;
   const std::string why =

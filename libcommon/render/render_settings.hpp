@@ -100,6 +100,8 @@ void parseMisEnvFraction(const std::string& text, RenderSettings& settings);
 // so texels under the map's mean have probability 0 and only BRDF samples reach them; every
 // pass then keeps at least one BRDF sample: ceil(F N) is lowered to N - 1 for 0 < F < 1.
 int misEnvSamples(const RenderSettings& settings, bool compensatedTable);
+// c_env the weights use: n_env / N from the actual counts (two-sample), or F (one-sample).
+double misEnvShare(const RenderSettings& settings, bool compensatedTable);
 // ToolError (kExitUsage) for a mis allocation that would leave a compensated table's texels
 // under the mean unreachable in some pass: two-sample with F = 1 or with one sample per pass
 // (F > 0 or auto), one-sample with F = 1. Nothing for other modes or uncompensated tables.

@@ -47,11 +47,11 @@ TEST(MisPixelAllocation, AdmissibleCountsFollowTheCandidatesAndTheCompensationRu
 TEST(MisPixelAllocation, InterpolatesAndKeepsUnreachableShares) {
   std::array<double, 11> m{};
   for (std::size_t j = 0; j < m.size(); ++j) m[j] = static_cast<double>(j);
-  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 0.5), 5.0);
-  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 5.0 / 16), 3.5);  // between 1/4 and 3/8
+  EXPECT_DOUBLE_EQ(r::interpolateAtShare(m, 0.5), 5.0);
+  EXPECT_DOUBLE_EQ(r::interpolateAtShare(m, 5.0 / 16), 3.5);  // between 1/4 and 3/8
   m[10] = kInf;
-  EXPECT_TRUE(std::isinf(r::interpolateSecondMoment(m, 31.0 / 32)));
-  EXPECT_DOUBLE_EQ(r::interpolateSecondMoment(m, 15.0 / 16), 9.0);
+  EXPECT_TRUE(std::isinf(r::interpolateAtShare(m, 31.0 / 32)));
+  EXPECT_DOUBLE_EQ(r::interpolateAtShare(m, 15.0 / 16), 9.0);
 }
 
 TEST(MisPixelAllocation, EachHalfGetsTheTechniqueItNeeds) {

@@ -9,10 +9,10 @@
 #include "core/error.hpp"
 #include "gl/texture_upload.hpp"
 #include "render/metadata_text.hpp"
-#include "render/render_program.hpp"
 #include "render/modes/env_is.hpp"
 #include "render/montecarlo/mis_allocation.hpp"
 #include "render/montecarlo/mis_probe.hpp"
+#include "render/render_program.hpp"
 #include "render/texture_units.hpp"
 
 namespace ibl::render {
@@ -148,12 +148,9 @@ void MisMode::bindModeUniforms(const gl::ShaderProgram& program, const RenderSet
                                const MonteCarloInputs& inputs) const {
   // c_t = n_t / N from the actual counts (two-sample), or the probabilities (one-sample);
   // per-pixel: the shader's own from ibl_uMisEnvCounts.
-  double envShare = s.misEnvFraction;
-  if (s.misSampling == MisSampling::TwoSample) {
-    const int envSamples = misEnvSamples(s, inputs.envTableCompensated);
-    glUniform1i(program.uniform("ibl_uEnvSamples"), envSamples);
-    envShare = static_cast<double>(envSamples) / s.samples;
-  }
+  const double envShare = misEnvShare(s, inputs.envTableCompensated);
+  if (s.misSampling == MisSampling::TwoSample)
+    glUniform1i(program.uniform("ibl_uEnvSamples"), misEnvSamples(s, inputs.envTableCompensated));
   glUniform1f(program.uniform("ibl_uEnvShare"), static_cast<float>(envShare));
   glUniform1f(program.uniform("ibl_uBrdfShare"), static_cast<float>(1.0 - envShare));
 }
@@ -232,11 +229,7 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
       run.mis.probe += std::string("; rendered by the ") + modeName(*one) + " program";
     }
   } else {
-    const double share =
-        settings.misSampling == MisSampling::TwoSample
-            ? static_cast<double>(misEnvSamples(settings, in.inputs.envTableCompensated)) / settings.samples
-            : settings.misEnvFraction;
-    std::fill(envShares.begin(), envShares.end(), share);
+    std::fill(envShares.begin(), envShares.end(), misEnvShare(settings, in.inputs.envTableCompensated));
   }
   if (optimal && resources->single) {
     run.mis.optimalPixels = 0;  // one technique: f / p_t whatever a is

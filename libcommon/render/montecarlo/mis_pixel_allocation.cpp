@@ -40,7 +40,7 @@ Pooled::Values pooledValues(const MisProbePixel& px) {
 // means add up to I); I^2 at c = 0 or 1, where one technique draws every sample.
 double twoSampleSquares(double c, double mean, const std::array<double, kCandidates>& envMean) {
   if (c <= 0 || c >= 1) return mean * mean;
-  const double muEnv = interpolateSecondMoment(envMean, c);
+  const double muEnv = interpolateAtShare(envMean, c);
   const double muBrdf = (mean - c * muEnv) / (1 - c);
   return c * muEnv * muEnv + (1 - c) * muBrdf * muBrdf;
 }
@@ -57,7 +57,7 @@ std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable) 
   return counts;  // ascending, as the candidates are
 }
 
-double interpolateSecondMoment(const std::array<double, kCandidates>& m, double c) {
+double interpolateAtShare(const std::array<double, kCandidates>& m, double c) {
   for (std::size_t j = 0; j + 1 < kCandidates; ++j) {
     const double c0 = kMisShareCandidates[j], c1 = kMisShareCandidates[j + 1];
     if (c > c1) continue;
@@ -91,11 +91,8 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     std::vector<double> v;
   };
   std::vector<Pixel> informed, edge;
-  std::size_t objectPixels = 0;
   std::vector<std::size_t> uninformed;
   MisPixelAllocation a;
-  a.width = probe.width;
-  a.height = probe.height;
   a.samplesPerPass = n;
   a.envSamples.assign(probe.pixels.size(), defaultK);
   for (int y = 0; y < probe.height; ++y)
@@ -112,12 +109,11 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
         m[j] = w[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : w[j] / samples;
         envMean[j] = w[kMeans + j] / samples;
       }
-      objectPixels += probe.pixels[i].samples > 0;
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
         const double c = static_cast<double>(counts[k]) / n;
-        const double mk = interpolateSecondMoment(m, c);
+        const double mk = interpolateAtShare(m, c);
         // Below 1e-9 of M the difference is rounding: no variance left.
         const double var = mk - twoSampleSquares(c, mean, envMean);
         p.v[k] = std::isinf(mk) ? mk : var > 1e-9 * mk ? var / (mean * mean + 0.01) : 0.0;
@@ -173,24 +169,24 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     std::fill(choice.begin(), choice.end(), k);
     consider(0);
   }
+  // A pixel's count of least v + lambda cost (fallback when every value is +Inf).
+  const auto argmin = [&](const Pixel& p, double lambda, std::size_t fallback) {
+    double bestValue = std::numeric_limits<double>::infinity();
+    std::size_t bestK = fallback;
+    for (std::size_t k = 0; k < kc; ++k)
+      if (const double value = p.v[k] + lambda * costOf[k]; value < bestValue) {
+        bestValue = value;
+        bestK = k;
+      }
+    return bestK;
+  };
   // Per-pixel argmin of v + lambda cost over a log grid of lambda about the baseline's ratio.
   double r0 = 0;
   for (const Pixel& p : informed) r0 += std::isfinite(p.v[defaultIndex]) ? p.v[defaultIndex] : 0;
   const double lambda0 = informed.empty() ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
   for (int g = -12; g <= 12; ++g) {
     const double lambda = lambda0 * std::exp2(g);
-    for (std::size_t p = 0; p < informed.size(); ++p) {
-      double bestValue = std::numeric_limits<double>::infinity();
-      std::size_t bestK = best[p];
-      for (std::size_t k = 0; k < kc; ++k) {
-        const double value = informed[p].v[k] + lambda * costOf[k];
-        if (value < bestValue) {
-          bestValue = value;
-          bestK = k;
-        }
-      }
-      choice[p] = bestK;
-    }
+    for (std::size_t p = 0; p < informed.size(); ++p) choice[p] = argmin(informed[p], lambda, best[p]);
     consider(lambda);
   }
 
@@ -210,19 +206,13 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   double envShare = 0;
   // Background pixels by the winning rule: the same lambda's argmin, or the winning fixed count.
   for (const Pixel& p : edge) {
-    std::size_t k = informed.empty() ? defaultIndex : best[0];
-    if (bestLambda > 0) {
-      double bestValue = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < kc; ++j)
-        if (const double value = p.v[j] + bestLambda * costOf[j]; value < bestValue) {
-          bestValue = value;
-          k = j;
-        }
-    }
-    a.envSamples[p.index] = counts[k];
+    const std::size_t fixed = informed.empty() ? defaultIndex : best[0];
+    a.envSamples[p.index] = counts[bestLambda > 0 ? argmin(p, bestLambda, fixed) : fixed];
   }
+  std::size_t objectPixels = 0;
   for (std::size_t i = 0; i < probe.pixels.size(); ++i) {
     if (!(probe.pixels[i].samples > 0)) continue;
+    ++objectPixels;
     ++histogram[a.envSamples[i]];
     envShare += static_cast<double>(a.envSamples[i]) / n;
   }

@@ -37,9 +37,8 @@ struct MisProbePixel {
 using MisProbeImage = ProbeGrid<MisProbePixel>;
 
 struct MisPixelAllocation {
-  int width = 0, height = 0;
   int samplesPerPass = 0;
-  std::vector<int> envSamples;  // n_env per pixel (background: the default split)
+  std::vector<int> envSamples;  // n_env per probe pixel, row 0 at the top (background: the default split)
   double meanEnvShare = 0.5;    // over object pixels
   // The model's estimate of the efficiency gain over a fixed half-and-half split (>= 1 when it
   // is among the candidates), and "k:pixels ..." of the counts over object pixels.
@@ -52,8 +51,8 @@ struct MisPixelAllocation {
 // in every pass, docs/mis.md); N >= 2 there (checkMisAllocation refuses N = 1).
 std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable);
 
-// M (or S) at share c from the candidates' values by linear interpolation (+Inf if a bracketing value is).
-double interpolateSecondMoment(const std::array<double, kMisShareCandidates.size()>& m, double c);
+// A per-candidate value (M or S) at share c by linear interpolation (+Inf if a bracketing value is).
+double interpolateAtShare(const std::array<double, kMisShareCandidates.size()>& m, double c);
 
 // The allocation for a render of samplesPerPass per pass; poolRadius r of the window.
 MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
