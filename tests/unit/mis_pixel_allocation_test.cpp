@@ -19,12 +19,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 r::MisProbePixel pixel(double mean, double a, double b, double samples = 8) {
   r::MisProbePixel p;
   p.samples = samples;
-  p.sum = mean * samples;
+  p.sum = {mean * samples / 2, mean * samples / 2};
   for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
     const double c = r::kMisShareCandidates[j];
     const double m = mean * mean * (1 + (a > 0 ? a / c : 0) + (b > 0 ? b / (1 - c) : 0));
     p.secondMoment[j] = (c == 0 && a > 0) || (c == 1 && b > 0) ? kInf : m * samples;
-    p.envMean[j] = mean * samples;  // both techniques' means equal: two-sample takes off I^2
+    // Both techniques' means equal: two-sample takes off I^2.
+    p.envMean[0][j] = p.envMean[1][j] = mean * samples / 2;
   }
   return p;
 }
@@ -95,14 +96,39 @@ TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) 
   // interior c, so the cheapest interior count wins (15 of 16), never an extreme (+Inf).
   r::MisProbePixel p;
   p.samples = 8;
-  p.sum = 8;
+  p.sum = {4, 4};
   for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
     const double c = r::kMisShareCandidates[j];
     p.secondMoment[j] = c == 0 || c == 1 ? kInf : (0.25 / c + 0.25 / (1 - c)) * 8;
-    p.envMean[j] = c == 0 ? 0 : 0.5 / c * 8;
+    p.envMean[0][j] = p.envMean[1][j] = c == 0 ? 0 : 0.5 / c * 4;
   }
   const r::MisPixelAllocation a = r::allocateMisPerPixel(image(8, 8, p, p), 16, false, r::kMisSampleCost, 1);
   for (const int k : a.envSamples) EXPECT_EQ(k, 15);
+}
+
+TEST(MisPixelAllocation, NeighboursThatDifferInWhatEnvironmentSamplesFindExactlyAddNoVariance) {
+  // A sun only environment samples reach, sampled exactly (M += S^2 / c, its mean S / c), and a
+  // sky both reach, BRDF samples better (M += 2 B^2 / (1 - c), B / (1 - c) the BRDF technique's
+  // mean, unreachable at c = 1): each pixel's two-sample variance is B^2 / (1 - c), least near
+  // c = 0. In a checkerboard of sunny (S = 10) and shadowed (S = 0) pixels a window's pooled sums
+  // would count the pixels' spread of S (a variance S^2 / 4c, least at c = 1) and give every
+  // pixel environment samples; pooling each pixel's own variance keeps them on the BRDF side.
+  const auto pixel = [](double sun) {
+    r::MisProbePixel p;
+    p.samples = 8;
+    p.sum = {(sun + 1) * 4, (sun + 1) * 4};
+    for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
+      const double c = r::kMisShareCandidates[j];
+      p.secondMoment[j] = (c == 0 && sun > 0) || c == 1 ? kInf : (sun * sun / c + 2 / (1 - c)) * 8;
+      p.envMean[0][j] = p.envMean[1][j] = c == 0 ? 0 : sun / c * 4;
+    }
+    return p;
+  };
+  r::MisProbeImage img{8, 8, {}};
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) img.pixels.push_back(pixel((x + y) % 2 ? 10 : 0));
+  const r::MisPixelAllocation a = r::allocateMisPerPixel(img, 16, false, r::kMisSampleCost, 1);
+  for (const int k : a.envSamples) EXPECT_LE(k, 4);
 }
 
 TEST(MisControlVariates, SolvesTheTwoByTwoSystemPerChannel) {

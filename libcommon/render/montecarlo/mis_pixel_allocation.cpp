@@ -14,35 +14,44 @@ namespace {
 
 constexpr std::size_t kCandidates = kMisShareCandidates.size();
 
-// A pixel's pooled values: the finite second moments, a count of pixels that could not reach
-// each candidate (+Inf kept out of the sums), the environment technique's means, the sum of
-// y / q0 and the samples.
-constexpr std::size_t kMeans = 2 * kCandidates, kSum = 3 * kCandidates, kSamples = 3 * kCandidates + 1;
-using Pooled = WindowSums<3 * kCandidates + 2>;
+// A pixel's pooled values: the finite relative variances per candidate, a count of pixels that
+// could not reach each candidate (+Inf kept out of the sums), the pixels' means and the object
+// pixels.
+constexpr std::size_t kUnreachable = kCandidates, kMean = 2 * kCandidates, kPixels = 2 * kCandidates + 1;
+using Pooled = WindowSums<2 * kCandidates + 2>;
 
+// A probe pixel's two-sample variance per sample at each candidate share over I^2 + 0.01:
+// M - (c mu_env^2 + (1 - c) mu_brdf^2), each square the product of the two halves' estimates (the
+// halves are independent, so the product is unbiased where the square of one mean is not; one
+// pixel's value may then be negative, a window's sum rarely is). At c = 0 or 1 one technique
+// draws every sample: M - I^2.
 Pooled::Values pooledValues(const MisProbePixel& px) {
   Pooled::Values v{};
   if (!(px.samples > 0)) return v;
+  const double half = px.samples / 2;
+  const std::array<double, 2> mean{px.sum[0] / half, px.sum[1] / half};
+  const double pixelMean = (mean[0] + mean[1]) / 2;
+  const double scale = pixelMean * pixelMean + 0.01;
   for (std::size_t j = 0; j < kCandidates; ++j) {
-    if (std::isinf(px.secondMoment[j]) || std::isnan(px.secondMoment[j]))
-      v[kCandidates + j] = 1;
-    else
-      v[j] = px.secondMoment[j];
+    const double m = px.secondMoment[j] / px.samples;
+    if (std::isinf(m) || std::isnan(m)) {
+      v[kUnreachable + j] = 1;
+      continue;
+    }
+    const double c = kMisShareCandidates[j];
+    double squares = mean[0] * mean[1];
+    if (c > 0 && c < 1) {
+      const double env0 = px.envMean[0][j] / half, env1 = px.envMean[1][j] / half;
+      const double brdf0 = (mean[0] - c * env0) / (1 - c), brdf1 = (mean[1] - c * env1) / (1 - c);
+      squares = c * env0 * env1 + (1 - c) * brdf0 * brdf1;
+    }
+    // Below 1e-9 of M the difference is rounding: no variance left.
+    const double var = m - squares;
+    v[j] = std::isfinite(var) && std::abs(var) > 1e-9 * m ? var / scale : 0.0;
   }
-  for (std::size_t j = 0; j < kCandidates; ++j) v[kMeans + j] = std::isfinite(px.envMean[j]) ? px.envMean[j] : 0;
-  v[kSum] = px.sum;
-  v[kSamples] = px.samples;
+  v[kMean] = std::isfinite(pixelMean) ? pixelMean : 0;
+  v[kPixels] = 1;
   return v;
-}
-
-// What two-sample's deterministic counts take off the one-sample second moment:
-// c mu_env^2 + (1 - c) mu_brdf^2, with mu_brdf = (I - c mu_env) / (1 - c) (the two techniques'
-// means add up to I); I^2 at c = 0 or 1, where one technique draws every sample.
-double twoSampleSquares(double c, double mean, const std::array<double, kCandidates>& envMean) {
-  if (c <= 0 || c >= 1) return mean * mean;
-  const double muEnv = interpolateAtShare(envMean, c);
-  const double muBrdf = (mean - c * muEnv) / (1 - c);
-  return c * muEnv * muEnv + (1 - c) * muBrdf * muBrdf;
 }
 
 }  // namespace
@@ -101,22 +110,16 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       // A background pixel next to the object gets its neighbours' allocation too: at half the
       // render's size (mis_probe) it stands for render pixels on the silhouette.
       const Pooled::Values w = pooled.window(x, y, poolRadius);
-      const double samples = w[kSamples];
-      if (!(samples > 0)) continue;
-      const double mean = w[kSum] / samples;
-      std::array<double, kCandidates> m{}, envMean{};
-      for (std::size_t j = 0; j < kCandidates; ++j) {
-        m[j] = w[kCandidates + j] > 0.5 ? std::numeric_limits<double>::infinity() : w[j] / samples;
-        envMean[j] = w[kMeans + j] / samples;
-      }
+      const double pixels = w[kPixels];
+      if (!(pixels > 0)) continue;
+      const double mean = w[kMean] / pixels;
+      std::array<double, kCandidates> relVar{};
+      for (std::size_t j = 0; j < kCandidates; ++j)
+        relVar[j] = w[kUnreachable + j] > 0.5 ? std::numeric_limits<double>::infinity() : std::max(0.0, w[j] / pixels);
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
-        const double c = static_cast<double>(counts[k]) / n;
-        const double mk = interpolateAtShare(m, c);
-        // Below 1e-9 of M the difference is rounding: no variance left.
-        const double var = mk - twoSampleSquares(c, mean, envMean);
-        p.v[k] = std::isinf(mk) ? mk : var > 1e-9 * mk ? var / (mean * mean + 0.01) : 0.0;
+        p.v[k] = interpolateAtShare(relVar, static_cast<double>(counts[k]) / n);
         anyFinite |= std::isfinite(p.v[k]);
       }
       // Nothing seen (a dark window) or nothing finite: every split is as good as far as the probe

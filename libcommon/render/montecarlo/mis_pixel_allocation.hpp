@@ -2,12 +2,17 @@
 // --mis-env-fraction per-pixel: each pixel's split of two-sample mis's N samples per pass
 // (docs/mis.md, "Per-pixel allocation"). A short probe (shaders/render/mis_probe.frag) sums,
 // per pixel, the second moment M(c) of the one-sample estimator for each candidate share c
-// of environment samples, from samples of the half-and-half mixture. Here, GL-free:
-//  - pooled over a (2r + 1)^2 window of probe pixels (r = 2: 25 probe pixels, 10 x 10 render pixels);
-//  - per pixel and count k = 0..N (c = k / N, M and S interpolated between candidates), the
-//    two-sample variance per sample v(k) = (M - c mu_env^2 - (1 - c) mu_brdf^2) / (I^2 + 0.01)
-//    (CONVENTIONS' relMSE; mu_env = S the environment technique's mean, mu_brdf = (I - c mu_env) /
-//    (1 - c): deterministic counts remove the one-sample estimator's choice of technique) and
+// of environment samples, from samples of the half-and-half mixture, and the means two-sample's
+// variance needs over two independent halves of its samples. Here, GL-free:
+//  - per probe pixel and candidate c, the two-sample variance per sample
+//    V(c) = M - c mu_env^2 - (1 - c) mu_brdf^2 (mu_env the environment technique's mean,
+//    mu_brdf = (I - c mu_env) / (1 - c): deterministic counts remove the one-sample estimator's
+//    choice of technique), each square the product of the halves' estimates (unbiased), over
+//    I^2 + 0.01 (CONVENTIONS' relMSE);
+//  - those relative variances pooled over a (2r + 1)^2 window of probe pixels (r = 2: 25 probe
+//    pixels, 10 x 10 render pixels). Pooling the variances, not the sums they come from, keeps
+//    the pixels' spread out of them: a window across a sun's terminator is not rated as noisy;
+//  - per pixel and count k = 0..N (c = k / N, interpolated between candidates) that variance and
 //    the cost per sample cost(k / N) of the cost model;
 //  - the allocation that minimises (sum of v) x (sum of cost) over the image, the inverse of the
 //    efficiency: each pixel's argmin of v + lambda cost for a log grid of lambda, and the image-wide
@@ -29,9 +34,12 @@ inline constexpr std::array<double, 11> kMisShareCandidates{0,       1.0 / 16, 1
 // One pixel's probe sums.
 struct MisProbePixel {
   std::array<double, kMisShareCandidates.size()> secondMoment{};  // sum of y^2 / (q_j q0) (+Inf: unreachable)
-  std::array<double, kMisShareCandidates.size()> envMean{};       // sum of y p_env / (q_j q0) (the last: sum)
-  double sum = 0;                                                 // sum of y / q0
-  double samples = 0;                                             // 0: background
+  // Per half of the samples (even and odd indices, as many draws of each technique in each): the
+  // sums of y p_env / (q_j q0), the environment technique's mean (j = 1..9; 0 at c = 0 and the
+  // half's sum of y / q0 at c = 1 by definition), and of y / q0.
+  std::array<std::array<double, kMisShareCandidates.size()>, 2> envMean{};
+  std::array<double, 2> sum{};
+  double samples = 0;  // 0: background
 };
 
 using MisProbeImage = ProbeGrid<MisProbePixel>;

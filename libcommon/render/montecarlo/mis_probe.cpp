@@ -9,6 +9,11 @@ namespace ibl::render {
 
 namespace {
 
+// mis_probe.frag's outputs: the allocation probe's eight (GL 4.1's least GL_MAX_DRAW_BUFFERS), the control's three.
+constexpr int kAllocationTargets = 8, kControlTargets = 3;
+static_assert(kMisPixelProbeSamples % 4 == 0,
+              "each half of the allocation probe needs as many draws of each technique");
+
 // The probe's draw into a target of `attachments`; returns the read-back images.
 std::vector<Image> drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                              const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
@@ -61,7 +66,8 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
   one.samples = 2;
   const float half = 0.5f;
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
-  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? 6 : 3, allocation ? nullptr : &share);
+  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? kAllocationTargets : kControlTargets,
+            allocation ? nullptr : &share);
   return program;
 }
 
@@ -69,7 +75,7 @@ MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf
                                     const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
                                     const MonteCarloInputs& inputs) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697361u);  // "misa"
-  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 6, nullptr);
+  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, kAllocationTargets, nullptr);
   MisProbeImage probe;
   probe.width = p.width;
   probe.height = p.height;
@@ -78,12 +84,13 @@ MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf
     for (int x = 0; x < p.width; ++x) {
       MisProbePixel& px = probe.pixels[static_cast<std::size_t>(y) * p.width + x];
       for (int j = 0; j < 11; ++j) px.secondMoment[j] = a[j / 4].at(x, y, j % 4);
-      px.sum = a[2].at(x, y, 3);
-      px.samples = a[3].at(x, y, 0);
-      for (int j = 0; j < 8; ++j) px.envMean[j] = a[4 + j / 4].at(x, y, j % 4);
-      px.envMean[8] = a[3].at(x, y, 2);
-      px.envMean[9] = a[3].at(x, y, 3);
-      px.envMean[10] = px.sum;  // at c = 1 the environment technique's mean is the pixel's
+      px.samples = a[2].at(x, y, 3);
+      for (int h = 0; h < 2; ++h) {
+        for (int j = 1; j <= 8; ++j) px.envMean[h][j] = a[3 + 2 * h + (j - 1) / 4].at(x, y, (j - 1) % 4);
+        px.envMean[h][9] = a[7].at(x, y, h);
+        px.sum[h] = a[7].at(x, y, 2 + h);
+        px.envMean[h][10] = px.sum[h];  // at c = 1 the environment technique's mean is the pixel's
+      }
     }
   return probe;
 }
@@ -94,7 +101,7 @@ MisControlImage runMisControlProbe(const gl::ShaderProgram& program, const brdf:
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697363u);  // "misc"
   std::vector<float> shares(envShares.begin(), envShares.end());
   const gl::Texture shareTexture = gl::createFloatTexture2D(p.width, p.height, 1, shares.data());
-  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, 3, &shareTexture);
+  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, kControlTargets, &shareTexture);
   MisControlImage probe;
   probe.width = p.width;
   probe.height = p.height;
