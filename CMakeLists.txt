@@ -19,12 +19,12 @@ if(BRDFIBL_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Every executable lands in one folder; the data (shaders, envmaps, brdfs) is
+# Every executable lands in one folder; the data (shaders, envmaps, brdfs, calibration) is
 # found from there at run time through share/brdf-ibl (see libcommon/core/data_paths).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(BRDFIBL_SHARE_DIR ${CMAKE_BINARY_DIR}/share/brdf-ibl)
 file(MAKE_DIRECTORY ${BRDFIBL_SHARE_DIR})
-foreach(dir shaders envmaps brdfs)
+foreach(dir shaders envmaps brdfs calibration)
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${BRDFIBL_SHARE_DIR}/${dir} SYMBOLIC)
 endforeach()
 
@@ -70,4 +70,4 @@ add_subdirectory(tools)
 enable_testing()
 add_subdirectory(tests)
 
-install(DIRECTORY shaders envmaps brdfs DESTINATION share/brdf-ibl)
+install(DIRECTORY shaders envmaps brdfs calibration DESTINATION share/brdf-ibl)

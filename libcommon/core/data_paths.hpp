@@ -1,5 +1,5 @@
 #pragma once
-// Where the project's data (shaders/, envmaps/, brdfs/) lives at run time:
+// Where the project's data (shaders/, envmaps/, brdfs/, calibration/) lives at run time:
 // $BRDFIBL_DATA_DIR if set, else <folder of the executable>/../share/brdf-ibl.
 // Never the working directory, so tools run from anywhere (Make, batch jobs).
 #include <filesystem>

@@ -49,6 +49,7 @@ struct MisFacts {
   double envFraction = 0.5;      // F used: n_env = ceil(F N) of a pass's N samples (per-pixel: the mean share)
   std::string probe;             // auto: "F:relVar ..." of each candidate; per-pixel: its report; "" when fixed
   double probeSeconds = 0;       // inside renderSeconds (both probes)
+  std::string costModel;         // auto and per-pixel: the cost model weighed and where it came from
   long long optimalPixels = -1;  // optimal heuristic: object pixels with a non-zero a; -1 otherwise
 };
 

@@ -3,8 +3,11 @@
 // environment's rotation, the seed and the MIS variant (docs/brdf-render.md).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "render/montecarlo/mis_cost_model.hpp"
 
 namespace ibl::render {
 
@@ -38,9 +41,9 @@ struct RenderSettings {
   // PerPixel: each pixel's own (render/montecarlo/mis_pixel_allocation).
   double misEnvFraction = 0.5;
   MisAllocation misAllocation = MisAllocation::Fixed;
-  // mis auto and per-pixel: the cost of a BRDF sample in environment samples (--mis-cost; the
-  // model of render/montecarlo/mis_allocation, calibrated by bench/mis_cost.sh).
-  double misBrdfCost = 3;
+  // mis auto and per-pixel: --mis-cost's model; unset, the one stored for the GL driver
+  // (render/montecarlo/mis_cost_model, calibrated by bench/mis_cost.sh).
+  std::optional<MisSampleCost> misCost;
   // env-is and mis: entries M of each draw's environment sample list (render/montecarlo/env_sample_list);
   // 16384 (512 KB, cache-resident; draws of at most 256 samples) by default, bench/render_ceiling.sh.
   int envListSize = 16384;

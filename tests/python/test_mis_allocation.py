@@ -63,14 +63,31 @@ def z_scores(out, ref):
     ("comp.envcdf", ["--mis-env-fraction", "per-pixel", "--mis-heuristic", "optimal"]),
 ])
 def test_every_allocation_and_heuristic_agrees_with_the_convolution(tmp_path, scene, table, args):
+    # Eight independent renders of 16 passes (seeds apart). The image-wide test is a t-test over
+    # the renders' summed errors: the sun makes each render's own variance estimate heavy-tailed
+    # (summed z-scores from it spread 2.5 times wider than a unit normal over seeds), while eight
+    # sums' spread estimates it honestly. |t| > 6 with 7 degrees of freedom has odds of 5e-4.
     _, _, ref = scene
-    proc, out = render_mis(tmp_path, scene, table, "--samples", "16", "--passes", "128", "--seed", "11", *args)
-    assert proc.returncode == 0, proc.stderr
-    total, per_pixel, attrs = z_scores(out, ref)
-    assert abs(total) < 4, total
-    # Per pixel and channel: a Gaussian tail beyond 4 sigma is 6e-5; a biased pixel class shows as a cluster.
+    mask = ref[..., 3] > 0
+    sums, images, variances = [], [], []
+    for batch in range(8):
+        proc, out = render_mis(tmp_path, scene, table, "--samples", "16", "--passes", "16", "--seed",
+                               str(1100 + batch), *args, name=f"x{batch}")
+        assert proc.returncode == 0, proc.stderr
+        x, attrs = read_exr(f"{out}.exr")
+        images.append(x)
+        variances.append(read_exr(f"{out}.variance.exr")[0])
+        sums.append(float((x[mask][:, :3] - ref[mask][:, :3]).sum()))
+        assert np.isfinite(x).all()
+    t = np.mean(sums) / (np.std(sums, ddof=1) / math.sqrt(len(sums)))
+    assert abs(t) < 6, (t, sums)
+    # Per pixel and channel, the mean image against the mean variance image / 8: a Gaussian tail
+    # beyond 4 sigma is 6e-5; a biased pixel class shows as a cluster.
+    err = np.mean(images, axis=0)[mask][:, :3] - ref[mask][:, :3]
+    per_pixel = err / np.sqrt(np.maximum(np.mean(variances, axis=0)[mask][:, :3] / len(images), 1e-30))
     assert np.mean(np.abs(per_pixel) > 4) < 0.01, np.sort(np.abs(per_pixel).ravel())[-10:]
-    assert np.isfinite(read_exr(f"{out}.exr")[0]).all()
+    out = tmp_path / "x0"
+    attrs = read_exr(f"{out}.exr")[1]
     if "per-pixel" in args:
         alloc, _ = read_exr(f"{out}.mis-allocation.exr")
         share = alloc[..., 0][ref[..., 3] > 0]
@@ -148,6 +165,7 @@ def test_studio_silhouette_gets_brdf_samples_and_centre_environment_samples(tmp_
     (["--mis-cost", "2"], "auto and per-pixel"),  # the fixed split has no model to weigh
     (["--mis-env-fraction", "per-pixel", "--mis-cost", "0"], "[0.01, 100]"),
     (["--mis-env-fraction", "per-pixel", "--mis-cost", "nan"], "[0.01, 100]"),
+    (["--mis-env-fraction", "per-pixel", "--mis-cost", "brdf=2,envis=1"], "brdf=C[,env-is=E][,brdf-is=B]"),
     (["--mis-heuristic", "optimum"], "optimal"),
 ])
 def test_cost_model_and_heuristic_options_are_checked(tmp_path, scene, args, words):
@@ -166,9 +184,14 @@ def test_the_cost_model_moves_the_split_and_is_recorded(tmp_path, scene):
                                "--mis-cost", cost, name=f"c{cost.replace('.', 'p')}")
         assert proc.returncode == 0, proc.stderr
         _, attrs = read_exr(f"{out}.exr")
-        assert attrs["brdfibl:misCostModel"] == f"env=1 brdf={cost}"
+        assert attrs["brdfibl:misCostModel"] == f"env=1 brdf={cost} env-is=1 brdf-is={cost} (--mis-cost)"
         shares.append(float(attrs["brdfibl:misEnvFraction"]))
     assert shares[0] < shares[1], shares
+    # Without --mis-cost: the driver's stored model (llvmpipe's line, or the catch-all).
+    proc, out = render_mis(tmp_path, scene, "plain.envcdf", "--samples", "16", "--mis-env-fraction", "per-pixel",
+                           name="stored")
+    assert proc.returncode == 0, proc.stderr
+    assert "(calibration/mis-cost.txt: " in read_exr(f"{out}.exr")[1]["brdfibl:misCostModel"]
 
 
 def test_an_all_brdf_allocation_renders_brdf_is_exactly(tmp_path, scene):

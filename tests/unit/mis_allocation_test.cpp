@@ -118,7 +118,31 @@ TEST(MisAllocation, WeighsVarianceByTheCostModel) {
   // Costlier environment samples push toward the BRDF.
   EXPECT_EQ(r::chooseMisEnvFraction({1.2, 1.1, 1, 1.05, 1.3, 1.4, 1.5}, {5, 1}).fraction, 0.0625);
   EXPECT_DOUBLE_EQ(r::kMisSampleCost.at(0.25), 0.25 * r::kMisSampleCost.env + 0.75 * r::kMisSampleCost.brdf);
-  EXPECT_EQ(r::kMisSampleCost.report(), "env=1 brdf=3");
+  EXPECT_EQ(r::kMisSampleCost.report(), "env=1 brdf=3 env-is=1 brdf-is=3");
+}
+
+TEST(MisCostModel, ParsesOneCostOrEachProgramsAndRefusesTheRest) {
+  const r::MisSampleCost one = r::parseMisCost("1.5");
+  EXPECT_EQ(one.brdf, 1.5);
+  EXPECT_EQ(one.brdfProgram, 1.5);  // each program costs its mis end
+  EXPECT_EQ(one.envProgram, 1.0);
+  const r::MisSampleCost all = r::parseMisCost("brdf-is=1.2,brdf=2,env-is=0.9");
+  EXPECT_EQ(all.brdf, 2.0);
+  EXPECT_EQ(all.envProgram, 0.9);
+  EXPECT_EQ(all.brdfProgram, 1.2);
+  EXPECT_EQ(r::parseMisCost("brdf=2").brdfProgram, 2.0);
+  for (const char* bad : {"", "0", "101", "nan", "inf", "brdf-is=1", "brdf=2,", "brdf=2,,env-is=1", "brdf=2,x=1",
+                          "brdf=2 env-is=1", "brdf=", "=2"})
+    EXPECT_THROW(r::parseMisCost(bad), ibl::ToolError) << bad;
+}
+
+TEST(MisCostModel, TheStoredModelFollowsTheDriver) {
+  // calibration/mis-cost.txt: llvmpipe's measured line, then "*" for any other driver.
+  const r::MisCostModel llvmpipe = r::storedMisCost("llvmpipe (LLVM 15.0.6, 256 bits)");
+  EXPECT_NE(llvmpipe.source.find("llvmpipe"), std::string::npos) << llvmpipe.source;
+  const r::MisCostModel other = r::storedMisCost("NVIDIA H100 80GB HBM3/PCIe/SSE2");
+  EXPECT_NE(other.source.find(": *"), std::string::npos) << other.source;
+  EXPECT_EQ(other.cost.brdf, 3.0);
 }
 
 TEST(MisAllocation, RelativeVarianceOfTheProbeImage) {

@@ -106,6 +106,24 @@ TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) 
   for (const int k : a.envSamples) EXPECT_EQ(k, 15);
 }
 
+TEST(MisPixelAllocation, ASingleTechniquesCheaperProgramWinsWhenMixingGainsLess) {
+  // Both techniques' means equal (two-sample takes off I^2) and v(c) = g(c): least at c = 1/16
+  // (0.9 against 1 at c = 0). Under mis's costs (BRDF 2) 1 of 16 from the environment wins:
+  // 0.9 x 1.9375 < 1 x 2. When brdf-is's own program costs 1.5, all BRDF samples win.
+  r::MisProbePixel p;
+  p.samples = 8;
+  p.sum = {4, 4};
+  for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
+    const double c = r::kMisShareCandidates[j];
+    const double g = c == 0 ? 1 : c == 1 ? 5 : 0.9 + 2 * (c - 1.0 / 16);
+    p.secondMoment[j] = (1 + g) * 8;
+    p.envMean[0][j] = p.envMean[1][j] = 4;
+  }
+  const r::MisProbeImage img = image(8, 8, p, p);
+  for (const int k : r::allocateMisPerPixel(img, 16, false, {1, 2, 1, 2}, 1).envSamples) EXPECT_EQ(k, 1);
+  for (const int k : r::allocateMisPerPixel(img, 16, false, {1, 2, 1, 1.5}, 1).envSamples) EXPECT_EQ(k, 0);
+}
+
 TEST(MisPixelAllocation, NeighboursThatDifferInWhatEnvironmentSamplesFindExactlyAddNoVariance) {
   // A sun only environment samples reach, sampled exactly (M += S^2 / c, its mean S / c), and a
   // sky both reach, BRDF samples better (M += 2 B^2 / (1 - c), B / (1 - c) the BRDF technique's

@@ -61,7 +61,7 @@ gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float
 }
 
 // --mis-env-fraction auto: the image probe's F (render/montecarlo/mis_allocation).
-MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& settings,
+MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& settings, const MisSampleCost& cost,
                               const std::function<void(const RenderSettings&)>& bind) {
   RenderSettings p = misProbeSettings(settings);
   if (in.inputs.mesh) in.inputs.mesh->rasterise(p);
@@ -73,7 +73,7 @@ MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& set
     drawSamples(target, in.program, p.samples, misEnvSamples(p, in.inputs.envTableCompensated), p, 0u, true, in.inputs);
     relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
   }
-  return chooseMisEnvFraction(relativeVariance, MisSampleCost{1, settings.misBrdfCost});
+  return chooseMisEnvFraction(relativeVariance, cost);
 }
 
 }  // namespace
@@ -89,18 +89,17 @@ void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) c
                    "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
                    "picks F per BRDF) or per-pixel (a probe picks each pixel's split)")
       ->capture_default_str();
-  group
-      ->add_option("--mis-cost", text["--mis-cost"] = "3",
-                   "mis auto and per-pixel: a BRDF sample's cost in environment samples (bench/mis_cost.sh "
-                   "measures it for a driver)")
-      ->capture_default_str();
+  group->add_option(
+      "--mis-cost", text["--mis-cost"],
+      "mis auto and per-pixel: C or brdf=C[,env-is=E][,brdf-is=B], costs per sample in environment "
+      "samples of mis (default: the driver's in calibration/mis-cost.txt; bench/mis_cost.sh measures them)");
 }
 
 void MisMode::readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& s) const {
   s.heuristic = parseHeuristic(text.at("--mis-heuristic"));
   s.misSampling = parseMisSampling(text.at("--mis-sampling"));
   parseMisEnvFraction(text.at("--mis-env-fraction"), s);
-  s.misBrdfCost = parseMisBrdfCost(text.at("--mis-cost"));
+  if (app.count("--mis-cost") > 0) s.misCost = parseMisCost(text.at("--mis-cost"));
   if (s.mode != Mode::Mis)
     refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling", "--mis-cost"}, "mis mode");
   if (s.misAllocation == MisAllocation::Fixed)
@@ -175,6 +174,9 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
   const auto start = std::chrono::steady_clock::now();
   auto resources = std::make_unique<MisPassResources>();
   const int w = settings.width, h = settings.height;
+  const MisCostModel model = settings.misCost ? MisCostModel{*settings.misCost, "--mis-cost"}
+                                              : storedMisCost(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  if (settings.misAllocation != MisAllocation::Fixed) run.mis.costModel = model.report();
   // The render's c_env per probe pixel (row 0 at the top), for the control probe and the weights.
   const RenderSettings probeSize = misPixelProbeSettings(settings, 0);
   std::vector<double> envShares(static_cast<std::size_t>(probeSize.width) * probeSize.height, 0);
@@ -188,14 +190,14 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
       resources->bind(in.program);
     }
     const MisChoice choice = chooseImageFraction(
-        in, settings, [&](const RenderSettings& p) { bindInputs(in.program, in.brdf, p, in.inputs); });
+        in, settings, model.cost, [&](const RenderSettings& p) { bindInputs(in.program, in.brdf, p, in.inputs); });
     settings.misEnvFraction = choice.fraction;
     run.mis.probe = choice.report();
   }
   if (perPixel) {
     const MisProbeImage probe = runMisAllocationProbe(*allocationProbe, in.brdf, in.brdfTextures, settings, in.inputs);
-    const MisPixelAllocation a = allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated,
-                                                     MisSampleCost{1, settings.misBrdfCost});
+    const MisPixelAllocation a =
+        allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, model.cost);
     for (std::size_t i = 0; i < envShares.size(); ++i)
       envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
     const std::vector<int> counts = spreadToRender(a.envSamples, settings);
@@ -263,7 +265,7 @@ void MisMode::writeMetadata(Metadata& m, const RenderSettings& s, const RunFacts
     m["brdfibl:misEnvSamplesPerPass"] = std::to_string(misEnvSamples(used, f.envTableCompensated));
   if (f.misKnown && !f.mis.probe.empty()) {
     m["brdfibl:misProbe"] = f.mis.probe;
-    m["brdfibl:misCostModel"] = MisSampleCost{1, s.misBrdfCost}.report();
+    if (!f.mis.costModel.empty()) m["brdfibl:misCostModel"] = f.mis.costModel;
   }
   if (f.misKnown && f.mis.probeSeconds > 0) m["brdfibl:misProbeSeconds"] = metadataNumber(f.mis.probeSeconds);
   if (f.misKnown && f.mis.optimalPixels >= 0) m["brdfibl:misOptimalPixels"] = std::to_string(f.mis.optimalPixels);

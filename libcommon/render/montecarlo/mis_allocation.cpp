@@ -54,24 +54,6 @@ std::string MisChoice::report() const {
   return s;
 }
 
-double parseMisBrdfCost(const std::string& text) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != end || !(v >= 0.01 && v <= 100))
-    throw ToolError(
-        "",
-        "--mis-cost must be a number in [0.01, 100] (a BRDF sample's cost in environment samples), got '" + text + "'",
-        kExitUsage);
-  return v;
-}
-
-std::string MisSampleCost::report() const {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "env=%.4g brdf=%.4g", env, brdf);
-  return buf;
-}
-
 MisChoice chooseMisEnvFraction(const std::vector<double>& relativeVariance, const MisSampleCost& cost) {
   const auto& f = misProbeFractions();
   if (relativeVariance.size() != f.size())

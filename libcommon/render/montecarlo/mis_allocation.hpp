@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/accumulation.hpp"
+#include "render/montecarlo/mis_cost_model.hpp"
 #include "render/render_settings.hpp"
 
 namespace ibl::render {
@@ -26,23 +27,6 @@ RenderSettings misProbeSettings(const RenderSettings& settings);
 // CONVENTIONS' relMSE expected at the probe's spp: the mean over object pixels and RGB
 // of the variance of the mean / (mean^2 + 0.01).
 double misProbeRelativeVariance(const Accumulation& accumulation);
-
-// Cost of one sample of each technique in a fixed unit: what the efficiency 1 / (variance x
-// time) weighs. An environment sample reads the draw's sample list (two texels of a small,
-// cache-resident table); a BRDF sample runs sampleBRDF and a cube fetch at a random place.
-// On llvmpipe (bench/render_ceiling.sh: mis at F = 1 against F = 0, GGX 0.1, lambert, Ward,
-// courtyard) a BRDF sample costs 3.0-3.5 environment samples: the model says 3.
-struct MisSampleCost {
-  double env = 1;
-  double brdf = 3;
-  // Per sample of a pass with a share F of environment samples.
-  double at(double fraction) const { return fraction * env + (1 - fraction) * brdf; }
-  std::string report() const;  // "env=1 brdf=3" for the metadata (brdfibl:misCostModel)
-};
-inline constexpr MisSampleCost kMisSampleCost{};
-
-// --mis-cost's text: a finite number in [0.01, 100]; ToolError (usage) otherwise.
-double parseMisBrdfCost(const std::string& text);
 
 struct MisChoice {
   double fraction = 0.5;

@@ -183,6 +183,20 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       }
     return bestK;
   };
+  // Every pixel at one end, rendered by that technique's own program (mis.cpp's singleTechnique)
+  // at that program's cost.
+  const auto singleProgram = [&](std::size_t k, double perSample) {
+    double r = 0;
+    for (const Pixel& p : informed) r += p.v[k];
+    const double t = perSample * static_cast<double>(informed.size());
+    if (const Score value{r * t, t}; value < bestProduct) {
+      bestProduct = value;
+      best.assign(informed.size(), k);
+      bestLambda = 0;
+    }
+  };
+  if (counts.front() == 0) singleProgram(0, cost.brdfProgram);
+  if (counts.back() == n) singleProgram(kc - 1, cost.envProgram);
   // Per-pixel argmin of v + lambda cost over a log grid of lambda about the baseline's ratio.
   double r0 = 0;
   for (const Pixel& p : informed) r0 += std::isfinite(p.v[defaultIndex]) ? p.v[defaultIndex] : 0;
