@@ -172,6 +172,7 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     controlProbe.emplace(buildMisProbeProgram(in.brdf, in.brdfTextures, settings, in.inputs, MisProbeKind::Control));
   glFinish();
   const auto start = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::duration offClock{};
   auto resources = std::make_unique<MisPassResources>();
   const int w = settings.width, h = settings.height;
   const MisCostModel model = settings.misCost ? MisCostModel{*settings.misCost, "--mis-cost"}
@@ -224,9 +225,24 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     // random numbers (dimensions 1 and 2 as env-is and brdf-is take them), so its own program
     // renders the same estimate without mis's second technique's work and targets.
     if (const std::optional<Mode> one = singleTechnique(a, probe); one) {
+      // Built and drawn once into one pixel off the clock, as the render's and the probes' own
+      // programs are: a compile, not a cost of the render (llvmpipe compiles at the first draw).
+      const auto build = std::chrono::steady_clock::now();
       RenderSettings s = settings;
       s.mode = *one;
       resources->single.emplace(buildModeProgram(in.brdf, s));
+      RenderSettings pixel = s;
+      pixel.width = pixel.height = 1;
+      pixel.samples = 1;
+      pixel.passes = 1;
+      resources->single->use();
+      in.brdfTextures.bind(*resources->single);
+      if (in.inputs.mesh) in.inputs.mesh->rasterise(pixel);
+      bindMonteCarloInputs(*resources->single, in.brdf, pixel, in.inputs);
+      const gl::FloatRenderTarget warm(1, 1, resources->passAttachments());
+      drawSamples(warm, *resources->single, 1, *one == Mode::EnvIs ? 1 : 0, pixel, 0u, true, in.inputs);
+      glFinish();
+      offClock += std::chrono::steady_clock::now() - build;
       resources->envCounts.reset();
       run.mis.probe += std::string("; rendered by the ") + modeName(*one) + " program";
     }
@@ -244,7 +260,7 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     run.mis.optimalPixels = static_cast<long long>(cv.solvedPixels);
   }
   glFinish();
-  run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start - offClock).count();
   run.mis.envFraction = settings.misEnvFraction;
   return resources;
 }
