@@ -93,7 +93,9 @@ TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) 
   // Half the integral (I_A = 1/2) only environment samples reach, half (I_B) only BRDF samples, each
   // sampled exactly: M(c) = I_A^2 / c + I_B^2 / (1 - c), the environment technique's mean I_A / c.
   // One-sample mixing keeps a variance M - I^2 > 0; two-sample's fixed counts leave none at any
-  // interior c, so the cheapest interior count wins (15 of 16), never an extreme (+Inf).
+  // interior c. With no variance seen, the share of M counted as unresolved decides: the least
+  // M(c) x cost(c), c = 5/8 (1.07 x 1.75 against 1 x 2 at 1/2 and 4.27 x 1.125 at the cheapest,
+  // 15/16), never an extreme (+Inf).
   r::MisProbePixel p;
   p.samples = 8;
   p.sum = {4, 4};
@@ -103,7 +105,7 @@ TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) 
     p.envMean[0][j] = p.envMean[1][j] = c == 0 ? 0 : 0.5 / c * 4;
   }
   const r::MisPixelAllocation a = r::allocateMisPerPixel(image(8, 8, p, p), 16, false, r::kMisSampleCost, 1);
-  for (const int k : a.envSamples) EXPECT_EQ(k, 15);
+  for (const int k : a.envSamples) EXPECT_EQ(k, 10);
 }
 
 TEST(MisPixelAllocation, ASingleTechniquesCheaperProgramWinsWhenMixingGainsLess) {

@@ -15,10 +15,16 @@ namespace {
 constexpr std::size_t kCandidates = kMisShareCandidates.size();
 
 // A pixel's pooled values: the finite relative variances per candidate, a count of pixels that
-// could not reach each candidate (+Inf kept out of the sums), the pixels' means and the object
-// pixels.
-constexpr std::size_t kUnreachable = kCandidates, kMean = 2 * kCandidates, kPixels = 2 * kCandidates + 1;
-using Pooled = WindowSums<2 * kCandidates + 2>;
+// could not reach each candidate (+Inf kept out of the sums), the relative second moments, the
+// pixels' means and the object pixels.
+constexpr std::size_t kUnreachable = kCandidates, kMoment = 2 * kCandidates, kMean = 3 * kCandidates,
+                      kPixels = 3 * kCandidates + 1;
+using Pooled = WindowSums<3 * kCandidates + 2>;
+// The share of a window's second moment M(c) / (I^2 + 0.01) counted as variance it could not
+// resolve: where the probe sees no variance left at several shares (a near-delta lobe sampled
+// exactly, its variance below the halves' noise), the least M(c), not the cheapest share, wins;
+// an M(c) that grows as 1 / (1 - c) is what the share's unseen variance would grow by.
+constexpr double kUnresolvedShare = 1e-3;
 
 // A probe pixel's two-sample variance per sample at each candidate share over I^2 + 0.01:
 // M - (c mu_env^2 + (1 - c) mu_brdf^2), each square the product of the two halves' estimates (the
@@ -48,6 +54,7 @@ Pooled::Values pooledValues(const MisProbePixel& px) {
     // Below 1e-9 of M the difference is rounding: no variance left.
     const double var = m - squares;
     v[j] = std::isfinite(var) && std::abs(var) > 1e-9 * m ? var / scale : 0.0;
+    v[kMoment + j] = m / scale;
   }
   v[kMean] = std::isfinite(pixelMean) ? pixelMean : 0;
   v[kPixels] = 1;
@@ -115,7 +122,9 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       const double mean = w[kMean] / pixels;
       std::array<double, kCandidates> relVar{};
       for (std::size_t j = 0; j < kCandidates; ++j)
-        relVar[j] = w[kUnreachable + j] > 0.5 ? std::numeric_limits<double>::infinity() : std::max(0.0, w[j] / pixels);
+        relVar[j] = w[kUnreachable + j] > 0.5
+                        ? std::numeric_limits<double>::infinity()
+                        : std::max(0.0, w[j] / pixels) + kUnresolvedShare * w[kMoment + j] / pixels;
       Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
