@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import SOURCE_DIR, read_exr, run
+from conftest import SOURCE_DIR, read_exr, run, write_exr
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
@@ -209,3 +209,32 @@ def test_an_all_brdf_allocation_renders_brdf_is_exactly(tmp_path, scene):
     assert "rendered by the brdf-is program" in attrs["brdfibl:misProbe"], attrs["brdfibl:misProbe"]
     assert float(attrs["brdfibl:misEnvFraction"]) == 0
     assert np.array_equal(b, m)
+
+
+def probe_variances(attrs):
+    """auto's brdfibl:misProbe, "F:relVar ...", as {F: relVar}."""
+    return {float(f): float(v) for f, v in (item.split(":") for item in attrs["brdfibl:misProbe"].split())}
+
+
+def test_auto_probe_variances_survive_huge_near_equal_samples(tmp_path):
+    # Lambert under a constant map: at the smallest probe fractions (1/16, 1/8) nearly every sample
+    # is a BRDF sample of the same value, so their variance is a small difference of large squares.
+    # At 1e19 plain squares overflow float (a sample ~1e19, 32 squares summed); taken about each
+    # pixel's first samples, as the render's are, they give the same relative variances as at 100
+    # (scale-free: the + 0.01 is negligible at both; 1e10 gives them to every digit, 1e19 within
+    # 1.1%). The larger fractions' samples differ by their own size and overflow either way.
+    variances = []
+    for value in (100.0, 1e19):
+        src, cube, cdf = (tmp_path / f"{value:g}.{ext}" for ext in ("src.exr", "cube.exr", "envcdf"))
+        write_exr(src, np.full((32, 64, 3), value, np.float32))
+        run("latlong2cube", src, "-o", cube, "--face-size", "16")
+        run("envcdf", "build", cube, "-o", cdf)
+        out = tmp_path / f"r{value:g}"
+        run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--cdf", cdf, "--mode", "mis",
+            "--mis-env-fraction", "auto", "--resolution", "16", "--samples", "16", "--passes", "1", "--quiet",
+            "--export", f"{out}.exr")
+        variances.append(probe_variances(read_exr(f"{out}.exr")[1]))
+    low, high = variances
+    for f in (1 / 16, 1 / 8):
+        assert math.isfinite(high[f]) and high[f] > 0, high
+        assert high[f] == pytest.approx(low[f], rel=3e-2), (f, low[f], high[f])

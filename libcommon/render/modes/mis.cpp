@@ -70,8 +70,12 @@ MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& set
   for (const double fraction : misProbeFractions()) {
     p.misEnvFraction = fraction;
     bind(p);
-    drawSamples(target, in.program, p.samples, misEnvSamples(p, in.inputs.envTableCompensated), p, 0u, true, in.inputs);
-    relativeVariance.push_back(misProbeRelativeVariance(readAccumulation(target, Image(p.width, p.height, 4))));
+    // One pass as the render's: squares about each pixel's first samples, so that huge,
+    // near-equal samples keep their variance in float.
+    const RenderRun probe =
+        runMonteCarloPasses(target, in.program, p, p.samples, misEnvSamples(p, in.inputs.envTableCompensated),
+                            in.inputs, Image(p.width, p.height, 4), 0.0, {});
+    relativeVariance.push_back(misProbeRelativeVariance(probe.accumulation));
   }
   return chooseMisEnvFraction(relativeVariance, cost);
 }
