@@ -210,6 +210,7 @@ ScanResult scanSet(const CheckPasses& passes, const ParameterSet& set, std::uint
       r.firstBadTheta = (x + 0.5) / width * o.scanMaxAngle;
       r.firstBadPhi = (height - 1 - rowFromTop + 0.5) / height * 360.0;
     }
+    r.badViews += flags != 0;
     r.badF += (flags & kScanBadF) != 0, r.badPdf += (flags & kScanBadPdf) != 0;
     r.badSample += (flags & kScanBadSample) != 0, r.badAtSample += (flags & kScanBadAtSample) != 0;
     if (flags == 0) ++compared, changed += px[i + 1] > o.anisotropyChange;

@@ -85,10 +85,11 @@ struct CaseResult {
 struct ScanResult {
   std::string set;
   long pixels = 0, badF = 0, badPdf = 0, badSample = 0, badAtSample = 0;
+  long badViews = 0;                          // views with any of the four (one view may count in several)
   double firstBadTheta = 0, firstBadPhi = 0;  // degrees (stratum centre)
   double anisotropicShare = 0;                // pixels whose f changed by over a factor 2 as the frame turned
   bool anisotropic = false;
-  long bad() const { return badF + badPdf + badSample + badAtSample; }
+  long bad() const { return badViews; }
 };
 
 struct CheckReport {

@@ -4,6 +4,7 @@ outputs of one name. Each is refused with one line and a non-zero exit, in
 shared code (core/input_file, core/output_guard, core/checked_file,
 cli/number_checks, core/checksum), so every tool behaves alike."""
 import os
+import re
 import resource
 import shutil
 import signal
@@ -567,3 +568,16 @@ def test_exr_options_for_another_format_are_refused(tmp_path, work, command):
         assert proc.returncode == 64, proc.stderr
         one_line(proc, f"{option[0]} is for an EXR output")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_value_scan_counts_each_bad_view_once(tmp_path):
+    # f < 0 everywhere: every view is bad, in f and at the sampled L both, and the scan says so
+    # once per view ("N of M views", N = M), not once per kind.
+    neg = tmp_path / "negative.brdf"
+    neg.write_text(LAMBERT.read_text().replace("return scale * albedo / PI;", "return -scale * albedo / PI;"))
+    proc = run("brdf-compile", neg, "-o", tmp_path / "n.brdfc", "--check", check=False)
+    assert proc.returncode != 0
+    counts = re.findall(r"NaN, Inf or negative in (\d+) of (\d+) views", proc.stdout + proc.stderr)
+    assert counts, proc.stdout + proc.stderr
+    for bad, views in counts:
+        assert int(bad) == int(views), counts
