@@ -581,3 +581,10 @@ def test_the_value_scan_counts_each_bad_view_once(tmp_path):
     assert counts, proc.stdout + proc.stderr
     for bad, views in counts:
         assert int(bad) == int(views), counts
+
+
+def test_several_brdfs_exported_to_a_typed_path_keep_its_extension(tmp_path, work):
+    # --export x.exr with two BRDFs: x-lambert.exr and x-phong.exr (the name before the extension).
+    run("brdf-render", LAMBERT, BRDFS / "phong.brdf", *QUICK, "--ibl", work / "cube.exr", "--export",
+        tmp_path / "x.exr")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x-lambert.exr", "x-phong.exr"]

@@ -32,8 +32,13 @@ std::vector<std::filesystem::path> exportPaths(const SessionOptions& o, const st
   std::vector<fs::path> exports;
   for (const auto& b : brdfs) {
     const std::string stem = fs::path(b.displayName).stem().string();
+    // Several BRDFs: PATH-<name>, the name before an .exr or .png extension (x.exr: x-<name>.exr).
+    const fs::path path(o.exportPath);
+    const std::string ext = path.extension().string();
+    const bool typed = ext == ".exr" || ext == ".png";
     fs::path e = o.exportPath.empty() ? fs::path(stem)
-                 : brdfs.size() == 1  ? fs::path(o.exportPath)
+                 : brdfs.size() == 1  ? path
+                 : typed              ? fs::path(path).replace_extension().concat("-" + stem + ext)
                                       : fs::path(o.exportPath + "-" + stem);
     // A bad extension, an input, a file twice: before any work.
     declareExportFiles(e, o.variance, b.displayName, renderMode(o.settings.mode).varianceCompanions(o.settings));
