@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "gl/fullscreen.hpp"
 #include "render/env_rotation.hpp"
+#include "render/texture_units.hpp"
 
 namespace ibl::render {
 
@@ -55,6 +56,11 @@ void setFrameUniforms(const gl::ShaderProgram& program, const RenderSettings& se
   glUniformMatrix3fv(program.uniform("ibl_uEnvToWorld"), 1, GL_FALSE, glm::value_ptr(r));
   glUniform1i(program.uniform("ibl_uEnvCube"), cubeUnit);
   glUniform1f(program.uniform("ibl_uCameraDistance"), static_cast<float>(cameraDistance(settings)));
+  // accumulate.glsl's squares: unshifted until runMonteCarloPasses has drawn the shifts, their
+  // samplers on units of their own in every mode (a sampler2D left on the cube's unit would not draw).
+  glUniform1i(program.uniform("ibl_uShift"), kShiftUnit);
+  glUniform1i(program.uniform("ibl_uShiftBrdf"), kShiftUnit + 1);
+  glUniform1i(program.uniform("ibl_uShifted"), 0);
 }
 
 }  // namespace ibl::render

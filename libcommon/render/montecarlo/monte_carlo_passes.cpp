@@ -20,10 +20,6 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   glUniform1i(program.uniform("ibl_uPassSamples"), settings.samples);
-  // The squares' shifts: none until runMonteCarloPasses has drawn them (the mis probe runs without).
-  glUniform1i(program.uniform("ibl_uShift"), kShiftUnit);
-  glUniform1i(program.uniform("ibl_uShiftBrdf"), kShiftUnit + 1);
-  glUniform1i(program.uniform("ibl_uShifted"), 0);
   if (inputs.envList) {
     // The modes take their environment samples from the list; the table is bound only for a
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
