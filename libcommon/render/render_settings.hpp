@@ -59,7 +59,7 @@ struct RenderSettings {
   // false (--convolution-draw-plan bound): the worst-case bound over every texel of a draw.
   bool convolutionBlockPlan = true;
   int convolutionLoopBudget = 32768;  // the block plan's loop iterations per block per draw
-  bool verbose = false;               // --verbose: print the planning steps' times to stderr
+  bool verbose = false;               // --verbose: print the load and planning steps' times to stderr
   // directional: toward the light, world frame (normalised when used; not rotated by theta/phi),
   // and the irradiance it gives a surface facing it (pi: a white lambert shows its cosine).
   std::array<double, 3> lightDirection{1, 1, 1};

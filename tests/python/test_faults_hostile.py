@@ -401,13 +401,15 @@ def test_every_limit_in_limits_hpp_has_a_test():
 def envcdf_flip(data, what):
     header = struct.unpack_from("<I", data, 12)[0]
     cell = header + 16 * 37  # some cell in the middle
-    offset = {"header power": 41, "alias cell": cell, "threshold": cell + 5, "probability": cell + 14}[what]
+    offset = {"header power": 41, "source name": 88, "alias cell": cell, "threshold": cell + 5,
+              "probability": cell + 14, "last probability": len(data) - 1}[what]
     b = bytearray(data)
     b[offset] ^= 0x10
     return bytes(b)
 
 
-@pytest.mark.parametrize("what", ["header power", "alias cell", "threshold", "probability"])
+@pytest.mark.parametrize("what", ["header power", "source name", "alias cell", "threshold", "probability",
+                                  "last probability"])
 def test_a_flipped_bit_in_an_envcdf_is_refused(tmp_path, work, what):
     bad = tmp_path / "bad.envcdf"
     bad.write_bytes(envcdf_flip((work / "sky.envcdf").read_bytes(), what))

@@ -9,7 +9,7 @@ import pytest
 from statistics import NormalDist
 
 from conftest import (BLENDER_WORLDS, SOURCE_DIR, cube_directions, cube_solid_angles, face_direction, read_exr,
-                      render, run, strip_faces, write_exr)
+                      render, render_file, run, strip_faces, write_exr)
 
 BRDFS = SOURCE_DIR / "brdfs"
 ENVMAPS = SOURCE_DIR / "envmaps"
@@ -222,6 +222,24 @@ def test_passes_add_up_to_their_samples(tmp_path):
                 "environmentHash", "theta", "phi", "seed", "nanCount", "glRenderer"]:
         assert f"brdfibl:{key}" in attrs, key
     assert Path(tmp_path / "p.png").exists()
+
+
+def test_verbose_times_the_load_steps_and_keeps_the_image(tmp_path):
+    # --verbose: one line per load step, in load order (bench/envcdf_checksum.sh reads the
+    # distribution's and the upload's); the image is the same bits as without it.
+    import re
+    cube, cdf = tmp_path / "cube.exr", tmp_path / "cube.envcdf"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "16")
+    run("envcdf", "build", cube, "-o", cdf)
+    args = ["--mode", "env-is", "--ibl", cube, "--cdf", cdf, "--resolution", "8", "--samples", "2"]
+    proc, exr = render_file(tmp_path, "v", "lambert.brdf", *args, "--verbose")
+    steps = re.findall(r"^brdf-render: +[0-9.]+ s  (.*)  \(cpu [0-9.]+ s\)$", proc.stderr, re.M)
+    assert steps == ["read the BRDFs, the mesh and any reference", f"read {cube}",
+                     f"loaded {cdf} (checksum and aliases checked)", "opened the GL context",
+                     "uploaded the environment (cube and table) to GL textures"], proc.stderr
+    quiet, plain = render_file(tmp_path, "q", "lambert.brdf", *args)
+    assert quiet.stderr == ""
+    assert read_exr(exr)[0].tobytes() == read_exr(plain)[0].tobytes()
 
 
 # ---- stiff cases ----

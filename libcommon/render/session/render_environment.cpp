@@ -5,15 +5,19 @@
 namespace ibl::render {
 
 RenderEnvironment loadRenderEnvironment(const std::filesystem::path& path, const std::string& cdfPath,
-                                        const std::string& mode, bool sanitize) {
+                                        const std::string& mode, bool sanitize, StepTimer& steps) {
   RenderEnvironment env;
   env.path = path;
   env.input = readEnvironmentCube(path, 0, sanitize, 0);
   env.hash = cubeHash(env.input.cube);
-  if (!cdfPath.empty())
+  steps.step("read " + path.string());
+  if (!cdfPath.empty()) {
     env.distribution = loadEnvDistributionFor(cdfPath, env.input.cube, path.string(), mode);
-  else if (modeUsesEnvDistribution(mode))
+    steps.step("loaded " + cdfPath + " (checksum and aliases checked)");
+  } else if (modeUsesEnvDistribution(mode)) {
     env.distribution = buildEnvDistribution(env.input.cube, path.string(), {});
+    steps.step("built the environment distribution");
+  }
   return env;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/step_timer.hpp"
 #include "envmap/env_distribution.hpp"
 #include "envmap/environment_cube_input.hpp"
 
@@ -21,7 +22,8 @@ struct RenderEnvironment {
 };
 
 // mode: the render mode's name. NaN, Inf or negative texels are refused unless sanitize.
+// steps: timed after the map (read and hashed) and after the distribution (read and checked).
 RenderEnvironment loadRenderEnvironment(const std::filesystem::path& path, const std::string& cdfPath,
-                                        const std::string& mode, bool sanitize);
+                                        const std::string& mode, bool sanitize, StepTimer& steps);
 
 }  // namespace ibl::render

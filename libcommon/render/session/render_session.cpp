@@ -14,6 +14,7 @@
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
 #include "envmap/reconstruction.hpp"
+#include "gl/gl.hpp"
 #include "image/pixel_check.hpp"
 #include "mesh/scene_mesh.hpp"
 #include "render/brdf_loading.hpp"
@@ -103,7 +104,8 @@ void addSessionOptions(CLI::App& app, SessionOptions& o) {
       ->capture_default_str();
   outputFile(app.add_option("--stats", o.statsPath, "write a JSON summary of each render"));
   app.add_flag("--quiet", o.quiet, "print nothing but errors (no progress bar either)");
-  app.add_flag("--verbose", s.verbose, "convolution: print each planning step's wall and CPU seconds to stderr");
+  app.add_flag("--verbose", s.verbose,
+               "print the load steps' wall and CPU seconds to stderr, and the convolution's planning steps'");
   app.add_option("--measured-sampling", o.measuredSampling,
                  "measured data (.binary): cosine, or tabulated (built from the data once, cached)")
       ->capture_default_str();
@@ -160,6 +162,7 @@ RenderSession::RenderSession(std::string tool, const CLI::App& app, const Sessio
       settings_(o.settings),
       mode_(renderMode(o.settings.mode)),
       start_(start),
+      steps_(tool_, o.settings.verbose),
       log_(o.errorLog.empty()
                ? std::nullopt
                : std::optional<ErrorLog>(std::in_place, o.reference,
@@ -168,15 +171,23 @@ RenderSession::RenderSession(std::string tool, const CLI::App& app, const Sessio
       exports_(exportPaths(o, brdfs_)),
       mesh_(loadMesh(o.settings)),
       iblPath_(o.ibl.empty() ? dataPath("envmaps/sky-sun.exr") : std::filesystem::path(o.ibl)),
-      env_(loadRenderEnvironment(iblPath_, o.cdf, o.mode, o.sanitize)),
+      env_(loadEnvironment()),
       context_(o.converge.preview ? openPreviewContext(o.settings.width, o.settings.height, tool_) : gl::Context()) {
+  steps_.step("opened the GL context");
   if (env_.input.sanitizedValues > 0 && !o.quiet)
     reportNote(tool_, iblPath_.string() + ": " + std::to_string(env_.input.sanitizedValues) +
                           " NaN, Inf or negative values set to 0 (--sanitize)");
   if (o.converge.preview) preview_.emplace(*context_.window());
   renderer_.emplace(env_.input.cube, env_.distribution ? &*env_.distribution : nullptr);
+  if (settings_.verbose) glFinish();  // so the step holds the driver's copy, as the convolution's steps do
+  steps_.step("uploaded the environment (cube and table) to GL textures");
   renderer_->setGlRenderer(context_.info().renderer);
   if (mesh_) renderer_->setMesh(*mesh_, settings_);
+}
+
+RenderEnvironment RenderSession::loadEnvironment() {
+  steps_.step("read the BRDFs, the mesh and any reference");
+  return loadRenderEnvironment(iblPath_, options_.cdf, options_.mode, options_.sanitize, steps_);
 }
 
 RunFacts RenderSession::factsOf(const Resolved& out, double renderSeconds, const RenderRun* finished) const {

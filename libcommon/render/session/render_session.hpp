@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "brdf/compiled_brdf.hpp"
+#include "cli/step_timer.hpp"
 #include "gl/context.hpp"
 #include "mesh/triangle_mesh.hpp"
 #include "render/modes/render_mode.hpp"
@@ -64,12 +65,14 @@ class RenderSession {
 
  private:
   RunFacts factsOf(const Resolved& out, double renderSeconds, const RenderRun* finished) const;
+  RenderEnvironment loadEnvironment();
 
   std::string tool_;
   const SessionOptions& options_;
   const RenderSettings& settings_;
   const RenderMode& mode_;
   std::chrono::steady_clock::time_point start_;
+  StepTimer steps_;  // --verbose: the load steps' times
   std::optional<ErrorLog> log_;
   std::vector<brdf::CompiledBrdf> brdfs_;
   std::vector<std::filesystem::path> exports_;
