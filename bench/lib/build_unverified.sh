@@ -12,7 +12,7 @@ rm -rf "$dest/src"
 mkdir -p "$dest/src"
 git -C "$here" archive HEAD | tar -x -C "$dest/src"
 (cd "$dest/src" && patch -p1 --quiet <"$here/bench/lib/unverified-load.patch")
-cmake -S "$dest/src" -B "$dest/src/build" -DCMAKE_BUILD_TYPE=Release -DBRDFIBL_WERROR=OFF \
+cmake -S "$dest/src" -B "$dest/src/build" -DCMAKE_BUILD_TYPE=Release -DBRDFIBL_WERROR=ON \
   -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build "$dest/src/build" -j"$(nproc)" --target envcdf brdf-render >/dev/null
 echo "$dest/src/build"

@@ -3,8 +3,9 @@
 // sampling cache), from Debian's libxxhash: XXH3-64 of the header bytes
 // followed by the XXH3-64 digests (u64, little-endian) of the body's 256 KiB
 // blocks. The blocks are hashed in parallel on every core, and a reader's own
-// check of a block runs right after its hash, while it is still in cache, so
-// checking every byte of a 2048-face table costs little next to mapping it
+// check of a block runs right after its hash, while it is still in cache. For a
+// 2048-face table that is about 1% of brdf-render's or envcdf sample's load (the
+// GL upload), and half as much again as envcdf info's (mapping, one scan) alone
 // (bench/envcdf_checksum.sh). It catches a flipped bit anywhere, which the
 // source hash (of what the cache was built from) cannot. Not cryptographic.
 #include <cstddef>
