@@ -467,19 +467,22 @@ def test_auto_env_fraction_follows_the_scene_and_keeps_the_seed(tmp_path, sun_1e
     # Nearly all the power in a 2x2-texel sun under a diffuse BRDF: environment samples
     # find it, BRDF samples almost never do, so the probe must give the environment the
     # larger share. A constant map under a glossy lobe: the environment's samples are
-    # uniform over the sphere, the BRDF's are far better, even at 3x their cost per sample.
+    # uniform over the sphere, the BRDF's are far better, even at 3x their cost per sample (the
+    # model is given: the driver's stored one would move the sun's choice with its calibration).
     # (On the studio map the probe's curve is flat from 1/16 to 1/2 at GGX 0.05, and the
     # cheaper environment samples win there.)
     fractions = {}
     for name, brdf, args in [("sun", "lambert.brdf", ["--ibl", sun_1e8_map]),
                              ("glossy", "ggx.brdf", ["--ibl", ENVMAPS / "furnace.exr", "--param", "alpha=0.05"])]:
         x, attrs = render(tmp_path, name, brdf, *args, "--resolution", "24", "--samples", "64",
-                          "--mis-env-fraction", "auto")
+                          "--mis-env-fraction", "auto", "--mis-cost", "3")
         assert attrs["brdfibl:misAllocation"] == "auto"
         probe = [tuple(map(float, e.split(":"))) for e in attrs["brdfibl:misProbe"].split()]
         assert [f for f, _ in probe] == [1 / 16, 1 / 8, 1 / 4, 1 / 2, 3 / 4, 7 / 8, 15 / 16]
         chosen = float(attrs["brdfibl:misEnvFraction"])
-        cost = dict((k, float(v)) for k, v in (e.split("=") for e in attrs["brdfibl:misCostModel"].split()))
+        model = attrs["brdfibl:misCostModel"]  # "env=1 brdf=3 env-is=1 brdf-is=3 (--mis-cost)"
+        cost = dict((k, float(v)) for k, v in (e.split("=") for e in model.split(" (")[0].split()))
+        assert model.endswith("(--mis-cost)") and cost["brdf"] == 3, model
         assert cost["env"] > 0 and cost["brdf"] > 0, cost
         # The least relative variance x cost per sample (the fixed model's), i.e. the best efficiency.
         score = [(f, v * (f * cost["env"] + (1 - f) * cost["brdf"])) for f, v in probe]
@@ -488,6 +491,6 @@ def test_auto_env_fraction_follows_the_scene_and_keeps_the_seed(tmp_path, sun_1e
         assert 0 < float(attrs["brdfibl:misProbeSeconds"]) <= float(attrs["brdfibl:renderSeconds"])
         fractions[name] = chosen
         again, _ = render(tmp_path, name + "2", brdf, *args, "--resolution", "24", "--samples", "64",
-                          "--mis-env-fraction", "auto")
+                          "--mis-env-fraction", "auto", "--mis-cost", "3")
         assert np.array_equal(x, again)  # the probe depends on the seed, not on timing
     assert fractions["sun"] >= 0.75 and fractions["glossy"] <= 0.25, fractions
