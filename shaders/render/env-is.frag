@@ -8,9 +8,11 @@ void main() {
   if (!ibl_shadingPoint(s)) discard;
   ibl_Accum acc = ibl_accumStart();
   ibl_Dimensions dims = ibl_dimensions(1u, 0, ibl_uPassSamples);
-  uint o = ibl_envListOffset(dims);
-  for (int i = 0; i < ibl_uCount; ++i) {
-    ibl_EnvListEntry e = ibl_envListEntry(o, dims, ibl_uFirst + i);
+  ibl_EnvListCursor list = ibl_envListCursor(dims);
+  // The bound once, before the loop (a uniform read in the loop is a load every iteration).
+  int end = ibl_uFirst + ibl_uCount;
+  for (int si = ibl_uFirst; si < end; ++si) {
+    ibl_EnvListEntry e = ibl_envListEntry(list, si);
     float cosine = dot(s.N, e.L);
     vec3 c = vec3(0.0);
     if (cosine > 0.0 && e.pdf > 0.0)

@@ -123,13 +123,13 @@ void main() {
   ibl_Dimensions envDims = ibl_dimensions(1u, 0, ibl_uPassSamples);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, 0, ibl_uPassSamples);
   ibl_Dimensions choiceDims = ibl_dimensions(3u, 0, ibl_uPassSamples);
-  uint o = ibl_envListOffset(envDims);
+  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   // Iteration i may take list entry i: at most one per iteration, so distinct within the draw.
   for (int i = 0; i < ibl_uCount; ++i) {
     int si = ibl_uFirst + i;
     bool env = ibl_sample2(choiceDims, si).x < ibl_cEnv;
     ibl_addUnit(acc,
-                env ? ibl_envTechnique(ibl_envListEntry(o, envDims, si), s, acc)
+                env ? ibl_envTechnique(ibl_envListEntry(list, si), s, acc)
                     : ibl_brdfTechnique(ibl_sample2(brdfDims, si), s, acc),
                 1.0);
   }
@@ -139,11 +139,11 @@ void main() {
   // Each technique's own sequence: environment samples [0, n_env), BRDF samples [n_env, N).
   ibl_Dimensions envDims = ibl_dimensions(1u, 0, ibl_nEnv);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, ibl_nEnv, ibl_uPassSamples - ibl_nEnv);
-  uint o = ibl_envListOffset(envDims);
+  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   int end = ibl_uFirst + ibl_uCount;
   vec4 envSum = vec4(0.0);
   for (int i = ibl_uFirst; i < min(end, ibl_nEnv); ++i) {
-    vec3 ce = ibl_envTechnique(ibl_envListEntry(o, envDims, i), s, acc);
+    vec3 ce = ibl_envTechnique(ibl_envListEntry(list, i), s, acc);
     ibl_addUnit(acc, ce, 1.0);  // acc.sumSquares: the environment samples' squares
     envSum += vec4(ce, 1.0);
   }

@@ -65,10 +65,10 @@ void main() {
   float c0 = float(nEnv) / float(ibl_uPassSamples);
   ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, ibl_uPassSamples - nEnv);
-  uint o = ibl_envListOffset(envDims);
+  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   int end = ibl_uFirst + ibl_uCount;
   for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
-    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(o, envDims, i), s, true, false), c0);
+    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(list, i), s, true, false), c0);
   for (int i = max(ibl_uFirst, nEnv); i < end; ++i) ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, false), c0);
   ibl_outSum = vec4(ibl_moments[0], ibl_moments[1], ibl_moments[2], ibl_moments[3]);
   ibl_outMoments = vec4(ibl_moments[4], ibl_moments[5], ibl_moments[6], ibl_moments[7]);
@@ -117,10 +117,10 @@ void main() {
   float cProbe = float(nEnv) / float(N);
   ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, N - nEnv);
-  uint o = ibl_envListOffset(envDims);
+  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   int end = ibl_uFirst + ibl_uCount;
   for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
-    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(o, envDims, i), s, cRender < 1.0, true), cRender, cProbe);
+    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(list, i), s, cRender < 1.0, true), cRender, cProbe);
   for (int i = max(ibl_uFirst, nEnv); i < end; ++i)
     ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, cRender > 0.0), cRender, cProbe);
   ibl_outSum = ibl_a;

@@ -16,7 +16,9 @@ namespace ibl::render {
 namespace {
 
 constexpr int kMinListSize = 16, kMaxListSize = 65536;
-constexpr int kMaxWidthBits = 6;  // 64 entries per row: a square-ish texture
+// 64 entries per row: a square-ish texture; render/lib/env_list.glsl reads entry k at
+// (k mod 64, k / 64), so this is its ibl_kEnvListWidthBits (narrower lists are one row).
+constexpr int kMaxWidthBits = 6;
 
 bool isListSize(long n) {
   return n >= kMinListSize && n <= kMaxListSize && std::has_single_bit(static_cast<unsigned long>(n));
@@ -93,7 +95,6 @@ void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit) const 
   glUniform1i(direction, firstUnit);
   glUniform1i(program.uniform("ibl_uEnvListRadiance"), firstUnit + 1);
   glUniform1ui(program.uniform("ibl_uEnvListMask"), static_cast<GLuint>(size_ - 1));
-  glUniform1i(program.uniform("ibl_uEnvListWidthBits"), widthBits_);
 }
 
 }  // namespace ibl::render

@@ -34,7 +34,8 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
 }
 
 int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
-                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs) {
+                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs,
+                std::optional<std::uint32_t>* listHolds) {
   gl::SplitOptions options;
   options.firstUniform = "ibl_uFirst";
   options.countUniform = "ibl_uCount";
@@ -52,8 +53,11 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
       one.clear = clear && draws == 0;
       one.budget = d.range.count;
       draws += gl::drawSplit(target, program, d.range.count, one, [&](const gl::IterationRange&) {
-        list->drawSobolBlock(*inputs.envTable, inputs.envList->walk(), kCubeUnit, kEnvTableUnit, kEnvWalkUnit, settings,
-                             d.listBase);
+        if (!listHolds || *listHolds != d.listBase) {
+          list->drawSobolBlock(*inputs.envTable, inputs.envList->walk(), kCubeUnit, kEnvTableUnit, kEnvWalkUnit,
+                               settings, d.listBase);
+          if (listHolds) *listHolds = d.listBase;
+        }
         target.bind();
         program.use();
         glEnable(GL_BLEND);
@@ -103,7 +107,9 @@ RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::Sha
   // draws), then read by every pass and by resolve. Two-sample mis draws its first BRDF sample,
   // iteration envPerPass, apart; its environment loop is empty there.
   const gl::FloatRenderTarget first(target.width(), target.height(), target.attachments());
-  drawSamples(first, program, 1, envPerPass, settings, 0u, true, inputs);
+  // The sobol list's block, kept from draw to draw of this render (the observer draws no lists).
+  std::optional<std::uint32_t> listHolds;
+  drawSamples(first, program, 1, envPerPass, settings, 0u, true, inputs, &listHolds);
   const bool twoKinds = target.attachments() == 4 && envPerPass > 0 && envPerPass < samplesPerPass;
   std::optional<gl::FloatRenderTarget> brdf;
   if (twoKinds) {
@@ -128,7 +134,7 @@ RenderRun runMonteCarloPasses(const gl::FloatRenderTarget& target, const gl::Sha
   const auto read = [&] { return readAccumulation(target, background, &shifts); };
   for (int pass = 0; pass < settings.passes; ++pass) {
     run.draws += drawSamples(target, program, samplesPerPass, envPerPass, settings, static_cast<std::uint32_t>(pass),
-                             pass == 0, inputs);
+                             pass == 0, inputs, &listHolds);
     run.passesDone = pass + 1;
     if (observer) {
       const bool more = clock.observe(observer, run.passesDone, static_cast<long long>(samplesPerPass) * run.passesDone,

@@ -38,8 +38,12 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
 // fresh one before each draw, whose iterations are at most the list's share (sobol: the list of
 // the sequence block that holds the draw's environment samples, envPerPass of them per pass,
 // render/montecarlo/sobol_list_draws). Returns the draws.
+// listHolds (sobol; null: always draw the list): the block whose list the list target holds,
+// kept by the caller over draws where nothing else draws lists: a sobol list depends on its
+// block only (within one render), so a draw of that block skips the list pass.
 int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
-                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs);
+                const RenderSettings& settings, std::uint32_t pass, bool clear, const MonteCarloInputs& inputs,
+                std::optional<std::uint32_t>* listHolds = nullptr);
 
 // The per-pixel shifts the squares were taken about (Accumulation::shift, shiftBrdf).
 struct SampleShifts {

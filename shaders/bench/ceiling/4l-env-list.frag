@@ -8,9 +8,10 @@ void main() {
   if (!ibl_shadingPoint(s)) discard;
   vec3 sum = vec3(0.0);
   ibl_Dimensions dims = ibl_dimensions(1u, 0, ibl_uPassSamples);
-  uint o = ibl_envListOffset(dims);
-  for (int i = 0; i < ibl_uCount; ++i) {
-    ibl_EnvListEntry e = ibl_envListEntry(o, dims, ibl_uFirst + i);
+  ibl_EnvListCursor list = ibl_envListCursor(dims);
+  int end = ibl_uFirst + ibl_uCount;
+  for (int si = ibl_uFirst; si < end; ++si) {
+    ibl_EnvListEntry e = ibl_envListEntry(list, si);
     sum += e.radiance / e.pdf;
   }
   ibl_outSum = vec4(sum, float(ibl_uCount));

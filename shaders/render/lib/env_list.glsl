@@ -12,7 +12,9 @@
 uniform sampler2D ibl_uEnvListDirectionPdf;  // (world direction, pdfEnv)
 uniform sampler2D ibl_uEnvListRadiance;      // (radiance, 0)
 uniform uint ibl_uEnvListMask;               // M - 1, M a power of two
-uniform int ibl_uEnvListWidthBits;           // log2 of the list texture's width
+// Entry k is texel (k mod 64, k / 64) of a texture min(M, 64) wide
+// (libcommon/render/montecarlo/env_sample_list.cpp): for M < 64, k < M is row 0 either way.
+const uint ibl_kEnvListWidthBits = 6u;
 
 struct ibl_EnvListEntry {
   vec3 L;         // world frame, unit
@@ -20,25 +22,43 @@ struct ibl_EnvListEntry {
   vec3 radiance;  // of the rotated environment toward L
 };
 
-// random: this pixel's offset o in [0, M) for this draw, key (pixel, pass, draw, seed ^ "offs");
-// sobol: the pixel's index shift for the environment technique d (its shuffle seed).
-uint ibl_envListOffset(ibl_Dimensions d) {
+// Where a pixel's samples of one draw are in the list: pass-local sample s takes entry
+// (s < wrap ? start + s : s - wrap) xor flip, i.e. (c + s) mod M xor flip for the draw's own c,
+// in uint arithmetic for s in [ibl_uFirst, ibl_uFirst + M). Computed once before a sample loop: on
+// llvmpipe every uniform read inside a loop is a per-lane load each iteration (texture fetches
+// are calls there, so the loads are not hoisted), and the mask, the pass and the draw's first
+// sample were 2 to 4 of them per sample (bench/RESULTS.md, 2026-12-21, env-is's cost under sobol).
+struct ibl_EnvListCursor {
+  uint start;
+  uint wrap;
+  uint flip;
+};
+
+// random: c = (o - first of draw) with this pixel's offset o in [0, M) for this draw, key
+//   (pixel, pass, draw, seed ^ "offs"), flip 0: the pixel's samples are consecutive entries;
+// sobol: c = the sequence index of sample 0 of technique d in this pass, flip the pixel's
+//   index shift (its shuffle seed, mod M).
+ibl_EnvListCursor ibl_envListCursor(ibl_Dimensions d) {
+  uint mask = ibl_uEnvListMask;
+  uint first = uint(ibl_uFirst);
 #ifdef IBL_SAMPLER_SOBOL
-  return d.seeds.x;
+  uint c = ibl_sequenceIndex(d, 0);
+  uint flip = d.seeds.x & mask;
 #else
-  return ibl_pcg4d(uvec4(ibl_pixelIndex(), ibl_uPass, uint(ibl_uFirst), ibl_uSeed ^ 0x6f666673u)).x;
+  uint c = ibl_pcg4d(uvec4(ibl_pixelIndex(), ibl_uPass, first, ibl_uSeed ^ 0x6f666673u)).x - first;
+  uint flip = 0u;
 #endif
+  // (c + s) mod M for s = first + j, j < M: start + s while below M, then s - wrap.
+  uint startFirst = (c + first) & mask;  // the draw's first sample's entry, before the flip
+  uint wrap = mask + 1u - startFirst + first;
+  return ibl_EnvListCursor(startFirst - first, wrap, flip);
 }
 
-// The entry of pass-local environment sample s of technique d: random (o + s - first of draw) mod M.
-ibl_EnvListEntry ibl_envListEntry(uint o, ibl_Dimensions d, int s) {
-#ifdef IBL_SAMPLER_SOBOL
-  uint k = (ibl_sequenceIndex(d, s) ^ o) & ibl_uEnvListMask;
-#else
-  uint k = (o + uint(s - ibl_uFirst)) & ibl_uEnvListMask;
-#endif
-  uint widthMask = (1u << uint(ibl_uEnvListWidthBits)) - 1u;
-  ivec2 t = ivec2(int(k & widthMask), int(k >> uint(ibl_uEnvListWidthBits)));
+// The entry of pass-local environment sample s (in [ibl_uFirst, ibl_uFirst + ibl_uCount)).
+ibl_EnvListEntry ibl_envListEntry(ibl_EnvListCursor c, int s) {
+  uint u = uint(s);
+  uint k = (u < c.wrap ? c.start + u : u - c.wrap) ^ c.flip;
+  ivec2 t = ivec2(int(k & ((1u << ibl_kEnvListWidthBits) - 1u)), int(k >> ibl_kEnvListWidthBits));
   vec4 a = texelFetch(ibl_uEnvListDirectionPdf, t, 0);
   ibl_EnvListEntry e;
   e.L = a.xyz;
