@@ -16,6 +16,10 @@ struct ibl_Dimensions {
   int first;
   int perPass;
   uvec3 seeds;  // sobol: index shuffle, x and y scrambles
+  // sobol: the sequence index of pass-local sample 0, pass * perPass - first, worked out here,
+  // before the sample loops: on llvmpipe a uniform read inside a loop is a per-lane load
+  // every iteration (docs/samplers.md, bench/samplers.sh).
+  uint base;
 };
 
 ibl_Dimensions ibl_dimensions(uint pair, int first, int perPass) {
@@ -23,6 +27,7 @@ ibl_Dimensions ibl_dimensions(uint pair, int first, int perPass) {
   d.pair = pair;
   d.first = first;
   d.perPass = perPass;
+  d.base = ibl_uPass * uint(perPass) - uint(first);
 #ifdef IBL_SAMPLER_SOBOL
   d.seeds = ibl_pcg4d(uvec4(ibl_pixelIndex(), pair, ibl_uSeed, 0x736f626cu)).xyz;  // "sobl"
 #else
@@ -33,7 +38,7 @@ ibl_Dimensions ibl_dimensions(uint pair, int first, int perPass) {
 
 // Sample s's index in its technique's sequence (wraps at 2^32).
 uint ibl_sequenceIndex(ibl_Dimensions d, int s) {
-  return ibl_uPass * uint(d.perPass) + uint(s - d.first);
+  return d.base + uint(s);
 }
 
 // Dimensions (2 pair, 2 pair + 1) of pass-local sample s, in (0, 1)^2.
