@@ -349,8 +349,13 @@ def test_the_samplers_dimension_and_each_methods_convergence_slope(tmp_path):
         line = next(line for line in md.splitlines() if line.startswith(f"| {m} |"))
         assert [c.strip() for c in line.strip("|").split("|")][col] == table[m]
     assert "Cost per sample of sobol over random: env-is " in md
-    # Lambert under the studio map is smooth enough for sobol to pay off (measured -1.04 and
-    # -0.90 under random, -1.42 and -1.41 under sobol): the sampler reached the renders.
-    assert all(slopes[f"{m}+sobol"] < slopes[m] - 0.2 for m in ["env-is", "brdf-is"]), slopes
+    # Lambert under the studio map is smooth enough for sobol to pay off: the sampler reached the
+    # renders. Over the ladder's rungs only (4 to 256 spp, fixed counts, so the same for a seed on
+    # every run: env-is -1.00, sobol -1.89; brdf-is -0.84, sobol -1.43). The equal-time render's
+    # count comes from the clock, and a sobol render of an odd count can sit off the line: with
+    # it, env-is under sobol measured -1.42 on one run and -1.17 on another against -1.04.
+    ladder = {m: np.polyfit(np.log([s["object_samples"] for _, s in pts[:4]]), np.log([e for e, _ in pts[:4]]), 1)[0]
+              for m, pts in renders.items()}
+    assert all(ladder[f"{m}+sobol"] < ladder[m] - 0.2 for m in ["env-is", "brdf-is"]), ladder
     proc = make("-n", "report", "SCENES=smoke", "SAMPLERS=random halton", f"OUT={out}", check=False)
     assert proc.returncode != 0 and "unknown sampler 'halton'" in proc.stderr, proc.stderr
