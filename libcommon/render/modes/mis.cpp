@@ -179,9 +179,13 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
   std::chrono::steady_clock::duration offClock{};
   auto resources = std::make_unique<MisPassResources>();
   const int w = settings.width, h = settings.height;
-  const MisCostModel model = settings.misCost ? MisCostModel{*settings.misCost, "--mis-cost"}
-                                              : storedMisCost(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
-  if (settings.misAllocation != MisAllocation::Fixed) run.mis.costModel = model.report();
+  // The cost model weighs the auto and per-pixel allocations only: a fixed split reads no file.
+  const bool weighed = settings.misAllocation != MisAllocation::Fixed;
+  const MisCostModel model = !weighed ? MisCostModel{}
+                             : settings.misCost
+                                 ? MisCostModel{*settings.misCost, "--mis-cost"}
+                                 : storedMisCost(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  if (weighed) run.mis.costModel = model.report();
   // The render's c_env per probe pixel (row 0 at the top), for the control probe and the weights.
   const RenderSettings probeSize = misPixelProbeSettings(settings, 0);
   std::vector<double> envShares(static_cast<std::size_t>(probeSize.width) * probeSize.height, 0);
