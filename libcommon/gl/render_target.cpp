@@ -71,15 +71,19 @@ void FloatRenderTarget::clear(float r, float g, float b, float a) const {
   for (int k = 0; k < attachments(); ++k) glClearBufferfv(GL_COLOR, k, colour);
 }
 
-std::vector<float> FloatRenderTarget::readRgba(int attachment) const {
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  std::vector<float> gl(row * height_), out(row * height_);
+void FloatRenderTarget::readGlRows(int attachment, float* out) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glReadBuffer(GL_COLOR_ATTACHMENT0 + attachment);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, gl.data());
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, out);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   checkGlError("reading back a render target");
+}
+
+std::vector<float> FloatRenderTarget::readRgba(int attachment) const {
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  std::vector<float> gl(row * height_), out(row * height_);
+  readGlRows(attachment, gl.data());
   // GL row 0 is the bottom of the image; ours is the top.
   for (int y = 0; y < height_; ++y)
     std::copy_n(gl.begin() + static_cast<std::ptrdiff_t>(row * (height_ - 1 - y)), row,

@@ -26,6 +26,9 @@ class FloatRenderTarget {
 
   // W * H * 4 floats of one attachment, row-major, row 0 at the top.
   std::vector<float> readRgba(int attachment = 0) const;
+  // The same RGBA floats in GL's row order (row 0 at the bottom), into out (width x height x 4):
+  // for readers that keep their own buffer.
+  void readGlRows(int attachment, float* out) const;
   // The same as an RGBA ibl::Image.
   Image readImage(int attachment = 0) const;
 

@@ -35,12 +35,16 @@ uniform int ibl_uEnvSamples;  // n_env: samples [0, n_env) of a pass are environ
 layout(location = 2) out vec4 ibl_outEnvSum;      // (sum of env sample values rgb, env samples)
 layout(location = 3) out vec4 ibl_outBrdfSquares;  // (sum of squared shifted BRDF sample values rgb, 0)
 #endif
+// The probes' textures are at their resolution: texel (x, y) / ibl_uMisProbeScale holds this pixel's.
 #ifdef IBL_MIS_PER_PIXEL
 uniform sampler2D ibl_uMisEnvCounts;  // r: this pixel's n_env (an integer in [0, N])
 #endif
 #ifdef IBL_MIS_OPTIMAL
 uniform sampler2D ibl_uMisAlphaEnv;   // rgb: this pixel's a_env
 uniform sampler2D ibl_uMisAlphaBrdf;  // rgb: this pixel's a_brdf
+#endif
+#if defined(IBL_MIS_PER_PIXEL) || defined(IBL_MIS_OPTIMAL)
+uniform int ibl_uMisProbeScale;
 #endif
 
 // This pixel's allocation: n_env, c_env, c_brdf (and the optimal weights' a_t).
@@ -56,7 +60,9 @@ void ibl_misAllocation() {
 #ifndef IBL_MIS_ONE_SAMPLE
   ibl_nEnv = ibl_uEnvSamples;
 #endif
-  ivec2 pixel = ivec2(ibl_fragPixel());
+#if defined(IBL_MIS_PER_PIXEL) || defined(IBL_MIS_OPTIMAL)
+  ivec2 pixel = ivec2(ibl_fragPixel()) / ibl_uMisProbeScale;
+#endif
 #ifdef IBL_MIS_PER_PIXEL
   ibl_nEnv = int(texelFetch(ibl_uMisEnvCounts, pixel, 0).r);
   ibl_cEnv = float(ibl_nEnv) / float(ibl_uPassSamples);

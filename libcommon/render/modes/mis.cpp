@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
+#include "core/huge_page_arena.hpp"
 #include "gl/texture_upload.hpp"
 #include "render/metadata_text.hpp"
 #include "render/modes/env_is.hpp"
@@ -21,11 +22,13 @@ namespace {
 
 constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
 
-// The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t; or,
-// when every object pixel draws one technique, that technique's program.
+// The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t, at
+// the probes' resolution (1 / probeScale the render's); or, when every object pixel draws one
+// technique, that technique's program.
 class MisPassResources final : public PassResources {
  public:
   std::optional<gl::Texture> envCounts, alphaEnv, alphaBrdf;
+  int probeScale = 1;
   std::optional<gl::ShaderProgram> single;
   const gl::ShaderProgram* passProgram() const override { return single ? &*single : nullptr; }
   int passAttachments() const override { return single ? 2 : 0; }
@@ -40,6 +43,7 @@ class MisPassResources final : public PassResources {
     bindUnit(alphaEnv, kMisAlphaEnvUnit, "ibl_uMisAlphaEnv");
     bindUnit(alphaBrdf, kMisAlphaBrdfUnit, "ibl_uMisAlphaBrdf");
     glActiveTexture(GL_TEXTURE0);
+    if (envCounts || alphaEnv) glUniform1i(program.uniform("ibl_uMisProbeScale"), probeScale);
   }
 };
 
@@ -58,6 +62,53 @@ std::optional<Mode> singleTechnique(const MisPixelAllocation& a, const MisProbeI
 
 gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float, 3>>& values) {
   return gl::createFloatTexture2D(width, height, 3, values.front().data());
+}
+
+// The probes' working set: read-backs, probe pixels, window sums, per-pixel candidates (about
+// 1.1 KB a probe pixel for both probes), with room to spare.
+std::size_t misProbeScratchBytes(const RenderSettings& settings) {
+  const RenderSettings p = misPixelProbeSettings(settings, 0);
+  return static_cast<std::size_t>(p.width) * p.height * 1536 + (std::size_t(1) << 20);
+}
+
+// The per-pixel probe's outcome: the allocation, the probe's object mask, and the technique
+// whose own program renders it when every object pixel draws that one alone.
+struct PerPixelChoice {
+  MisPixelAllocation allocation;
+  std::vector<float> object;
+  std::optional<Mode> single;
+};
+
+PerPixelChoice allocatePerPixel(const PrepareInputs& in, const RenderSettings& settings,
+                                const gl::ShaderProgram& probeProgram, const MisSampleCost& cost,
+                                std::pmr::memory_resource* scratch) {
+  const MisProbeImage probe =
+      runMisAllocationProbe(probeProgram, in.brdf, in.brdfTextures, settings, in.inputs, scratch);
+  PerPixelChoice c{
+      allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, cost, 2, scratch), {}, std::nullopt};
+  c.object.resize(probe.pixels.size());
+  for (std::size_t i = 0; i < c.object.size(); ++i) c.object[i] = probe.pixels[i].samples > 0 ? 1.0f : 0.0f;
+  // Every object pixel on one technique: mis's value is that technique's f / p_t from the same
+  // random numbers (dimensions 1 and 2 as env-is and brdf-is take them), so its own program
+  // renders the same estimate without mis's second technique's work and targets.
+  c.single = singleTechnique(c.allocation, probe);
+  return c;
+}
+
+// PATH.mis-allocation.exr: (n_env / N, n_brdf / N, 0, the probe's object mask) per render pixel.
+Image allocationImage(const MisPixelAllocation& a, const std::vector<float>& object, const RenderSettings& settings) {
+  const std::vector<int> counts = spreadToRender(a.envSamples, settings);
+  const std::vector<float> objectAt = spreadToRender(object, settings);
+  Image allocation(settings.width, settings.height, 4);
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const double share = static_cast<double>(counts[i]) / settings.samples;
+    allocation.pixels[4 * i] = static_cast<float>(share);
+    allocation.pixels[4 * i + 1] = static_cast<float>(1 - share);
+    allocation.pixels[4 * i + 3] = objectAt[i];
+  }
+  allocation.metadata["brdfibl:content"] =
+      "mis per-pixel allocation: share of environment samples (R), of BRDF samples (G) per pass, object (A)";
+  return allocation;
 }
 
 // --mis-env-fraction auto: the image probe's F (render/montecarlo/mis_allocation).
@@ -176,9 +227,12 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
     controlProbe.emplace(buildMisProbeProgram(in.brdf, in.brdfTextures, settings, in.inputs, MisProbeKind::Control));
   glFinish();
   const auto start = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::duration offClock{};
+  HugePageArena scratch(misProbeScratchBytes(settings));
   auto resources = std::make_unique<MisPassResources>();
-  const int w = settings.width, h = settings.height;
+  // The textures the passes read, at the probes' size.
+  const RenderSettings probeSize = misPixelProbeSettings(settings, 0);
+  const int w = probeSize.width, h = probeSize.height;
+  resources->probeScale = misProbeScale(settings);
   // The cost model weighs the auto and per-pixel allocations only: a fixed split reads no file.
   const bool weighed = settings.misAllocation != MisAllocation::Fixed;
   const MisCostModel model = !weighed ? MisCostModel{}
@@ -187,8 +241,7 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
                                  : storedMisCost(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   if (weighed) run.mis.costModel = model.report();
   // The render's c_env per probe pixel (row 0 at the top), for the control probe and the weights.
-  const RenderSettings probeSize = misPixelProbeSettings(settings, 0);
-  std::vector<double> envShares(static_cast<std::size_t>(probeSize.width) * probeSize.height, 0);
+  std::vector<double> envShares(static_cast<std::size_t>(w) * h, misEnvShare(settings, in.inputs.envTableCompensated));
   if (settings.misAllocation == MisAllocation::Image) {
     if (optimal) {
       // The image probe runs the mode's program: a_t = 0 there (balance), never a stale texture's.
@@ -202,74 +255,46 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
         in, settings, model.cost, [&](const RenderSettings& p) { bindInputs(in.program, in.brdf, p, in.inputs); });
     settings.misEnvFraction = choice.fraction;
     run.mis.probe = choice.report();
-  }
-  if (perPixel) {
-    const MisProbeImage probe = runMisAllocationProbe(*allocationProbe, in.brdf, in.brdfTextures, settings, in.inputs);
-    const MisPixelAllocation a =
-        allocateMisPerPixel(probe, settings.samples, in.inputs.envTableCompensated, model.cost);
-    for (std::size_t i = 0; i < envShares.size(); ++i)
-      envShares[i] = static_cast<double>(a.envSamples[i]) / settings.samples;
-    const std::vector<int> counts = spreadToRender(a.envSamples, settings);
-    const std::vector<float> countValues(counts.begin(), counts.end());
-    resources->envCounts = gl::createFloatTexture2D(w, h, 1, countValues.data());
-    // PATH.mis-allocation.exr: (n_env / N, n_brdf / N, 0, the probe's object mask).
-    std::vector<float> object(probe.pixels.size());
-    for (std::size_t i = 0; i < object.size(); ++i) object[i] = probe.pixels[i].samples > 0 ? 1.0f : 0.0f;
-    const std::vector<float> objectAt = spreadToRender(object, settings);
-    Image allocation(w, h, 4);
-    for (std::size_t i = 0; i < counts.size(); ++i) {
-      const double share = static_cast<double>(counts[i]) / settings.samples;
-      allocation.pixels[4 * i] = static_cast<float>(share);
-      allocation.pixels[4 * i + 1] = static_cast<float>(1 - share);
-      allocation.pixels[4 * i + 3] = objectAt[i];
-    }
-    allocation.metadata["brdfibl:content"] =
-        "mis per-pixel allocation: share of environment samples (R), of BRDF "
-        "samples (G) per pass, object (A)";
-    run.companions[kMisAllocationSuffix] = std::move(allocation);
-    run.mis.probe = a.report();
-    settings.misEnvFraction = a.meanEnvShare;
-    // Every object pixel on one technique: mis's value is that technique's f / p_t from the same
-    // random numbers (dimensions 1 and 2 as env-is and brdf-is take them), so its own program
-    // renders the same estimate without mis's second technique's work and targets.
-    if (const std::optional<Mode> one = singleTechnique(a, probe); one) {
-      // Built and drawn once into one pixel off the clock, as the render's and the probes' own
-      // programs are: a compile, not a cost of the render (llvmpipe compiles at the first draw).
-      const auto build = std::chrono::steady_clock::now();
-      RenderSettings s = settings;
-      s.mode = *one;
-      resources->single.emplace(buildModeProgram(in.brdf, s));
-      RenderSettings pixel = s;
-      pixel.width = pixel.height = 1;
-      pixel.samples = 1;
-      pixel.passes = 1;
-      resources->single->use();
-      in.brdfTextures.bind(*resources->single);
-      if (in.inputs.mesh) in.inputs.mesh->rasterise(pixel);
-      bindMonteCarloInputs(*resources->single, in.brdf, pixel, in.inputs);
-      const gl::FloatRenderTarget warm(1, 1, resources->passAttachments());
-      drawSamples(warm, *resources->single, 1, *one == Mode::EnvIs ? 1 : 0, pixel, 0u, true, in.inputs);
-      glFinish();
-      offClock += std::chrono::steady_clock::now() - build;
-      resources->envCounts.reset();
-      run.mis.probe += std::string("; rendered by the ") + modeName(*one) + " program";
-    }
-  } else {
     std::fill(envShares.begin(), envShares.end(), misEnvShare(settings, in.inputs.envTableCompensated));
   }
-  if (optimal && resources->single) {
+  std::optional<PerPixelChoice> pixels;
+  if (perPixel) {
+    pixels = allocatePerPixel(in, settings, *allocationProbe, model.cost, scratch.resource());
+    for (std::size_t i = 0; i < envShares.size(); ++i)
+      envShares[i] = static_cast<double>(pixels->allocation.envSamples[i]) / settings.samples;
+    if (!pixels->single) {
+      const std::pmr::vector<float> counts(pixels->allocation.envSamples.begin(), pixels->allocation.envSamples.end(),
+                                           scratch.resource());
+      resources->envCounts = gl::createFloatTexture2D(w, h, 1, counts.data());
+    }
+    run.mis.probe = pixels->allocation.report();
+    settings.misEnvFraction = pixels->allocation.meanEnvShare;
+  }
+  if (optimal && pixels && pixels->single) {
     run.mis.optimalPixels = 0;  // one technique: f / p_t whatever a is
   } else if (optimal) {
     const MisControlImage probe =
-        runMisControlProbe(*controlProbe, in.brdf, in.brdfTextures, settings, in.inputs, envShares);
-    const MisControlVariates cv = solveMisControlVariates(probe, envShares);
-    resources->alphaEnv = rgbTexture(w, h, spreadToRender(cv.alphaEnv, settings));
-    resources->alphaBrdf = rgbTexture(w, h, spreadToRender(cv.alphaBrdf, settings));
+        runMisControlProbe(*controlProbe, in.brdf, in.brdfTextures, settings, in.inputs, envShares, scratch.resource());
+    const MisControlVariates cv = solveMisControlVariates(probe, envShares, 2, scratch.resource());
+    resources->alphaEnv = rgbTexture(w, h, cv.alphaEnv);
+    resources->alphaBrdf = rgbTexture(w, h, cv.alphaBrdf);
     run.mis.optimalPixels = static_cast<long long>(cv.solvedPixels);
   }
   glFinish();
-  run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start - offClock).count();
+  run.mis.probeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.mis.envFraction = settings.misEnvFraction;
+  // Off the clock: what --variance writes, and the single program's compile (as the render's own).
+  if (pixels) {
+    run.companions[kMisAllocationSuffix] = allocationImage(pixels->allocation, pixels->object, settings);
+    if (pixels->single) {
+      RenderSettings s = settings;
+      s.mode = *pixels->single;
+      resources->single.emplace(buildModeProgram(in.brdf, s));
+      warmOnOnePixel(*resources->single, in.brdf, in.brdfTextures, s, in.inputs, resources->passAttachments(), 1,
+                     s.mode == Mode::EnvIs ? 1 : 0);
+      run.mis.probe += std::string("; rendered by the ") + modeName(s.mode) + " program";
+    }
+  }
   return resources;
 }
 

@@ -17,9 +17,10 @@ Pooled::Values termsOf(const MisControlPixel& p) {
 }  // namespace
 
 MisControlVariates solveMisControlVariates(const MisControlImage& probe, const std::vector<double>& envShare,
-                                           int poolRadius) {
+                                           int poolRadius, std::pmr::memory_resource* memory) {
   const int w = probe.width, h = probe.height;
-  const Pooled pooled(w, h, [&](int x, int y) { return termsOf(probe.pixels[static_cast<std::size_t>(y) * w + x]); });
+  const Pooled pooled(
+      w, h, [&](int x, int y) { return termsOf(probe.pixels[static_cast<std::size_t>(y) * w + x]); }, memory);
 
   MisControlVariates out;
   out.width = w;

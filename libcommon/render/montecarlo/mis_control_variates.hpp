@@ -32,6 +32,7 @@ struct MisControlVariates {
 // pooled A is singular (the two densities proportional, or one zero) keeps a = 0: the balance
 // heuristic.
 MisControlVariates solveMisControlVariates(const MisControlImage& probe, const std::vector<double>& envShare,
-                                           int poolRadius = 2);
+                                           int poolRadius = 2,
+                                           std::pmr::memory_resource* memory = std::pmr::get_default_resource());
 
 }  // namespace ibl::render

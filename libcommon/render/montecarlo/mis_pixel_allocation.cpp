@@ -87,7 +87,7 @@ double interpolateAtShare(const std::array<double, kCandidates>& m, double c) {
 }
 
 MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
-                                       const MisSampleCost& cost, int poolRadius) {
+                                       const MisSampleCost& cost, int poolRadius, std::pmr::memory_resource* memory) {
   const int n = samplesPerPass;
   const std::vector<int> counts = admissibleEnvCounts(n, compensatedTable);
   const std::size_t kc = counts.size();
@@ -99,15 +99,22 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   for (std::size_t k = 0; k < kc; ++k) costOf[k] = cost.at(static_cast<double>(counts[k]) / n);
 
   // Per object pixel the relative variance per sample of each count (Inf: it cannot reach a sample).
-  const Pooled pooled(probe.width, probe.height, [&](int x, int y) {
-    return pooledValues(probe.pixels[static_cast<std::size_t>(y) * probe.width + x]);
-  });
-  struct Pixel {
-    std::size_t index;
-    std::vector<double> v;
+  const Pooled pooled(
+      probe.width, probe.height,
+      [&](int x, int y) { return pooledValues(probe.pixels[static_cast<std::size_t>(y) * probe.width + x]); }, memory);
+  // Pixels' probe indices and their kc values each, in one block per kind.
+  struct Pixels {
+    std::pmr::vector<std::size_t> index;
+    std::pmr::vector<double> values;
+    explicit Pixels(std::pmr::memory_resource* m) : index(m), values(m) {}
+    std::size_t size() const { return index.size(); }
   };
-  std::vector<Pixel> informed, edge;
-  std::vector<std::size_t> uninformed;
+  const std::size_t pixelCount = probe.pixels.size();
+  Pixels informed(memory), edge(memory);
+  informed.index.reserve(pixelCount);
+  informed.values.reserve(pixelCount * kc);
+  std::pmr::vector<std::size_t> uninformed(memory);
+  std::pmr::vector<double> v(kc, memory);
   MisPixelAllocation a;
   a.samplesPerPass = n;
   a.envSamples.assign(probe.pixels.size(), defaultK);
@@ -125,11 +132,10 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
         relVar[j] = w[kUnreachable + j] > 0.5
                         ? std::numeric_limits<double>::infinity()
                         : std::max(0.0, w[j] / pixels) + kUnresolvedShare * w[kMoment + j] / pixels;
-      Pixel p{i, std::vector<double>(kc)};
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
-        p.v[k] = interpolateAtShare(relVar, static_cast<double>(counts[k]) / n);
-        anyFinite |= std::isfinite(p.v[k]);
+        v[k] = interpolateAtShare(relVar, static_cast<double>(counts[k]) / n);
+        anyFinite |= std::isfinite(v[k]);
       }
       // Nothing seen (a dark window) or nothing finite: every split is as good as far as the probe
       // knows; such a pixel takes the image's most common count (below), out of the efficiency.
@@ -138,12 +144,11 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
         continue;
       }
       // The efficiency counts the object's pixels; the background's ride along with their choice.
-      if (!(probe.pixels[i].samples > 0)) {
-        edge.push_back(std::move(p));
-        continue;
-      }
-      informed.push_back(std::move(p));
+      Pixels& kind = probe.pixels[i].samples > 0 ? informed : edge;
+      kind.index.push_back(i);
+      kind.values.insert(kind.values.end(), v.begin(), v.end());
     }
+  const auto valueOf = [&](const Pixels& p, std::size_t at, std::size_t k) { return p.values[at * kc + k]; };
 
   // (sum v) x (sum cost) of a choice per informed pixel, and the cost alone (equal products,
   // as where no choice leaves any variance: the cheaper wins).
@@ -151,10 +156,10 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     double product, cost;
     bool operator<(const Score& o) const { return product < o.product || (product == o.product && cost < o.cost); }
   };
-  const auto product = [&](const std::vector<std::size_t>& choice) {
+  const auto product = [&](const std::pmr::vector<std::size_t>& choice) {
     double r = 0, t = 0;
     for (std::size_t p = 0; p < informed.size(); ++p) {
-      r += informed[p].v[choice[p]];
+      r += valueOf(informed, p, choice[p]);
       t += costOf[choice[p]];
     }
     return Score{r * t, t};
@@ -163,11 +168,11 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   const std::size_t defaultIndex =
       static_cast<std::size_t>(std::find(counts.begin(), counts.end(), defaultK) - counts.begin());
   if (defaultIndex >= kc) throw ToolError("", "mis per-pixel allocation: the default count is not a candidate");
-  std::vector<std::size_t> best(informed.size(), defaultIndex);
+  std::pmr::vector<std::size_t> best(informed.size(), defaultIndex, memory);
   const Score baseline = product(best);
   Score bestProduct = baseline;
   double bestLambda = 0;  // 0: a fixed count won
-  std::vector<std::size_t> choice(informed.size());
+  std::pmr::vector<std::size_t> choice(informed.size(), memory);
   const auto consider = [&](double lambda) {
     const Score value = product(choice);
     if (value < bestProduct) {
@@ -182,11 +187,11 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     consider(0);
   }
   // A pixel's count of least v + lambda cost (fallback when every value is +Inf).
-  const auto argmin = [&](const Pixel& p, double lambda, std::size_t fallback) {
+  const auto argmin = [&](const Pixels& p, std::size_t at, double lambda, std::size_t fallback) {
     double bestValue = std::numeric_limits<double>::infinity();
     std::size_t bestK = fallback;
     for (std::size_t k = 0; k < kc; ++k)
-      if (const double value = p.v[k] + lambda * costOf[k]; value < bestValue) {
+      if (const double value = valueOf(p, at, k) + lambda * costOf[k]; value < bestValue) {
         bestValue = value;
         bestK = k;
       }
@@ -196,7 +201,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   // at that program's cost.
   const auto singleProgram = [&](std::size_t k, double perSample) {
     double r = 0;
-    for (const Pixel& p : informed) r += p.v[k];
+    for (std::size_t p = 0; p < informed.size(); ++p) r += valueOf(informed, p, k);
     const double t = perSample * static_cast<double>(informed.size());
     if (const Score value{r * t, t}; value < bestProduct) {
       bestProduct = value;
@@ -208,17 +213,18 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   if (counts.back() == n) singleProgram(kc - 1, cost.envProgram);
   // Per-pixel argmin of v + lambda cost over a log grid of lambda about the baseline's ratio.
   double r0 = 0;
-  for (const Pixel& p : informed) r0 += std::isfinite(p.v[defaultIndex]) ? p.v[defaultIndex] : 0;
-  const double lambda0 = informed.empty() ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
+  for (std::size_t p = 0; p < informed.size(); ++p)
+    if (const double value = valueOf(informed, p, defaultIndex); std::isfinite(value)) r0 += value;
+  const double lambda0 = informed.size() == 0 ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
   for (int g = -12; g <= 12; ++g) {
     const double lambda = lambda0 * std::exp2(g);
-    for (std::size_t p = 0; p < informed.size(); ++p) choice[p] = argmin(informed[p], lambda, best[p]);
+    for (std::size_t p = 0; p < informed.size(); ++p) choice[p] = argmin(informed, p, lambda, best[p]);
     consider(lambda);
   }
 
-  for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed[p].index] = counts[best[p]];
+  for (std::size_t p = 0; p < informed.size(); ++p) a.envSamples[informed.index[p]] = counts[best[p]];
   std::map<int, std::size_t> chosen;
-  for (const Pixel& p : informed) ++chosen[a.envSamples[p.index]];
+  for (const std::size_t i : informed.index) ++chosen[a.envSamples[i]];
   int common = defaultK;
   std::size_t most = 0;
   for (const auto& [k, count] : chosen)
@@ -231,9 +237,9 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   std::map<int, std::size_t> histogram;
   double envShare = 0;
   // Background pixels by the winning rule: the same lambda's argmin, or the winning fixed count.
-  for (const Pixel& p : edge) {
-    const std::size_t fixed = informed.empty() ? defaultIndex : best[0];
-    a.envSamples[p.index] = counts[bestLambda > 0 ? argmin(p, bestLambda, fixed) : fixed];
+  for (std::size_t p = 0; p < edge.size(); ++p) {
+    const std::size_t fixed = informed.size() == 0 ? defaultIndex : best[0];
+    a.envSamples[edge.index[p]] = counts[bestLambda > 0 ? argmin(edge, p, bestLambda, fixed) : fixed];
   }
   std::size_t objectPixels = 0;
   for (std::size_t i = 0; i < probe.pixels.size(); ++i) {

@@ -62,8 +62,10 @@ std::vector<int> admissibleEnvCounts(int samplesPerPass, bool compensatedTable);
 // A per-candidate value (M or S) at share c by linear interpolation (+Inf if a bracketing value is).
 double interpolateAtShare(const std::array<double, kMisShareCandidates.size()>& m, double c);
 
-// The allocation for a render of samplesPerPass per pass; poolRadius r of the window.
+// The allocation for a render of samplesPerPass per pass; poolRadius r of the window; memory for
+// the working set (mis keeps it in a HugePageArena).
 MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPerPass, bool compensatedTable,
-                                       const MisSampleCost& cost, int poolRadius = 2);
+                                       const MisSampleCost& cost, int poolRadius = 2,
+                                       std::pmr::memory_resource* memory = std::pmr::get_default_resource());
 
 }  // namespace ibl::render

@@ -11,29 +11,49 @@ namespace {
 
 // mis_probe.frag's outputs: the allocation probe's eight (GL 4.1's least GL_MAX_DRAW_BUFFERS), the control's three.
 constexpr int kAllocationTargets = 8, kControlTargets = 3;
+constexpr int kMisProbeListEntries = 4096;
 static_assert(kMisPixelProbeSamples % 4 == 0,
               "each half of the allocation probe needs as many draws of each technique");
 
-// The probe's draw into a target of `attachments`; returns the read-back images.
-std::vector<Image> drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
-                             const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
-                             const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares) {
-  program.use();
-  brdfTextures.bind(program);
-  if (inputs.mesh) inputs.mesh->rasterise(p);
-  bindMonteCarloInputs(program, brdf, p, inputs);
-  if (envShares) {
-    glActiveTexture(GL_TEXTURE0 + kMisAllocationUnit);
-    glBindTexture(GL_TEXTURE_2D, envShares->id());
-    glUniform1i(program.uniform("ibl_uMisEnvShares"), kMisAllocationUnit);
-    glActiveTexture(GL_TEXTURE0);
+// A probe's read-back attachments in one block: GL's row order (row 0 at the bottom), RGBA.
+class ProbeReadback {
+ public:
+  ProbeReadback(const gl::FloatRenderTarget& target, std::pmr::memory_resource* memory)
+      : w_(target.width()),
+        h_(target.height()),
+        values_(static_cast<std::size_t>(target.attachments()) * w_ * h_ * 4, memory) {
+    for (int a = 0; a < target.attachments(); ++a)
+      target.readGlRows(a, values_.data() + static_cast<std::size_t>(a) * w_ * h_ * 4);
   }
+  // Channel c of attachment a at (x, y), row 0 at the top.
+  double at(int a, int x, int y, int c) const {
+    return values_[((static_cast<std::size_t>(a) * h_ + (h_ - 1 - y)) * w_ + x) * 4 + c];
+  }
+
+ private:
+  int w_, h_;
+  std::pmr::vector<float> values_;
+};
+
+// Binds the render's c_env per probe pixel for the control probe (program in use).
+void bindEnvShares(const gl::ShaderProgram& program, const gl::Texture& envShares) {
+  glActiveTexture(GL_TEXTURE0 + kMisAllocationUnit);
+  glBindTexture(GL_TEXTURE_2D, envShares.id());
+  glUniform1i(program.uniform("ibl_uMisEnvShares"), kMisAllocationUnit);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+// The probe's draw into a target of `attachments`, read back.
+ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                        const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
+                        const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares,
+                        std::pmr::memory_resource* memory) {
+  readyMonteCarloDraw(program, brdf, brdfTextures, p, inputs);
+  if (envShares) bindEnvShares(program, *envShares);
   gl::FloatRenderTarget target(p.width, p.height, attachments);
   // The allocation probe takes half its samples from the list, the control probe up to all.
   drawSamples(target, program, p.samples, p.samples, p, 0u, true, inputs);
-  std::vector<Image> images;
-  for (int a = 0; a < attachments; ++a) images.push_back(target.readImage(a));
-  return images;
+  return ProbeReadback(target, memory);
 }
 
 }  // namespace
@@ -51,6 +71,9 @@ RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32
   p.misSampling = MisSampling::TwoSample;
   p.sampler = Sampler::Random;  // the probe is an estimate apart: any sampler serves, random needs no blocks
   p.seed = settings.seed ^ salt;
+  // Its few environment samples a pixel from a list of 4096 (if the render's is longer): two
+  // probe pixels share n^2 / 4096 of their n = 4, and the list costs a quarter of 16384's.
+  p.envListEntries = settings.envListSize > kMisProbeListEntries ? kMisProbeListEntries : 0;
   return p;
 }
 
@@ -59,36 +82,34 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
                                        MisProbeKind kind) {
   const bool allocation = kind == MisProbeKind::Allocation;
   const char* define = allocation ? "IBL_MIS_PROBE_ALLOCATION" : "IBL_MIS_PROBE_CONTROL";
-  RenderSettings one = misPixelProbeSettings(settings, 0);
+  const RenderSettings probe = misPixelProbeSettings(settings, 0);
   gl::ShaderProgram program =
-      buildModeProgram(brdf, one, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
-  one.width = one.height = 1;
-  one.samples = 2;
+      buildModeProgram(brdf, probe, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
   const float half = 0.5f;
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
-  drawProbe(program, brdf, brdfTextures, one, inputs, allocation ? kAllocationTargets : kControlTargets,
-            allocation ? nullptr : &share);
+  warmOnOnePixel(program, brdf, brdfTextures, probe, inputs, allocation ? kAllocationTargets : kControlTargets, 2, 2,
+                 [&] {
+                   if (!allocation) bindEnvShares(program, share);
+                 });
   return program;
 }
 
 MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                     const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
-                                    const MonteCarloInputs& inputs) {
+                                    const MonteCarloInputs& inputs, std::pmr::memory_resource* memory) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697361u);  // "misa"
-  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, kAllocationTargets, nullptr);
-  MisProbeImage probe;
-  probe.width = p.width;
-  probe.height = p.height;
+  const ProbeReadback a = drawProbe(program, brdf, brdfTextures, p, inputs, kAllocationTargets, nullptr, memory);
+  MisProbeImage probe{p.width, p.height, std::pmr::vector<MisProbePixel>(memory)};
   probe.pixels.resize(static_cast<std::size_t>(p.width) * p.height);
   for (int y = 0; y < p.height; ++y)
     for (int x = 0; x < p.width; ++x) {
       MisProbePixel& px = probe.pixels[static_cast<std::size_t>(y) * p.width + x];
-      for (int j = 0; j < 11; ++j) px.secondMoment[j] = a[j / 4].at(x, y, j % 4);
-      px.samples = a[2].at(x, y, 3);
+      for (int j = 0; j < 11; ++j) px.secondMoment[j] = a.at(j / 4, x, y, j % 4);
+      px.samples = a.at(2, x, y, 3);
       for (int h = 0; h < 2; ++h) {
-        for (int j = 1; j <= 8; ++j) px.envMean[h][j] = a[3 + 2 * h + (j - 1) / 4].at(x, y, (j - 1) % 4);
-        px.envMean[h][9] = a[7].at(x, y, h);
-        px.sum[h] = a[7].at(x, y, 2 + h);
+        for (int j = 1; j <= 8; ++j) px.envMean[h][j] = a.at(3 + 2 * h + (j - 1) / 4, x, y, (j - 1) % 4);
+        px.envMean[h][9] = a.at(7, x, y, h);
+        px.sum[h] = a.at(7, x, y, 2 + h);
         px.envMean[h][10] = px.sum[h];  // at c = 1 the environment technique's mean is the pixel's
       }
     }
@@ -97,25 +118,24 @@ MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf
 
 MisControlImage runMisControlProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
-                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares) {
+                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares,
+                                   std::pmr::memory_resource* memory) {
   const RenderSettings p = misPixelProbeSettings(settings, 0x6d697363u);  // "misc"
-  std::vector<float> shares(envShares.begin(), envShares.end());
+  const std::pmr::vector<float> shares(envShares.begin(), envShares.end(), memory);
   const gl::Texture shareTexture = gl::createFloatTexture2D(p.width, p.height, 1, shares.data());
-  const std::vector<Image> a = drawProbe(program, brdf, brdfTextures, p, inputs, kControlTargets, &shareTexture);
-  MisControlImage probe;
-  probe.width = p.width;
-  probe.height = p.height;
+  const ProbeReadback a = drawProbe(program, brdf, brdfTextures, p, inputs, kControlTargets, &shareTexture, memory);
+  MisControlImage probe{p.width, p.height, std::pmr::vector<MisControlPixel>(memory)};
   probe.pixels.resize(static_cast<std::size_t>(p.width) * p.height);
   for (int y = 0; y < p.height; ++y)
     for (int x = 0; x < p.width; ++x) {
       MisControlPixel& px = probe.pixels[static_cast<std::size_t>(y) * p.width + x];
-      px.aEE = a[0].at(x, y, 0);
-      px.aEB = a[0].at(x, y, 1);
-      px.aBB = a[0].at(x, y, 2);
-      px.samples = a[0].at(x, y, 3);
+      px.aEE = a.at(0, x, y, 0);
+      px.aEB = a.at(0, x, y, 1);
+      px.aBB = a.at(0, x, y, 2);
+      px.samples = a.at(0, x, y, 3);
       for (int c = 0; c < 3; ++c) {
-        px.bEnv[c] = a[1].at(x, y, c);
-        px.bBrdf[c] = a[2].at(x, y, c);
+        px.bEnv[c] = a.at(1, x, y, c);
+        px.bBrdf[c] = a.at(2, x, y, c);
       }
     }
   return probe;

@@ -44,14 +44,16 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
                                        const RenderSettings& settings, const MonteCarloInputs& inputs,
                                        MisProbeKind kind);
 
-// The allocation probe's sums (the mesh, if any, rasterised at the probe's resolution).
+// The allocation probe's sums (the mesh, if any, rasterised at the probe's resolution), its
+// read-back and pixels in memory.
 MisProbeImage runMisAllocationProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                     const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
-                                    const MonteCarloInputs& inputs);
+                                    const MonteCarloInputs& inputs, std::pmr::memory_resource* memory);
 
 // The control probe's sums for a render whose c_env per probe pixel is envShares (row 0 at the top).
 MisControlImage runMisControlProbe(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
-                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares);
+                                   const MonteCarloInputs& inputs, const std::vector<double>& envShares,
+                                   std::pmr::memory_resource* memory);
 
 }  // namespace ibl::render

@@ -25,8 +25,32 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
     if (program.uniform("ibl_uEnvTable") >= 0) inputs.envTable->bind(program, kEnvTableUnit);
     inputs.envTable->setShapeUniforms(program);
-    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit);
+    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit, settings);
   }
+}
+
+void readyMonteCarloDraw(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                         const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                         const MonteCarloInputs& inputs) {
+  program.use();
+  brdfTextures.bind(program);
+  if (inputs.mesh) inputs.mesh->rasterise(settings);
+  bindMonteCarloInputs(program, brdf, settings, inputs);
+}
+
+void warmOnOnePixel(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                    const MonteCarloInputs& inputs, int attachments, int samples, int envPerPass,
+                    const std::function<void()>& bindExtra) {
+  RenderSettings pixel = settings;
+  pixel.width = pixel.height = 1;
+  pixel.samples = samples;
+  pixel.passes = 1;
+  readyMonteCarloDraw(program, brdf, brdfTextures, pixel, inputs);
+  if (bindExtra) bindExtra();
+  const gl::FloatRenderTarget target(1, 1, attachments);
+  drawSamples(target, program, samples, envPerPass, pixel, 0u, true, inputs);
+  glFinish();
 }
 
 int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& program, int iterations, int envPerPass,
@@ -39,12 +63,13 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
   const EnvSampleList* list = inputs.envList ? &inputs.envList->get(settings.envListSize) : nullptr;
   // A pixel takes at most one list entry per iteration: draws of at most M iterations
   // never take an entry twice.
-  if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw());
+  if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw(settings));
   const GLint passLoc = program.uniform("ibl_uPass");
   if (list && settings.sampler == Sampler::Sobol) {
     // Each draw reads the list of the sequence block that holds its environment samples.
     int draws = 0;
-    for (const SobolListDraw& d : sobolListDraws(iterations, options.budget, envPerPass, pass, list->size())) {
+    for (const SobolListDraw& d :
+         sobolListDraws(iterations, options.budget, envPerPass, pass, list->entriesFor(settings))) {
       gl::SplitOptions one = options;
       one.clear = clear && draws == 0;
       one.budget = d.range.count;

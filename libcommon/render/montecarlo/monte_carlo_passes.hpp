@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "brdf/brdf_textures.hpp"
 #include "brdf/compiled_brdf.hpp"
 #include "gl/env_sampling.hpp"
 #include "gl/program.hpp"
@@ -33,6 +34,21 @@ struct MonteCarloInputs {
 // mesh, BRDF parameters, seed, environment table and list. Leaves the program in use.
 void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
                           const RenderSettings& settings, const MonteCarloInputs& inputs);
+
+// Readies program for draws at settings' size: in use, the BRDF's textures and the inputs bound,
+// the mesh (if any) rasterised at that size.
+void readyMonteCarloDraw(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                         const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                         const MonteCarloInputs& inputs);
+
+// Draws program once into one pixel, samples iterations (envPerPass of them from the list), into
+// a target of its own: a driver that compiles at the first draw (llvmpipe's JIT) has then
+// compiled it, so that a clock started after this times draws, not a compile. bindExtra binds
+// what else the program reads. The mesh is left rasterised at 1 x 1.
+void warmOnOnePixel(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
+                    const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& settings,
+                    const MonteCarloInputs& inputs, int attachments, int samples, int envPerPass,
+                    const std::function<void()>& bindExtra = {});
 
 // One pass's iterations into target by gl::drawSplit, with ibl_uPass = pass; with a list, a
 // fresh one before each draw, whose iterations are at most the list's share (sobol: the list of

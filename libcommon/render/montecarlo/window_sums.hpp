@@ -2,10 +2,12 @@
 // Sums of per-pixel values over square windows of an image, by a summed-area table: the
 // pooling of mis's probes (mis_pixel_allocation, mis_control_variates). Values are doubles;
 // the caller keeps anything that could be infinite out of them (a count apart), so sums of
-// differences stay finite.
+// differences stay finite. Both take a pmr resource: mis's probes keep them in a
+// HugePageArena (core/huge_page_arena.hpp).
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <memory_resource>
 #include <vector>
 
 namespace ibl::render {
@@ -14,7 +16,7 @@ namespace ibl::render {
 template <typename Pixel>
 struct ProbeGrid {
   int width = 0, height = 0;
-  std::vector<Pixel> pixels;
+  std::pmr::vector<Pixel> pixels;
 };
 
 template <std::size_t N>
@@ -24,8 +26,8 @@ class WindowSums {
 
   // values(x, y) gives pixel (x, y)'s N values.
   template <typename Of>
-  WindowSums(int width, int height, Of values)
-      : w_(width), h_(height), table_(static_cast<std::size_t>(width + 1) * (height + 1)) {
+  WindowSums(int width, int height, Of values, std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+      : w_(width), h_(height), table_(static_cast<std::size_t>(width + 1) * (height + 1), memory) {
     for (int y = 0; y < h_; ++y)
       for (int x = 0; x < w_; ++x) {
         const Values v = values(x, y);
@@ -47,7 +49,7 @@ class WindowSums {
   Values& at(int x, int y) { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
   const Values& at(int x, int y) const { return table_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
   int w_, h_;
-  std::vector<Values> table_;
+  std::pmr::vector<Values> table_;
 };
 
 }  // namespace ibl::render
