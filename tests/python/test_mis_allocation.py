@@ -211,6 +211,33 @@ def test_an_all_brdf_allocation_renders_brdf_is_exactly(tmp_path, scene):
     assert np.array_equal(b, m)
 
 
+def test_each_pixel_renders_the_fixed_split_of_its_own_count(tmp_path):
+    # GGX 0.3 under sky-sun at 64 pixels (the probe at 32: the passes read texel pixel / 2): a
+    # pixel the allocation gives n_env = k draws what the fixed split F = k / 16 draws there, on
+    # the same random numbers, so the two images agree bit for bit on those pixels. A lookup of
+    # another pixel's count would break it on the pixels whose neighbours got other counts.
+    cube = tmp_path / "sky.exr"
+    run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
+    run("envcdf", "build", cube, "-o", tmp_path / "sky.envcdf")
+    common = [BRDFS / "ggx.brdf", "--param", "alpha=0.3", "--ibl", cube, "--cdf", tmp_path / "sky.envcdf", "--mode",
+              "mis", "--resolution", "64", "--samples", "16", "--passes", "2", "--seed", "3", "--background",
+              "transparent", "--quiet"]
+    run("brdf-render", *common, "--mis-env-fraction", "per-pixel", "--variance", "--export", tmp_path / "p")
+    p, attrs = read_exr(tmp_path / "p.exr")
+    assert "rendered by" not in attrs["brdfibl:misProbe"], attrs["brdfibl:misProbe"]
+    alloc, _ = read_exr(tmp_path / "p.mis-allocation.exr")
+    counts = np.rint(alloc[..., 0] * 16).astype(int)
+    obj = alloc[..., 3] > 0
+    for k in (0, 4, 8, 12):
+        at = obj & (counts == k)
+        assert at.sum() >= 40, (k, at.sum(), attrs["brdfibl:misProbe"])
+        run("brdf-render", *common, "--mis-env-fraction", str(k / 16), "--export", tmp_path / f"f{k}")
+        f, _ = read_exr(tmp_path / f"f{k}.exr")
+        assert np.array_equal(p[at], f[at]), (k, np.abs(p[at] - f[at]).max())
+        # Elsewhere the counts differ, and so do the images: the comparison can fail.
+        assert not np.array_equal(p[obj & ~at], f[obj & ~at]), k
+
+
 def probe_variances(attrs):
     """auto's brdfibl:misProbe, "F:relVar ...", as {F: relVar}."""
     return {float(f): float(v) for f, v in (item.split(":") for item in attrs["brdfibl:misProbe"].split())}
