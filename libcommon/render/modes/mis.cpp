@@ -30,8 +30,10 @@ class MisPassResources final : public PassResources {
   std::optional<gl::Texture> envCounts, alphaEnv, alphaBrdf;
   int probeScale = 1;
   std::optional<gl::ShaderProgram> single;
+  std::optional<Mode> singleMode;
   const gl::ShaderProgram* passProgram() const override { return single ? &*single : nullptr; }
   int passAttachments() const override { return single ? 2 : 0; }
+  bool passReadsEnvList() const override { return singleMode != Mode::BrdfIs; }
   void bind(const gl::ShaderProgram& program) const override {
     const auto bindUnit = [&](const std::optional<gl::Texture>& t, int unit, const char* sampler) {
       if (!t) return;
@@ -290,7 +292,10 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
       RenderSettings s = settings;
       s.mode = *pixels->single;
       resources->single.emplace(buildModeProgram(in.brdf, s));
-      warmOnOnePixel(*resources->single, in.brdf, in.brdfTextures, s, in.inputs, resources->passAttachments(), 1,
+      resources->singleMode = s.mode;
+      MonteCarloInputs passInputs = in.inputs;
+      if (!resources->passReadsEnvList()) passInputs.envList = nullptr;
+      warmOnOnePixel(*resources->single, in.brdf, in.brdfTextures, s, passInputs, resources->passAttachments(), 1,
                      s.mode == Mode::EnvIs ? 1 : 0);
       run.mis.probe += std::string("; rendered by the ") + modeName(s.mode) + " program";
     }

@@ -15,8 +15,7 @@ void MonteCarloMode::bindInputs(const gl::ShaderProgram& program, const brdf::Co
 RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf& brdf, const RenderSettings& requested,
                                  const PassObserver& observer) const {
   RenderSettings settings = requested;
-  const MonteCarloInputs inputs{in.envTable, in.envTableCompensated, usesEnvDistribution() ? &in.envList : nullptr,
-                                in.mesh};
+  MonteCarloInputs inputs{in.envTable, in.envTableCompensated, usesEnvDistribution() ? &in.envList : nullptr, in.mesh};
   // The mode's program and the BRDF's own textures, from here to the last pass (the probe uses them too).
   const gl::ShaderProgram program = buildModeProgram(brdf, settings, defines(settings));
   const brdf::UploadedBrdfTextures brdfTextures = brdf::uploadBrdfTextures(brdf.uploadTextures);
@@ -34,6 +33,7 @@ RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf&
     passes.use();
     brdfTextures.bind(passes);
   }
+  if (resources && !resources->passReadsEnvList()) inputs.envList = nullptr;
   bindInputs(passes, brdf, settings, inputs);
   if (resources) resources->bind(passes);
   RenderRun run = runMonteCarloPasses(target, passes, settings, samplesPerPass(settings),

@@ -23,6 +23,9 @@ class PassResources {
   // draws one technique: that technique's own program); null: the mode's.
   virtual const gl::ShaderProgram* passProgram() const { return nullptr; }
   virtual int passAttachments() const { return 0; }
+  // Whether the pass program reads environment sample lists (brdf-is's does not: its passes
+  // then draw none).
+  virtual bool passReadsEnvList() const { return true; }
 };
 
 // What a preparation may read: the mode's program, the BRDF and its uploaded textures, the inputs.
