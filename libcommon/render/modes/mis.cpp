@@ -113,6 +113,19 @@ Image allocationImage(const MisPixelAllocation& a, const std::vector<float>& obj
   return allocation;
 }
 
+// The passes' program where every object pixel draws one technique, built and drawn once into
+// one pixel as the render's own program is (llvmpipe compiles at the first draw).
+void prepareSingleProgram(const PrepareInputs& in, const RenderSettings& settings, Mode mode, MisPassResources& r) {
+  RenderSettings s = settings;
+  s.mode = mode;
+  r.single.emplace(buildModeProgram(in.brdf, s));
+  r.singleMode = mode;
+  MonteCarloInputs passInputs = in.inputs;
+  if (!r.passReadsEnvList()) passInputs.envList = nullptr;
+  warmOnOnePixel(*r.single, in.brdf, in.brdfTextures, s, passInputs, r.passAttachments(), 1,
+                 mode == Mode::EnvIs ? 1 : 0);
+}
+
 // --mis-env-fraction auto: the image probe's F (render/montecarlo/mis_allocation).
 MisChoice chooseImageFraction(const PrepareInputs& in, const RenderSettings& settings, const MisSampleCost& cost,
                               const std::function<void(const RenderSettings&)>& bind) {
@@ -289,15 +302,8 @@ std::unique_ptr<PassResources> MisMode::prepare(const PrepareInputs& in, RenderS
   if (pixels) {
     run.companions[kMisAllocationSuffix] = allocationImage(pixels->allocation, pixels->object, settings);
     if (pixels->single) {
-      RenderSettings s = settings;
-      s.mode = *pixels->single;
-      resources->single.emplace(buildModeProgram(in.brdf, s));
-      resources->singleMode = s.mode;
-      MonteCarloInputs passInputs = in.inputs;
-      if (!resources->passReadsEnvList()) passInputs.envList = nullptr;
-      warmOnOnePixel(*resources->single, in.brdf, in.brdfTextures, s, passInputs, resources->passAttachments(), 1,
-                     s.mode == Mode::EnvIs ? 1 : 0);
-      run.mis.probe += std::string("; rendered by the ") + modeName(s.mode) + " program";
+      prepareSingleProgram(in, settings, *pixels->single, *resources);
+      run.mis.probe += std::string("; rendered by the ") + modeName(*pixels->single) + " program";
     }
   }
   return resources;
