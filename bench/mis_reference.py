@@ -26,11 +26,12 @@ brdf_of = {row["scene"]: row["brdf"] for row in csv.DictReader(open(results / "r
 
 
 def scene_inputs(scene):
-    """The scene's compiled brdf, environment files and render arguments, from the pipeline's records."""
+    """The scene's brdf (this tree's source: a run's compiled caches go stale with the shaders), environment
+    files and render arguments, from the pipeline's records."""
     env = scene.split("@")[1]
     d = results / "scenes" / scene
     args = shlex.split((d / "scene.args").read_text().split("|")[0])
-    brdf = results / "brdfs" / (Path(brdf_of.get(scene, "none")).stem + ".brdfc")
+    brdf = here / "brdfs" / Path(brdf_of.get(scene, "none")).name
     return d, brdf if brdf.exists() else None, results / "envs" / f"{env}.cube.exr", results / "envs" / f"{env}.envcdf", args
 
 
