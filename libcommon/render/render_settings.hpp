@@ -47,9 +47,6 @@ struct RenderSettings {
   // env-is and mis: entries M of each draw's environment sample list (render/montecarlo/env_sample_list);
   // 16384 (512 KB, cache-resident; draws of at most 256 samples) by default, bench/render_ceiling.sh.
   int envListSize = 16384;
-  // Of those, the entries each draw makes and reads: 0 for all M; mis's probes, which take a few
-  // samples a pixel, set fewer (a power of two in [64, M]) and pay for those only.
-  int envListEntries = 0;
   Background background = Background::Env;
   Camera camera = Camera::Ortho;
   double fovDeg = 30;  // persp: vertical field of view

@@ -52,8 +52,7 @@ void main() {
   }
   // The radiance and probability of the texel drawn, never of a neighbour the sampled point
   // rounds onto (the uniform fallback has no texel: its pdf is constant).
-  vec4 t = textureLod(ibl_uEnvCube, ibl_uEnvUniform ? d : ibl_envTexelCentre(texel), 0.0);
-  float pdf = ibl_uEnvUniform ? ibl_kEnvInvFourPi : ibl_envTexelDensity(t.a, ab);
-  ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, pdf);
+  vec4 t = ibl_envDrawnRadiancePdf(ibl_uEnvCube, d, texel, ab);
+  ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, t.a);
   ibl_outRadiance = vec4(t.rgb, 0.0);
 }

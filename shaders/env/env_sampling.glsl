@@ -162,6 +162,13 @@ vec3 ibl_envTexelCentre(ivec3 t) {
   return ibl_envTexelDirection(t, vec2(0.5), ab);
 }
 
+// The radiance of texel t that ibl_sampleEnvDirection drew d in (with its ab), and d's density:
+// one fetch at the texel's centre, so never a neighbour's; the uniform fallback reads d itself.
+vec4 ibl_envDrawnRadiancePdf(samplerCube cube, vec3 d, ivec3 t, vec2 ab) {
+  vec4 c = textureLod(cube, ibl_uEnvUniform ? d : ibl_envTexelCentre(t), 0.0);
+  return vec4(c.rgb, ibl_uEnvUniform ? ibl_kEnvInvFourPi : ibl_envTexelDensity(c.a, ab));
+}
+
 // ibl_pdfEnv(d) for unit d, given the probability of the texel the cube lookup picks for d:
 // brdf-render uploads each texel's table probability as the radiance cube's alpha, so one
 // cube fetch gives the radiance and the pdf. The lookup follows the major-axis rule of

@@ -27,6 +27,22 @@
 #include "render/lib/env_list.glsl"
 #include "render/lib/mis_sample.glsl"
 
+// Environment sample i of this probe pixel: a draw of its own from envcdf's table (blocks 4 and 5
+// of the sample's key), as a list entry holds it. A probe takes a few samples a pixel, fewer than
+// a list pass would draw (libcommon/render/montecarlo/mis_probe.cpp).
+ibl_EnvListEntry ibl_probeEnvEntry(int i) {
+  uvec4 key = ibl_key(uint(i));
+  ivec3 t;
+  vec2 ab;
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 4u), ibl_unit2(ibl_randomBlock(key, 5u)), t, ab);
+  vec4 drawn = ibl_envDrawnRadiancePdf(ibl_uEnvCube, d, t, ab);
+  ibl_EnvListEntry e;
+  e.L = ibl_uEnvToWorld * d;
+  e.pdf = drawn.a;
+  e.radiance = drawn.rgb;
+  return e;
+}
+
 layout(location = 2) out vec4 ibl_outProbe2;
 layout(location = 3) out vec4 ibl_outProbe3;
 #ifdef IBL_MIS_PROBE_ALLOCATION
@@ -67,12 +83,10 @@ void main() {
   for (int j = 0; j < 18; ++j) ibl_envMeans[j] = 0.0;
   int nEnv = ibl_uPassSamples / 2;
   float c0 = float(nEnv) / float(ibl_uPassSamples);
-  ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, ibl_uPassSamples - nEnv);
-  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   int end = ibl_uFirst + ibl_uCount;
   for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
-    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(list, i), s, true, false), c0, i & 1);
+    ibl_probeAdd(ibl_misEnvSample(ibl_probeEnvEntry(i), s, true, false), c0, i & 1);
   for (int i = max(ibl_uFirst, nEnv); i < end; ++i)
     ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, false), c0, i & 1);
   ibl_outSum = vec4(ibl_moments[0], ibl_moments[1], ibl_moments[2], ibl_moments[3]);
@@ -122,12 +136,10 @@ void main() {
   if (cRender > 0.0) nEnv = max(nEnv, 1);
   if (cRender < 1.0) nEnv = min(nEnv, N - 1);
   float cProbe = float(nEnv) / float(N);
-  ibl_Dimensions envDims = ibl_dimensions(1u, 0, nEnv);
   ibl_Dimensions brdfDims = ibl_dimensions(2u, nEnv, N - nEnv);
-  ibl_EnvListCursor list = ibl_envListCursor(envDims);
   int end = ibl_uFirst + ibl_uCount;
   for (int i = ibl_uFirst; i < min(end, nEnv); ++i)
-    ibl_probeAdd(ibl_misEnvSample(ibl_envListEntry(list, i), s, cRender < 1.0, true), cRender, cProbe);
+    ibl_probeAdd(ibl_misEnvSample(ibl_probeEnvEntry(i), s, cRender < 1.0, true), cRender, cProbe);
   for (int i = max(ibl_uFirst, nEnv); i < end; ++i)
     ibl_probeAdd(ibl_misBrdfSample(ibl_sample2(brdfDims, i), s, cRender > 0.0), cRender, cProbe);
   ibl_outSum = ibl_a;

@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
 #include "core/random.hpp"
 #include "envmap/env_distribution.hpp"
 #include "gl/env_sampling.hpp"
@@ -67,51 +66,4 @@ TEST(GlEnvSampleList, EachEntryReadsTheTexelItWasDrawnFrom) {
   EXPECT_EQ(entries, std::size_t(16) * 65536);
   EXPECT_EQ(wrongTexel, 0u) << "entries whose radiance is another texel's";
   EXPECT_EQ(wrongPdf, 0u) << "entries whose pdf is not their texel's";
-}
-
-// mis's probes draw the first entries of a list only (RenderSettings::envListEntries): each of
-// them is the full list's entry of the same index, and a count the list cannot make is refused.
-TEST(GlEnvSampleList, FirstEntriesAreTheFullListsOwn) {
-  test::glContext();
-  const CubeMap cube = namedTexelCube(32);
-  const EnvDistribution dist = buildEnvDistribution(cube, "mem", {});
-  const gl::Texture radiance = render::uploadRadianceCube(cube, &dist);
-  const gl::EnvSamplingTextures table(dist);
-  const render::EnvSampleList list(16384);
-  render::RenderSettings settings;
-  settings.seed = 9;
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, radiance.id());
-  list.draw(table, 0, 1, 2, settings, 3u, 0u);
-  const Image full = list.readDirectionPdf();
-  // Another key's list over the whole target first: rows past the first entries keep it.
-  render::RenderSettings other = settings;
-  other.seed = 10;
-  list.draw(table, 0, 1, 2, other, 3u, 0u);
-  const Image otherFull = list.readDirectionPdf();
-  render::RenderSettings part = settings;
-  part.envListEntries = 4096;
-  EXPECT_EQ(list.entriesFor(part), 4096);
-  EXPECT_EQ(list.maxSamplesPerDraw(part), 64);
-  list.draw(table, 0, 1, 2, part, 3u, 0u);
-  const Image partial = list.readDirectionPdf();
-  const int rows = 4096 / list.width();
-  std::size_t same = 0, kept = 0;
-  for (int y = 0; y < full.height; ++y)
-    for (int x = 0; x < full.width; ++x) {
-      const bool drawn = full.height - 1 - y < rows;  // GL row from the bottom
-      bool equal = true, equalOther = true;
-      for (int c = 0; c < 4; ++c) {
-        equal &= partial.at(x, y, c) == full.at(x, y, c);
-        equalOther &= partial.at(x, y, c) == otherFull.at(x, y, c);
-      }
-      same += drawn && equal;
-      kept += !drawn && equalOther;
-    }
-  EXPECT_EQ(same, 4096u) << "first entries that differ from the full list's";
-  EXPECT_EQ(kept, std::size_t(16384 - 4096)) << "entries past the first drawn over";
-  for (const int bad : {3000, 32, 32768}) {
-    part.envListEntries = bad;
-    EXPECT_THROW(list.entriesFor(part), ToolError) << bad;
-  }
 }

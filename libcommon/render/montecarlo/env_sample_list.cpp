@@ -75,8 +75,6 @@ void EnvSampleList::drawList(const gl::EnvSamplingTextures& table, const gl::Env
   glUniform1ui(program_.requireUniform("ibl_uListSeed"), settings.seed ^ 0x656e766cu);  // "envl"
   glUniform1i(program_.requireUniform("ibl_uListSobol"), walk ? 1 : 0);
   glUniform1ui(program_.requireUniform("ibl_uListBase"), base);
-  // The first entries rows only: entry k's key does not depend on how many are drawn.
-  glViewport(0, 0, 1 << widthBits_, entriesFor(settings) >> widthBits_);
   gl::FullscreenTriangle().draw();
   gl::checkGlError("drawing the environment sample list");
 }
@@ -86,16 +84,7 @@ const gl::EnvWalkTexture& EnvSampleListCache::walk() const {
   return *walk_;
 }
 
-int EnvSampleList::entriesFor(const RenderSettings& settings) const {
-  const int n = settings.envListEntries;
-  if (n == 0) return size_;
-  if (!isListSize(n) || n > size_ || n < (1 << widthBits_))
-    throw ToolError("", "environment sample list: " + std::to_string(n) + " of its " + std::to_string(size_) +
-                            " entries asked for (a power of two from its width up)");
-  return n;
-}
-
-void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit, const RenderSettings& settings) const {
+void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit) const {
   const GLint direction = program.uniform("ibl_uEnvListDirectionPdf");
   if (direction < 0) return;
   glActiveTexture(GL_TEXTURE0 + firstUnit);
@@ -105,7 +94,7 @@ void EnvSampleList::bind(const gl::ShaderProgram& program, int firstUnit, const 
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(direction, firstUnit);
   glUniform1i(program.uniform("ibl_uEnvListRadiance"), firstUnit + 1);
-  glUniform1ui(program.uniform("ibl_uEnvListMask"), static_cast<GLuint>(entriesFor(settings) - 1));
+  glUniform1ui(program.uniform("ibl_uEnvListMask"), static_cast<GLuint>(size_ - 1));
 }
 
 }  // namespace ibl::render

@@ -34,10 +34,6 @@ class EnvSampleList {
   // entries on average, so the correlation of two pixels' estimates is at most n / M = 1/64.
   int maxSamplesPerDraw() const { return std::max(1, size_ / kListShare); }
   static constexpr int kListShare = 64;
-  // The entries settings' draws make and read: M, or settings.envListEntries where set (checked:
-  // a power of two in [the list's width, M]); their draws take at most entries / kListShare.
-  int entriesFor(const RenderSettings& settings) const;
-  int maxSamplesPerDraw(const RenderSettings& settings) const { return std::max(1, entriesFor(settings) / kListShare); }
 
   // Draws the list of (pass, draw) for settings' seed and rotation, with the cube on cubeUnit
   // and the table bound to tableUnit. Leaves its own target bound and blending disabled:
@@ -53,8 +49,8 @@ class EnvSampleList {
                       int walkUnit, const RenderSettings& settings, std::uint32_t base) const;
 
   // Binds the two textures to units firstUnit and firstUnit + 1 and sets the lookup's uniforms
-  // on program (in use) for entriesFor(settings) entries. A program without the lookup is left alone.
-  void bind(const gl::ShaderProgram& program, int firstUnit, const RenderSettings& settings) const;
+  // on program (in use). A program without the lookup is left alone.
+  void bind(const gl::ShaderProgram& program, int firstUnit) const;
 
   // The list last drawn, entry k at GL pixel (k mod width, k / width), so image row height - 1 - k / width: (world
   // direction, pdfEnv) and (radiance, 0). For tests and debugging; reads the GPU back.

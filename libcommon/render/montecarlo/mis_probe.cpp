@@ -11,7 +11,6 @@ namespace {
 
 // mis_probe.frag's outputs: the allocation probe's eight (GL 4.1's least GL_MAX_DRAW_BUFFERS), the control's three.
 constexpr int kAllocationTargets = 8, kControlTargets = 3;
-constexpr int kMisProbeListEntries = 4096;
 static_assert(kMisPixelProbeSamples % 4 == 0,
               "each half of the allocation probe needs as many draws of each technique");
 
@@ -35,6 +34,19 @@ class ProbeReadback {
   std::pmr::vector<float> values_;
 };
 
+// The probes draw their environment samples from the table themselves (mis_probe.frag): their
+// inputs hold no list, and the table is bound to kEnvTableUnit.
+MonteCarloInputs withoutList(const MonteCarloInputs& inputs) {
+  MonteCarloInputs direct = inputs;
+  direct.envList = nullptr;
+  return direct;
+}
+
+void bindEnvTable(const gl::ShaderProgram& program, const MonteCarloInputs& inputs) {
+  inputs.envTable->bind(program, kEnvTableUnit);
+  inputs.envTable->setShapeUniforms(program);
+}
+
 // Binds the render's c_env per probe pixel for the control probe (program in use).
 void bindEnvShares(const gl::ShaderProgram& program, const gl::Texture& envShares) {
   glActiveTexture(GL_TEXTURE0 + kMisAllocationUnit);
@@ -48,11 +60,12 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
                         const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
                         const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares,
                         std::pmr::memory_resource* memory) {
-  readyMonteCarloDraw(program, brdf, brdfTextures, p, inputs);
+  const MonteCarloInputs direct = withoutList(inputs);
+  readyMonteCarloDraw(program, brdf, brdfTextures, p, direct);
+  bindEnvTable(program, inputs);
   if (envShares) bindEnvShares(program, *envShares);
   gl::FloatRenderTarget target(p.width, p.height, attachments);
-  // The allocation probe takes half its samples from the list, the control probe up to all.
-  drawSamples(target, program, p.samples, p.samples, p, 0u, true, inputs);
+  drawSamples(target, program, p.samples, p.samples, p, 0u, true, direct);
   return ProbeReadback(target, memory);
 }
 
@@ -71,9 +84,6 @@ RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32
   p.misSampling = MisSampling::TwoSample;
   p.sampler = Sampler::Random;  // the probe is an estimate apart: any sampler serves, random needs no blocks
   p.seed = settings.seed ^ salt;
-  // Its few environment samples a pixel from a list of 4096 (if the render's is longer): two
-  // probe pixels share n^2 / 4096 of their n = 4, and the list costs a quarter of 16384's.
-  p.envListEntries = settings.envListSize > kMisProbeListEntries ? kMisProbeListEntries : 0;
   return p;
 }
 
@@ -87,8 +97,9 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
       buildModeProgram(brdf, probe, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
   const float half = 0.5f;
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
-  warmOnOnePixel(program, brdf, brdfTextures, probe, inputs, allocation ? kAllocationTargets : kControlTargets, 2, 2,
-                 [&] {
+  warmOnOnePixel(program, brdf, brdfTextures, probe, withoutList(inputs),
+                 allocation ? kAllocationTargets : kControlTargets, 2, 2, [&] {
+                   bindEnvTable(program, inputs);
                    if (!allocation) bindEnvShares(program, share);
                  });
   return program;

@@ -25,7 +25,7 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
     // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
     if (program.uniform("ibl_uEnvTable") >= 0) inputs.envTable->bind(program, kEnvTableUnit);
     inputs.envTable->setShapeUniforms(program);
-    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit, settings);
+    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit);
   }
 }
 
@@ -63,13 +63,12 @@ int drawSamples(const gl::FloatRenderTarget& target, const gl::ShaderProgram& pr
   const EnvSampleList* list = inputs.envList ? &inputs.envList->get(settings.envListSize) : nullptr;
   // A pixel takes at most one list entry per iteration: draws of at most M iterations
   // never take an entry twice.
-  if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw(settings));
+  if (list) options.budget = std::min(options.budget, list->maxSamplesPerDraw());
   const GLint passLoc = program.uniform("ibl_uPass");
   if (list && settings.sampler == Sampler::Sobol) {
     // Each draw reads the list of the sequence block that holds its environment samples.
     int draws = 0;
-    for (const SobolListDraw& d :
-         sobolListDraws(iterations, options.budget, envPerPass, pass, list->entriesFor(settings))) {
+    for (const SobolListDraw& d : sobolListDraws(iterations, options.budget, envPerPass, pass, list->size())) {
       gl::SplitOptions one = options;
       one.clear = clear && draws == 0;
       one.budget = d.range.count;
