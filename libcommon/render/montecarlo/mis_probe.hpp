@@ -1,9 +1,11 @@
 #pragma once
 // mis's per-pixel probes on the GL context (shaders/render/mis_probe.frag, docs/mis.md): one
 // short pass at half the render's resolution (each probe pixel stands for 2 x 2; full size when
-// a side is odd or under 64) with its own seed and the random sampler, read back as the per-pixel sums
-// that mis_pixel_allocation and mis_control_variates turn into the allocation and optimal
-// weights, then spread back to the render's pixels (spreadToRender).
+// a side is odd or under 64) with its own seed and the random sampler, its environment samples
+// drawn from the table in its shader, read back as the per-pixel sums that mis_pixel_allocation
+// and mis_control_variates turn into the allocation and optimal weights. The render's passes read
+// those at the probe's resolution (texel pixel / misProbeScale); spreadToRender writes them out at
+// the render's, for --variance's allocation image.
 #include "brdf/brdf_textures.hpp"
 #include "brdf/compiled_brdf.hpp"
 #include "image/image.hpp"
