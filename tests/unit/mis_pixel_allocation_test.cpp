@@ -14,20 +14,34 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A probe pixel of mean I whose one-sample second moment at share c is I^2 (1 + a / c + b / (1 - c)):
-// a > 0, a part only environment samples reach well (c = 0 cannot reach it); b > 0, the BRDF's.
-r::MisProbePixel pixel(double mean, double a, double b, double samples = 8) {
+// A probe pixel of `samples` whose halves each sum `half`, and whose candidate share c has the
+// per-sample second moment m(c) (+Inf: unreachable) and, per half, the environment technique's
+// mean e(c) summed over the half's samples.
+template <typename M, typename E>
+r::MisProbePixel probePixel(double samples, double half, M m, E e) {
   r::MisProbePixel p;
   p.samples = samples;
-  p.sum = {mean * samples / 2, mean * samples / 2};
+  p.sum = {half, half};
   for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
     const double c = r::kMisShareCandidates[j];
-    const double m = mean * mean * (1 + (a > 0 ? a / c : 0) + (b > 0 ? b / (1 - c) : 0));
-    p.secondMoment[j] = (c == 0 && a > 0) || (c == 1 && b > 0) ? kInf : m * samples;
-    // Both techniques' means equal: two-sample takes off I^2.
-    p.envMean[0][j] = p.envMean[1][j] = mean * samples / 2;
+    p.secondMoment[j] = m(c) * samples;
+    p.envMean[0][j] = p.envMean[1][j] = e(c);
   }
   return p;
+}
+
+// A probe pixel of mean I whose one-sample second moment at share c is I^2 (1 + a / c + b / (1 - c)):
+// a > 0, a part only environment samples reach well (c = 0 cannot reach it); b > 0, the BRDF's.
+// Both techniques' means equal: two-sample takes off I^2.
+r::MisProbePixel pixel(double mean, double a, double b, double samples = 8) {
+  return probePixel(
+      samples, mean * samples / 2,
+      [&](double c) {
+        return (c == 0 && a > 0) || (c == 1 && b > 0)
+                   ? kInf
+                   : mean * mean * (1 + (a > 0 ? a / c : 0) + (b > 0 ? b / (1 - c) : 0));
+      },
+      [&](double) { return mean * samples / 2; });
 }
 
 r::MisProbeImage image(int w, int h, const r::MisProbePixel& left, const r::MisProbePixel& right) {
@@ -96,14 +110,9 @@ TEST(MisPixelAllocation, TwoSampleCountsStratifyTechniquesWithDisjointSupports) 
   // interior c. With no variance seen, the share of M counted as unresolved decides: the least
   // M(c) x cost(c), c = 5/8 (1.07 x 1.75 against 1 x 2 at 1/2 and 4.27 x 1.125 at the cheapest,
   // 15/16), never an extreme (+Inf).
-  r::MisProbePixel p;
-  p.samples = 8;
-  p.sum = {4, 4};
-  for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
-    const double c = r::kMisShareCandidates[j];
-    p.secondMoment[j] = c == 0 || c == 1 ? kInf : (0.25 / c + 0.25 / (1 - c)) * 8;
-    p.envMean[0][j] = p.envMean[1][j] = c == 0 ? 0 : 0.5 / c * 4;
-  }
+  const r::MisProbePixel p = probePixel(
+      8, 4, [](double c) { return c == 0 || c == 1 ? kInf : 0.25 / c + 0.25 / (1 - c); },
+      [](double c) { return c == 0 ? 0 : 0.5 / c * 4; });
   const r::MisPixelAllocation a = r::allocateMisPerPixel(image(8, 8, p, p), 16, false, r::kMisSampleCost, 1);
   for (const int k : a.envSamples) EXPECT_EQ(k, 10);
 }
@@ -112,15 +121,11 @@ TEST(MisPixelAllocation, ASingleTechniquesCheaperProgramWinsWhenMixingGainsLess)
   // Both techniques' means equal (two-sample takes off I^2) and v(c) = g(c): least at c = 1/16
   // (0.9 against 1 at c = 0). Under mis's costs (BRDF 2) 1 of 16 from the environment wins:
   // 0.9 x 1.9375 < 1 x 2. When brdf-is's own program costs 1.5, all BRDF samples win.
-  r::MisProbePixel p;
-  p.samples = 8;
-  p.sum = {4, 4};
-  for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
-    const double c = r::kMisShareCandidates[j];
-    const double g = c == 0 ? 1 : c == 1 ? 5 : 0.9 + 2 * (c - 1.0 / 16);
-    p.secondMoment[j] = (1 + g) * 8;
-    p.envMean[0][j] = p.envMean[1][j] = 4;
-  }
+  const r::MisProbePixel p = probePixel(
+      8, 4, [](double c) { return 1 + (c == 0   ? 1
+                                       : c == 1 ? 5
+                                                : 0.9 + 2 * (c - 1.0 / 16)); },
+      [](double) { return 4.0; });
   const r::MisProbeImage img = image(8, 8, p, p);
   for (const int k : r::allocateMisPerPixel(img, 16, false, {1, 2, 1, 2}, 1).envSamples) EXPECT_EQ(k, 1);
   for (const int k : r::allocateMisPerPixel(img, 16, false, {1, 2, 1, 1.5}, 1).envSamples) EXPECT_EQ(k, 0);
@@ -134,15 +139,9 @@ TEST(MisPixelAllocation, NeighboursThatDifferInWhatEnvironmentSamplesFindExactly
   // would count the pixels' spread of S (a variance S^2 / 4c, least at c = 1) and give every
   // pixel environment samples; pooling each pixel's own variance keeps them on the BRDF side.
   const auto pixel = [](double sun) {
-    r::MisProbePixel p;
-    p.samples = 8;
-    p.sum = {(sun + 1) * 4, (sun + 1) * 4};
-    for (std::size_t j = 0; j < r::kMisShareCandidates.size(); ++j) {
-      const double c = r::kMisShareCandidates[j];
-      p.secondMoment[j] = (c == 0 && sun > 0) || c == 1 ? kInf : (sun * sun / c + 2 / (1 - c)) * 8;
-      p.envMean[0][j] = p.envMean[1][j] = c == 0 ? 0 : sun / c * 4;
-    }
-    return p;
+    return probePixel(
+        8, (sun + 1) * 4, [&](double c) { return (c == 0 && sun > 0) || c == 1 ? kInf : sun * sun / c + 2 / (1 - c); },
+        [&](double c) { return c == 0 ? 0 : sun / c * 4; });
   };
   r::MisProbeImage img{8, 8, {}};
   for (int y = 0; y < 8; ++y)
