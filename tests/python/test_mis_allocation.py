@@ -211,16 +211,18 @@ def test_an_all_brdf_allocation_renders_brdf_is_exactly(tmp_path, scene):
     assert np.array_equal(b, m)
 
 
-def test_each_pixel_renders_the_fixed_split_of_its_own_count(tmp_path):
-    # GGX 0.3 under sky-sun at 64 pixels (the probe at 32: the passes read texel pixel / 2): a
-    # pixel the allocation gives n_env = k draws what the fixed split F = k / 16 draws there, on
-    # the same random numbers, so the two images agree bit for bit on those pixels. A lookup of
-    # another pixel's count would break it on the pixels whose neighbours got other counts.
+@pytest.mark.parametrize("res", ["64", "256"])
+def test_each_pixel_renders_the_fixed_split_of_its_own_count(tmp_path, res):
+    # GGX 0.3 under sky-sun at 64 pixels (the probe at 32: the passes read texel pixel / 2) and
+    # 256 (the probe at 64: pixel / 4): a pixel the allocation gives n_env = k draws what the
+    # fixed split F = k / 16 draws there, on the same random numbers, so the two images agree bit
+    # for bit on those pixels. A lookup of another pixel's count would break it on the pixels
+    # whose neighbours got other counts.
     cube = tmp_path / "sky.exr"
     run("latlong2cube", ENVMAPS / "sky-sun.exr", "-o", cube, "--face-size", "32")
     run("envcdf", "build", cube, "-o", tmp_path / "sky.envcdf")
     common = [BRDFS / "ggx.brdf", "--param", "alpha=0.3", "--ibl", cube, "--cdf", tmp_path / "sky.envcdf", "--mode",
-              "mis", "--resolution", "64", "--samples", "16", "--passes", "2", "--seed", "3", "--background",
+              "mis", "--resolution", res, "--samples", "16", "--passes", "2", "--seed", "3", "--background",
               "transparent", "--quiet"]
     run("brdf-render", *common, "--mis-env-fraction", "per-pixel", "--variance", "--export", tmp_path / "p")
     p, attrs = read_exr(tmp_path / "p.exr")

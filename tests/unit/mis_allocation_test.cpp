@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "render/montecarlo/mis_allocation.hpp"
+#include "render/montecarlo/mis_probe.hpp"
 #include "render/render_settings.hpp"
 
 namespace r = ibl::render;
@@ -163,4 +164,28 @@ TEST(MisAllocation, RelativeVarianceOfTheProbeImage) {
   a.sum.at(0, 0, 3) = 8;
   a.envSum.at(0, 0, 3) = 4;
   EXPECT_NEAR(r::misProbeRelativeVariance(a), (4.0 * 4.0 / 3.0 / 64.0) / (4.0 + 0.01), 1e-9);
+}
+
+TEST(MisAllocation, PerPixelProbeHalvesTheRenderAndStopsGrowingPast64Squared) {
+  const auto scale = [](int w, int h) {
+    r::RenderSettings s;
+    s.width = w;
+    s.height = h;
+    return r::misProbeScale(s);
+  };
+  EXPECT_EQ(scale(62, 64), 1);  // under 64: full size
+  EXPECT_EQ(scale(65, 64), 1);  // an odd side: full size
+  EXPECT_EQ(scale(64, 64), 2);
+  EXPECT_EQ(scale(128, 128), 2);  // 64 x 64 probe pixels
+  EXPECT_EQ(scale(256, 256), 4);
+  EXPECT_EQ(scale(512, 256), 8);  // 64 x 32
+  EXPECT_EQ(scale(200, 200), 4);  // 50 x 50
+  EXPECT_EQ(scale(202, 202), 2);  // 4 does not divide 202: 101 x 101
+  r::RenderSettings s;
+  s.width = 1024;
+  s.height = 512;
+  const r::RenderSettings p = r::misPixelProbeSettings(s, 0);
+  EXPECT_EQ(p.width * r::misProbeScale(s), 1024);
+  EXPECT_EQ(p.width, 64);
+  EXPECT_EQ(p.height, 32);
 }

@@ -72,7 +72,14 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
 }  // namespace
 
 int misProbeScale(const RenderSettings& s) {
-  return s.width % 2 == 0 && s.height % 2 == 0 && s.width >= 64 && s.height >= 64 ? 2 : 1;
+  if (s.width % 2 != 0 || s.height % 2 != 0 || s.width < 64 || s.height < 64) return 1;
+  // Half size, and past 64 x 64 probe pixels a power of two more: the probe's cost then stops
+  // growing with the render's (its allocation becomes one per s x s tile).
+  int scale = 2;
+  while (static_cast<long long>(s.width / scale) * (s.height / scale) > kMisProbeMaxPixels &&
+         s.width % (2 * scale) == 0 && s.height % (2 * scale) == 0)
+    scale *= 2;
+  return scale;
 }
 
 RenderSettings misPixelProbeSettings(const RenderSettings& settings, std::uint32_t salt) {

@@ -1,7 +1,8 @@
 #pragma once
 // mis's per-pixel probes on the GL context (shaders/render/mis_probe.frag, docs/mis.md): one
 // short pass at half the render's resolution (each probe pixel stands for 2 x 2; full size when
-// a side is odd or under 64) with its own seed and the random sampler, its environment samples
+// a side is odd or under 64; 4 x 4 or more past kMisProbeMaxPixels probe pixels) with its own
+// seed and the random sampler, its environment samples
 // drawn from the table in its shader, read back as the per-pixel sums that mis_pixel_allocation
 // and mis_control_variates turn into the allocation and optimal weights. The render's passes read
 // those at the probe's resolution (texel pixel / misProbeScale); spreadToRender writes them out at
@@ -18,6 +19,8 @@ namespace ibl::render {
 
 // Samples per pixel of each probe: half from each technique in the allocation probe.
 inline constexpr int kMisPixelProbeSamples = 8;
+// The most probe pixels before the probe's scale doubles (while it divides both sides).
+inline constexpr long long kMisProbeMaxPixels = 64 * 64;
 
 // The probe's settings: the render's frame at 1 / misProbeScale its size, kMisPixelProbeSamples
 // samples in one pass, the random sampler, a seed of its own per probe (salt).
