@@ -166,7 +166,7 @@ TEST(MisAllocation, RelativeVarianceOfTheProbeImage) {
   EXPECT_NEAR(r::misProbeRelativeVariance(a), (4.0 * 4.0 / 3.0 / 64.0) / (4.0 + 0.01), 1e-9);
 }
 
-TEST(MisAllocation, PerPixelProbeHalvesTheRenderAndStopsGrowingPast64Squared) {
+TEST(MisAllocation, PerPixelProbeScaleGrowsWithTheRenderPast64Squared) {
   const auto scale = [](int w, int h) {
     r::RenderSettings s;
     s.width = w;
@@ -176,10 +176,11 @@ TEST(MisAllocation, PerPixelProbeHalvesTheRenderAndStopsGrowingPast64Squared) {
   EXPECT_EQ(scale(62, 64), 1);  // under 64: full size
   EXPECT_EQ(scale(65, 64), 1);  // an odd side: full size
   EXPECT_EQ(scale(64, 64), 2);
-  EXPECT_EQ(scale(128, 128), 2);  // 64 x 64 probe pixels
-  EXPECT_EQ(scale(256, 256), 4);
+  EXPECT_EQ(scale(64, 66), 2);    // past 64 x 64, but 4 does not divide 66
+  EXPECT_EQ(scale(128, 128), 4);  // 32 x 32 probe pixels
+  EXPECT_EQ(scale(256, 256), 4);  // 64 x 64
   EXPECT_EQ(scale(512, 256), 8);  // 64 x 32
-  EXPECT_EQ(scale(200, 200), 4);  // 50 x 50
+  EXPECT_EQ(scale(1024, 1024), 16);
   EXPECT_EQ(scale(202, 202), 2);  // 4 does not divide 202: 101 x 101
   r::RenderSettings s;
   s.width = 1024;

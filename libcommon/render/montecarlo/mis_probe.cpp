@@ -73,12 +73,13 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
 
 int misProbeScale(const RenderSettings& s) {
   if (s.width % 2 != 0 || s.height % 2 != 0 || s.width < 64 || s.height < 64) return 1;
-  // Half size, and past 64 x 64 probe pixels a power of two more: the probe's cost then stops
-  // growing with the render's (its allocation becomes one per s x s tile).
-  int scale = 2;
-  while (static_cast<long long>(s.width / scale) * (s.height / scale) > kMisProbeMaxPixels &&
-         s.width % (2 * scale) == 0 && s.height % (2 * scale) == 0)
-    scale *= 2;
+  // Half size up to a 64 x 64 render; a quarter beyond (one allocation per 4 x 4 tile; at 128 x 128
+  // the half-size probe cost 6-9% of a 256-spp render, the quarter 2-6%, bench/RESULTS.md), and
+  // past kMisProbeMaxPixels probe pixels a power of two more, so its cost stops growing.
+  const auto divides = [&](int k) { return s.width % k == 0 && s.height % k == 0; };
+  const auto pixelsAt = [&](int k) { return static_cast<long long>(s.width / k) * (s.height / k); };
+  int scale = pixelsAt(1) > 64 * 64 && divides(4) ? 4 : 2;
+  while (pixelsAt(scale) > kMisProbeMaxPixels && divides(2 * scale)) scale *= 2;
   return scale;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // mis's per-pixel probes on the GL context (shaders/render/mis_probe.frag, docs/mis.md): one
 // short pass at half the render's resolution (each probe pixel stands for 2 x 2; full size when
-// a side is odd or under 64; 4 x 4 or more past kMisProbeMaxPixels probe pixels) with its own
+// a side is odd or under 64; 4 x 4 past a 64 x 64 render, more past kMisProbeMaxPixels) with its own
 // seed and the random sampler, its environment samples
 // drawn from the table in its shader, read back as the per-pixel sums that mis_pixel_allocation
 // and mis_control_variates turn into the allocation and optimal weights. The render's passes read
