@@ -73,9 +73,9 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
 
 int misProbeScale(const RenderSettings& s) {
   if (s.width % 2 != 0 || s.height % 2 != 0 || s.width < 64 || s.height < 64) return 1;
-  // Half size up to a 64 x 64 render; a quarter beyond (one allocation per 4 x 4 tile; at 128 x 128
-  // the half-size probe cost 6-9% of a 256-spp render, the quarter 2-6%, bench/RESULTS.md), and
-  // past kMisProbeMaxPixels probe pixels a power of two more, so its cost stops growing.
+  // Half size up to a 64 x 64 render; a quarter beyond (one allocation per 4 x 4 tile: the half
+  // cost more than 5% of a 256-spp render at 128 x 128, bench/mis_probe_cost.sh), and past
+  // kMisProbeMaxPixels probe pixels a power of two more, so its cost stops growing.
   const auto divides = [&](int k) { return s.width % k == 0 && s.height % k == 0; };
   const auto pixelsAt = [&](int k) { return static_cast<long long>(s.width / k) * (s.height / k); };
   int scale = pixelsAt(1) > 64 * 64 && divides(4) ? 4 : 2;
