@@ -33,7 +33,9 @@ class MisPassResources final : public PassResources {
   std::optional<Mode> singleMode;
   const gl::ShaderProgram* passProgram() const override { return single ? &*single : nullptr; }
   int passAttachments() const override { return single ? 2 : 0; }
-  bool passReadsEnvList() const override { return singleMode != Mode::BrdfIs; }
+  // The single program's mode says whether it reads lists (brdf-is's does not), as its own
+  // render would.
+  bool passReadsEnvList() const override { return !singleMode || renderMode(*singleMode).usesEnvDistribution(); }
   void bind(const gl::ShaderProgram& program) const override {
     const auto bindUnit = [&](const std::optional<gl::Texture>& t, int unit, const char* sampler) {
       if (!t) return;

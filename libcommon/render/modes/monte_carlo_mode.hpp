@@ -23,8 +23,8 @@ class PassResources {
   // draws one technique: that technique's own program); null: the mode's.
   virtual const gl::ShaderProgram* passProgram() const { return nullptr; }
   virtual int passAttachments() const { return 0; }
-  // Whether the pass program reads environment sample lists (brdf-is's does not: its passes
-  // then draw none).
+  // Whether the pass program reads environment sample lists (a single technique's program of a
+  // mode without the distribution does not: its passes then draw none).
   virtual bool passReadsEnvList() const { return true; }
 };
 

@@ -108,6 +108,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
     std::pmr::vector<double> values;
     explicit Pixels(std::pmr::memory_resource* m) : index(m), values(m) {}
     std::size_t size() const { return index.size(); }
+    bool empty() const { return index.empty(); }
   };
   const std::size_t pixelCount = probe.pixels.size();
   Pixels informed(memory), edge(memory);
@@ -215,7 +216,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   double r0 = 0;
   for (std::size_t p = 0; p < informed.size(); ++p)
     if (const double value = valueOf(informed, p, defaultIndex); std::isfinite(value)) r0 += value;
-  const double lambda0 = informed.size() == 0 ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
+  const double lambda0 = informed.empty() ? 1 : std::max(r0, 1e-30) / (informed.size() * cost.at(0.5));
   for (int g = -12; g <= 12; ++g) {
     const double lambda = lambda0 * std::exp2(g);
     for (std::size_t p = 0; p < informed.size(); ++p) choice[p] = argmin(informed, p, lambda, best[p]);
@@ -238,7 +239,7 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   double envShare = 0;
   // Background pixels by the winning rule: the same lambda's argmin, or the winning fixed count.
   for (std::size_t p = 0; p < edge.size(); ++p) {
-    const std::size_t fixed = informed.size() == 0 ? defaultIndex : best[0];
+    const std::size_t fixed = informed.empty() ? defaultIndex : best[0];
     a.envSamples[edge.index[p]] = counts[bestLambda > 0 ? argmin(edge, p, bestLambda, fixed) : fixed];
   }
   std::size_t objectPixels = 0;
