@@ -30,14 +30,15 @@ layout(location = 1) out vec4 ibl_outRadiance;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint k = uint(p.y) * uint(ibl_uListWidth) + uint(p.x);
-  ivec3 texel;
-  vec2 ab = vec2(0.0);
   vec3 d;
+  vec4 t;
   if (ibl_uListSobol) {
     uint q = ibl_uListBase + k;
     uvec2 a = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(0u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);  // "sobl"
     uvec2 b = ibl_sobolOwen2(q, ibl_pcg4d(uvec4(1u, 0u, ibl_uListSeed, 0x736f626cu)).xyz);
     vec2 u = vec2(ibl_unitFloat(b.x), ibl_unitFloat(b.y));
+    ivec3 texel;
+    vec2 ab = vec2(0.0);
     if (ibl_uEnvUniform) {
       texel = ivec3(0, 0, -1);
       d = ibl_envUniformDirection(u);
@@ -46,13 +47,12 @@ void main() {
       texel = ibl_envTexelOfIndex(ibl_envWalkTexel(uvec3(a.x, low.x, low.y)));
       d = ibl_envTexelDirection(texel, u, ab);
     }
+    // The radiance and probability of the texel drawn, never of a neighbour the sampled point
+    // rounds onto (the uniform fallback has no texel: its pdf is constant).
+    t = ibl_envDrawnRadiancePdf(ibl_uEnvCube, d, texel, ab);
   } else {
-    uvec4 key = uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed);
-    d = ibl_sampleEnvDirection(ibl_randomBlock(key, 0u), ibl_unit2(ibl_randomBlock(key, 1u)), texel, ab);
+    d = ibl_drawEnvSample(ibl_uEnvCube, uvec4(k, ibl_uListPass, ibl_uListDraw, ibl_uListSeed), 0u, t);
   }
-  // The radiance and probability of the texel drawn, never of a neighbour the sampled point
-  // rounds onto (the uniform fallback has no texel: its pdf is constant).
-  vec4 t = ibl_envDrawnRadiancePdf(ibl_uEnvCube, d, texel, ab);
   ibl_outDirectionPdf = vec4(ibl_uEnvToWorld * d, t.a);
   ibl_outRadiance = vec4(t.rgb, 0.0);
 }

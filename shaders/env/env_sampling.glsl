@@ -13,6 +13,8 @@
 // in the texel's square on the face plane, so its solid-angle pdf is
 // P_texel * F^2/4 * (1 + a^2 + b^2)^(3/2); ibl_pdfEnv(d) returns that for any direction.
 
+#include "common/random.glsl"
+
 uniform usampler2DArray ibl_uEnvTable;
 uniform int ibl_uEnvFaceSize;
 uniform bool ibl_uEnvUniform;
@@ -167,6 +169,17 @@ vec3 ibl_envTexelCentre(ivec3 t) {
 vec4 ibl_envDrawnRadiancePdf(samplerCube cube, vec3 d, ivec3 t, vec2 ab) {
   vec4 c = textureLod(cube, ibl_uEnvUniform ? d : ibl_envTexelCentre(t), 0.0);
   return vec4(c.rgb, ibl_uEnvUniform ? ibl_kEnvInvFourPi : ibl_envTexelDensity(c.a, ab));
+}
+
+// An independent environment sample from key's random blocks b and b + 1 (common/random.glsl):
+// its direction in the environment's frame, and in radiancePdf the drawn texel's radiance and d's
+// density (ibl_envDrawnRadiancePdf). The random lists' entries and the probes' own draws.
+vec3 ibl_drawEnvSample(samplerCube cube, uvec4 key, uint b, out vec4 radiancePdf) {
+  ivec3 t;
+  vec2 ab;
+  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, b), ibl_unit2(ibl_randomBlock(key, b + 1u)), t, ab);
+  radiancePdf = ibl_envDrawnRadiancePdf(cube, d, t, ab);
+  return d;
 }
 
 // ibl_pdfEnv(d) for unit d, given the probability of the texel the cube lookup picks for d:

@@ -31,11 +31,8 @@
 // of the sample's key), as a list entry holds it. A probe takes a few samples a pixel, fewer than
 // a list pass would draw (libcommon/render/montecarlo/mis_probe.cpp).
 ibl_EnvListEntry ibl_probeEnvEntry(int i) {
-  uvec4 key = ibl_key(uint(i));
-  ivec3 t;
-  vec2 ab;
-  vec3 d = ibl_sampleEnvDirection(ibl_randomBlock(key, 4u), ibl_unit2(ibl_randomBlock(key, 5u)), t, ab);
-  vec4 drawn = ibl_envDrawnRadiancePdf(ibl_uEnvCube, d, t, ab);
+  vec4 drawn;
+  vec3 d = ibl_drawEnvSample(ibl_uEnvCube, ibl_key(uint(i)), 4u, drawn);
   ibl_EnvListEntry e;
   e.L = ibl_uEnvToWorld * d;
   e.pdf = drawn.a;

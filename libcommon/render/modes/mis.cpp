@@ -29,13 +29,16 @@ class MisPassResources final : public PassResources {
  public:
   std::optional<gl::Texture> envCounts, alphaEnv, alphaBrdf;
   int probeScale = 1;
-  std::optional<gl::ShaderProgram> single;
-  std::optional<Mode> singleMode;
-  const gl::ShaderProgram* passProgram() const override { return single ? &*single : nullptr; }
+  struct SingleProgram {
+    Mode mode;
+    gl::ShaderProgram program;
+  };
+  std::optional<SingleProgram> single;
+  const gl::ShaderProgram* passProgram() const override { return single ? &single->program : nullptr; }
   int passAttachments() const override { return single ? 2 : 0; }
   // The single program's mode says whether it reads lists (brdf-is's does not), as its own
   // render would.
-  bool passReadsEnvList() const override { return !singleMode || renderMode(*singleMode).usesEnvDistribution(); }
+  bool passReadsEnvList() const override { return !single || renderMode(single->mode).usesEnvDistribution(); }
   void bind(const gl::ShaderProgram& program) const override {
     const auto bindUnit = [&](const std::optional<gl::Texture>& t, int unit, const char* sampler) {
       if (!t) return;
@@ -120,11 +123,9 @@ Image allocationImage(const MisPixelAllocation& a, const std::vector<float>& obj
 void prepareSingleProgram(const PrepareInputs& in, const RenderSettings& settings, Mode mode, MisPassResources& r) {
   RenderSettings s = settings;
   s.mode = mode;
-  r.single.emplace(buildModeProgram(in.brdf, s));
-  r.singleMode = mode;
-  MonteCarloInputs passInputs = in.inputs;
-  if (!r.passReadsEnvList()) passInputs.envList = nullptr;
-  warmOnOnePixel(*r.single, in.brdf, in.brdfTextures, s, passInputs, r.passAttachments(), 1,
+  r.single.emplace(MisPassResources::SingleProgram{mode, buildModeProgram(in.brdf, s)});
+  const MonteCarloInputs passInputs = r.passReadsEnvList() ? in.inputs : withoutEnvList(in.inputs);
+  warmOnOnePixel(r.single->program, in.brdf, in.brdfTextures, s, passInputs, r.passAttachments(), 1,
                  mode == Mode::EnvIs ? 1 : 0);
 }
 

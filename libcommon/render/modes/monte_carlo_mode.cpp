@@ -33,7 +33,7 @@ RenderRun MonteCarloMode::render(const ModeInputs& in, const brdf::CompiledBrdf&
     passes.use();
     brdfTextures.bind(passes);
   }
-  if (resources && !resources->passReadsEnvList()) inputs.envList = nullptr;
+  if (resources && !resources->passReadsEnvList()) inputs = withoutEnvList(inputs);
   bindInputs(passes, brdf, settings, inputs);
   if (resources) resources->bind(passes);
   RenderRun run = runMonteCarloPasses(target, passes, settings, samplesPerPass(settings),

@@ -35,13 +35,7 @@ class ProbeReadback {
 };
 
 // The probes draw their environment samples from the table themselves (mis_probe.frag): their
-// inputs hold no list, and the table is bound to kEnvTableUnit.
-MonteCarloInputs withoutList(const MonteCarloInputs& inputs) {
-  MonteCarloInputs direct = inputs;
-  direct.envList = nullptr;
-  return direct;
-}
-
+// inputs hold no list (withoutEnvList), and the table is bound to kEnvTableUnit.
 void bindEnvTable(const gl::ShaderProgram& program, const MonteCarloInputs& inputs) {
   inputs.envTable->bind(program, kEnvTableUnit);
   inputs.envTable->setShapeUniforms(program);
@@ -60,7 +54,7 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
                         const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
                         const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares,
                         std::pmr::memory_resource* memory) {
-  const MonteCarloInputs direct = withoutList(inputs);
+  const MonteCarloInputs direct = withoutEnvList(inputs);
   readyMonteCarloDraw(program, brdf, brdfTextures, p, direct);
   bindEnvTable(program, inputs);
   if (envShares) bindEnvShares(program, *envShares);
@@ -105,7 +99,7 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
       buildModeProgram(brdf, probe, std::string("#define ") + define + " 1\n", "render/mis_probe.frag");
   const float half = 0.5f;
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
-  warmOnOnePixel(program, brdf, brdfTextures, probe, withoutList(inputs),
+  warmOnOnePixel(program, brdf, brdfTextures, probe, withoutEnvList(inputs),
                  allocation ? kAllocationTargets : kControlTargets, 2, 2, [&] {
                    bindEnvTable(program, inputs);
                    if (!allocation) bindEnvShares(program, share);

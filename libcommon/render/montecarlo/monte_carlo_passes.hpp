@@ -30,6 +30,13 @@ struct MonteCarloInputs {
   MeshGBuffer* mesh = nullptr;
 };
 
+// The inputs of a program that reads no environment sample list (brdf-is's, the probes', which
+// draw their own): its passes then draw none.
+inline MonteCarloInputs withoutEnvList(MonteCarloInputs inputs) {
+  inputs.envList = nullptr;
+  return inputs;
+}
+
 // Everything a Monte Carlo program reads but the pass number and the mode's own uniforms: frame,
 // mesh, BRDF parameters, seed, environment table and list. Leaves the program in use.
 void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
