@@ -89,7 +89,8 @@ with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
     names = list(variants)
     print(f"# bench/mis.sh: RES {res}, FACE {face}, T {budget} s, {repeats} repeats; efficiency over the best single "
-          f"technique (env-is, brdf-is)")
+          f"technique (env-is, brdf-is); mis's default for these renders (two-sample, random, a budget of "
+          f"16-spp passes) is per-pixel (docs/mis.md)")
     print("scene".ljust(34) + "best".ljust(9) + "".join(n.rjust(max(len(n) + 1, 8)) for n in names))
     ratios = {n: {} for n in names}
     for scene in scenes:

@@ -128,6 +128,31 @@ def test_per_pixel_refuses_what_it_cannot_split(tmp_path, scene, args, words):
     assert not list(tmp_path.glob("bad*"))
 
 
+@pytest.mark.parametrize("args,allocation", [
+    (["--samples", "16", "--passes", "16"], "per-pixel"),  # 256 spp: the probe pays
+    (["--samples", "256"], "per-pixel"),
+    (["--samples", "16", "--passes", "15"], "fixed"),  # 240 spp: F = 1/2
+    (["--samples", "16", "--passes", "16", "--sampler", "sobol"], "fixed"),
+    (["--samples", "16", "--passes", "16", "--mis-sampling", "one-sample"], "fixed"),
+    (["--samples", "16", "--passes", "16", "--mis-env-fraction", "0.5"], "fixed"),
+])
+def test_the_default_allocation_follows_the_render(tmp_path, scene, args, allocation):
+    # Without --mis-env-fraction, per-pixel where its probe serves and pays for itself (two-sample,
+    # random, 256 spp or more in all), the fixed half-and-half split otherwise; each says so in
+    # its metadata, and per-pixel's image is the explicit option's bit for bit.
+    proc, out = render_mis(tmp_path, scene, "plain.envcdf", *args, "--seed", "5", name="d", variance=False)
+    assert proc.returncode == 0, proc.stderr
+    x, attrs = read_exr(f"{out}.exr")
+    assert attrs["brdfibl:misAllocation"] == allocation, attrs["brdfibl:misAllocation"]
+    if allocation == "fixed":
+        assert float(attrs["brdfibl:misEnvFraction"]) == 0.5
+        return
+    proc, explicit = render_mis(tmp_path, scene, "plain.envcdf", *args, "--seed", "5", "--mis-env-fraction",
+                                "per-pixel", name="e", variance=False)
+    assert proc.returncode == 0, proc.stderr
+    assert np.array_equal(x, read_exr(f"{explicit}.exr")[0])
+
+
 def test_per_pixel_with_one_sample_per_pass_and_a_compensated_table_is_refused(tmp_path, scene):
     proc, out = render_mis(tmp_path, scene, "comp.envcdf", "--samples", "1", "--mis-env-fraction", "per-pixel",
                            name="bad")

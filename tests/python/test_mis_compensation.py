@@ -80,8 +80,9 @@ def test_an_uncompensated_table_keeps_env_only_passes(tmp_path, scene):
     # Without compensation every lit texel has a probability: F = 1 and one sample stay allowed and unbiased.
     cube, _, ref = scene
     out = tmp_path / "plain"
-    run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--mode", "mis", "--resolution", "8", "--background",
-        "transparent", "--variance", "--quiet", "--samples", "1", "--passes", "1024", "--export", out)
+    run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--mode", "mis", "--mis-env-fraction", "0.5",
+        "--resolution", "8", "--background", "transparent", "--variance", "--quiet", "--samples", "1", "--passes",
+        "1024", "--export", out)
     x, attrs = read_exr(f"{out}.exr")
     var, _ = read_exr(f"{out}.variance.exr")
     assert attrs["brdfibl:misEnvSamplesPerPass"] == "1"

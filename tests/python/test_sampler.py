@@ -176,9 +176,12 @@ def test_sobol_converges_faster_on_a_smooth_map(tmp_path, smooth, mode):
     mask = object_mask(ref)
     spps = [16, 64, 256, 1024]
     slopes = {}
+    # One estimator along the ladder: mis's default allocation turns per-pixel at 256 spp under random.
+    split = ["--mis-env-fraction", "0.5"] if mode == "mis" else []
     for sampler in ["random", "sobol"]:
-        err = [rel_mse(render(tmp_path, f"{sampler}{spp}", "lambert.brdf", *common, "--mode", mode, "--sampler",
-                              sampler, "--samples", str(spp), "--seed", "1")[0], ref, mask) for spp in spps]
+        err = [rel_mse(render(tmp_path, f"{sampler}{spp}", "lambert.brdf", *common, "--mode", mode, *split,
+                              "--sampler", sampler, "--samples", str(spp), "--seed", "1")[0], ref, mask)
+               for spp in spps]
         slopes[sampler] = np.polyfit(np.log(spps), np.log(err), 1)[0]
     print(mode, "slopes", slopes)
     assert slopes["sobol"] <= SLOPE_GOAL and -1.2 < slopes["random"] < -0.8, slopes

@@ -53,6 +53,30 @@ r::MisProbeImage image(int w, int h, const r::MisProbePixel& left, const r::MisP
 
 }  // namespace
 
+TEST(MisPixelAllocation, ALoneProbePixelsEventDoesNotSetItsNeighboursSplit) {
+  // A field where BRDF samples do best (M grows as 1 / (1 - c)), and pixels whose second
+  // moment at small c carries a rare environment-only part (A / (c + 1/16): finite at c = 0, as one
+  // sample of a sun in a near-delta lobe's tail makes it). One such pixel alone is left out of its
+  // windows: every pixel keeps brdf-is's count. A 3 x 3 block of them is a feature their windows
+  // confirm: its centre takes environment samples (and, as the block's variance dominates the
+  // image's, the field the cheaper half split).
+  const auto event = [](double amount) {
+    return probePixel(
+        8, 4, [=](double c) { return c == 1 ? kInf : 1 + 1 / (1 - c) + amount / (c + 1.0 / 16); },
+        [](double) { return 4.0; });
+  };
+  const r::MisProbePixel field = event(0), spike = event(50);
+  r::MisProbeImage lone{16, 16, {}};
+  lone.pixels.assign(16 * 16, field);
+  lone.pixels[8 * 16 + 8] = spike;
+  for (const int k : r::allocateMisPerPixel(lone, 16, false, r::kMisSampleCost, 1).envSamples) EXPECT_EQ(k, 0);
+  r::MisProbeImage block = lone;
+  for (int y = 7; y <= 9; ++y)
+    for (int x = 7; x <= 9; ++x) block.pixels[static_cast<std::size_t>(y) * 16 + x] = spike;
+  const r::MisPixelAllocation b = r::allocateMisPerPixel(block, 16, false, r::kMisSampleCost, 1);
+  EXPECT_GT(b.envSamples[8 * 16 + 8], 0) << b.report();
+}
+
 TEST(MisPixelAllocation, AdmissibleCountsFollowTheCandidatesAndTheCompensationRule) {
   EXPECT_EQ(r::admissibleEnvCounts(16, false), (std::vector<int>{0, 1, 2, 4, 6, 8, 10, 12, 14, 15, 16}));
   EXPECT_EQ(r::admissibleEnvCounts(16, true), (std::vector<int>{0, 1, 2, 4, 6, 8, 10, 12, 14, 15}));

@@ -22,6 +22,20 @@ namespace {
 
 constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
 
+// Without --mis-env-fraction: per-pixel where it serves and pays (docs/mis.md, "The default"),
+// the fixed half-and-half split elsewhere. The probe costs about 5% of a 256-spp render
+// (bench/mis_probe_cost.sh), more of a shorter one; per-pixel needs two-sample mis and random
+// numbers (validate).
+constexpr long long kPerPixelDefaultSpp = 256;
+
+void chooseDefaultAllocation(RenderSettings& s) {
+  const long long spp = static_cast<long long>(s.samples) * s.passes;
+  const bool perPixel =
+      s.misSampling == MisSampling::TwoSample && s.sampler == Sampler::Random && spp >= kPerPixelDefaultSpp;
+  s.misAllocation = perPixel ? MisAllocation::PerPixel : MisAllocation::Fixed;
+  s.misEnvFraction = 0.5;
+}
+
 // The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t, at
 // the probes' resolution (1 / probeScale the render's); or, when every object pixel draws one
 // technique, that technique's program.
@@ -72,10 +86,10 @@ gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float
 }
 
 // The probes' working set: read-backs, probe pixels, window sums, per-pixel candidates (about
-// 1.1 KB a probe pixel for both probes), with room to spare.
+// 1.8 KB a probe pixel for both probes), with room to spare.
 std::size_t misProbeScratchBytes(const RenderSettings& settings) {
   const RenderSettings p = misPixelProbeSettings(settings, 0);
-  return static_cast<std::size_t>(p.width) * p.height * 1536 + (std::size_t(1) << 20);
+  return static_cast<std::size_t>(p.width) * p.height * 2560 + (std::size_t(1) << 20);
 }
 
 // The per-pixel probe's outcome: the allocation, the probe's object mask, and the technique
@@ -157,11 +171,10 @@ void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) c
       ->capture_default_str();
   group->add_option("--mis-sampling", text["--mis-sampling"] = "two-sample", "two-sample or one-sample")
       ->capture_default_str();
-  group
-      ->add_option("--mis-env-fraction", text["--mis-env-fraction"] = "0.5",
-                   "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
-                   "picks F per BRDF) or per-pixel (a probe picks each pixel's split)")
-      ->capture_default_str();
+  group->add_option("--mis-env-fraction", text["--mis-env-fraction"],
+                    "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
+                    "picks F per BRDF) or per-pixel (a probe picks each pixel's split); default: per-pixel for "
+                    "two-sample mis under --sampler random at 256 or more samples per pixel in all, 0.5 otherwise");
   group->add_option(
       "--mis-cost", text["--mis-cost"],
       "mis auto and per-pixel: C or brdf=C[,env-is=E][,brdf-is=B], costs per sample in environment "
@@ -171,7 +184,10 @@ void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) c
 void MisMode::readOptions(const CLI::App& app, const ModeOptionText& text, RenderSettings& s) const {
   s.heuristic = parseHeuristic(text.at("--mis-heuristic"));
   s.misSampling = parseMisSampling(text.at("--mis-sampling"));
-  parseMisEnvFraction(text.at("--mis-env-fraction"), s);
+  if (app.count("--mis-env-fraction") > 0)
+    parseMisEnvFraction(text.at("--mis-env-fraction"), s);
+  else if (s.mode == Mode::Mis)
+    chooseDefaultAllocation(s);
   if (app.count("--mis-cost") > 0) s.misCost = parseMisCost(text.at("--mis-cost"));
   if (s.mode != Mode::Mis)
     refuseOptions(app, {"--mis-env-fraction", "--mis-heuristic", "--mis-sampling", "--mis-cost"}, "mis mode");

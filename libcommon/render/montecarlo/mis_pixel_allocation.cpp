@@ -26,6 +26,42 @@ using Pooled = WindowSums<3 * kCandidates + 2>;
 // an M(c) that grows as 1 / (1 - c) is what the share's unseen variance would grow by.
 constexpr double kUnresolvedShare = 1e-3;
 
+// Per probe pixel, the largest relative variance and second moment of any pixel in its window, per
+// candidate (at least 0). A window's pooled values leave that pixel out: one probe pixel's single
+// sample, a sun in a near-delta lobe's tail, would otherwise set the split of every window it
+// falls in (a 9 x 9 block of probe pixels) on an estimate no other pixel there confirms.
+using Largest = std::array<double, 2 * kCandidates>;
+
+std::pmr::vector<Largest> windowLargest(const std::pmr::vector<Pooled::Values>& values, int width, int height, int r,
+                                        std::pmr::memory_resource* memory) {
+  const auto of = [](const Pooled::Values& v) {
+    Largest l{};
+    for (std::size_t j = 0; j < kCandidates; ++j) {
+      l[j] = std::max(0.0, v[j]);
+      l[kCandidates + j] = std::max(0.0, v[kMoment + j]);
+    }
+    return l;
+  };
+  const auto grow = [](Largest& into, const Largest& l) {
+    for (std::size_t k = 0; k < into.size(); ++k) into[k] = std::max(into[k], l[k]);
+  };
+  // Separable: the largest over each row's [x - r, x + r], then over the rows [y - r, y + r].
+  std::pmr::vector<Largest> rows(values.size(), Largest{}, memory), out(values.size(), Largest{}, memory);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      Largest& l = rows[static_cast<std::size_t>(y) * width + x];
+      for (int u = std::max(0, x - r); u <= std::min(width - 1, x + r); ++u)
+        grow(l, of(values[static_cast<std::size_t>(y) * width + u]));
+    }
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      Largest& l = out[static_cast<std::size_t>(y) * width + x];
+      for (int v = std::max(0, y - r); v <= std::min(height - 1, y + r); ++v)
+        grow(l, rows[static_cast<std::size_t>(v) * width + x]);
+    }
+  return out;
+}
+
 // A probe pixel's two-sample variance per sample at each candidate share over I^2 + 0.01:
 // M - (c mu_env^2 + (1 - c) mu_brdf^2), each square the product of the two halves' estimates (the
 // halves are independent, so the product is unbiased where the square of one mean is not; one
@@ -99,9 +135,12 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
   for (std::size_t k = 0; k < kc; ++k) costOf[k] = cost.at(static_cast<double>(counts[k]) / n);
 
   // Per object pixel the relative variance per sample of each count (Inf: it cannot reach a sample).
+  std::pmr::vector<Pooled::Values> pixelValues(probe.pixels.size(), memory);
+  for (std::size_t i = 0; i < probe.pixels.size(); ++i) pixelValues[i] = pooledValues(probe.pixels[i]);
   const Pooled pooled(
       probe.width, probe.height,
-      [&](int x, int y) { return pooledValues(probe.pixels[static_cast<std::size_t>(y) * probe.width + x]); }, memory);
+      [&](int x, int y) { return pixelValues[static_cast<std::size_t>(y) * probe.width + x]; }, memory);
+  const std::pmr::vector<Largest> largest = windowLargest(pixelValues, probe.width, probe.height, poolRadius, memory);
   // Pixels' probe indices and their kc values each, in one block per kind.
   struct Pixels {
     std::pmr::vector<std::size_t> index;
@@ -128,11 +167,18 @@ MisPixelAllocation allocateMisPerPixel(const MisProbeImage& probe, int samplesPe
       const double pixels = w[kPixels];
       if (!(pixels > 0)) continue;
       const double mean = w[kMean] / pixels;
+      // The window's pixels less the one of largest value per candidate (windowLargest), where
+      // any other is left.
+      const Largest& top = largest[i];
+      const bool trim = pixels > 1.5;
+      const double kept = trim ? pixels - 1 : pixels;
       std::array<double, kCandidates> relVar{};
-      for (std::size_t j = 0; j < kCandidates; ++j)
+      for (std::size_t j = 0; j < kCandidates; ++j) {
+        const double var = w[j] - (trim ? top[j] : 0), moment = w[kMoment + j] - (trim ? top[kCandidates + j] : 0);
         relVar[j] = w[kUnreachable + j] > 0.5
                         ? std::numeric_limits<double>::infinity()
-                        : std::max(0.0, w[j] / pixels) + kUnresolvedShare * w[kMoment + j] / pixels;
+                        : std::max(0.0, var / kept) + kUnresolvedShare * std::max(0.0, moment) / kept;
+      }
       bool anyFinite = false;
       for (std::size_t k = 0; k < kc; ++k) {
         v[k] = interpolateAtShare(relVar, static_cast<double>(counts[k]) / n);

@@ -129,8 +129,8 @@ void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdf
   s.mode = parseMode(o.mode);
   const RenderMode& mode = renderMode(s.mode);
   parsePasses(o.passes.empty() ? mode.defaultPasses() : o.passes, s);
+  s.sampler = parseSampler(o.sampler);  // before the modes' options: mis's default allocation reads it
   readModeOptions(app, o.modeText, s);
-  s.sampler = parseSampler(o.sampler);
   if (!mode.takesSampler()) refuseOptions(app, {"--sampler"}, "Monte Carlo modes");
   if (s.sampler == Sampler::Sobol && o.variance)
     throw ToolError("",
