@@ -86,7 +86,7 @@ gl::Texture rgbTexture(int width, int height, const std::vector<std::array<float
 }
 
 // The probes' working set: read-backs, probe pixels, window sums, per-pixel candidates (about
-// 1.8 KB a probe pixel for both probes), with room to spare.
+// 2 KB a probe pixel for both probes), with room to spare.
 std::size_t misProbeScratchBytes(const RenderSettings& settings) {
   const RenderSettings p = misPixelProbeSettings(settings, 0);
   return static_cast<std::size_t>(p.width) * p.height * 2560 + (std::size_t(1) << 20);

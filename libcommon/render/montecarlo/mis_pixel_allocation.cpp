@@ -34,14 +34,12 @@ using Largest = std::array<double, 2 * kCandidates>;
 
 std::pmr::vector<Largest> windowLargest(const std::pmr::vector<Pooled::Values>& values, int width, int height, int r,
                                         std::pmr::memory_resource* memory) {
-  const auto of = [](const Pooled::Values& v) {
-    Largest l{};
+  std::pmr::vector<Largest> own(values.size(), Largest{}, memory);
+  for (std::size_t i = 0; i < values.size(); ++i)
     for (std::size_t j = 0; j < kCandidates; ++j) {
-      l[j] = std::max(0.0, v[j]);
-      l[kCandidates + j] = std::max(0.0, v[kMoment + j]);
+      own[i][j] = std::max(0.0, values[i][j]);
+      own[i][kCandidates + j] = std::max(0.0, values[i][kMoment + j]);
     }
-    return l;
-  };
   const auto grow = [](Largest& into, const Largest& l) {
     for (std::size_t k = 0; k < into.size(); ++k) into[k] = std::max(into[k], l[k]);
   };
@@ -51,7 +49,7 @@ std::pmr::vector<Largest> windowLargest(const std::pmr::vector<Pooled::Values>& 
     for (int x = 0; x < width; ++x) {
       Largest& l = rows[static_cast<std::size_t>(y) * width + x];
       for (int u = std::max(0, x - r); u <= std::min(width - 1, x + r); ++u)
-        grow(l, of(values[static_cast<std::size_t>(y) * width + u]));
+        grow(l, own[static_cast<std::size_t>(y) * width + u]);
     }
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {

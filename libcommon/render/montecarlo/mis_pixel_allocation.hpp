@@ -11,7 +11,9 @@
 //    I^2 + 0.01 (CONVENTIONS' relMSE);
 //  - those relative variances pooled over a (2r + 1)^2 window of probe pixels (r = 2: 25 probe
 //    pixels, 10 x 10 render pixels). Pooling the variances, not the sums they come from, keeps
-//    the pixels' spread out of them: a window across a sun's terminator is not rated as noisy;
+//    the pixels' spread out of them: a window across a sun's terminator is not rated as noisy.
+//    Per candidate the window's largest pixel value is left out: one pixel's rare sample does
+//    not set its neighbours' split;
 //  - per pixel and count k = 0..N (c = k / N, interpolated between candidates) that variance and
 //    the cost per sample cost(k / N) of the cost model;
 //  - the allocation that minimises (sum of v) x (sum of cost) over the image, the inverse of the
