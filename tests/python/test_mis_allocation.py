@@ -129,17 +129,18 @@ def test_per_pixel_refuses_what_it_cannot_split(tmp_path, scene, args, words):
 
 
 @pytest.mark.parametrize("args,allocation", [
-    (["--samples", "16", "--passes", "16"], "per-pixel"),  # 256 spp: the probe pays
-    (["--samples", "256"], "per-pixel"),
-    (["--samples", "16", "--passes", "15"], "fixed"),  # 240 spp: F = 1/2
-    (["--samples", "16", "--passes", "16", "--sampler", "sobol"], "fixed"),
-    (["--samples", "16", "--passes", "16", "--mis-sampling", "one-sample"], "fixed"),
-    (["--samples", "16", "--passes", "16", "--mis-env-fraction", "0.5"], "fixed"),
+    (["--samples", "16", "--passes", "64"], "per-pixel"),  # 1024 spp: the full-size probe's 8 are 1/128
+    (["--samples", "1024"], "per-pixel"),
+    (["--samples", "16", "--passes", "63"], "fixed"),  # 1008 spp: F = 1/2
+    (["--samples", "16", "--passes", "64", "--sampler", "sobol"], "fixed"),
+    (["--samples", "16", "--passes", "64", "--mis-sampling", "one-sample"], "fixed"),
+    (["--samples", "16", "--passes", "64", "--mis-env-fraction", "0.5"], "fixed"),
 ])
 def test_the_default_allocation_follows_the_render(tmp_path, scene, args, allocation):
     # Without --mis-env-fraction, per-pixel where its probe serves and pays for itself (two-sample,
-    # random, 256 spp or more in all), the fixed half-and-half split otherwise; each says so in
-    # its metadata, and per-pixel's image is the explicit option's bit for bit.
+    # random, the probe's samples at most 1/128 of the render's: at 32 x 32 the probe is full size,
+    # so 1024 spp), the fixed half-and-half split otherwise; each says so in its metadata, and
+    # per-pixel's image is the explicit option's bit for bit.
     proc, out = render_mis(tmp_path, scene, "plain.envcdf", *args, "--seed", "5", name="d", variance=False)
     assert proc.returncode == 0, proc.stderr
     x, attrs = read_exr(f"{out}.exr")

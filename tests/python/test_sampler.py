@@ -176,7 +176,7 @@ def test_sobol_converges_faster_on_a_smooth_map(tmp_path, smooth, mode):
     mask = object_mask(ref)
     spps = [16, 64, 256, 1024]
     slopes = {}
-    # One estimator along the ladder: mis's default allocation turns per-pixel at 256 spp under random.
+    # One estimator along the ladder: mis's default allocation turns per-pixel on long renders.
     split = ["--mis-env-fraction", "0.5"] if mode == "mis" else []
     for sampler in ["random", "sobol"]:
         err = [rel_mse(render(tmp_path, f"{sampler}{spp}", "lambert.brdf", *common, "--mode", mode, *split,

@@ -23,15 +23,20 @@ namespace {
 constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
 
 // Without --mis-env-fraction: per-pixel where it serves and pays (docs/mis.md, "The default"),
-// the fixed half-and-half split elsewhere. The probe costs about 5% of a 256-spp render
-// (bench/mis_probe_cost.sh), more of a shorter one; per-pixel needs two-sample mis and random
-// numbers (validate).
-constexpr long long kPerPixelDefaultSpp = 256;
+// the fixed half-and-half split elsewhere. Per-pixel needs two-sample mis and random numbers
+// (validate), and pays where its probe draws at most 1/128 of the render's samples: with its
+// probe counted, per-pixel beat F = 1/2 on every default scene from 1/64 (32 spp at 128 x 128,
+// bench/RESULTS.md), though the probe is then up to 14% of a cheap render's time. 256 spp at
+// 64 x 64, 64 at 128 x 128, 16 at 512 x 512.
+constexpr double kPerPixelDefaultSampleRatio = 128;
 
 void chooseDefaultAllocation(RenderSettings& s) {
-  const long long spp = static_cast<long long>(s.samples) * s.passes;
-  const bool perPixel =
-      s.misSampling == MisSampling::TwoSample && s.sampler == Sampler::Random && spp >= kPerPixelDefaultSpp;
+  const RenderSettings probe = misPixelProbeSettings(s, 0);
+  // In double: a long time-budgeted render's passes would overflow an integer product.
+  const double probeSamples = static_cast<double>(probe.width) * probe.height * kMisPixelProbeSamples;
+  const double renderSamples = static_cast<double>(s.width) * s.height * s.samples * s.passes;
+  const bool perPixel = s.misSampling == MisSampling::TwoSample && s.sampler == Sampler::Random &&
+                        probeSamples * kPerPixelDefaultSampleRatio <= renderSamples;
   s.misAllocation = perPixel ? MisAllocation::PerPixel : MisAllocation::Fixed;
   s.misEnvFraction = 0.5;
 }
@@ -174,7 +179,8 @@ void MisMode::addOptions(CLI::App& app, RenderSettings&, ModeOptionText& text) c
   group->add_option("--mis-env-fraction", text["--mis-env-fraction"],
                     "mis: share of the samples drawn from the environment, F in [0, 1], auto (a short probe "
                     "picks F per BRDF) or per-pixel (a probe picks each pixel's split); default: per-pixel for "
-                    "two-sample mis under --sampler random at 256 or more samples per pixel in all, 0.5 otherwise");
+                    "two-sample mis under --sampler random where its probe draws at most 1/128 of the render's "
+                    "samples (256 spp at 64x64, 64 at 128x128, 16 at 512x512), 0.5 otherwise");
   group->add_option(
       "--mis-cost", text["--mis-cost"],
       "mis auto and per-pixel: C or brdf=C[,env-is=E][,brdf-is=B], costs per sample in environment "

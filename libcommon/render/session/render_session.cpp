@@ -129,7 +129,9 @@ void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdf
   s.mode = parseMode(o.mode);
   const RenderMode& mode = renderMode(s.mode);
   parsePasses(o.passes.empty() ? mode.defaultPasses() : o.passes, s);
-  s.sampler = parseSampler(o.sampler);  // before the modes' options: mis's default allocation reads it
+  // Before the modes' options: mis's default allocation reads the sampler and the size.
+  s.sampler = parseSampler(o.sampler);
+  parseResolution(o.resolution, s.width, s.height);
   readModeOptions(app, o.modeText, s);
   if (!mode.takesSampler()) refuseOptions(app, {"--sampler"}, "Monte Carlo modes");
   if (s.sampler == Sampler::Sobol && o.variance)
@@ -146,7 +148,6 @@ void readSessionOptions(const CLI::App& app, SessionOptions& o, std::size_t brdf
                    "sets the brightness of the PNG (and of --preview), and this export is EXR only");
   refuseUnlessUsed(app, o.measuredSampling == "tabulated", {"--measured-sampling-cache"},
                    "is for --measured-sampling tabulated");
-  parseResolution(o.resolution, s.width, s.height);
   validate(s);
   mode.validate(s);
   checkRenderLimits(s);
