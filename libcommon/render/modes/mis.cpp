@@ -26,7 +26,7 @@ constexpr const char* kMisAllocationSuffix = ".mis-allocation.exr";
 // the fixed half-and-half split elsewhere. Per-pixel needs two-sample mis and random numbers
 // (validate), and pays where its probe draws at most 1/128 of the render's samples: with its
 // probe counted, per-pixel beat F = 1/2 on every default scene from 1/64 (32 spp at 128 x 128,
-// bench/RESULTS.md), though the probe is then up to 14% of a cheap render's time. 256 spp at
+// bench/mis_short.sh), though the probe is then up to 14% of a cheap render's time. 256 spp at
 // 64 x 64, 64 at 128 x 128, 16 at 512 x 512.
 constexpr double kPerPixelDefaultSampleRatio = 128;
 
