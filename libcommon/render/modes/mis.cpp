@@ -37,8 +37,7 @@ void chooseDefaultAllocation(RenderSettings& s) {
   const double renderSamples = static_cast<double>(s.width) * s.height * s.samples * s.passes;
   const bool perPixel = s.misSampling == MisSampling::TwoSample && s.sampler == Sampler::Random &&
                         probeSamples * kPerPixelDefaultSampleRatio <= renderSamples;
-  s.misAllocation = perPixel ? MisAllocation::PerPixel : MisAllocation::Fixed;
-  s.misEnvFraction = 0.5;
+  s.misAllocation = perPixel ? MisAllocation::PerPixel : MisAllocation::Fixed;  // Fixed: F's default, 1/2
 }
 
 // The per-pixel probes' results the passes bind: n_env per pixel, the optimal weights' a_t, at

@@ -34,13 +34,6 @@ class ProbeReadback {
   std::pmr::vector<float> values_;
 };
 
-// The probes draw their environment samples from the table themselves (mis_probe.frag): their
-// inputs hold no list (withoutEnvList), and the table is bound to kEnvTableUnit.
-void bindEnvTable(const gl::ShaderProgram& program, const MonteCarloInputs& inputs) {
-  inputs.envTable->bind(program, kEnvTableUnit);
-  inputs.envTable->setShapeUniforms(program);
-}
-
 // Binds the render's c_env per probe pixel for the control probe (program in use).
 void bindEnvShares(const gl::ShaderProgram& program, const gl::Texture& envShares) {
   glActiveTexture(GL_TEXTURE0 + kMisAllocationUnit);
@@ -54,9 +47,10 @@ ProbeReadback drawProbe(const gl::ShaderProgram& program, const brdf::CompiledBr
                         const brdf::UploadedBrdfTextures& brdfTextures, const RenderSettings& p,
                         const MonteCarloInputs& inputs, int attachments, const gl::Texture* envShares,
                         std::pmr::memory_resource* memory) {
+  // The probes draw their environment samples from the table themselves (mis_probe.frag): no
+  // list, and bindMonteCarloInputs binds the table the program reads.
   const MonteCarloInputs direct = withoutEnvList(inputs);
   readyMonteCarloDraw(program, brdf, brdfTextures, p, direct);
-  bindEnvTable(program, inputs);
   if (envShares) bindEnvShares(program, *envShares);
   gl::FloatRenderTarget target(p.width, p.height, attachments);
   drawSamples(target, program, p.samples, p.samples, p, 0u, true, direct);
@@ -101,7 +95,6 @@ gl::ShaderProgram buildMisProbeProgram(const brdf::CompiledBrdf& brdf, const brd
   const gl::Texture share = gl::createFloatTexture2D(1, 1, 1, &half);
   warmOnOnePixel(program, brdf, brdfTextures, probe, withoutEnvList(inputs),
                  allocation ? kAllocationTargets : kControlTargets, 2, 2, [&] {
-                   bindEnvTable(program, inputs);
                    if (!allocation) bindEnvShares(program, share);
                  });
   return program;

@@ -20,13 +20,14 @@ void bindMonteCarloInputs(const gl::ShaderProgram& program, const brdf::Compiled
   brdf::setParameterUniforms(program, brdf.parameters);
   glUniform1ui(program.uniform("ibl_uSeed"), settings.seed);
   glUniform1i(program.uniform("ibl_uPassSamples"), settings.samples);
-  if (inputs.envList) {
+  if (inputs.envTable) {
     // The modes take their environment samples from the list; the table is bound only for a
-    // program that reads it (bench/render_ceiling.sh's steps), its face size for pdfEnv.
+    // program that reads it (mis's probes, which draw their own; bench/render_ceiling.sh's
+    // steps), its face size for pdfEnv.
     if (program.uniform("ibl_uEnvTable") >= 0) inputs.envTable->bind(program, kEnvTableUnit);
     inputs.envTable->setShapeUniforms(program);
-    inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit);
   }
+  if (inputs.envList) inputs.envList->get(settings.envListSize).bind(program, kEnvListUnit);
 }
 
 void readyMonteCarloDraw(const gl::ShaderProgram& program, const brdf::CompiledBrdf& brdf,
