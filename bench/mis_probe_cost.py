@@ -6,7 +6,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "lib"))
-from renders import BLENDER_WORLDS, read_exr as read, run_tool  # noqa: E402
+from renders import environment_files, read_exr as read, run_tool  # noqa: E402
 
 here = Path(__file__).resolve().parents[1]
 builds = [Path(b).resolve() for b in sys.argv[1:]]
@@ -20,14 +20,7 @@ scenes = [s.split(":") for s in os.environ.get("SCENES", ";".join([
 
 with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
-    maps = {}
-    for _, _, env, _ in scenes:
-        if env not in maps:
-            src = here / f"envmaps/{env}.exr"
-            src = src if src.exists() else BLENDER_WORLDS / f"{env}.exr"
-            run_tool(builds[0], "latlong2cube", "--face-size", face, src, "-o", tmp / f"{env}.cube.exr", quiet=True)
-            run_tool(builds[0], "envcdf", "build", tmp / f"{env}.cube.exr", "-o", tmp / f"{env}.envcdf", quiet=True)
-            maps[env] = (tmp / f"{env}.cube.exr", tmp / f"{env}.envcdf")
+    maps = {env: environment_files(builds[0], tmp, env, face) for _, _, env, _ in scenes}
     print(f"# bench/mis_probe_cost.sh: mis's probe seconds over render seconds at 256 spp (16 passes of 16), "
           f"face {face}, medians of {runs} interleaved runs; builds: {' | '.join(map(str, builds))}")
     for res in resolutions:

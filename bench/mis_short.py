@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "lib"))
-from renders import BLENDER_WORLDS, read_exr as read, run_tool  # noqa: E402
+from renders import environment_files, read_exr as read, run_tool  # noqa: E402
 
 here = Path(__file__).resolve().parents[1]
 build = Path(sys.argv[1]).resolve()
@@ -23,17 +23,7 @@ variants = {"per-pixel": ["--mis-env-fraction", "per-pixel"], "half": ["--mis-en
 
 with tempfile.TemporaryDirectory() as t:
     tmp = Path(t)
-    maps = {}
-    for _, _, env in scenes:
-        if env not in maps:
-            src = here / f"envmaps/{env}.exr"
-            blender = not src.exists()
-            src = BLENDER_WORLDS / f"{env}.exr" if blender else src
-            cube, cdf = tmp / f"{env}.cube.exr", tmp / f"{env}.envcdf"
-            run_tool(build, "latlong2cube", *(["--sanitize"] if blender else []), "--face-size", face, src, "-o", cube,
-                     quiet=True)
-            run_tool(build, "envcdf", "build", cube, "-o", cdf, quiet=True)
-            maps[env] = (cube, cdf)
+    maps = {env: environment_files(build, tmp, env, face) for _, _, env in scenes}
 
     def efficiency(brdf, env, args, spp):
         stem, *params = brdf.split()

@@ -1,5 +1,6 @@
-"""What the Python benches share: a build's tools run with their data, an EXR render read with
-its metadata, and CONVENTIONS' relMSE over the object pixels."""
+"""What the Python benches share: a build's tools run with their data, a shipped or Blender map
+as a cube and its distribution, an EXR render read with its metadata, and CONVENTIONS' relMSE
+over the object pixels."""
 import os
 import subprocess
 from pathlib import Path
@@ -19,6 +20,19 @@ def run_tool(build, tool, *args, quiet=False):
     """build/bin/TOOL ARGS, failing the bench on a non-zero exit (quiet: its output dropped)."""
     subprocess.run([str(Path(build) / "bin" / tool), *map(str, args)], check=True, env=tool_env(build),
                    capture_output=quiet)
+
+
+def environment_files(build, folder, env, face):
+    """(cube, distribution) in folder for envmaps/ENV.exr or else Blender's ENV.exr (sanitized:
+    Blender's maps hold NaN and negative texels), at face size face; made once."""
+    cube, cdf = Path(folder) / f"{env}.cube.exr", Path(folder) / f"{env}.envcdf"
+    if not cube.exists():
+        src = Path(__file__).resolve().parents[2] / f"envmaps/{env}.exr"
+        blender = not src.exists()
+        run_tool(build, "latlong2cube", *(["--sanitize"] if blender else []), "--face-size", face,
+                 BLENDER_WORLDS / f"{env}.exr" if blender else src, "-o", cube, quiet=True)
+        run_tool(build, "envcdf", "build", cube, "-o", cdf, quiet=True)
+    return cube, cdf
 
 
 def read_exr(path):
