@@ -154,6 +154,17 @@ def test_the_default_allocation_follows_the_render(tmp_path, scene, args, alloca
     assert np.array_equal(x, read_exr(f"{explicit}.exr")[0])
 
 
+@pytest.mark.parametrize("spp,allocation", [(64, "per-pixel"), (48, "fixed")])
+def test_the_default_allocation_counts_the_probes_scale(tmp_path, scene, spp, allocation):
+    # At 128 x 128 the probe is a quarter size (32 x 32 probe pixels of 8 samples): 1/128 of the
+    # render's samples at 64 spp, so per-pixel from there and F = 1/2 below.
+    d, cube, _ = scene
+    out = tmp_path / "d"
+    run("brdf-render", BRDFS / "lambert.brdf", "--ibl", cube, "--cdf", d / "plain.envcdf", "--mode", "mis",
+        "--resolution", "128", "--samples", "16", "--passes", str(spp // 16), "--quiet", "--export", f"{out}.exr")
+    assert read_exr(f"{out}.exr")[1]["brdfibl:misAllocation"] == allocation
+
+
 def test_per_pixel_with_one_sample_per_pass_and_a_compensated_table_is_refused(tmp_path, scene):
     proc, out = render_mis(tmp_path, scene, "comp.envcdf", "--samples", "1", "--mis-env-fraction", "per-pixel",
                            name="bad")
